@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+project(pccbf VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PCCBF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PCCBF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(cmake/Dependencies.cmake)
+include(cmake/PccbfLibrary.cmake)
+
+# One static library per top-level folder. The link lines encode DESIGN.md's one-way arrows:
+# cli -> analysis -> render -> pipeline, cli -> samples -> replay, render, pipeline,
+# analysis -> replay, replay -> the pipeline's input types (header-only) and common.
+pccbf_library(common DEPS yaml-cpp fmt::fmt)
+pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen ${OpenCV_LIBS} ${PCL_LIBRARIES}
+  nanoflann::nanoflann PkgConfig::IPOPT)
+pccbf_library(replay DEPS pccbf_common rosbag_storage_plain Eigen3::Eigen ${OpenCV_LIBS})
+pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS})
+pccbf_library(samples DEPS pccbf_replay pccbf_render pccbf_pipeline)
+pccbf_library(analysis DEPS pccbf_replay pccbf_render pccbf_pipeline nlohmann_json::nlohmann_json)
+
+file(GLOB PCCBF_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+add_executable(pccbf ${PCCBF_CLI_SOURCES})
+target_link_libraries(pccbf PRIVATE pccbf_analysis pccbf_samples CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+pccbf_warnings(pccbf)
+
+if(PCCBF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PCCBF_BUILD_BENCHMARKS AND benchmark_FOUND)
+  add_subdirectory(benchmarks)
+endif()

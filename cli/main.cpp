@@ -1,0 +1,34 @@
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "common/error.hpp"
+
+namespace {
+
+// Exit codes: 0 success, 1 unusable input data, 2 a usage or configuration mistake.
+constexpr int kExitInput = 1;
+constexpr int kExitUsage = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pccbf: re-runs the PCCBF-MPC pipeline offline on recorded ROS 1 bags", "pccbf"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pccbf 0.1.0");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitUsage;
+  } catch (const pccbf::Error& e) {
+    std::fprintf(stderr, "pccbf: error: %s\n", e.what());
+    return e.kind() == pccbf::ErrorKind::kConfig ? kExitUsage : kExitInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pccbf: error: %s\n", e.what());
+    return kExitInput;
+  }
+  return 0;
+}

@@ -1,0 +1,35 @@
+# Every dependency comes from a Debian 12 package; scripts/setup installs them.
+find_package(PkgConfig REQUIRED)
+
+# ROS 1 rosbag without catkin (see shared/reference/debian-stack.md §3). rosbag/bag.h includes
+# the ROS 2 pluginlib that Debian ships, so its nested include folders and libraries are added.
+pkg_check_modules(ROSMSGS REQUIRED IMPORTED_TARGET
+  roscpp_serialization rostime cpp_common std_msgs geometry_msgs sensor_msgs nav_msgs
+  tf2_msgs visualization_msgs)
+set(ROSBAG_EXTRA_INCLUDES)
+foreach(sub pluginlib class_loader ament_index_cpp rcpputils rcutils)
+  list(APPEND ROSBAG_EXTRA_INCLUDES /usr/include/${sub})
+endforeach()
+set(ROSBAG_LIBS)
+foreach(lib rosbag_storage roslz4 console_bridge class_loader ament_index_cpp rcpputils rcutils
+    tinyxml2 boost_filesystem)
+  find_library(ROSLIB_${lib} ${lib} REQUIRED)
+  list(APPEND ROSBAG_LIBS ${ROSLIB_${lib}})
+endforeach()
+add_library(rosbag_storage_plain INTERFACE)
+target_include_directories(rosbag_storage_plain SYSTEM INTERFACE ${ROSBAG_EXTRA_INCLUDES})
+target_link_libraries(rosbag_storage_plain INTERFACE ${ROSBAG_LIBS} PkgConfig::ROSMSGS)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio dnn)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search)
+find_package(nanoflann REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
