@@ -1,0 +1,247 @@
+#include "replay/scheduler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string_view>
+#include <utility>
+
+#include "common/error.hpp"
+
+namespace pccbf::replay {
+namespace {
+
+constexpr TimeNs kNever = std::numeric_limits<TimeNs>::max();
+
+// A topic's history, for the stamp and gap checks.
+struct TopicState {
+  TimeNs last_stamp_ns = -1;
+  TimeNs last_receive_ns = -1;
+  std::vector<TimeNs> periods_ns;  // Receive intervals so far, for the median.
+};
+
+TimeNs MedianPeriod(std::vector<TimeNs> periods) {
+  const auto middle = periods.begin() + periods.size() / 2;
+  std::nth_element(periods.begin(), middle, periods.end());
+  return *middle;
+}
+
+// The run's mutable state: the timers' next ticks and the per-source counters.
+class EventLoop {
+ public:
+  EventLoop(const std::vector<TimerSpec>& timers, const ScheduleOptions& options, EventSink& sink)
+      : timers_(timers), options_(options), sink_(sink), next_tick_ns_(timers.size(), kNever),
+        tick_index_(timers.size(), 0) {
+    summary_.timer_ticks.assign(timers.size(), 0);
+  }
+
+  bool InWindow(TimeNs time_ns) const {
+    return time_ns >= options_.window_begin_ns &&
+           (options_.window_end_ns == 0 || time_ns <= options_.window_end_ns);
+  }
+
+  bool IsLatched(const std::string& topic) const {
+    return std::find(options_.latched_topics.begin(), options_.latched_topics.end(), topic) !=
+           options_.latched_topics.end();
+  }
+
+  // Delivers one group of messages that share a receive time, after the ticks before it.
+  void DeliverGroup(std::vector<RawMessage>& group, TimeNs time_ns, bool latched_from_before) {
+    if (!latched_from_before) FireTicksBefore(time_ns);
+    std::stable_sort(group.begin(), group.end(),
+                     [](const RawMessage& a, const RawMessage& b) { return a.topic < b.topic; });
+    for (const RawMessage& message : group) {
+      ScheduledEvent event;
+      event.kind = ScheduledEvent::Kind::kMessage;
+      event.time_ns = time_ns;
+      event.message = &message;
+      event.latched_from_before = latched_from_before;
+      event.stamp_check = CheckAndCount(message, latched_from_before);
+      event.sequence = summary_.topics[message.topic].messages++;
+      Emit(event);
+      if (!latched_from_before) StartOrFollowTimers(message);
+    }
+  }
+
+  void FireTicksBefore(TimeNs time_ns) { FireTicks(time_ns, /*inclusive=*/false); }
+
+  // At the end: ticks up to the window end, or up to the last event when the window is open.
+  void Finish() {
+    const TimeNs end_ns = options_.window_end_ns != 0 ? options_.window_end_ns : summary_.last_ns;
+    if (end_ns >= 0) FireTicks(end_ns, /*inclusive=*/true);
+  }
+
+  ScheduleSummary TakeSummary() { return std::move(summary_); }
+  void CountOutOfOrder() { ++summary_.out_of_order_receive; }
+
+ private:
+  void FireTicks(TimeNs limit_ns, bool inclusive) {
+    while (true) {
+      int due = -1;
+      for (std::size_t i = 0; i < timers_.size(); ++i) {
+        const TimeNs tick = next_tick_ns_[i];
+        const bool ready = inclusive ? tick <= limit_ns : tick < limit_ns;
+        if (tick != kNever && ready && (due < 0 || tick < next_tick_ns_[due])) due = static_cast<int>(i);
+      }
+      if (due < 0) return;
+      ScheduledEvent event;
+      event.kind = ScheduledEvent::Kind::kTimer;
+      event.time_ns = next_tick_ns_[due];
+      event.timer_index = due;
+      event.sequence = summary_.timer_ticks[due]++;
+      Emit(event);
+      AdvanceTimer(static_cast<std::size_t>(due));
+    }
+  }
+
+  void AdvanceTimer(std::size_t index) {
+    const TimerSpec& timer = timers_[index];
+    if (!timer.follow_topic.empty()) {
+      next_tick_ns_[index] = kNever;
+      return;
+    }
+    // Integer multiples of the period from t0, so ticks never drift.
+    ++tick_index_[index];
+    next_tick_ns_[index] = summary_.anchor_ns + static_cast<TimeNs>(tick_index_[index]) * timer.period_ns;
+  }
+
+  void StartOrFollowTimers(const RawMessage& message) {
+    if (summary_.anchor_ns < 0 && message.topic == options_.anchor_topic) {
+      summary_.anchor_ns = message.receive_ns;
+      for (std::size_t i = 0; i < timers_.size(); ++i) {
+        if (timers_[i].follow_topic.empty()) next_tick_ns_[i] = message.receive_ns;
+      }
+    }
+    for (std::size_t i = 0; i < timers_.size(); ++i) {
+      if (timers_[i].follow_topic == message.topic) next_tick_ns_[i] = message.receive_ns;
+    }
+  }
+
+  StampCheck CheckAndCount(const RawMessage& message, bool latched_from_before) {
+    TopicState& state = topic_state_[message.topic];
+    TopicCounts& counts = summary_.topics[message.topic];
+    if (!latched_from_before && state.last_receive_ns >= 0) {
+      const TimeNs period = message.receive_ns - state.last_receive_ns;
+      if (state.periods_ns.size() >= 3) {
+        const TimeNs median = MedianPeriod(state.periods_ns);
+        if (median > 0 && static_cast<double>(period) > options_.gap_factor * static_cast<double>(median)) {
+          ++counts.gaps;
+          counts.largest_gap_ns = std::max(counts.largest_gap_ns, period);
+        }
+      }
+      state.periods_ns.push_back(period);
+    }
+    state.last_receive_ns = message.receive_ns;
+
+    const TimeNs stamp = HeaderStampNs(message);
+    if (stamp < 0) return StampCheck::kOk;
+    StampCheck check = StampCheck::kOk;
+    if (state.last_stamp_ns >= 0 && stamp == state.last_stamp_ns) {
+      check = StampCheck::kDuplicate;
+      ++counts.duplicates;
+    } else if (state.last_stamp_ns >= 0 && stamp < state.last_stamp_ns) {
+      check = StampCheck::kBackward;
+      ++counts.backward;
+    }
+    if (check == StampCheck::kOk) state.last_stamp_ns = stamp;
+    return check;
+  }
+
+  void Emit(const ScheduledEvent& event) {
+    if (summary_.first_ns < 0) summary_.first_ns = event.time_ns;
+    summary_.last_ns = std::max(summary_.last_ns, event.time_ns);
+    ++summary_.events;
+    sink_.OnEvent(event);
+  }
+
+  const std::vector<TimerSpec>& timers_;
+  const ScheduleOptions& options_;
+  EventSink& sink_;
+  std::vector<TimeNs> next_tick_ns_;
+  std::vector<std::uint64_t> tick_index_;
+  std::map<std::string, TopicState> topic_state_;
+  ScheduleSummary summary_;
+};
+
+}  // namespace
+
+Scheduler::Scheduler(std::vector<TimerSpec> timers, ScheduleOptions options)
+    : timers_(std::move(timers)), options_(std::move(options)) {
+  for (const TimerSpec& timer : timers_) {
+    PCCBF_THROW_UNLESS(!timer.follow_topic.empty() || timer.period_ns > 0, kConfig,
+                       "timer '" + timer.name + "': period must be > 0 s, got " +
+                           std::to_string(timer.period_ns) + " ns");
+  }
+  PCCBF_THROW_UNLESS(options_.window_end_ns == 0 || options_.window_end_ns >= options_.window_begin_ns,
+                     kConfig, "replay window is empty: it ends before it begins");
+}
+
+ScheduleSummary Scheduler::Run(MessageSource& source, EventSink& sink) const {
+  EventLoop run(timers_, options_, sink);
+  std::vector<RawMessage> group;
+  std::vector<RawMessage> latched;
+  TimeNs group_time = -1;
+  TimeNs last_receive = std::numeric_limits<TimeNs>::min();
+  bool latched_delivered = options_.window_begin_ns == 0;
+
+  auto flush_group = [&]() {
+    if (!group.empty()) run.DeliverGroup(group, group_time, /*latched_from_before=*/false);
+    group.clear();
+  };
+  auto deliver_latched = [&]() {
+    if (latched_delivered) return;
+    latched_delivered = true;
+    if (!latched.empty()) run.DeliverGroup(latched, options_.window_begin_ns, /*latched_from_before=*/true);
+    latched.clear();
+  };
+
+  RawMessage message;
+  while (source.Next(&message)) {
+    if (message.receive_ns < last_receive) run.CountOutOfOrder();
+    last_receive = std::max(last_receive, message.receive_ns);
+    if (message.receive_ns < options_.window_begin_ns) {
+      if (run.IsLatched(message.topic)) latched.push_back(std::move(message));
+      continue;
+    }
+    if (!run.InWindow(message.receive_ns)) continue;
+    deliver_latched();
+    if (message.receive_ns != group_time) {
+      flush_group();
+      group_time = message.receive_ns;
+    }
+    group.push_back(std::move(message));
+  }
+  flush_group();
+  deliver_latched();
+  run.Finish();
+  return run.TakeSummary();
+}
+
+TimeNs HeaderStampNs(const RawMessage& message) {
+  // The stored definition of a stamped type starts with "Header header" (comments first).
+  std::string_view definition(message.type->definition);
+  std::size_t line_start = 0;
+  while (line_start < definition.size()) {
+    std::size_t line_end = definition.find('\n', line_start);
+    if (line_end == std::string_view::npos) line_end = definition.size();
+    std::string_view line = definition.substr(line_start, line_end - line_start);
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first != std::string_view::npos && line[first] != '#') {
+      line = line.substr(first);
+      const bool has_header = line.rfind("Header ", 0) == 0 || line.rfind("std_msgs/Header ", 0) == 0;
+      if (!has_header || message.bytes.size() < 12) return -1;
+      std::uint32_t sec = 0;
+      std::uint32_t nsec = 0;
+      std::memcpy(&sec, message.bytes.data() + 4, 4);   // After the uint32 seq.
+      std::memcpy(&nsec, message.bytes.data() + 8, 4);
+      return static_cast<TimeNs>(sec) * 1000000000 + nsec;
+    }
+    line_start = line_end + 1;
+  }
+  return -1;
+}
+
+TimeNs SecondsToNs(double seconds) { return static_cast<TimeNs>(std::llround(seconds * 1e9)); }
+
+}  // namespace pccbf::replay
