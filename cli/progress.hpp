@@ -19,6 +19,9 @@ class ProgressReporter {
   /// @param unit the unit of work, e.g. "s of bag" or "frames".
   ProgressReporter(std::string what, double total, std::string unit, bool quiet);
 
+  /// Changes the amount of work, once it is known.
+  void SetTotal(double total) { total_ = total; }
+
   /// Reports `done` units; prints at most a few times a second.
   void Update(double done);
 

@@ -14,11 +14,9 @@
 #include <optional>
 
 #include "pipeline/inputs.hpp"
+#include "replay/scheduler_config.hpp"  // PoseLookup (scheduler.pose_lookup)
 
 namespace pccbf::replay {
-
-/// How a pose is looked up at a stamp (scheduler.pose_lookup in the parameter tree).
-enum class PoseLookup { kInterpolate, kLatestBefore };
 
 /// How the returned pose relates to the samples.
 enum class PoseSource {

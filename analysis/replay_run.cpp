@@ -1,0 +1,340 @@
+#include "analysis/replay_run.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <utility>
+
+#include "common/error.hpp"
+#include "replay/bag_reader.hpp"
+#include "replay/decode_camera_info.hpp"
+#include "replay/decode_color.hpp"
+#include "replay/decode_depth.hpp"
+#include "replay/decode_detections.hpp"
+#include "replay/decode_field_record.hpp"
+#include "replay/decode_pose.hpp"
+#include "replay/pose_buffer.hpp"
+#include "replay/tf_tree.hpp"
+#include "replay/timeline_writer.hpp"
+
+namespace pccbf::analysis {
+namespace {
+
+using replay::DecodeResult;
+using replay::Role;
+using replay::ScheduledEvent;
+
+// Log lines per topic and reason before the rest are only counted.
+constexpr int kLogLinesPerReason = 3;
+// Progress is reported every this many events.
+constexpr std::uint64_t kProgressEvents = 256;
+
+// Everything a timer callback may see: the inputs received up to its time.
+struct Inputs {
+  std::optional<DepthFrame> depth;
+  std::optional<ColorFrame> color;
+  std::optional<Detections2D> detections;
+  std::optional<replay::CameraInfoSample> depth_info;
+  std::optional<replay::CameraInfoSample> color_info;
+  replay::PoseBuffer poses;
+  replay::TfTree tf;
+  std::vector<VelocityCommand> field_commands;
+  std::vector<PlannedPath> field_paths;
+  std::optional<CameraModel> camera;
+  std::uint64_t pose_samples = 0;
+};
+
+Eigen::Isometry3d ConfiguredExtrinsic(const pipeline::CameraExtrinsicConfig& config) {
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+  X_BC.translation() = Eigen::Vector3d(config.x_m, config.y_m, config.z_m);
+  X_BC.linear() = (Eigen::AngleAxisd(config.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(config.pitch_rad, Eigen::Vector3d::UnitY()) *
+                   Eigen::AngleAxisd(config.roll_rad, Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
+  return X_BC;
+}
+
+CameraIntrinsics ConfiguredIntrinsics(const pipeline::CameraConfig& config) {
+  CameraIntrinsics intrinsics;
+  intrinsics.width_px = config.width_px;
+  intrinsics.height_px = config.height_px;
+  intrinsics.fx_px = config.fx_px;
+  intrinsics.fy_px = config.fy_px;
+  intrinsics.cx_px = config.cx_px;
+  intrinsics.cy_px = config.cy_px;
+  return intrinsics;
+}
+
+// The scheduler's timers, in the pipeline's stage order.
+std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config,
+                                           const replay::TopicProfile& topics) {
+  using replay::SecondsToNs;
+  std::vector<replay::TimerSpec> timers{
+      {"detection", SecondsToNs(config.detection_period_s), ""},
+      {"tracking", SecondsToNs(config.tracking_period_s), ""},
+      {"classification", SecondsToNs(config.classification_period_s), ""},
+      {"prediction", SecondsToNs(config.prediction_period_s), ""},
+      {"free_map", SecondsToNs(config.free_map_period_s), ""},
+      {"map_update", SecondsToNs(config.map_update_period_s), ""},
+      {"static_risk", SecondsToNs(config.static_risk_period_s), ""},
+      {"planner", SecondsToNs(config.planner_period_s), ""},
+  };
+  if (config.timing == replay::PlannerTiming::kRecorded) {
+    const replay::ResolvedRole& cmd_vel = topics.role(Role::kCmdVel);
+    PCCBF_THROW_UNLESS(cmd_vel.present, kConfig,
+                       "scheduler.timing=recorded needs the field planner's /cmd_vel, and the bag has none "
+                       "(remap it with --topic cmd_vel:=/topic, or use --timing nominal)");
+    timers.back().follow_topic = cmd_vel.topic;
+  }
+  return timers;
+}
+
+// Feeds the scheduler's events to the inputs and the timeline.
+class ReplaySink final : public replay::EventSink {
+ public:
+  ReplaySink(const Parameters& parameters, const std::map<std::string, Role>& roles,
+             replay::TimelineWriter& timeline, ReplaySummary& summary, const ReplayLog& log)
+      : parameters_(parameters), roles_(roles), timeline_(timeline), summary_(summary), log_(log),
+        detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}) {}
+
+  void OnEvent(const ScheduledEvent& event) override {
+    if (event.kind == ScheduledEvent::Kind::kTimer) {
+      OnTimer(event);
+    } else {
+      OnMessage(event);
+    }
+  }
+
+  const Inputs& inputs() const { return inputs_; }
+
+ private:
+  void OnTimer(const ScheduledEvent& event) {
+    if (!inputs_.camera && inputs_.depth) SettleCameraModel(event.time_ns);
+    timeline_.Write(event);
+  }
+
+  void OnMessage(const ScheduledEvent& event) {
+    const replay::RawMessage& message = *event.message;
+    const Role role = roles_.at(message.topic);
+    TopicDecodeCounts& counts = summary_.decode[message.topic];
+    counts.role = replay::RoleName(role);
+    ++counts.received;
+    if (event.stamp_check != replay::StampCheck::kOk) {
+      const char* reason = event.stamp_check == replay::StampCheck::kDuplicate ? "duplicate stamp" : "backward stamp";
+      Skip(event, counts, reason, replay::DescribeMessage(message) + ": header stamp " +
+                                      (event.stamp_check == replay::StampCheck::kDuplicate
+                                           ? "repeats the previous message's; skipped"
+                                           : "is earlier than the previous message's; skipped"));
+      return;
+    }
+    std::string failure_reason;
+    std::string failure_message;
+    Decode(role, message, &failure_reason, &failure_message);
+    if (!failure_reason.empty()) {
+      Skip(event, counts, failure_reason, failure_message + "; skipped");
+      return;
+    }
+    ++counts.decoded;
+    timeline_.Write(event);
+  }
+
+  void Skip(const ScheduledEvent& event, TopicDecodeCounts& counts, const std::string& reason,
+            const std::string& line) {
+    const std::uint64_t seen = ++counts.skipped[reason];
+    if (seen <= kLogLinesPerReason) log_(line);
+    if (seen == kLogLinesPerReason) {
+      log_(event.message->topic + ": further '" + reason + "' messages are only counted");
+    }
+    timeline_.Write(event, "skipped: " + reason);
+  }
+
+  // Stores the decoded value into `slot`, or reports the failure.
+  template <typename T, typename Slot>
+  static void Store(DecodeResult<T>&& result, Slot* slot, std::string* reason, std::string* message) {
+    if (!result.ok()) {
+      *reason = replay::DecodeFailureName(result.failure());
+      *message = result.message();
+      return;
+    }
+    *slot = std::move(result.value());
+  }
+
+  void Decode(Role role, const replay::RawMessage& message, std::string* reason, std::string* text) {
+    switch (role) {
+      case Role::kDepth:
+        Store(replay::DecodeDepth(message), &inputs_.depth, reason, text);
+        return;
+      case Role::kColor:
+        Store(replay::DecodeColor(message), &inputs_.color, reason, text);
+        return;
+      case Role::kDepthInfo:
+        Store(replay::DecodeCameraInfo(message), &inputs_.depth_info, reason, text);
+        return;
+      case Role::kColorInfo:
+        Store(replay::DecodeCameraInfo(message), &inputs_.color_info, reason, text);
+        return;
+      case Role::kOdom:
+      case Role::kPose: {
+        std::optional<OdometrySample> sample;
+        Store(replay::DecodePose(message), &sample, reason, text);
+        if (!sample) return;
+        if (!inputs_.poses.Add(*sample)) {
+          *reason = "pose stamp not after the previous";
+          *text = replay::DescribeMessage(message) + ": pose stamp is not after the previous pose's";
+          return;
+        }
+        ++inputs_.pose_samples;
+        return;
+      }
+      case Role::kTf:
+      case Role::kTfStatic: {
+        std::optional<int> added;
+        Store(inputs_.tf.AddMessage(message, role == Role::kTfStatic), &added, reason, text);
+        return;
+      }
+      case Role::kDetections:
+        Store(detections_.Decode(message), &inputs_.detections, reason, text);
+        return;
+      case Role::kCmdVel: {
+        std::optional<VelocityCommand> command;
+        Store(replay::DecodeVelocityCommand(message), &command, reason, text);
+        if (command) inputs_.field_commands.push_back(*command);
+        return;
+      }
+      case Role::kPath: {
+        std::optional<PlannedPath> path;
+        Store(replay::DecodePlannedPath(message), &path, reason, text);
+        if (path) inputs_.field_paths.push_back(std::move(*path));
+        return;
+      }
+    }
+  }
+
+  // The camera model is settled at the first tick that has a depth frame, when the latched
+  // tf_static and the first camera_info have normally arrived.
+  void SettleCameraModel(TimeNs time_ns) {
+    const pipeline::CameraConfig& config = parameters_.camera;
+    const replay::CameraInfoSample* recorded =
+        config.use_bag_camera_info && inputs_.depth_info ? &*inputs_.depth_info : nullptr;
+    replay::TfTree no_tf;
+    const replay::TfTree& tf = config.use_bag_tf ? inputs_.tf : no_tf;
+    replay::CameraModelChoice choice = replay::ChooseCameraModel(
+        recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id, time_ns,
+        ConfiguredExtrinsic(config.extrinsic), summary_.topics.role(Role::kDepthInfo).topic);
+    for (const std::string& warning : choice.warnings) {
+      summary_.warnings.push_back(warning);
+      log_("warning: " + warning);
+    }
+    summary_.camera_model_settled = true;
+    summary_.intrinsics_from_camera_info = choice.intrinsics_from_camera_info;
+    summary_.extrinsic_from_tf = choice.model.extrinsic_from_tf;
+    inputs_.camera = choice.model;
+  }
+
+  const Parameters& parameters_;
+  const std::map<std::string, Role>& roles_;
+  replay::TimelineWriter& timeline_;
+  ReplaySummary& summary_;
+  const ReplayLog& log_;
+  replay::DetectionDecoder detections_;
+  Inputs inputs_;
+};
+
+// Forwards the scheduler's events and reports progress now and then.
+class ProgressSink final : public replay::EventSink {
+ public:
+  ProgressSink(replay::EventSink& inner, const ReplayProgress& progress, TimeNs begin_ns, TimeNs end_ns)
+      : inner_(inner), progress_(progress), begin_ns_(begin_ns), total_s_(1e-9 * static_cast<double>(end_ns - begin_ns)) {}
+  void OnEvent(const ScheduledEvent& event) override {
+    inner_.OnEvent(event);
+    if (progress_ && ++events_ % kProgressEvents == 0) {
+      progress_(1e-9 * static_cast<double>(event.time_ns - begin_ns_), total_s_);
+    }
+  }
+
+ private:
+  replay::EventSink& inner_;
+  const ReplayProgress& progress_;
+  TimeNs begin_ns_;
+  double total_s_;
+  std::uint64_t events_ = 0;
+};
+
+}  // namespace
+
+ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
+                        const ReplayProgress& progress, const ReplayLog& log) {
+  PCCBF_THROW_UNLESS(request.start_s >= 0.0, kConfig,
+                     "--start must be >= 0 s, got " + std::to_string(request.start_s));
+  PCCBF_THROW_UNLESS(request.duration_s >= 0.0, kConfig,
+                     "--duration must be >= 0 s (0: to the end), got " + std::to_string(request.duration_s));
+  const std::vector<replay::TopicRemap> remaps = replay::ParseTopicRemaps(request.topic_remaps);
+
+  replay::BagReader bag(request.bag_path);
+  std::vector<replay::BagTopicType> bag_topics;
+  for (const replay::BagTopic& topic : bag.topics()) bag_topics.push_back({topic.name, topic.datatype});
+
+  ReplaySummary summary;
+  summary.topics = replay::ResolveTopicProfile(bag_topics, remaps);
+  if (!replay::CanReplay(summary.topics)) {
+    std::string why;
+    for (const std::string& consequence : replay::ReplayConsequences(summary.topics)) {
+      if (consequence.find("cannot run") != std::string::npos) why += (why.empty() ? "" : "; ") + consequence;
+    }
+    ThrowInputError(request.bag_path + ": " + why + " (see `pccbf info " + request.bag_path + "`)");
+  }
+
+  // One pose source: odometry when present, else the camera wrapper's pose.
+  std::map<std::string, Role> roles;
+  const bool has_odom = summary.topics.role(Role::kOdom).present;
+  for (const replay::ResolvedRole& resolved : summary.topics.roles) {
+    if (!resolved.present || (resolved.role == Role::kPose && has_odom)) continue;
+    roles.emplace(resolved.topic, resolved.role);
+  }
+  std::vector<std::string> topics;
+  for (const auto& [topic, role] : roles) topics.push_back(topic);
+
+  summary.bag_begin_ns = bag.begin_ns();
+  summary.bag_end_ns = bag.end_ns();
+  replay::ScheduleOptions options;
+  options.anchor_topic = summary.topics.role(Role::kDepth).topic;
+  options.window_begin_ns = bag.begin_ns() + replay::SecondsToNs(request.start_s);
+  PCCBF_THROW_UNLESS(options.window_begin_ns <= bag.end_ns(), kConfig,
+                     "--start " + std::to_string(request.start_s) + " s is past the end of " + request.bag_path +
+                         " (" + std::to_string(1e-9 * static_cast<double>(bag.end_ns() - bag.begin_ns())) + " s long)");
+  options.window_end_ns = request.duration_s > 0.0 ? options.window_begin_ns + replay::SecondsToNs(request.duration_s) : 0;
+  if (summary.topics.role(Role::kTfStatic).present) {
+    options.latched_topics.push_back(summary.topics.role(Role::kTfStatic).topic);
+  }
+
+  const std::vector<replay::TimerSpec> timers = StageTimers(parameters.scheduler, summary.topics);
+  for (const replay::TimerSpec& timer : timers) summary.timer_names.push_back(timer.name);
+
+  std::error_code error;
+  std::filesystem::create_directories(request.out_dir, error);
+  PCCBF_THROW_UNLESS(std::filesystem::is_directory(request.out_dir), kInput,
+                     request.out_dir + ": cannot create the output folder" +
+                         (error ? ": " + error.message() : std::string()));
+  summary.timeline_path = (std::filesystem::path(request.out_dir) / "timeline.csv").string();
+  replay::TimelineWriter timeline(summary.timeline_path, timers);
+
+  ReplaySink sink(parameters, roles, timeline, summary, log);
+  const TimeNs end_ns = options.window_end_ns != 0 ? std::min(options.window_end_ns, bag.end_ns()) : bag.end_ns();
+  ProgressSink progress_sink(sink, progress, options.window_begin_ns, end_ns);
+  // Latched topics are read from the start of the bag; the scheduler holds them back.
+  auto source = bag.Messages(topics, 0, options.window_end_ns);
+  summary.schedule = replay::Scheduler(timers, options).Run(*source, progress_sink);
+  summary.window_begin_ns = options.window_begin_ns;
+  summary.window_end_ns = options.window_end_ns != 0 ? options.window_end_ns : summary.schedule.last_ns;
+
+  std::string pose_topics;
+  for (Role role : {Role::kOdom, Role::kPose}) {
+    const replay::ResolvedRole& resolved = summary.topics.role(role);
+    if (resolved.present && roles.count(resolved.topic) != 0) pose_topics += (pose_topics.empty() ? "" : ", ") + resolved.topic;
+  }
+  replay::RequirePoseSamples(sink.inputs().pose_samples, pose_topics);
+  timeline.Close();
+  if (progress) progress(1e-9 * static_cast<double>(end_ns - options.window_begin_ns), 1e-9 * static_cast<double>(end_ns - options.window_begin_ns));
+  return summary;
+}
+
+}  // namespace pccbf::analysis

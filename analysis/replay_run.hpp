@@ -1,0 +1,77 @@
+#pragma once
+
+/// @file
+/// The replay run: the one place that knows both a bag's events and the pipeline's stages
+/// (DESIGN.md §1). It resolves the bag's topics (replay/topic_profile.hpp), runs the bag-time
+/// scheduler with the stage timers of the active profile, decodes each message into the
+/// pipeline's input types, keeps what every timer callback may see (the latest frames, the
+/// pose history, the tf tree, the camera model), and writes `timeline.csv` into the output
+/// folder. Bad messages are skipped and counted per topic and reason, never fatal; a bag
+/// that cannot be replayed at all (no depth, no pose) is an error.
+///
+/// Usage:
+/// @code
+///   ReplayRequest request;
+///   request.bag_path = "run.bag";
+///   request.out_dir = "out";
+///   ReplaySummary summary = RunReplay(request, parameters, progress, log);
+/// @endcode
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/parameters.hpp"
+#include "replay/scheduler.hpp"
+#include "replay/topic_profile.hpp"
+
+namespace pccbf::analysis {
+
+/// What to replay and where to write.
+struct ReplayRequest {
+  std::string bag_path;
+  std::string out_dir;                     ///< Created if missing.
+  std::vector<std::string> topic_remaps;   ///< `role:=/topic`, e.g. `depth:=/cam/depth`.
+  double start_s = 0.0;      ///< Offset of the window from the bag's first message, s, >= 0.
+  double duration_s = 0.0;   ///< Length of the window, s; 0 = to the end of the bag.
+};
+
+/// Decode outcome of one topic.
+struct TopicDecodeCounts {
+  std::string role;                                ///< The role the topic feeds.
+  std::uint64_t received = 0;                      ///< Messages delivered by the scheduler.
+  std::uint64_t decoded = 0;                       ///< Decoded and handed to the inputs.
+  std::map<std::string, std::uint64_t> skipped;    ///< By reason ("duplicate stamp", "invalid", ...).
+};
+
+/// What a replay did. Deterministic: no wall-clock value is stored here.
+struct ReplaySummary {
+  replay::TopicProfile topics;
+  replay::ScheduleSummary schedule;
+  std::vector<std::string> timer_names;            ///< In the schedule's order.
+  std::map<std::string, TopicDecodeCounts> decode; ///< By topic.
+  std::vector<std::string> warnings;               ///< Fallbacks taken (camera model, ...).
+  TimeNs bag_begin_ns = 0;
+  TimeNs bag_end_ns = 0;
+  TimeNs window_begin_ns = 0;
+  TimeNs window_end_ns = 0;                        ///< The last event's time when open-ended.
+  bool camera_model_settled = false;               ///< A camera model was chosen (a depth frame came).
+  bool intrinsics_from_camera_info = false;
+  bool extrinsic_from_tf = false;
+  std::string timeline_path;
+};
+
+/// Called now and then with the bag time replayed so far and the window's length, in seconds.
+using ReplayProgress = std::function<void(double done_s, double total_s)>;
+/// Receives one line per warning or skipped message, as it happens.
+using ReplayLog = std::function<void(const std::string& line)>;
+
+/// Runs the replay.
+/// @throws pccbf::Error (kInput) if the bag cannot be read, has no depth topic, or holds no
+///   usable odometry or pose; (kConfig) for a bad remap or window.
+ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
+                        const ReplayProgress& progress, const ReplayLog& log);
+
+}  // namespace pccbf::analysis

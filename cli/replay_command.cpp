@@ -1,0 +1,94 @@
+// `pccbf replay BAG --out DIR`: runs the bag through the bag-time scheduler and the pipeline's
+// stage timers, writes DIR/timeline.csv and prints a summary on stderr.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/replay_run.hpp"
+#include "cli/commands.hpp"
+#include "cli/parameter_options.hpp"
+#include "cli/progress.hpp"
+#include "replay/decode_result.hpp"
+
+namespace pccbf::cli {
+namespace {
+
+struct ReplayOptions {
+  analysis::ReplayRequest request;
+  analysis::ParameterRequest parameters;
+  std::string timing;
+  bool quiet = false;
+};
+
+void PrintSummary(const analysis::ReplaySummary& summary) {
+  const double window_s = 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
+  std::fprintf(stderr, "replay: %s camera topics (%s), %.3f s of bag from %s s, %llu events\n",
+               summary.topics.camera.c_str(), summary.topics.prefix.c_str(), window_s,
+               replay::FormatTimeS(summary.window_begin_ns).c_str(),
+               static_cast<unsigned long long>(summary.schedule.events));
+  for (const auto& [topic, counts] : summary.decode) {
+    std::string skipped;
+    for (const auto& [reason, count] : counts.skipped) {
+      skipped += (skipped.empty() ? ", skipped: " : ", ") + std::to_string(count) + " " + reason;
+    }
+    const auto scheduled = summary.schedule.topics.find(topic);
+    std::string gaps;
+    if (scheduled != summary.schedule.topics.end() && scheduled->second.gaps > 0) {
+      gaps = ", " + std::to_string(scheduled->second.gaps) + " gaps (largest " +
+             replay::FormatTimeS(scheduled->second.largest_gap_ns) + " s)";
+    }
+    std::fprintf(stderr, "  %-11s %-50s %6llu received, %6llu decoded%s%s\n", counts.role.c_str(), topic.c_str(),
+                 static_cast<unsigned long long>(counts.received), static_cast<unsigned long long>(counts.decoded),
+                 skipped.c_str(), gaps.c_str());
+  }
+  std::string ticks;
+  for (std::size_t i = 0; i < summary.timer_names.size(); ++i) {
+    ticks += (i == 0 ? "" : ", ") + summary.timer_names[i] + " " + std::to_string(summary.schedule.timer_ticks[i]);
+  }
+  std::fprintf(stderr, "  timer ticks: %s\n", ticks.c_str());
+  std::fprintf(stderr, "  camera: intrinsics from %s, extrinsic from %s\n",
+               summary.intrinsics_from_camera_info ? "camera_info" : "the config",
+               summary.extrinsic_from_tf ? "tf" : "the config");
+  std::fprintf(stderr, "  wrote %s\n", summary.timeline_path.c_str());
+}
+
+void Run(ReplayOptions& options) {
+  if (!options.timing.empty()) options.parameters.sets.push_back("scheduler.timing=" + options.timing);
+  const analysis::ResolvedParameters parameters = analysis::ResolveParameters(options.parameters);
+  auto progress = std::make_shared<ProgressReporter>("replay", 0.0, "s of bag", options.quiet);
+  const analysis::ReplayProgress on_progress = [progress](double done_s, double total_s) {
+    progress->SetTotal(total_s);
+    progress->Update(done_s);
+  };
+  const bool quiet = options.quiet;
+  const analysis::ReplayLog on_log = [quiet](const std::string& line) {
+    if (!quiet) std::fprintf(stderr, "replay: %s\n", line.c_str());
+  };
+  const analysis::ReplaySummary summary =
+      analysis::RunReplay(options.request, parameters.values(), on_progress, on_log);
+  progress->Finish(1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns));
+  if (!options.quiet) PrintSummary(summary);
+}
+
+}  // namespace
+
+void AddReplayCommand(CLI::App& app) {
+  auto options = std::make_shared<ReplayOptions>();
+  CLI::App* command = app.add_subcommand("replay", "Replay a bag through the bag-time scheduler");
+  command->add_option("bag", options->request.bag_path, "The ROS 1 bag to replay")->required();
+  command->add_option("--out", options->request.out_dir, "Output folder (created if missing)")->required();
+  command->add_option("--start", options->request.start_s, "Start of the window, s after the bag's first message");
+  command->add_option("--duration", options->request.duration_s, "Length of the window, s (0: to the end)");
+  command->add_option("--timing", options->timing, "Planner ticks: nominal periods or the recorded /cmd_vel times")
+      ->check(CLI::IsMember({"nominal", "recorded"}));
+  command->add_option("--topic", options->request.topic_remaps, "Remap a role's topic, e.g. depth:=/cam/depth");
+  command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
+  AddParameterOptions(*command, &options->parameters);
+  command->callback([options]() { Run(*options); });
+}
+
+}  // namespace pccbf::cli
