@@ -1,0 +1,83 @@
+#include "pipeline/perception/box_fusion.hpp"
+
+#include <algorithm>
+
+namespace pccbf::pipeline {
+
+double Iou3D(const Box3& a, const Box3& b) {
+  const Eigen::Vector3d lo = a.min_m().cwiseMax(b.min_m());
+  const Eigen::Vector3d hi = a.max_m().cwiseMin(b.max_m());
+  const Eigen::Vector3d overlap = hi - lo;
+  if ((overlap.array() <= 0.0).any()) return 0.0;
+  const double inter = overlap.prod();
+  const double uni = a.size_m.prod() + b.size_m.prod() - inter;
+  return uni > 0.0 ? inter / uni : 0.0;
+}
+
+Box3 UnionBox(const Box3& a, const Box3& b) {
+  return BoxFromCorners(a.min_m().cwiseMin(b.min_m()), a.max_m().cwiseMax(b.max_m()));
+}
+
+int BestIouMatch(const Box3& box, const std::vector<DetectedBox>& candidates) {
+  int best = -1;
+  double best_iou = 0.0;
+  for (int j = 0; j < static_cast<int>(candidates.size()); ++j) {
+    const double iou = Iou3D(box, candidates[j].box);
+    if (iou > best_iou) {
+      best_iou = iou;
+      best = j;
+    }
+  }
+  return best;
+}
+
+namespace {
+
+// Index of the mutual best match of a[i] in b with an IoU above the threshold, or -1.
+int MutualMatch(const std::vector<DetectedBox>& a, int i, const std::vector<DetectedBox>& b,
+                double iou_threshold) {
+  const int j = BestIouMatch(a[i].box, b);
+  if (j < 0 || BestIouMatch(b[j].box, a) != i) return -1;
+  return Iou3D(a[i].box, b[j].box) > iou_threshold ? j : -1;
+}
+
+}  // namespace
+
+std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_boxes,
+                                        const std::vector<DetectedBox>& dbscan_boxes,
+                                        const std::vector<DetectedBox>& yolo_boxes,
+                                        const Eigen::Vector3d& camera_W,
+                                        const DetectorConfig& config) {
+  std::vector<DetectedBox> fused;
+  for (int i = 0; i < static_cast<int>(u_depth_boxes.size()); ++i) {
+    const int j = MutualMatch(u_depth_boxes, i, dbscan_boxes, config.iou_threshold);
+    if (j < 0) continue;
+    DetectedBox pair = dbscan_boxes[j];
+    pair.box = UnionBox(u_depth_boxes[i].box, dbscan_boxes[j].box);
+    pair.detectors = u_depth_boxes[i].detectors | dbscan_boxes[j].detectors;
+    fused.push_back(std::move(pair));
+  }
+  const std::vector<DetectedBox> depth_fused = fused;
+  for (int i = 0; i < static_cast<int>(yolo_boxes.size()); ++i) {
+    const DetectedBox& yolo = yolo_boxes[i];
+    const double distance = (yolo.box.center_m - camera_W).norm();
+    if (distance >= config.yolo_max_distance_m) continue;
+    const int j = BestIouMatch(yolo.box, depth_fused);
+    if (j < 0) {
+      if (distance >= config.yolo_overwrite_distance_m) {
+        DetectedBox person = yolo;
+        person.is_human = true;
+        fused.push_back(std::move(person));
+      }
+      continue;
+    }
+    if (MutualMatch(yolo_boxes, i, depth_fused, config.iou_threshold) != j) continue;
+    DetectedBox& target = fused[j];
+    target.box = UnionBox(target.box, yolo.box);
+    target.detectors |= yolo.detectors;
+    target.is_human = true;
+  }
+  return fused;
+}
+
+}  // namespace pccbf::pipeline

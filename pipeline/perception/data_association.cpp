@@ -1,0 +1,47 @@
+#include "pipeline/perception/data_association.hpp"
+
+#include "pipeline/perception/box_fusion.hpp"
+
+namespace pccbf::pipeline {
+
+AssociationFeature AssociationFeatureOf(const DetectedBox& box, const Eigen::Vector3d& camera_W) {
+  AssociationFeature f;
+  f.segment<3>(0) = 2.0 * (box.box.center_m - camera_W);
+  f.segment<3>(3) = box.box.size_m;
+  f[6] = 0.5 * static_cast<double>(box.points_W.size());
+  f.segment<3>(7) = 0.5 * box.point_std_m;
+  return f;
+}
+
+double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b) {
+  const double norms = a.norm() * b.norm();
+  return norms > 0.0 ? a.dot(b) / norms : 0.0;
+}
+
+std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
+                                const std::vector<DetectedBox>& propagated,
+                                const Eigen::Vector3d& camera_W, double similarity_threshold) {
+  std::vector<AssociationFeature> track_features;
+  track_features.reserve(propagated.size());
+  for (const DetectedBox& p : propagated) track_features.push_back(AssociationFeatureOf(p, camera_W));
+  std::vector<int> match(current.size(), -1);
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    const AssociationFeature f = AssociationFeatureOf(current[i], camera_W);
+    int best = -1;
+    double best_similarity = -2.0;
+    for (std::size_t j = 0; j < propagated.size(); ++j) {
+      const double s = CosineSimilarity(f, track_features[j]);
+      if (s >= best_similarity) {
+        best_similarity = s;
+        best = static_cast<int>(j);
+      }
+    }
+    if (best >= 0 && best_similarity > similarity_threshold &&
+        Iou3D(current[i].box, propagated[best].box) > 0.0) {
+      match[i] = best;
+    }
+  }
+  return match;
+}
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,34 @@
+#pragma once
+
+/// @file
+/// Feature-based data association of the obstacle tracker (upstream-algorithms.md §3.7).
+///
+/// Every box gets a 10-D feature f = [2 (c - p_cam) (3), size (3), 0.5 num_points,
+/// 0.5 point_std (3)]. A current box continues the track whose propagated box (its last box
+/// moved by the filter velocity over the frame step) has the highest cosine similarity with
+/// it (ties: the later track), provided the similarity exceeds tracker.similarity_threshold
+/// and the two boxes overlap (3-D IoU > 0); otherwise it starts a new track. As upstream, two
+/// current boxes may continue the same track.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pipeline/perception/perception_types.hpp"
+
+namespace pccbf::pipeline {
+
+using AssociationFeature = Eigen::Matrix<double, 10, 1>;
+
+/// The feature of a box seen from the camera at camera_W.
+AssociationFeature AssociationFeatureOf(const DetectedBox& box, const Eigen::Vector3d& camera_W);
+
+/// a.b / (|a| |b|), 0 when either is zero.
+double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b);
+
+/// For each current box, the index into `propagated` of the track it continues, or -1.
+std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
+                                const std::vector<DetectedBox>& propagated,
+                                const Eigen::Vector3d& camera_W, double similarity_threshold);
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,130 @@
+#include "pipeline/perception/depth_projection.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace pccbf::pipeline {
+
+DepthSampling MapDepthSampling(const DepthProjectionConfig& depth, const CameraConfig& camera,
+                               const OccupancyMapConfig& map) {
+  DepthSampling s;
+  s.margin_px = depth.margin_px;
+  s.skip_px = depth.skip_px;
+  s.min_depth_m = camera.min_depth_m;
+  s.max_depth_m = camera.max_depth_m;
+  s.no_return = depth.no_return;
+  s.too_near = depth.too_near;
+  s.too_far = depth.too_far;
+  s.free_ray_length_m = map.raycast_max_m;
+  s.depth_scale = camera.map_depth_scale;
+  return s;
+}
+
+DepthSampling DetectorDepthSampling(const DetectorConfig& detector, const CameraConfig& camera) {
+  DepthSampling s;
+  s.margin_px = detector.margin_px;
+  s.skip_px = detector.skip_px;
+  s.min_depth_m = camera.min_depth_m;
+  s.max_depth_m = camera.max_depth_m;
+  s.no_return = DepthPixelRule::kSkip;
+  s.too_near = DepthPixelRule::kSkip;
+  s.too_far = detector.too_far;
+  s.free_ray_length_m = camera.max_depth_m;
+  s.depth_scale = camera.detector_depth_scale;
+  return s;
+}
+
+namespace {
+
+// Applies `rule` to a pixel whose depth is unusable; returns false to skip the pixel.
+bool ApplyRule(DepthPixelRule rule, double clamp_to_m, const DepthSampling& s, double* depth_m,
+               bool* is_hit) {
+  switch (rule) {
+    case DepthPixelRule::kSkip:
+      return false;
+    case DepthPixelRule::kFreeRay:
+      *depth_m = s.free_ray_length_m;
+      *is_hit = false;
+      return true;
+    case DepthPixelRule::kClamp:
+      *depth_m = clamp_to_m;
+      *is_hit = true;
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrinsics,
+                         const Eigen::Isometry3d& X_WC, const DepthSampling& s) {
+  PCCBF_THROW_UNLESS(frame.width_px == intrinsics.width_px &&
+                         frame.height_px == intrinsics.height_px,
+                     kInput,
+                     "depth frame '" + frame.frame_id + "' is " + std::to_string(frame.width_px) +
+                         "x" + std::to_string(frame.height_px) + " but the camera model is " +
+                         std::to_string(intrinsics.width_px) + "x" +
+                         std::to_string(intrinsics.height_px));
+  PCCBF_THROW_UNLESS(frame.depth_m.size() ==
+                         static_cast<std::size_t>(frame.width_px) * frame.height_px,
+                     kInput,
+                     "depth frame '" + frame.frame_id + "': expected " +
+                         std::to_string(frame.width_px * frame.height_px) + " pixels, got " +
+                         std::to_string(frame.depth_m.size()));
+  PCCBF_DEMAND(s.skip_px >= 1 && s.margin_px >= 0 && intrinsics.fx_px > 0 && intrinsics.fy_px > 0);
+  DepthPoints out;
+  out.camera_W = X_WC.translation();
+  const int cols = (frame.width_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
+  const int rows = (frame.height_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
+  if (cols > 0 && rows > 0) {
+    const std::size_t capacity = static_cast<std::size_t>(cols) * rows;
+    out.points_W.reserve(capacity);
+    out.is_hit.reserve(capacity);
+    out.depth_m.reserve(capacity);
+    out.pixel_u.reserve(capacity);
+    out.pixel_v.reserve(capacity);
+  }
+  const Eigen::Matrix3d R = X_WC.rotation();
+  const Eigen::Vector3d t = X_WC.translation();
+  const double inv_fx = 1.0 / intrinsics.fx_px, inv_fy = 1.0 / intrinsics.fy_px;
+  for (int v = s.margin_px; v < frame.height_px - s.margin_px; v += s.skip_px) {
+    const double ry = (v - intrinsics.cy_px) * inv_fy;
+    for (int u = s.margin_px; u < frame.width_px - s.margin_px; u += s.skip_px) {
+      double d = frame.at(u, v);
+      bool hit = true;
+      if (!std::isfinite(d) || d <= 0.0) {
+        if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
+      } else {
+        if (s.depth_scale > 0.0) d = std::round(d * s.depth_scale) / s.depth_scale;
+        if (d <= 0.0) {
+          if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
+        } else if (d < s.min_depth_m) {
+          if (!ApplyRule(s.too_near, s.min_depth_m, s, &d, &hit)) continue;
+        } else if (d > s.max_depth_m) {
+          if (!ApplyRule(s.too_far, s.max_depth_m, s, &d, &hit)) continue;
+        }
+      }
+      const Eigen::Vector3d p_C((u - intrinsics.cx_px) * inv_fx * d, ry * d, d);
+      out.points_W.push_back(R * p_C + t);
+      out.is_hit.push_back(hit ? 1 : 0);
+      out.depth_m.push_back(static_cast<float>(d));
+      out.pixel_u.push_back(u);
+      out.pixel_v.push_back(v);
+    }
+  }
+  return out;
+}
+
+Eigen::Isometry3d ExtrinsicToIsometry(const CameraExtrinsicConfig& e) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(e.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(e.pitch_rad, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(e.roll_rad, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(e.x_m, e.y_m, e.z_m);
+  return X;
+}
+
+}  // namespace pccbf::pipeline

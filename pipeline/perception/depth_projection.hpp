@@ -1,0 +1,75 @@
+#pragma once
+
+/// @file
+/// Depth projection (paper §III-A; upstream-algorithms.md §2.2 and §3.1): pinhole
+/// back-projection of a sampled depth image into world points, with the per-pixel rules for
+/// pixels without a usable return.
+///
+/// A pixel (u, v) with depth d (metres along the optical axis) is the camera point
+/// p_C = ((u - cx) d / fx, (v - cy) d / fy, d), and the world point p_W = X_WC p_C.
+/// Pixels are sampled at u, v = margin, margin + skip, ... < size - margin.
+/// Each output point is a ray end: a *hit* (a surface was seen there) or a *free* end (space
+/// up to it is empty, nothing is known beyond it: a no-return pixel, a too-far pixel).
+///
+/// Usage:
+///   DepthSampling s = MapDepthSampling(depth_cfg, camera_cfg, map_cfg);
+///   DepthPoints pts = ProjectDepth(frame, intrinsics, X_WC, s);
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pipeline/camera_config.hpp"
+#include "pipeline/depth_projection_config.hpp"
+#include "pipeline/detector_config.hpp"
+#include "pipeline/inputs.hpp"
+#include "pipeline/occupancy_map_config.hpp"
+
+namespace pccbf::pipeline {
+
+/// The sampling and per-pixel rules of one projection (the map's and the detector's differ).
+struct DepthSampling {
+  int margin_px = 2;          ///< Border skipped on every side, px, >= 0.
+  int skip_px = 2;            ///< Row and column step, px, >= 1.
+  double min_depth_m = 0.3;   ///< Nearer returns follow too_near.
+  double max_depth_m = 5.0;   ///< Farther returns follow too_far.
+  DepthPixelRule no_return = DepthPixelRule::kFreeRay;  ///< NaN, 0, negative or infinite depth.
+  DepthPixelRule too_near = DepthPixelRule::kSkip;
+  DepthPixelRule too_far = DepthPixelRule::kFreeRay;
+  double free_ray_length_m = 5.0;  ///< Depth given to a free-ray pixel, m (> 0).
+  /// Quantisation, counts per metre: d <- round(d * scale) / scale before the rules; 0 = none.
+  double depth_scale = 0.0;
+};
+
+/// The map's sampling: depth.* rules, camera.* range and map quantisation, map.raycast_max_m.
+DepthSampling MapDepthSampling(const DepthProjectionConfig& depth, const CameraConfig& camera,
+                               const OccupancyMapConfig& map);
+
+/// The detector's sampling: detector.margin_px/skip_px/too_far, camera.* range and detector
+/// quantisation; pixels without a return and too-near pixels are skipped (upstream §3.1).
+DepthSampling DetectorDepthSampling(const DetectorConfig& detector, const CameraConfig& camera);
+
+/// The projected points of one depth frame, in sampling order (row by row).
+struct DepthPoints {
+  Eigen::Vector3d camera_W = Eigen::Vector3d::Zero();  ///< Camera centre in W (every ray's start).
+  std::vector<Eigen::Vector3d> points_W;   ///< Ray ends in W.
+  std::vector<std::uint8_t> is_hit;        ///< 1 for a surface return, 0 for a free ray end.
+  std::vector<float> depth_m;              ///< Depth used for the point, m.
+  std::vector<std::int32_t> pixel_u;       ///< Column of the point's pixel.
+  std::vector<std::int32_t> pixel_v;       ///< Row of the point's pixel.
+
+  std::size_t size() const { return points_W.size(); }
+};
+
+/// Back-projects the sampled pixels of `frame` with `intrinsics` and the camera pose X_WC.
+/// @throws pccbf::Error (kInput) naming the frame id when the frame's size disagrees with the
+/// intrinsics or with its own pixel count.
+DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrinsics,
+                         const Eigen::Isometry3d& X_WC, const DepthSampling& sampling);
+
+/// The pose of the optical frame C in the base B given by a config extrinsic
+/// (translation, then fixed-axis roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)).
+Eigen::Isometry3d ExtrinsicToIsometry(const CameraExtrinsicConfig& extrinsic);
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,157 @@
+#include "pipeline/perception/dynamic_classifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pipeline/perception/kd_tree.hpp"
+
+namespace pccbf::pipeline {
+
+bool InCameraView(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_WC,
+                  const ClassifierConfig& config) {
+  const Eigen::Vector3d p_C = X_WC.inverse() * p_W;
+  if (!(p_C.z() > 0.0 && p_C.z() < config.fov_max_depth_m)) return false;
+  return std::abs(p_C.x() / p_C.z()) < std::tan(config.fov_half_h_rad) &&
+         std::abs(p_C.y() / p_C.z()) < std::tan(config.fov_half_v_rad);
+}
+
+VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
+                                 const std::vector<Eigen::Vector3d>& old_W,
+                                 const Eigen::Isometry3d& X_WC_old, double interval_s,
+                                 const Eigen::Vector2d& box_displacement_m,
+                                 double filter_speed_mps, const ClassifierConfig& config) {
+  VotingResult result;
+  result.num_points = static_cast<int>(current_W.size());
+  if (current_W.empty() || old_W.empty() || interval_s <= 0.0) return result;
+  const KdTree3 old_tree(old_W);
+  for (const Eigen::Vector3d& p : current_W) {
+    if (!InCameraView(p, X_WC_old, config)) {
+      ++result.num_skipped;
+      continue;
+    }
+    const KdTree3::Nearest nearest = old_tree.FindNearest(p);
+    if (nearest.index < 0 || nearest.distance_m > config.match_radius_m) {
+      ++result.num_skipped;
+      continue;
+    }
+    Eigen::Vector3d v = (p - old_W[nearest.index]) / interval_s;
+    v.z() = 0.0;
+    if (v.head<2>().dot(box_displacement_m) < 0.0) {
+      ++result.num_skipped;
+      continue;
+    }
+    if (v.norm() > config.dynamic_velocity_mps) ++result.num_votes;
+  }
+  const int remaining = result.num_points - result.num_skipped;
+  result.is_candidate = remaining > 0 &&
+                        result.num_votes >= config.voting_ratio * remaining &&
+                        filter_speed_mps >= config.dynamic_velocity_mps &&
+                        result.num_skipped < config.max_skip_ratio * remaining;
+  return result;
+}
+
+bool PassesSizeFilter(const Box3& box, const ClassifierConfig& c) {
+  if (!c.use_size_filter) return true;
+  return std::abs(box.size_m.x() - c.target_size_x_m) < c.size_tolerance_x_m &&
+         std::abs(box.size_m.y() - c.target_size_y_m) < c.size_tolerance_y_m &&
+         std::abs(box.size_m.z() - c.target_size_z_m) < c.size_tolerance_z_m;
+}
+
+namespace {
+
+// Classifies the newest entry of one track.
+bool IsDynamic(const Track& track, const ClassifierConfig& config, const TrackerConfig& tracker) {
+  const TrackEntry& now = track.history.front();
+  if (now.detection.is_human && config.dynamic_from_yolo) return true;
+  if (!config.dynamic_from_voting) return false;
+  const int size = static_cast<int>(track.history.size());
+  if (size > config.force_dynamic_range) {
+    int dynamic = 0;
+    for (int k = 1; k <= config.force_dynamic_range; ++k) dynamic += track.history[k].is_dynamic;
+    if (dynamic >= config.force_dynamic_frames) return true;
+  }
+  const int gap = std::min(config.frame_gap, size - 1);
+  if (gap < 1 || size < config.consistency_threshold) return false;
+  const TrackEntry& old = track.history[gap];
+  const double interval_s = tracker.time_base == KalmanTimeBase::kFixed
+                                ? tracker.fixed_dt_s * gap
+                                : static_cast<double>(now.stamp_ns - old.stamp_ns) * 1e-9;
+  const Eigen::Vector2d displacement =
+      now.detection.box.center_m.head<2>() - old.detection.box.center_m.head<2>();
+  return VotePointVelocities(now.detection.points_W, old.detection.points_W, old.X_WC,
+                             interval_s, displacement, track.filter.velocity_mps().norm(),
+                             config)
+      .is_candidate;
+}
+
+std::vector<Eigen::Vector3d> PointsInside(const Box3& box,
+                                          const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Eigen::Vector3d> inside;
+  for (const Eigen::Vector3d& p : points) {
+    if (box.Contains(p)) inside.push_back(p);
+  }
+  return inside;
+}
+
+Box3 BoundsOf(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const Eigen::Vector3d& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return BoxFromCorners(lo, hi);
+}
+
+}  // namespace
+
+std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
+                                            const std::vector<Eigen::Vector3d>& filtered_W,
+                                            const ClassifierConfig& config,
+                                            const TrackerConfig& tracker) {
+  std::vector<DynamicObstacle> obstacles;
+  for (Track& track : *tracks) {
+    TrackEntry& now = track.history.front();
+    now.is_dynamic = IsDynamic(track, config, tracker);
+    if (!now.is_dynamic) continue;
+    DynamicObstacle o;
+    o.track_id = track.id;
+    o.box = now.box;
+    o.position_m = track.filter.position_m();
+    o.velocity_mps = track.filter.velocity_mps();
+    o.velocity_covariance = track.filter.velocity_covariance();
+    o.detectors = now.detection.detectors;
+    o.is_human = now.detection.is_human;
+    // Upstream collects the points inside the tracked box; the paper profile inside the
+    // detected box, where this frame's points are (the filter position lags a walker).
+    o.points_W = PointsInside(config.reshape_first_box_only ? now.box : now.detection.box,
+                              filtered_W);
+    obstacles.push_back(std::move(o));
+  }
+  if (config.reshape_first_box_only) {
+    // Upstream: every dynamic point goes to box 0, which becomes their bounding box; without
+    // any point box 0 is dropped (upstream's garbage box fails the size filter).
+    std::vector<Eigen::Vector3d> all;
+    for (const DynamicObstacle& o : obstacles) all.insert(all.end(), o.points_W.begin(), o.points_W.end());
+    if (!obstacles.empty()) {
+      if (all.empty()) {
+        obstacles.erase(obstacles.begin());
+      } else {
+        obstacles.front().box = BoundsOf(all);
+        obstacles.front().points_W = all;
+        for (std::size_t k = 1; k < obstacles.size(); ++k) obstacles[k].points_W.clear();
+      }
+    }
+  } else {
+    for (DynamicObstacle& o : obstacles) {
+      if (!o.points_W.empty()) o.box = BoundsOf(o.points_W);
+    }
+  }
+  obstacles.erase(std::remove_if(obstacles.begin(), obstacles.end(),
+                                 [&](const DynamicObstacle& o) {
+                                   return !PassesSizeFilter(o.box, config);
+                                 }),
+                  obstacles.end());
+  return obstacles;
+}
+
+}  // namespace pccbf::pipeline

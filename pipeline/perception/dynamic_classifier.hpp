@@ -1,0 +1,66 @@
+#pragma once
+
+/// @file
+/// Dynamic classification of tracks (paper §III-A, §IV; upstream-algorithms.md §3.9) and the
+/// dynamic obstacles with their points, P_dyn,0.
+///
+/// Per track, on its newest entry:
+/// - Case I: a YOLO-confirmed person (classifier.dynamic_from_yolo) is dynamic at once.
+/// - Force-dynamic: a track with more than force_dynamic_range entries of which at least
+///   force_dynamic_frames of entries 1..range were dynamic stays dynamic.
+/// - Point voting (VotePointVelocities): each point of the current cluster is compared with
+///   the nearest point of the cluster g = min(frame_gap, history - 1) entries back. A point
+///   not in the old camera's view, without an old point within match_radius_m, or moving
+///   against the box's motion is skipped; the others vote if faster than V_dyn. The track is
+///   a candidate if votes / remaining >= V_vote, the filter speed >= V_dyn and skipped /
+///   remaining < T_ratio; a candidate with at least consistency_threshold entries is dynamic.
+///   Voting decides only when classifier.dynamic_from_voting (paper); upstream never lets it.
+/// The points of the frame's voxel-filtered cloud inside a dynamic box are that obstacle's
+/// points; the box is then re-shaped to their bounding box (upstream: box 0 only, to all
+/// dynamic points), and the size filter keeps boxes near the target size.
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pipeline/classifier_config.hpp"
+#include "pipeline/perception/obstacle_tracker.hpp"
+#include "pipeline/perception/perception_types.hpp"
+#include "pipeline/tracker_config.hpp"
+
+namespace pccbf::pipeline {
+
+/// The outcome of point voting for one track.
+struct VotingResult {
+  int num_points = 0;   ///< Current cluster points considered.
+  int num_votes = 0;    ///< Points faster than V_dyn.
+  int num_skipped = 0;  ///< Points out of view, unmatched or moving against the box.
+  bool is_candidate = false;
+};
+
+/// True if p_W is in the view of a camera at X_WC: depth in (0, fov_max_depth_m) and inside
+/// the half angles fov_half_h_rad / fov_half_v_rad.
+bool InCameraView(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_WC,
+                  const ClassifierConfig& config);
+
+/// Point voting between the cluster `current_W` and the cluster `old_W` seen `interval_s`
+/// earlier from X_WC_old; `box_displacement_m` is the box centre's motion over the interval
+/// and `filter_speed_mps` the track's Kalman speed.
+VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
+                                 const std::vector<Eigen::Vector3d>& old_W,
+                                 const Eigen::Isometry3d& X_WC_old, double interval_s,
+                                 const Eigen::Vector2d& box_displacement_m,
+                                 double filter_speed_mps, const ClassifierConfig& config);
+
+/// True if `box` passes the size filter (or the filter is off).
+bool PassesSizeFilter(const Box3& box, const ClassifierConfig& config);
+
+/// Classifies every track's newest entry (setting its is_dynamic) and returns the dynamic
+/// obstacles, with their points taken from `filtered_W` (this frame's voxel-filtered points),
+/// in track order. `tracker` gives the time base of the voting interval.
+std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
+                                            const std::vector<Eigen::Vector3d>& filtered_W,
+                                            const ClassifierConfig& config,
+                                            const TrackerConfig& tracker);
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,69 @@
+#pragma once
+
+/// @file
+/// The obstacle tracker (upstream-algorithms.md §3.7–§3.8): keeps one track per obstacle,
+/// continues tracks through data association (data_association.hpp), and runs a Kalman filter
+/// per track (track_kalman_filter.hpp).
+///
+/// Per detection frame: each track's last box is propagated by its filter velocity over the
+/// frame step; the frame's fused boxes are associated; a matched box continues its track
+/// (history pushed front, filter stepped with a pseudo-measurement), an unmatched one starts a
+/// new track, and tracks no box continued end (as upstream). The tracked box takes x, y from
+/// the filter and z and size from the detection; after tracker.fix_size_history frames, a
+/// size that changed by at most tracker.fix_size_ratio per dimension keeps the previous size.
+///
+/// Usage, per frame: tracker.Update(stamp, fused_boxes, X_WC); then read tracks().
+
+#include <deque>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pipeline/perception/perception_types.hpp"
+#include "pipeline/perception/track_kalman_filter.hpp"
+#include "pipeline/tracker_config.hpp"
+
+namespace pccbf::pipeline {
+
+/// One frame of a track.
+struct TrackEntry {
+  TimeNs stamp_ns = 0;
+  DetectedBox detection;     ///< What the detectors reported (points in W).
+  Box3 box;                  ///< Tracked box: filter x, y; detection z and (sticky) size.
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< Filter velocity after this frame.
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< Camera pose of this frame.
+  bool is_dynamic = false;   ///< Set by the classifier for this frame.
+};
+
+/// One tracked obstacle.
+struct Track {
+  int id = -1;                     ///< Unique over the tracker's life, from 0.
+  std::deque<TrackEntry> history;  ///< Newest first; at most tracker.history_size entries.
+  TrackKalmanFilter filter;
+};
+
+class ObstacleTracker {
+ public:
+  explicit ObstacleTracker(const TrackerConfig& config) : config_(config) {}
+
+  /// Integrates one frame's fused detections, seen from camera pose X_WC at stamp_ns.
+  void Update(TimeNs stamp_ns, const std::vector<DetectedBox>& detections,
+              const Eigen::Isometry3d& X_WC);
+
+  /// A tracking tick that found no fresh detection: upstream (tracker.clear_on_missed_tick)
+  /// forgets every track; otherwise nothing happens.
+  void MissedTick();
+
+  const std::vector<Track>& tracks() const { return tracks_; }
+  std::vector<Track>& mutable_tracks() { return tracks_; }
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  Track StartTrack(TimeNs stamp_ns, const DetectedBox& detection, const Eigen::Isometry3d& X_WC);
+
+  TrackerConfig config_;
+  std::vector<Track> tracks_;
+  int next_id_ = 0;
+};
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,249 @@
+#include "pipeline/perception/occupancy_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.hpp"
+#include "pipeline/perception/voxel_raycast.hpp"
+
+namespace pccbf::pipeline {
+
+double LogOdds(double probability) { return std::log(probability / (1.0 - probability)); }
+
+Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config) {
+  const Eigen::Vector3d lo = box.min_m() - Eigen::Vector3d(config.free_margin_x_m,
+                                                           config.free_margin_y_m, 0.0);
+  const Eigen::Vector3d hi = box.max_m() + Eigen::Vector3d(config.free_margin_x_m,
+                                                           config.free_margin_y_m,
+                                                           config.free_margin_z_m);
+  return BoxFromCorners({lo.x(), lo.y(), std::min(0.0, lo.z())}, hi);
+}
+
+OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
+  const double res = config.resolution_m;
+  dims_ = Eigen::Vector3i(static_cast<int>(std::ceil(config.size_x_m / res - 1e-9)),
+                          static_cast<int>(std::ceil(config.size_y_m / res - 1e-9)),
+                          static_cast<int>(std::ceil(config.size_z_m / res - 1e-9)));
+  const double count = double(dims_.x()) * dims_.y() * dims_.z();
+  PCCBF_THROW_UNLESS(count <= double(std::numeric_limits<std::int32_t>::max()), kConfig,
+                     "map.size_*_m / map.resolution_m: the map would hold " +
+                         std::to_string(count) + " voxels; at most 2^31 are allowed");
+  origin_m_ = Eigen::Vector3d(-0.5 * dims_.x() * res, -0.5 * dims_.y() * res,
+                              config.ground_height_m);
+  l_hit_ = static_cast<float>(LogOdds(config.p_hit));
+  l_miss_ = static_cast<float>(LogOdds(config.p_miss));
+  l_min_ = static_cast<float>(LogOdds(config.p_min));
+  l_max_ = static_cast<float>(LogOdds(config.p_max));
+  l_occ_ = static_cast<float>(LogOdds(config.p_occ));
+  l_unknown_ = l_min_ - 0.01f;
+  const std::size_t n = static_cast<std::size_t>(count);
+  log_odds_.assign(n, l_unknown_);
+  frame_of_.assign(n, 0);
+  slot_of_.assign(n, 0);
+  explored_min_ = dims_;
+  explored_max_ = Eigen::Vector3i::Constant(-1);
+}
+
+Eigen::Vector3i OccupancyMap::VoxelOf(const Eigen::Vector3d& p_W) const {
+  return pipeline::VoxelOf(p_W, origin_m_, config_.resolution_m);
+}
+
+Eigen::Vector3i OccupancyMap::ClampedVoxelOf(const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector3d hi = origin_m_ + dims_.cast<double>() * config_.resolution_m;
+  const Eigen::Vector3i v = VoxelOf(p_W.cwiseMax(origin_m_).cwiseMin(hi));
+  return v.cwiseMax(0).cwiseMin(dims_ - Eigen::Vector3i::Ones());
+}
+
+Eigen::Vector3d OccupancyMap::CentreOf(const Eigen::Vector3i& voxel) const {
+  return origin_m_ + (voxel.cast<double>().array() + 0.5).matrix() * config_.resolution_m;
+}
+
+bool OccupancyMap::Contains(const Eigen::Vector3i& v) const {
+  return (v.array() >= 0).all() && (v.array() < dims_.array()).all();
+}
+
+VoxelState OccupancyMap::StateOf(const Eigen::Vector3i& voxel) const {
+  if (!Contains(voxel)) return VoxelState::kOccupied;
+  const float l = log_odds_[IndexOf(voxel)];
+  if (l >= l_occ_) return VoxelState::kOccupied;
+  if (l >= l_min_) return VoxelState::kFree;
+  return VoxelState::kUnknown;
+}
+
+float OccupancyMap::LogOddsOf(const Eigen::Vector3i& voxel) const {
+  PCCBF_DEMAND(Contains(voxel));
+  return log_odds_[IndexOf(voxel)];
+}
+
+bool OccupancyMap::InFreeRegion(const Eigen::Vector3d& p_W) const {
+  for (const auto& regions : free_history_) {
+    for (const Box3& region : regions) {
+      if (region.Contains(p_W)) return true;
+    }
+  }
+  return false;
+}
+
+std::uint32_t OccupancyMap::Touch(std::int64_t index, const Eigen::Vector3i& voxel) {
+  if (frame_of_[index] != frame_) {
+    frame_of_[index] = frame_;
+    slot_of_[index] = static_cast<std::uint32_t>(touched_.size());
+    touched_.push_back({index, voxel, 0, 0, false, false});
+  }
+  return slot_of_[index];
+}
+
+namespace {
+
+// Shortens the segment cam -> *end so that *end lies inside the box [lo, hi] (cam is inside).
+// Returns true if it had to.
+bool ClipToBox(const Eigen::Vector3d& cam, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+               Eigen::Vector3d* end) {
+  const Eigen::Vector3d d = *end - cam;
+  double t = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    if ((*end)[k] < lo[k] && d[k] < 0) t = std::min(t, (lo[k] - cam[k]) / d[k]);
+    if ((*end)[k] > hi[k] && d[k] > 0) t = std::min(t, (hi[k] - cam[k]) / d[k]);
+  }
+  if (t >= 1.0) return false;
+  *end = cam + std::max(t, 0.0) * d;
+  return true;
+}
+
+}  // namespace
+
+IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
+  IntegrateSummary summary;
+  const Eigen::Vector3d& cam = scan.camera_W;
+  const Eigen::Vector3i cam_voxel = VoxelOf(cam);
+  if (!Contains(cam_voxel)) return summary;
+  summary.camera_in_map = true;
+  ++frame_;
+  if (frame_ == 0) {  // The counter wrapped: forget old frame marks.
+    std::fill(frame_of_.begin(), frame_of_.end(), 0);
+    frame_ = 1;
+  }
+  touched_.clear();
+  const double res = config_.resolution_m;
+  // A hair inside the box so the clipped end's voxel is inside the map.
+  const double inset = 1e-6 * res;
+  const Eigen::Vector3d lo = origin_m_ + Eigen::Vector3d::Constant(inset);
+  const Eigen::Vector3d hi = origin_m_ + dims_.cast<double>() * res -
+                             Eigen::Vector3d::Constant(inset);
+  const double max_len = config_.raycast_max_m;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    Eigen::Vector3d end = scan.points_W[i];
+    bool hit = scan.is_hit[i] != 0;
+    if (!free_history_.empty() && InFreeRegion(end)) {
+      ++summary.num_dropped_free_region;
+      continue;
+    }
+    if (hit && end.z() < config_.ground_height_m) {
+      hit = false;
+      ++summary.num_floor_ends;
+    }
+    if (ClipToBox(cam, lo, hi, &end)) hit = false;
+    const double len = (end - cam).norm();
+    if (len > max_len) {
+      end = cam + (end - cam) * (max_len / len);
+      hit = false;
+    }
+    ++summary.num_rays;
+    const Eigen::Vector3i end_voxel = ClampedVoxelOf(end);
+    const std::uint32_t end_slot = Touch(IndexOf(end_voxel), end_voxel);
+    if (hit && touched_[end_slot].hits < std::numeric_limits<std::uint16_t>::max()) {
+      ++touched_[end_slot].hits;
+    }
+    if (touched_[end_slot].ended) continue;
+    touched_[end_slot].ended = true;
+    bool first = true;
+    ForEachVoxelOnSegment(end, cam, origin_m_, res, [&](const Eigen::Vector3i& v) {
+      if (v == cam_voxel || !Contains(v)) return false;
+      const std::uint32_t slot = Touch(IndexOf(v), v);
+      Touched& t = touched_[slot];
+      if (!first && t.crossed) return false;
+      first = false;
+      t.crossed = true;
+      if (t.misses < std::numeric_limits<std::uint16_t>::max()) ++t.misses;
+      return true;
+    });
+  }
+  // Log-odds update of the touched voxels inside the local update box.
+  const Eigen::Vector3d half(config_.local_update_x_m, config_.local_update_y_m,
+                             config_.local_update_z_m);
+  const Eigen::Vector3d box_lo = cam - half, box_hi = cam + half;
+  const int min_hits = config_.use_voxel_filter ? std::max(1, config_.voxel_filter_min_points) : 1;
+  for (const Touched& t : touched_) {
+    const Eigen::Vector3d c = CentreOf(t.voxel);
+    if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
+    float& l = log_odds_[t.index];
+    const bool has_hits = t.hits > 0;
+    if (!free_history_.empty() && InFreeRegion(c)) {
+      l = l_min_;
+    } else if (has_hits && t.hits < min_hits) {
+      continue;  // Too few returns to trust either way (the voxel filter).
+    } else if (has_hits && t.hits >= t.misses) {
+      if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
+    } else if (l < l_min_) {
+      l = l_min_;  // A miss on an unknown voxel makes it free.
+    } else {
+      l = std::max(l_min_, l + l_miss_);
+    }
+    ++summary.num_voxels_updated;
+    explored_min_ = explored_min_.cwiseMin(t.voxel);
+    explored_max_ = explored_max_.cwiseMax(t.voxel);
+  }
+  return summary;
+}
+
+void OccupancyMap::SetFreeInBox(const Box3& region) {
+  const Eigen::Vector3i lo = ClampedVoxelOf(region.min_m());
+  const Eigen::Vector3i hi = ClampedVoxelOf(region.max_m());
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Eigen::Vector3i v(x, y, z);
+        if (region.Contains(CentreOf(v))) log_odds_[IndexOf(v)] = l_min_;
+      }
+}
+
+void OccupancyMap::AddDynamicBoxes(const std::vector<Box3>& boxes_W) {
+  std::vector<Box3> regions;
+  regions.reserve(boxes_W.size());
+  for (const Box3& box : boxes_W) {
+    regions.push_back(FreeRegionOfBox(box, config_));
+    SetFreeInBox(regions.back());
+  }
+  if (config_.free_history_frames <= 0) return;
+  free_history_.push_front(std::move(regions));
+  while (static_cast<int>(free_history_.size()) > config_.free_history_frames) {
+    free_history_.pop_back();
+  }
+}
+
+std::vector<Eigen::Vector3d> OccupancyMap::OccupiedCentresIn(const Eigen::Vector3d& min_m,
+                                                             const Eigen::Vector3d& max_m) const {
+  std::vector<Eigen::Vector3d> centres;
+  const Eigen::Vector3i lo = explored_min_.cwiseMax(ClampedVoxelOf(min_m));
+  const Eigen::Vector3i hi = explored_max_.cwiseMin(ClampedVoxelOf(max_m));
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Eigen::Vector3i v(x, y, z);
+        if (log_odds_[IndexOf(v)] < l_occ_) continue;
+        const Eigen::Vector3d c = CentreOf(v);
+        if ((c.array() >= min_m.array()).all() && (c.array() <= max_m.array()).all()) {
+          centres.push_back(c);
+        }
+      }
+  return centres;
+}
+
+std::vector<Eigen::Vector3d> OccupancyMap::OccupiedCentres() const {
+  constexpr double kBig = std::numeric_limits<double>::max();
+  return OccupiedCentresIn(Eigen::Vector3d::Constant(-kBig), Eigen::Vector3d::Constant(kBig));
+}
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,134 @@
+#pragma once
+
+/// @file
+/// The static occupancy voxel map (paper §III-A, P_static; upstream-algorithms.md §2.2, §3.11).
+///
+/// A fixed box of cubic voxels in W (x, y centred on the origin, z from map.ground_height_m up)
+/// stored as flat arrays of log-odds l = log(p / (1 - p)). Per depth frame:
+/// 1. Each ray end from the depth projection that lies inside a recent free region of a
+///    dynamic obstacle is dropped. A hit below map.ground_height_m is the floor: it becomes a
+///    free end (see "Floor" below). An end outside the map box is pulled back along its ray to
+///    just inside; a ray longer than map.raycast_max_m is cut to it; both make the end free.
+/// 2. The end voxel counts a hit (hit ends) and every voxel from the end back to the camera
+///    (the camera's voxel excluded) a miss, walked with Amanatides–Woo. A ray whose end voxel
+///    already ended another ray this frame is not walked again, and a walk stops at a voxel
+///    another ray of this frame has crossed (upstream's shortcut; the remaining voxels to the
+///    camera are shared).
+/// 3. Once per touched voxel inside the local update box (± map.local_update_*_m around the
+///    camera): "hit" if hits >= misses and hits >= the voxel filter's minimum (1 when
+///    map.use_voxel_filter is false), "miss" if it has no hits, and no change if it has
+///    fewer hits than the filter asks (too few returns to trust either way). Then
+///    l <- clamp(l + l_hit or l_miss, l_min, l_max); a miss on an unknown voxel makes it free
+///    (l_min); a voxel inside a recent free region is set free.
+/// States: occupied iff l >= l_occ, free iff l_min <= l < l_occ, unknown iff l < l_min (the
+/// initial value is l_min - 0.01); outside the map is occupied.
+///
+/// Floor: the map box begins at map.ground_height_m above the floor (z = 0 in W). Returns
+/// below it are floor (with a real camera's noise, a few centimetres either side of z = 0)
+/// and only clear the space their ray crossed, so the floor never becomes an obstacle, while
+/// anything that rises above ground_height_m (a 0.15 m step, a chair's legs) is hit. An
+/// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
+///
+/// Memory: three 4-byte arrays per voxel (40 x 40 x 3 m at 0.1 m: 4.8 M voxels, 58 MB).
+/// Move-only; not thread-safe.
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pipeline/occupancy_map_config.hpp"
+#include "pipeline/perception/depth_projection.hpp"
+#include "pipeline/perception/perception_types.hpp"
+
+namespace pccbf::pipeline {
+
+/// Occupancy of one voxel.
+enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
+
+/// Log-odds of a probability: log(p / (1 - p)), p in (0, 1).
+double LogOdds(double probability);
+
+/// The free region that keeps a dynamic obstacle's box out of the static map (upstream
+/// §3.11): the box grown by map.free_margin_x_m / free_margin_y_m on each side in x and y,
+/// from the floor (z = 0) up to the box top plus map.free_margin_z_m.
+Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config);
+
+/// What one Integrate() call did, for diagnostics and tests.
+struct IntegrateSummary {
+  bool camera_in_map = false;  ///< False: the camera was outside the map and nothing changed.
+  int num_rays = 0;            ///< Ray ends used.
+  int num_dropped_free_region = 0;  ///< Ends dropped inside a recent free region.
+  int num_floor_ends = 0;      ///< Hits below the map floor turned into free ends.
+  int num_voxels_updated = 0;  ///< Voxels whose log-odds were (re)computed.
+};
+
+class OccupancyMap {
+ public:
+  /// Allocates the map, every voxel unknown. The config must have passed Validate().
+  /// @throws pccbf::Error (kConfig) when the map would hold more than 2^31 voxels.
+  explicit OccupancyMap(const OccupancyMapConfig& config);
+
+  /// Integrates one projected depth frame (its ray ends and camera centre, in W).
+  IntegrateSummary Integrate(const DepthPoints& scan);
+
+  /// Removes dynamic obstacles from the map (upstream §3.11): each box becomes a free region
+  /// (FreeRegionOfBox) whose voxels are set free now, and the list stays in force for the next
+  /// map.free_history_frames calls of this function (ends inside are dropped, voxels forced free).
+  void AddDynamicBoxes(const std::vector<Box3>& boxes_W);
+
+  VoxelState StateOf(const Eigen::Vector3i& voxel) const;
+  VoxelState StateAt(const Eigen::Vector3d& p_W) const { return StateOf(VoxelOf(p_W)); }
+  /// Log-odds of a voxel inside the map (demanded).
+  float LogOddsOf(const Eigen::Vector3i& voxel) const;
+
+  /// Centres of all occupied voxels, in index order, within the region ever updated.
+  std::vector<Eigen::Vector3d> OccupiedCentres() const;
+  /// Same, restricted to voxels whose centre lies in [min_m, max_m].
+  std::vector<Eigen::Vector3d> OccupiedCentresIn(const Eigen::Vector3d& min_m,
+                                                 const Eigen::Vector3d& max_m) const;
+
+  Eigen::Vector3i VoxelOf(const Eigen::Vector3d& p_W) const;
+  Eigen::Vector3d CentreOf(const Eigen::Vector3i& voxel) const;
+  bool Contains(const Eigen::Vector3i& voxel) const;
+  const Eigen::Vector3d& origin_m() const { return origin_m_; }
+  const Eigen::Vector3i& num_voxels() const { return dims_; }
+  double resolution_m() const { return config_.resolution_m; }
+  const OccupancyMapConfig& config() const { return config_; }
+  /// The recent free regions, newest first.
+  const std::deque<std::vector<Box3>>& free_regions() const { return free_history_; }
+
+ private:
+  std::int64_t IndexOf(const Eigen::Vector3i& v) const {
+    return (static_cast<std::int64_t>(v.z()) * dims_.y() + v.y()) * dims_.x() + v.x();
+  }
+  bool InFreeRegion(const Eigen::Vector3d& p_W) const;
+  Eigen::Vector3i ClampedVoxelOf(const Eigen::Vector3d& p_W) const;
+  std::uint32_t Touch(std::int64_t index, const Eigen::Vector3i& voxel);
+  void SetFreeInBox(const Box3& region);
+
+  OccupancyMapConfig config_;
+  Eigen::Vector3d origin_m_;
+  Eigen::Vector3i dims_;
+  float l_hit_, l_miss_, l_min_, l_max_, l_occ_, l_unknown_;
+  std::vector<float> log_odds_;
+  // Per-frame bookkeeping: frame_of_[i] == frame_ means voxel i was touched this frame and
+  // slot_of_[i] is its entry in the per-frame arrays below.
+  std::vector<std::uint32_t> frame_of_;
+  std::vector<std::uint32_t> slot_of_;
+  std::uint32_t frame_ = 0;
+  struct Touched {
+    std::int64_t index;
+    Eigen::Vector3i voxel;
+    std::uint16_t hits;
+    std::uint16_t misses;
+    bool ended;      // A ray of this frame ended here.
+    bool crossed;    // A ray of this frame was walked through here.
+  };
+  std::vector<Touched> touched_;
+  std::deque<std::vector<Box3>> free_history_;
+  Eigen::Vector3i explored_min_, explored_max_;  // Inclusive voxel bounds of all updates.
+};
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,167 @@
+#include "pipeline/perception/perception_stage.hpp"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "pipeline/perception/box_fusion.hpp"
+#include "pipeline/perception/dbscan_detector.hpp"
+#include "pipeline/perception/depth_projection.hpp"
+#include "pipeline/perception/dynamic_classifier.hpp"
+#include "pipeline/perception/fastestdet.hpp"
+#include "pipeline/perception/u_depth_detector.hpp"
+#include "pipeline/perception/voxel_filter.hpp"
+#include "pipeline/perception/yolo_fusion.hpp"
+
+namespace pccbf::pipeline {
+
+struct PerceptionStage::Impl {
+  explicit Impl(const PerceptionConfigs& c) : configs(c), map(c.map), tracker(c.tracker) {
+    if (c.detector.person_source == PersonSource::kFastestDet) {
+      FastestDetOptions options;
+      options.model_path = c.detector.model_path;
+      options.input_size_px = c.detector.model_input_px;
+      options.score_threshold = c.detector.score_threshold;
+      options.nms_iou_threshold = c.detector.nms_iou;
+      options.person_only = false;  // YOLO-Fusion keeps detector.person_class_id.
+      fastestdet.emplace(options);
+    }
+  }
+
+  PerceptionConfigs configs;
+  OccupancyMap map;
+  ObstacleTracker tracker;
+  std::optional<FastestDet> fastestdet;
+  Detections2D last_people;
+  DetectionSummary summary;
+  std::vector<DetectedBox> fused;
+};
+
+PerceptionStage::PerceptionStage(const PerceptionConfigs& configs)
+    : impl_(std::make_unique<Impl>(configs)) {}
+PerceptionStage::~PerceptionStage() = default;
+PerceptionStage::PerceptionStage(PerceptionStage&&) noexcept = default;
+PerceptionStage& PerceptionStage::operator=(PerceptionStage&&) noexcept = default;
+
+namespace {
+
+// The person boxes in depth-image pixels drawn into a copy of the depth image as no-return
+// borders of `thickness_px` (the upstream visualisation side effect, §3.1).
+DepthFrame EraseBoxBorders(const DepthFrame& depth, const Detections2D& people, int thickness_px) {
+  DepthFrame copy = depth;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int half = thickness_px / 2;
+  for (const Detection2D& b : people.boxes) {
+    const int u0 = static_cast<int>(b.x_min_px), v0 = static_cast<int>(b.y_min_px);
+    const int u1 = static_cast<int>(b.x_min_px + b.width_px);
+    const int v1 = static_cast<int>(b.y_min_px + b.height_px);
+    for (int v = v0 - half; v <= v1 + half; ++v) {
+      for (int u = u0 - half; u <= u1 + half; ++u) {
+        if (u < 0 || v < 0 || u >= copy.width_px || v >= copy.height_px) continue;
+        const bool on_border = std::abs(u - u0) <= half || std::abs(u - u1) <= half ||
+                               std::abs(v - v0) <= half || std::abs(v - v1) <= half;
+        if (on_border) copy.depth_m[static_cast<std::size_t>(v) * copy.width_px + u] = nan;
+      }
+    }
+  }
+  return copy;
+}
+
+}  // namespace
+
+IntegrateSummary PerceptionStage::UpdateMap(const PerceptionInputs& in) {
+  const PerceptionConfigs& c = impl_->configs;
+  const Eigen::Isometry3d X_WC = in.odometry.X_WB * in.camera.X_BC;
+  const DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC,
+                                          MapDepthSampling(c.depth, c.camera, c.map));
+  return impl_->map.Integrate(points);
+}
+
+PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
+  const PerceptionConfigs& c = impl_->configs;
+  DetectionSummary& summary = impl_->summary;
+  summary = DetectionSummary{};
+  const Eigen::Isometry3d X_BC =
+      c.detector.use_own_extrinsic ? ExtrinsicToIsometry(c.detector.extrinsic) : in.camera.X_BC;
+  const Eigen::Isometry3d X_WC = in.odometry.X_WB * X_BC;
+
+  // The 2-D person boxes of this tick.
+  Detections2D people;
+  people.stamp_ns = in.depth.stamp_ns;
+  int color_w = 0, color_h = 0;
+  if (c.detector.person_source == PersonSource::kBag && in.people != nullptr) {
+    people = *in.people;
+  } else if (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr) {
+    people = impl_->fastestdet->Detect(*in.color);
+    color_w = in.color->width_px;
+    color_h = in.color->height_px;
+  }
+  if (c.detector.keep_stale_yolo_boxes && people.boxes.empty()) people = impl_->last_people;
+  impl_->last_people = people;
+  summary.num_people_2d = static_cast<int>(people.boxes.size());
+
+  const DepthFrame* depth = &in.depth;
+  DepthFrame erased;
+  if (c.detector.yolo_border_erase_px > 0 && !people.boxes.empty()) {
+    erased = EraseBoxBorders(in.depth, people, c.detector.yolo_border_erase_px);
+    depth = &erased;
+  }
+  const DepthPoints points = ProjectDepth(*depth, in.camera.intrinsics, X_WC,
+                                          DetectorDepthSampling(c.detector, c.camera));
+  VoxelFilterSettings filter;
+  filter.range_half_m = c.detector.range_half_m;
+  filter.ground_height_m = c.detector.ground_height_m;
+  filter.voxel_size_m = c.detector.voxel_size_m;
+  filter.min_points = c.detector.voxel_min_points;
+  filter.max_depth_m = c.camera.max_depth_m;
+  const std::vector<int> kept = VoxelFilterIndices(points, filter);
+  std::vector<Eigen::Vector3d> filtered_W;
+  filtered_W.reserve(kept.size());
+  for (const int i : kept) filtered_W.push_back(points.points_W[i]);
+
+  const std::vector<DetectedBox> dbscan = DetectDbscanBoxes(filtered_W, c.detector);
+  const std::vector<DetectedBox> u_depth =
+      DetectUDepthBoxes(*depth, in.camera.intrinsics, X_WC, c.detector);
+  const std::vector<DetectedBox> yolo =
+      DetectYoloFusionBoxes(people, points, kept, in.depth.width_px, in.depth.height_px, color_w,
+                            color_h, c.detector);
+  impl_->fused = FuseDetections(u_depth, dbscan, yolo, X_WC.translation(), c.detector);
+  summary.num_projected = static_cast<int>(points.size());
+  summary.num_filtered = static_cast<int>(kept.size());
+  summary.num_u_depth = static_cast<int>(u_depth.size());
+  summary.num_dbscan = static_cast<int>(dbscan.size());
+  summary.num_yolo = static_cast<int>(yolo.size());
+  summary.num_fused = static_cast<int>(impl_->fused.size());
+
+  if (impl_->fused.empty()) {
+    impl_->tracker.MissedTick();
+  }
+  impl_->tracker.Update(in.depth.stamp_ns, impl_->fused, X_WC);
+  summary.num_tracks = static_cast<int>(impl_->tracker.tracks().size());
+
+  PerceptionOutput out;
+  out.stamp_ns = in.depth.stamp_ns;
+  out.dynamic_obstacles =
+      ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker);
+  std::vector<Box3> dynamic_boxes;
+  for (const DynamicObstacle& o : out.dynamic_obstacles) {
+    dynamic_boxes.push_back(o.box);
+    out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
+  }
+  impl_->map.AddDynamicBoxes(dynamic_boxes);
+  return out;
+}
+
+PerceptionOutput PerceptionStage::Step(const PerceptionInputs& inputs) {
+  UpdateMap(inputs);
+  PerceptionOutput out = DetectAndTrack(inputs);
+  out.static_occupied_W = impl_->map.OccupiedCentres();
+  return out;
+}
+
+const OccupancyMap& PerceptionStage::map() const { return impl_->map; }
+const ObstacleTracker& PerceptionStage::tracker() const { return impl_->tracker; }
+const DetectionSummary& PerceptionStage::last_detection() const { return impl_->summary; }
+const std::vector<DetectedBox>& PerceptionStage::last_fused_boxes() const { return impl_->fused; }
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,62 @@
+#include "pipeline/perception/yolo_fusion.hpp"
+
+#include <algorithm>
+
+#include "pipeline/perception/dbscan.hpp"
+#include "pipeline/perception/dbscan_detector.hpp"
+
+namespace pccbf::pipeline {
+
+int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
+                double shrink_px) {
+  for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
+    const Detection2D& b = people[j];
+    if (u_px >= b.x_min_px + shrink_px && u_px <= b.x_min_px + b.width_px - shrink_px &&
+        v_px >= b.y_min_px + shrink_px && v_px <= b.y_min_px + b.height_px - shrink_px) {
+      return j;
+    }
+  }
+  return -1;
+}
+
+std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
+                                               const DepthPoints& points,
+                                               const std::vector<int>& filtered,
+                                               int depth_width_px, int depth_height_px,
+                                               int color_width_px, int color_height_px,
+                                               const DetectorConfig& config) {
+  const double sx = color_width_px > 0 ? double(depth_width_px) / color_width_px : 1.0;
+  const double sy = color_height_px > 0 ? double(depth_height_px) / color_height_px : 1.0;
+  std::vector<Detection2D> boxes;
+  for (const Detection2D& d : people.boxes) {
+    if (d.class_id != config.person_class_id) continue;
+    boxes.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy,
+                     d.score, d.class_id});
+  }
+  std::vector<std::vector<Eigen::Vector3d>> tagged(boxes.size());
+  if (boxes.empty()) return {};
+  for (const int i : filtered) {
+    const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i],
+                              config.yolo_box_shrink_px);
+    if (j >= 0) tagged[j].push_back(points.points_W[i]);
+  }
+  const double radius = DbscanRadius(config.dbscan_metric, config.yolo_dbscan_epsilon);
+  std::vector<DetectedBox> result;
+  for (const auto& pts : tagged) {
+    if (pts.empty()) continue;
+    const auto clusters = DbscanClusters(pts, radius, config.yolo_dbscan_min_points);
+    if (clusters.empty()) continue;
+    const auto largest = std::max_element(
+        clusters.begin(), clusters.end(),
+        [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() < b.size(); });
+    std::vector<Eigen::Vector3d> member;
+    member.reserve(largest->size());
+    for (const int k : *largest) member.push_back(pts[k]);
+    DetectedBox box = BoxOfPoints(std::move(member), config.min_box_width_m, kDetectorYolo);
+    box.is_human = true;
+    result.push_back(std::move(box));
+  }
+  return result;
+}
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,37 @@
+#pragma once
+
+/// @file
+/// YOLO-Fusion (paper §III-A, Fig. 3; upstream-algorithms.md §3.1, §3.5): lifts 2-D person
+/// boxes to 3-D boxes. The voxel-filtered depth points whose pixel lies inside a person box
+/// (shrunk by detector.yolo_box_shrink_px on every side; a later box wins a pixel) are
+/// clustered with DBSCAN (detector.yolo_dbscan_*); the largest cluster is the person, and its
+/// axis-aligned box (x, y widths floored at detector.min_box_width_m) the detection. A box
+/// with no point or no cluster yields nothing.
+
+#include <vector>
+
+#include "pipeline/detector_config.hpp"
+#include "pipeline/inputs.hpp"
+#include "pipeline/perception/depth_projection.hpp"
+#include "pipeline/perception/perception_types.hpp"
+
+namespace pccbf::pipeline {
+
+/// Index of the person box (in `people`) containing pixel (u, v) after shrinking, or -1.
+/// Boxes are in depth-image pixels.
+int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
+                double shrink_px);
+
+/// The 3-D person boxes. `points` is the detector's projection of the depth frame and
+/// `filtered` the voxel filter's indices into it. Person boxes are given in colour-image pixels
+/// of a color_width_px x color_height_px image and scaled to the depth image (same optical
+/// frame, K = C); pass 0 for both when the two images have the same size. Only boxes of
+/// detector.person_class_id are used.
+std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
+                                               const DepthPoints& points,
+                                               const std::vector<int>& filtered,
+                                               int depth_width_px, int depth_height_px,
+                                               int color_width_px, int color_height_px,
+                                               const DetectorConfig& config);
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,64 @@
+#include "pipeline/perception/box_fusion.hpp"
+
+#include <gtest/gtest.h>
+
+namespace pccbf::pipeline {
+namespace {
+
+DetectedBox Detected(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::uint8_t detector,
+                     int num_points = 0) {
+  DetectedBox d;
+  d.box = BoxFromCorners(lo, hi);
+  d.detectors = detector;
+  d.points_W.assign(num_points, d.box.center_m);
+  return d;
+}
+
+TEST(BoxFusion, IouOfKnownBoxes) {
+  const Box3 a = BoxFromCorners({0, 0, 0}, {2, 1, 1});
+  const Box3 b = BoxFromCorners({1, 0, 0}, {3, 1, 1});
+  EXPECT_NEAR(Iou3D(a, b), 1.0 / 3.0, 1e-12);  // overlap 1, union 2 + 2 - 1
+  const Box3 inner = BoxFromCorners({0.5, 0.25, 0.25}, {1.5, 0.75, 0.75});
+  EXPECT_NEAR(Iou3D(a, inner), 0.25 / 2.0, 1e-12);  // contained: the smaller volume over the larger
+  EXPECT_EQ(Iou3D(a, BoxFromCorners({2, 0, 0}, {3, 1, 1})), 0.0);  // touching faces
+  EXPECT_TRUE(UnionBox(a, b).max_m().isApprox(Eigen::Vector3d(3, 1, 1)));
+}
+
+TEST(BoxFusion, UDepthAndDbscanConfirmEachOther) {
+  const DetectorConfig config;
+  const Eigen::Vector3d cam(0, 0, 0.3);
+  const std::vector<DetectedBox> uv = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.2}, kDetectorUDepth),
+                                       Detected({5.0, 2.0, 0}, {5.3, 2.5, 1.0}, kDetectorUDepth)};
+  const std::vector<DetectedBox> db = {Detected({2.05, -0.25, 0.1}, {2.25, 0.3, 1.1}, kDetectorDbscan, 40),
+                                       Detected({1.0, -3.0, 0.1}, {1.2, -2.8, 0.5}, kDetectorDbscan, 12)};
+  const auto fused = FuseDetections(uv, db, {}, cam, config);
+  // Only the overlapping pair survives; it is their union and carries the DBSCAN points.
+  ASSERT_EQ(fused.size(), 1u);
+  EXPECT_TRUE(fused[0].box.min_m().isApprox(Eigen::Vector3d(2.0, -0.3, 0.0)));
+  EXPECT_TRUE(fused[0].box.max_m().isApprox(Eigen::Vector3d(2.3, 0.3, 1.2)));
+  EXPECT_EQ(fused[0].points_W.size(), 40u);
+  EXPECT_EQ(fused[0].detectors, kDetectorUDepth | kDetectorDbscan);
+  EXPECT_FALSE(fused[0].is_human);
+}
+
+TEST(BoxFusion, YoloMarksPeopleAndFarOnesAreAdded) {
+  const DetectorConfig config;  // overwrite distance 3 m, max distance 5 m
+  const Eigen::Vector3d cam(0, 0, 0.3);
+  const std::vector<DetectedBox> uv = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.7}, kDetectorUDepth)};
+  const std::vector<DetectedBox> db = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.7}, kDetectorDbscan, 30)};
+  const std::vector<DetectedBox> yolo = {
+      Detected({2.05, -0.25, 0.1}, {2.3, 0.25, 1.7}, kDetectorYolo, 20),   // on the pair
+      Detected({1.0, 1.0, 0.1}, {1.3, 1.4, 1.7}, kDetectorYolo, 20),       // 1.5 m, alone: dropped
+      Detected({3.8, -1.0, 0.1}, {4.1, -0.6, 1.7}, kDetectorYolo, 20),     // 4 m, alone: added
+      Detected({5.5, 0.0, 0.1}, {5.8, 0.4, 1.7}, kDetectorYolo, 20)};      // beyond 5 m: ignored
+  const auto fused = FuseDetections(uv, db, yolo, cam, config);
+  ASSERT_EQ(fused.size(), 2u);
+  EXPECT_TRUE(fused[0].is_human);
+  EXPECT_EQ(fused[0].detectors, kDetectorUDepth | kDetectorDbscan | kDetectorYolo);
+  EXPECT_TRUE(fused[1].is_human);
+  EXPECT_NEAR(fused[1].box.center_m.x(), 3.95, 1e-12);
+  EXPECT_EQ(fused[1].detectors, kDetectorYolo);
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline

@@ -1,0 +1,81 @@
+#include "pipeline/perception/dbscan.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "pipeline/perception/kd_tree.hpp"
+
+namespace pccbf::pipeline {
+namespace {
+
+// A 5 x 5 x 3 grid of points at `spacing_m` starting at `origin`.
+std::vector<Eigen::Vector3d> Blob(const Eigen::Vector3d& origin, double spacing_m) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 3; ++k) points.push_back(origin + spacing_m * Eigen::Vector3d(i, j, k));
+  return points;
+}
+
+TEST(Dbscan, TwoBlobsAtKnownDistanceGiveTwoClusters) {
+  // Blobs 1.0 m apart (gap between nearest points 1.0 - 0.2 = 0.8 m > radius 0.3 m).
+  std::vector<Eigen::Vector3d> points = Blob({0, 0, 0}, 0.05);
+  const auto second = Blob({1.0, 0, 0}, 0.05);
+  points.insert(points.end(), second.begin(), second.end());
+  points.push_back({5.0, 5.0, 5.0});  // An isolated point is noise.
+  const auto labels = DbscanLabels(points, 0.3, 10);
+  ASSERT_EQ(labels.size(), 151u);
+  for (int i = 0; i < 75; ++i) EXPECT_EQ(labels[i], 0) << i;
+  for (int i = 75; i < 150; ++i) EXPECT_EQ(labels[i], 1) << i;
+  EXPECT_EQ(labels[150], kDbscanNoise);
+  const auto clusters = DbscanClusters(points, 0.3, 10);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters[0].size(), 75u);
+  EXPECT_EQ(clusters[1].size(), 75u);
+}
+
+TEST(Dbscan, BlobsCloserThanRadiusMerge) {
+  // Gap 0.45 - 0.2 = 0.25 m < radius 0.3 m: one cluster.
+  std::vector<Eigen::Vector3d> points = Blob({0, 0, 0}, 0.05);
+  const auto second = Blob({0.45, 0, 0}, 0.05);
+  points.insert(points.end(), second.begin(), second.end());
+  EXPECT_EQ(DbscanClusters(points, 0.3, 10).size(), 1u);
+  // Upstream's eps 0.05 is a squared distance: radius 0.2236 m < gap 0.25 m, so two.
+  EXPECT_EQ(DbscanClusters(points, UpstreamDbscanRadius(0.05), 10).size(), 2u);
+}
+
+TEST(Dbscan, MinPointsCountsThePointItself) {
+  // Three points pairwise 0.1 m apart on a line: with min_points 3 the middle one is core
+  // (itself plus two neighbours), so all three form one cluster; with 4 all are noise.
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}};
+  EXPECT_EQ(DbscanLabels(points, 0.15, 3), (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(DbscanLabels(points, 0.15, 4), (std::vector<int>(3, kDbscanNoise)));
+  EXPECT_TRUE(DbscanLabels({}, 0.15, 3).empty());
+}
+
+TEST(KdTree3, RadiusSearchMatchesBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(-2.0, 2.0);
+  std::vector<Eigen::Vector3d> points(537);
+  for (auto& p : points) p = {uniform(rng), uniform(rng), uniform(rng)};
+  const KdTree3 tree(points);
+  std::vector<std::uint32_t> found;
+  const Eigen::Vector3d query(0.3, -0.2, 0.1);
+  tree.RadiusSearch(query, 0.9, &found);
+  std::size_t expected = 0;
+  for (const auto& p : points) expected += (p - query).norm() <= 0.9 ? 1 : 0;
+  EXPECT_EQ(found.size(), expected);
+  for (std::size_t k = 1; k < found.size(); ++k) {
+    EXPECT_LE((points[found[k - 1]] - query).norm(), (points[found[k]] - query).norm());
+  }
+  int best = 0;
+  for (int i = 1; i < static_cast<int>(points.size()); ++i)
+    if ((points[i] - query).norm() < (points[best] - query).norm()) best = i;
+  EXPECT_EQ(tree.FindNearest(query).index, best);
+  EXPECT_NEAR(tree.FindNearest(query).distance_m, (points[best] - query).norm(), 1e-12);
+  EXPECT_EQ(KdTree3({}).FindNearest(query).index, -1);
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline

@@ -1,0 +1,135 @@
+#include "pipeline/perception/dynamic_classifier.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tests/pipeline/perception/synthetic_depth.hpp"
+
+namespace pccbf::pipeline {
+namespace {
+
+// A vertical slab of points (a person's front) centred at (x, y), 0.4 m wide, 0.2..1.6 m high,
+// with seeded jitter of `noise_m`.
+std::vector<Eigen::Vector3d> Slab(double x, double y, double noise_m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, noise_m);
+  std::vector<Eigen::Vector3d> pts;
+  for (double dy = -0.2; dy <= 0.2001; dy += 0.1)
+    for (double z = 0.2; z <= 1.6001; z += 0.1) pts.push_back({x + n(rng), y + dy + n(rng), z});
+  return pts;
+}
+
+const Eigen::Isometry3d kCamera = testing::TestCamera().X_BC;  // at the origin, looking +x
+
+TEST(DynamicClassifier, InViewFollowsTheFieldOfView) {
+  const ClassifierConfig config;
+  EXPECT_TRUE(InCameraView({2.0, 0.0, 0.5}, kCamera, config));
+  EXPECT_FALSE(InCameraView({-2.0, 0.0, 0.5}, kCamera, config));    // behind
+  EXPECT_FALSE(InCameraView({1.0, 1.6, 0.5}, kCamera, config));     // 58 deg left > 55 deg
+  EXPECT_FALSE(InCameraView({6.0, 0.0, 0.5}, kCamera, config));     // beyond 5 m
+}
+
+TEST(DynamicClassifier, MovingSlabVotesStaticSlabDoesNot) {
+  const ClassifierConfig config;
+  // 0.33 s apart; the approaching slab went 0.33 m along -x (1 m/s): every point's nearest
+  // old point is 0.33 m away, so all 75 vote.
+  const auto old_pts = Slab(2.5, 0.0, 0.01, 1);
+  const VotingResult moving = VotePointVelocities(Slab(2.17, 0.0, 0.01, 2), old_pts, kCamera,
+                                                  0.33, {-0.33, 0.0}, 1.0, config);
+  EXPECT_EQ(moving.num_points, 75);
+  EXPECT_EQ(moving.num_skipped, 0);
+  EXPECT_EQ(moving.num_votes, 75);
+  EXPECT_TRUE(moving.is_candidate);
+  // Points whose match moved against the box's motion are skipped.
+  const VotingResult against = VotePointVelocities(Slab(2.17, 0.0, 0.01, 2), old_pts, kCamera,
+                                                   0.33, {0.33, 0.0}, 1.0, config);
+  EXPECT_EQ(against.num_skipped, 75);
+  EXPECT_FALSE(against.is_candidate);
+  const VotingResult still = VotePointVelocities(Slab(2.5, 0.0, 0.01, 3), old_pts, kCamera, 0.33,
+                                                 {0.0, 0.003}, 0.02, config);
+  EXPECT_FALSE(still.is_candidate);
+  EXPECT_LT(still.num_votes, 10);
+}
+
+TEST(DynamicClassifier, SlowFilterSpeedVetoesTheVote) {
+  const ClassifierConfig config;
+  const VotingResult r = VotePointVelocities(Slab(2.17, 0.0, 0.0, 2), Slab(2.5, 0.0, 0.0, 1),
+                                             kCamera, 0.33, {-0.33, 0.0}, 0.05, config);
+  EXPECT_EQ(r.num_votes, 75);
+  EXPECT_FALSE(r.is_candidate);  // Kalman speed 0.05 m/s < V_dyn 0.1 m/s
+}
+
+TEST(DynamicClassifier, SizeFilterKeepsPersonSizedBoxes) {
+  const ClassifierConfig config;
+  Box3 person;
+  person.size_m = {0.5, 0.5, 1.7};
+  EXPECT_TRUE(PassesSizeFilter(person, config));
+  Box3 wall;
+  wall.size_m = {0.2, 3.0, 2.0};
+  EXPECT_FALSE(PassesSizeFilter(wall, config));  // |3.0 - 0.4| >= 0.7
+}
+
+// Builds a track from clusters seen at 15 Hz from the origin.
+Track TrackOf(const std::vector<std::vector<Eigen::Vector3d>>& clusters_oldest_first,
+              const Eigen::Vector2d& velocity, bool human) {
+  const TrackerConfig tracker;
+  Track track{0, {}, TrackKalmanFilter(tracker, {2.5, 0.0})};
+  for (std::size_t f = 0; f < clusters_oldest_first.size(); ++f) {
+    TrackEntry e;
+    e.stamp_ns = static_cast<TimeNs>(f) * 66'666'667;
+    e.detection.points_W = clusters_oldest_first[f];
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : e.detection.points_W) mean += p;
+    mean /= static_cast<double>(e.detection.points_W.size());
+    e.detection.box.center_m = mean;
+    e.detection.box.size_m = {0.2, 0.5, 1.5};
+    e.detection.is_human = human;
+    e.box = e.detection.box;
+    e.X_WC = kCamera;
+    track.history.push_front(e);
+  }
+  // The filter velocity as the tracker would have it.
+  const Eigen::Vector2d end = track.history.front().box.center_m.head<2>();
+  track.filter = TrackKalmanFilter(tracker, end - 30 * 0.0667 * velocity);
+  for (int k = 1; k <= 30; ++k) {
+    Vector6d z = Vector6d::Zero();
+    z.head<2>() = end - (30 - k) * 0.0667 * velocity;
+    z.segment<2>(2) = velocity;
+    track.filter.Step(0.0667, z);
+  }
+  return track;
+}
+
+TEST(DynamicClassifier, StaticTrackNeverBecomesDynamicMovingOneDoes) {
+  const ClassifierConfig config;
+  const TrackerConfig tracker;
+  std::vector<std::vector<Eigen::Vector3d>> still, walking;
+  for (int f = 0; f < 12; ++f) {
+    still.push_back(Slab(2.5, 0.0, 0.01, 10 + f));
+    walking.push_back(Slab(3.5 - f / 15.0, 0.0, 0.01, 30 + f));  // 1 m/s towards the camera
+  }
+  std::vector<Track> tracks = {TrackOf(still, {0.0, 0.0}, false),
+                               TrackOf(walking, {-1.0, 0.0}, false)};
+  tracks[1].id = 1;
+  const auto obstacles = ClassifyTracks(&tracks, walking.back(), config, tracker);
+  EXPECT_FALSE(tracks[0].history.front().is_dynamic);
+  EXPECT_TRUE(tracks[1].history.front().is_dynamic);
+  ASSERT_EQ(obstacles.size(), 1u);
+  EXPECT_EQ(obstacles[0].track_id, 1);
+  EXPECT_EQ(obstacles[0].points_W.size(), 75u);
+  EXPECT_NEAR(obstacles[0].velocity_mps.x(), -1.0, 0.05);
+
+  // Upstream: voting never makes a track dynamic; only YOLO-confirmed people are.
+  ClassifierConfig upstream = config;
+  upstream.dynamic_from_voting = false;
+  std::vector<Track> again = {TrackOf(walking, {-1.0, 0.0}, false),
+                              TrackOf(still, {0.0, 0.0}, true)};
+  const auto yolo_only = ClassifyTracks(&again, still.back(), upstream, tracker);
+  EXPECT_FALSE(again[0].history.front().is_dynamic);
+  EXPECT_TRUE(again[1].history.front().is_dynamic);
+  EXPECT_EQ(yolo_only.size(), 1u);
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline

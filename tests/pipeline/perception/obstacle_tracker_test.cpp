@@ -1,0 +1,92 @@
+#include "pipeline/perception/obstacle_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include "pipeline/perception/data_association.hpp"
+
+namespace pccbf::pipeline {
+namespace {
+
+DetectedBox BoxAt(double x, double y, double width_m = 0.4) {
+  DetectedBox d;
+  d.box.center_m = {x, y, 0.85};
+  d.box.size_m = {width_m, width_m, 1.7};
+  d.point_mean_m = d.box.center_m;
+  d.point_std_m = {0.05, 0.1, 0.4};
+  d.points_W.assign(40, d.box.center_m);
+  return d;
+}
+
+Eigen::Isometry3d Camera() {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation().z() = 0.3;
+  return X;
+}
+
+TEST(DataAssociation, FeatureAndCosineSimilarity) {
+  const DetectedBox a = BoxAt(2.0, 0.0);
+  const AssociationFeature f = AssociationFeatureOf(a, {0, 0, 0.3});
+  EXPECT_NEAR(f[0], 4.0, 1e-12);   // 2 (x - x_cam)
+  EXPECT_NEAR(f[2], 1.1, 1e-12);   // 2 (0.85 - 0.3)
+  EXPECT_NEAR(f[5], 1.7, 1e-12);
+  EXPECT_NEAR(f[6], 20.0, 1e-12);  // 0.5 x 40 points
+  EXPECT_NEAR(CosineSimilarity(f, f), 1.0, 1e-12);
+  EXPECT_EQ(CosineSimilarity(f, AssociationFeature::Zero()), 0.0);
+}
+
+TEST(DataAssociation, OverlapIsRequired) {
+  const std::vector<DetectedBox> tracks = {BoxAt(2.0, 0.0), BoxAt(2.0, 1.5)};
+  const std::vector<DetectedBox> now = {BoxAt(2.0, 1.45), BoxAt(2.05, 0.02), BoxAt(4.0, -2.0)};
+  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, 0.02);
+  EXPECT_EQ(match, (std::vector<int>{1, 0, -1}));
+}
+
+TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {
+  const TrackerConfig config;
+  ObstacleTracker tracker(config);
+  // Two walkers, 1.5 m apart, at +0.6 and -0.3 m/s along x, 15 Hz for 3 s.
+  const TimeNs period = 66'666'667;
+  for (int f = 0; f < 45; ++f) {
+    const double t = f * period * 1e-9;
+    tracker.Update(f * period, {BoxAt(2.0 + 0.6 * t, 0.0), BoxAt(3.0 - 0.3 * t, 1.5)}, Camera());
+  }
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, 0);
+  EXPECT_EQ(tracker.tracks()[1].id, 1);
+  EXPECT_EQ(tracker.tracks()[0].history.size(), 45u);
+  EXPECT_NEAR(tracker.tracks()[0].filter.velocity_mps().x(), 0.6, 0.03);
+  EXPECT_NEAR(tracker.tracks()[1].filter.velocity_mps().x(), -0.3, 0.03);
+  EXPECT_NEAR(tracker.tracks()[0].history.front().box.center_m.x(), 2.0 + 0.6 * 44 / 15.0, 0.03);
+  // A box far from both starts a third track; tracks nobody continued end.
+  tracker.Update(45 * period, {BoxAt(6.0, -2.0)}, Camera());
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].id, 2);
+}
+
+TEST(ObstacleTracker, StickySizeAfterEnoughFrames) {
+  TrackerConfig config;
+  config.fix_size_history = 3;
+  ObstacleTracker tracker(config);
+  for (int f = 0; f < 4; ++f) tracker.Update(f * 50'000'000, {BoxAt(2.0, 0.0, 0.4)}, Camera());
+  // 0.4 -> 0.5 is a 25 % change (<= 40 %): the old size stays. 0.4 -> 0.7 (75 %) is taken.
+  tracker.Update(4 * 50'000'000, {BoxAt(2.0, 0.0, 0.5)}, Camera());
+  EXPECT_NEAR(tracker.tracks()[0].history.front().box.size_m.x(), 0.4, 1e-12);
+  tracker.Update(5 * 50'000'000, {BoxAt(2.0, 0.0, 0.7)}, Camera());
+  EXPECT_NEAR(tracker.tracks()[0].history.front().box.size_m.x(), 0.7, 1e-12);
+}
+
+TEST(ObstacleTracker, UpstreamClearsOnMissedTick) {
+  TrackerConfig config;
+  ObstacleTracker keep(config);
+  keep.Update(0, {BoxAt(2.0, 0.0)}, Camera());
+  keep.MissedTick();
+  EXPECT_EQ(keep.tracks().size(), 1u);
+  config.clear_on_missed_tick = true;
+  ObstacleTracker upstream(config);
+  upstream.Update(0, {BoxAt(2.0, 0.0)}, Camera());
+  upstream.MissedTick();
+  EXPECT_TRUE(upstream.tracks().empty());
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline

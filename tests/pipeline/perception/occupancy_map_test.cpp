@@ -1,0 +1,207 @@
+#include "pipeline/perception/occupancy_map.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "pipeline/perception/depth_projection.hpp"
+#include "common/error.hpp"
+#include "pipeline/perception/voxel_raycast.hpp"
+#include "tests/pipeline/perception/synthetic_depth.hpp"
+
+namespace pccbf::pipeline {
+namespace {
+
+using testing::RenderDepth;
+using testing::TestCamera;
+
+// A small map so tests stay light: 12 x 8 x 2 m, 0.1 m voxels, starting 0.1 m above the floor.
+OccupancyMapConfig SmallMap() {
+  OccupancyMapConfig config;
+  config.size_x_m = 12.0;
+  config.size_y_m = 8.0;
+  config.size_z_m = 2.0;
+  return config;
+}
+
+DepthSampling Sampling(const OccupancyMapConfig& map) {
+  return MapDepthSampling(DepthProjectionConfig{}, CameraConfig{}, map);
+}
+
+// Integrates `frames` renders of `boxes` seen from the origin.
+OccupancyMap MapOf(const std::vector<Box3>& boxes, int frames, const OccupancyMapConfig& config,
+                   double noise_m = 0.0) {
+  const CameraModel camera = TestCamera();
+  const Eigen::Isometry3d X_WC = camera.X_BC;  // Robot at the origin.
+  OccupancyMap map(config);
+  for (int f = 0; f < frames; ++f) {
+    const DepthFrame depth = RenderDepth(camera, X_WC, boxes, f, noise_m, 10 + f);
+    map.Integrate(ProjectDepth(depth, camera.intrinsics, X_WC, Sampling(config)));
+  }
+  return map;
+}
+
+TEST(LogOdds, MatchesUpstreamLogits) {
+  // upstream-algorithms.md §2.1: +0.847, -1.099, -1.992, +3.476, +1.386.
+  EXPECT_NEAR(LogOdds(0.70), 0.847, 1e-3);
+  EXPECT_NEAR(LogOdds(0.25), -1.099, 1e-3);
+  EXPECT_NEAR(LogOdds(0.12), -1.992, 1e-3);
+  EXPECT_NEAR(LogOdds(0.97), 3.476, 1e-3);
+  EXPECT_NEAR(LogOdds(0.80), 1.386, 1e-3);
+}
+
+TEST(VoxelRaycast, WalksFaceNeighboursFromStartToEnd) {
+  const Eigen::Vector3d origin(0, 0, 0);
+  const auto voxels = VoxelsOnSegment({0.05, 0.05, 0.05}, {0.35, 0.17, 0.05}, origin, 0.1);
+  ASSERT_FALSE(voxels.empty());
+  EXPECT_EQ(voxels.front(), Eigen::Vector3i(0, 0, 0));
+  EXPECT_EQ(voxels.back(), Eigen::Vector3i(3, 1, 0));
+  // 3 steps in x and 1 in y: 5 voxels, each a face neighbour of the previous one.
+  ASSERT_EQ(voxels.size(), 5u);
+  for (std::size_t k = 1; k < voxels.size(); ++k) {
+    EXPECT_EQ((voxels[k] - voxels[k - 1]).cwiseAbs().sum(), 1);
+  }
+  const auto backwards = VoxelsOnSegment({-0.05, 0.0, 0.0}, {-0.25, 0.0, 0.0}, origin, 0.1);
+  EXPECT_EQ(backwards.size(), 3u);
+  EXPECT_EQ(backwards.back(), Eigen::Vector3i(-3, 0, 0));
+}
+
+TEST(OccupancyMap, DepthImageOfBoxGivesItsFrontFaceVoxels) {
+  // A box 0.4 m deep whose front face is at x = 2.03 m, 0.8 m wide (|y| <= 0.4), 0.2..0.9 m high.
+  const Box3 box = BoxFromCorners({2.03, -0.4, 0.2}, {2.43, 0.4, 0.9});
+  const OccupancyMap map = MapOf({box}, 4, SmallMap());
+  const auto occupied = map.OccupiedCentres();
+  ASSERT_FALSE(occupied.empty());
+  for (const Eigen::Vector3d& c : occupied) {
+    // Only the front layer of voxels, x in [2.0, 2.1), is seen and occupied.
+    EXPECT_NEAR(c.x(), 2.05, 1e-9);
+    EXPECT_LT(std::abs(c.y()), 0.45);
+    EXPECT_GT(c.z(), 0.2);
+    EXPECT_LT(c.z(), 0.9);
+  }
+  // Every voxel well inside the face (not on its rim) is occupied: y in -0.25..0.25, z 0.35..0.75.
+  int inner = 0;
+  for (double y = -0.25; y <= 0.2501; y += 0.1)
+    for (double z = 0.35; z <= 0.7501; z += 0.1) {
+      EXPECT_EQ(map.StateAt({2.05, y, z}), VoxelState::kOccupied) << y << " " << z;
+      ++inner;
+    }
+  EXPECT_EQ(inner, 30);
+  // Space between the camera and the face is free; behind it stays unknown.
+  EXPECT_EQ(map.StateAt({1.05, 0.05, 0.55}), VoxelState::kFree);
+  EXPECT_EQ(map.StateAt({2.55, 0.05, 0.55}), VoxelState::kUnknown);
+  // Outside the map counts as occupied.
+  EXPECT_EQ(map.StateAt({0.0, 0.0, -1.0}), VoxelState::kOccupied);
+}
+
+TEST(OccupancyMap, ThreeHitFramesAreNotEnoughFourAre) {
+  // From unknown, l = -2.002 + n 0.847 reaches l_occ = 1.386 at n = 4 (upstream §2.2).
+  const Box3 box = BoxFromCorners({2.03, -0.4, 0.2}, {2.43, 0.4, 0.9});
+  EXPECT_EQ(MapOf({box}, 3, SmallMap()).StateAt({2.05, 0.05, 0.55}), VoxelState::kFree);
+  EXPECT_EQ(MapOf({box}, 4, SmallMap()).StateAt({2.05, 0.05, 0.55}), VoxelState::kOccupied);
+}
+
+TEST(OccupancyMap, NoisyFloorNeverOccupiedButLowObstacleIs) {
+  // A 0.25 m high step 1.5 m ahead and a floor seen with 2 cm depth noise, 8 frames.
+  const Box3 step = BoxFromCorners({1.53, -0.3, 0.0}, {1.83, 0.3, 0.25});
+  const OccupancyMap map = MapOf({step}, 8, SmallMap(), 0.02);
+  int step_voxels = 0;
+  for (const Eigen::Vector3d& c : map.OccupiedCentres()) {
+    // Occupied voxels are the step's front (x 1.5..1.6, the 0.1..0.2 m and 0.2..0.3 m layers).
+    EXPECT_NEAR(c.x(), 1.55, 0.051) << c.transpose();
+    EXPECT_LT(std::abs(c.y()), 0.35) << c.transpose();
+    ++step_voxels;
+  }
+  EXPECT_GE(step_voxels, 5);
+  // The floor in front of the step was seen and is free at the map's lowest layer.
+  EXPECT_EQ(map.StateAt({1.0, 0.05, 0.15}), VoxelState::kFree);
+}
+
+TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
+  const Box3 person = BoxFromCorners({2.03, -0.25, 0.0}, {2.43, 0.25, 1.7});
+  OccupancyMapConfig config = SmallMap();
+  const CameraModel camera = TestCamera();
+  OccupancyMap map(config);
+  const DepthPoints scan = ProjectDepth(RenderDepth(camera, camera.X_BC, {person}),
+                                        camera.intrinsics, camera.X_BC, Sampling(config));
+  for (int f = 0; f < 4; ++f) map.Integrate(scan);
+  ASSERT_EQ(map.StateAt({2.05, 0.05, 0.85}), VoxelState::kOccupied);
+  map.AddDynamicBoxes({person});
+  EXPECT_TRUE(map.OccupiedCentres().empty());
+  // The person's returns are dropped while the region is in force.
+  for (int f = 0; f < 4; ++f) {
+    const IntegrateSummary summary = map.Integrate(scan);
+    EXPECT_GT(summary.num_dropped_free_region, 0);
+  }
+  EXPECT_TRUE(map.OccupiedCentres().empty());
+  const Box3 region = FreeRegionOfBox(person, config);
+  EXPECT_NEAR(region.min_m().x(), 2.03 - 0.3, 1e-12);
+  EXPECT_NEAR(region.max_m().y(), 0.25 + 0.5, 1e-12);
+  EXPECT_NEAR(region.max_m().z(), 1.7 + 0.3, 1e-12);
+}
+
+TEST(OccupancyMap, OnlyLocalBoxIsUpdated) {
+  OccupancyMapConfig config = SmallMap();
+  config.local_update_x_m = 1.5;  // The face at x = 2.03 lies outside the ±1.5 m box.
+  const Box3 box = BoxFromCorners({2.03, -0.4, 0.2}, {2.43, 0.4, 0.9});
+  const OccupancyMap map = MapOf({box}, 4, config);
+  EXPECT_TRUE(map.OccupiedCentres().empty());
+  EXPECT_EQ(map.StateAt({2.05, 0.05, 0.55}), VoxelState::kUnknown);
+  EXPECT_EQ(map.StateAt({1.05, 0.05, 0.55}), VoxelState::kFree);
+}
+
+TEST(OccupancyMap, VoxelFilterNeedsEnoughReturnsPerVoxel) {
+  // A wall 4.0 m ahead: with f = 200 px and skip 2, a 0.1 m voxel holds about
+  // (0.1 x 200 / (2 x 4.0))^2 = 6 returns, fewer than the filter's 15, so the wall stays
+  // unknown with the filter (paper profile) and becomes occupied without it (upstream).
+  const Box3 wall = BoxFromCorners({4.03, -1.0, 0.0}, {4.13, 1.0, 1.5});
+  OccupancyMapConfig config = SmallMap();
+  EXPECT_TRUE(MapOf({wall}, 4, config).OccupiedCentres().empty());
+  EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kUnknown);
+  config.use_voxel_filter = false;
+  EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kOccupied);
+}
+
+TEST(DepthProjection, BackProjectsWithMarginAndSkip) {
+  CameraModel camera = TestCamera(20, 12, 10.0);
+  DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, {});
+  for (float& d : frame.depth_m) d = 2.0f;
+  frame.depth_m[3 * 20 + 5] = std::numeric_limits<float>::quiet_NaN();  // (u 5, v 3): no return.
+  frame.depth_m[5 * 20 + 7] = 0.1f;                                    // too near: skipped.
+  DepthSampling s;
+  s.margin_px = 3;
+  s.skip_px = 2;
+  const DepthPoints pts = ProjectDepth(frame, camera.intrinsics, Eigen::Isometry3d::Identity(), s);
+  // u in {3, 5, ..., 15} (7), v in {3, 5, 7} (3), minus the skipped too-near pixel.
+  ASSERT_EQ(pts.size(), 20u);
+  EXPECT_EQ(pts.pixel_u[0], 3);
+  EXPECT_EQ(pts.pixel_v[0], 3);
+  EXPECT_TRUE(pts.points_W[0].isApprox(Eigen::Vector3d((3 - 10) * 0.2, (3 - 6) * 0.2, 2.0)));
+  EXPECT_EQ(pts.pixel_u[1], 5);
+  EXPECT_EQ(pts.is_hit[1], 0);
+  EXPECT_FLOAT_EQ(pts.depth_m[1], 5.0f);  // A free ray of the raycast length.
+  EXPECT_EQ(pts.is_hit[0], 1);
+}
+
+TEST(DepthProjection, QuantisesLikeUpstream) {
+  CameraModel camera = TestCamera(8, 8, 10.0);
+  DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, {});
+  for (float& d : frame.depth_m) d = 1.234f;
+  DepthSampling s;
+  s.margin_px = 0;
+  s.skip_px = 4;
+  s.depth_scale = 10.0;  // decimetres, the map's upstream scale
+  const DepthPoints pts = ProjectDepth(frame, camera.intrinsics, Eigen::Isometry3d::Identity(), s);
+  ASSERT_EQ(pts.size(), 4u);
+  EXPECT_FLOAT_EQ(pts.depth_m[0], 1.2f);
+}
+
+TEST(DepthProjection, SizeMismatchNamesTheFrame) {
+  CameraModel camera = TestCamera(8, 8, 10.0);
+  DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, {});
+  frame.width_px = 9;
+  EXPECT_THROW(ProjectDepth(frame, camera.intrinsics, Eigen::Isometry3d::Identity(), {}), Error);
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline

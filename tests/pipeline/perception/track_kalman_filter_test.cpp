@@ -1,0 +1,64 @@
+#include "pipeline/perception/track_kalman_filter.hpp"
+
+#include <gtest/gtest.h>
+
+namespace pccbf::pipeline {
+namespace {
+
+// Feeds a target moving at constant velocity through the filter the way the tracker does:
+// pseudo-measurements from the history, dt from the stamps.
+TrackKalmanFilter Follow(const Eigen::Vector2d& start, const Eigen::Vector2d& velocity,
+                         TimeNs period_ns, int frames, const TrackerConfig& config) {
+  TrackKalmanFilter kf(config, start);
+  std::vector<TrackSample> previous;  // newest first
+  previous.push_back({0, start, Eigen::Vector2d::Zero()});
+  for (int f = 1; f < frames; ++f) {
+    const TimeNs t = f * period_ns;
+    const Eigen::Vector2d c = start + velocity * (t * 1e-9);
+    const Vector6d z = TrackPseudoMeasurement(c, t, previous, config);
+    kf.Step(KalmanStep(previous.front().stamp_ns, t, config), z);
+    previous.insert(previous.begin(), {t, c, kf.velocity_mps()});
+  }
+  return kf;
+}
+
+TEST(TrackKalmanFilter, ConstantVelocityTargetGivesItsVelocity) {
+  // 1.0 m/s along x and -0.4 m/s along y, frames every 1/15 s (a ZED2i at 15 Hz), 60 frames.
+  const TrackerConfig config;  // paper: stamps
+  const Eigen::Vector2d v(1.0, -0.4);
+  const TrackKalmanFilter kf = Follow({2.0, 1.0}, v, 66'666'667, 60, config);
+  EXPECT_NEAR(kf.velocity_mps().x(), 1.0, 0.02);
+  EXPECT_NEAR(kf.velocity_mps().y(), -0.4, 0.02);
+  EXPECT_NEAR(kf.position_m().x(), 2.0 + 59 / 15.0, 0.02);
+  EXPECT_NEAR(kf.state()[4], 0.0, 0.05);  // no acceleration
+  EXPECT_GT(kf.velocity_covariance()(0, 0), 0.0);
+  EXPECT_LT(kf.velocity_covariance()(0, 0), 0.3);
+}
+
+TEST(TrackKalmanFilter, FixedStepMisjudgesSpeedAtOtherFrameRates) {
+  // upstream assumes 0.033 s per frame and divides k - 1 frames of motion by k intervals; at
+  // 15 Hz the pseudo-measurement reads (9 / 15 m) / (10 x 0.033 s) = 1.818 m/s for 1 m/s.
+  TrackerConfig config;
+  config.time_base = KalmanTimeBase::kFixed;
+  const TrackKalmanFilter kf = Follow({0.0, 0.0}, {1.0, 0.0}, 66'666'667, 80, config);
+  EXPECT_NEAR(kf.velocity_mps().x(), (9.0 / 15.0) / (10 * 0.033), 0.05);
+}
+
+TEST(TrackKalmanFilter, PseudoMeasurementUsesTheAveragingWindow) {
+  TrackerConfig config;
+  config.averaging_frames = 3;
+  // Samples 1, 2, 3 frames back at 0.1 s steps; k = 3 reaches the sample 2 frames back.
+  const std::vector<TrackSample> previous = {{200'000'000, {0.2, 0.0}, {1.0, 0.0}},
+                                             {100'000'000, {0.1, 0.0}, {0.5, 0.0}},
+                                             {0, {0.0, 0.0}, {0.0, 0.0}}};
+  const Vector6d z = TrackPseudoMeasurement({0.5, 0.1}, 300'000'000, previous, config);
+  EXPECT_NEAR(z[2], (0.5 - 0.1) / 0.2, 1e-9);
+  EXPECT_NEAR(z[3], 0.1 / 0.2, 1e-9);
+  EXPECT_NEAR(z[4], (2.0 - 0.5) / 0.2, 1e-9);
+  const Vector6d first = TrackPseudoMeasurement({0.5, 0.1}, 0, {}, config);
+  EXPECT_EQ(first.tail<4>(), Eigen::Vector4d::Zero());
+  EXPECT_DOUBLE_EQ(KalmanStep(0, 50'000'000, config), 0.05);
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline
