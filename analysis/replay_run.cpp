@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "common/error.hpp"
+#include "pipeline/perception/depth_projection.hpp"
 #include "replay/bag_reader.hpp"
 #include "replay/decode_camera_info.hpp"
 #include "replay/decode_color.hpp"
@@ -42,16 +43,6 @@ struct Inputs {
   std::optional<CameraModel> camera;
   std::uint64_t pose_samples = 0;
 };
-
-Eigen::Isometry3d ConfiguredExtrinsic(const pipeline::CameraExtrinsicConfig& config) {
-  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
-  X_BC.translation() = Eigen::Vector3d(config.x_m, config.y_m, config.z_m);
-  X_BC.linear() = (Eigen::AngleAxisd(config.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(config.pitch_rad, Eigen::Vector3d::UnitY()) *
-                   Eigen::AngleAxisd(config.roll_rad, Eigen::Vector3d::UnitX()))
-                      .toRotationMatrix();
-  return X_BC;
-}
 
 CameraIntrinsics ConfiguredIntrinsics(const pipeline::CameraConfig& config) {
   CameraIntrinsics intrinsics;
@@ -219,7 +210,7 @@ class ReplaySink final : public replay::EventSink {
     const replay::TfTree& tf = config.use_bag_tf ? inputs_.tf : no_tf;
     replay::CameraModelChoice choice = replay::ChooseCameraModel(
         recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id, time_ns,
-        ConfiguredExtrinsic(config.extrinsic), summary_.topics.role(Role::kDepthInfo).topic);
+        pipeline::ExtrinsicToIsometry(config.extrinsic), summary_.topics.role(Role::kDepthInfo).topic);
     for (const std::string& warning : choice.warnings) {
       summary_.warnings.push_back(warning);
       log_("warning: " + warning);

@@ -1,0 +1,196 @@
+#include "replay/compressed_depth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/error.hpp"
+#include "replay/internal/image_checks.hpp"
+
+namespace pccbf::replay {
+namespace {
+
+constexpr std::size_t kConfigHeaderBytes = 12;
+constexpr std::int32_t kInverseDepthFormat = 0;
+
+const char* EncodingName(CompressedDepthEncoding encoding) {
+  return encoding == CompressedDepthEncoding::kInverseDepth32F ? "32FC1" : "16UC1";
+}
+
+// The uint16 the codec stores for depth `depth_m`: A / d + B truncated, 0 for no return.
+std::uint16_t QuantizeInverseDepth(float depth_m, const InverseDepthQuantization& q,
+                                   float depth_max_m) {
+  if (!std::isfinite(depth_m) || depth_m <= 0.0f || depth_m >= depth_max_m) return 0;
+  const float value = q.a / depth_m + q.b;
+  if (value >= 65535.0f) return 65535;  // Closer than A / 65534 m: the nearest code.
+  return static_cast<std::uint16_t>(value);
+}
+
+// The uint16 millimetres the 16UC1 variant stores, 0 for no return or beyond the maximum.
+std::uint16_t QuantizeMillimetres(float depth_m, std::uint16_t max_mm) {
+  if (!std::isfinite(depth_m) || depth_m <= 0.0f) return 0;
+  const double mm = std::round(static_cast<double>(depth_m) * 1000.0);
+  if (mm > static_cast<double>(max_mm)) return 0;
+  return static_cast<std::uint16_t>(mm);
+}
+
+template <typename T>
+DecodeResult<T> Fail(DecodeFailure failure, const std::string& what) {
+  return DecodeResult<T>::Failure(failure, what);
+}
+
+// Splits "32FC1; compressedDepth png" into the encoding and whether the codec is PNG.
+// Returns the failure text, or empty.
+std::string ParseFormat(const std::string& format, std::string* encoding,
+                        DecodeFailure* failure) {
+  const auto split = format.find(';');
+  *encoding = internal::TrimBlanks(format.substr(0, split));
+  *failure = DecodeFailure::kUnsupported;
+  if (split == std::string::npos) return "";  // Legacy: only the encoding, always PNG.
+  const std::string codec = internal::TrimBlanks(format.substr(split + 1));
+  if (codec == "compressedDepth" || codec == "compressedDepth png") return "";
+  if (codec == "compressedDepth rvl") {
+    return "compressedDepth format '" + format + "' uses RVL, which is not supported (expected png)";
+  }
+  return "unknown compressed depth format '" + format +
+         "', expected '32FC1; compressedDepth png' or '16UC1; compressedDepth png'";
+}
+
+}  // namespace
+
+InverseDepthQuantization ComputeInverseDepthQuantization(double depth_quantization,
+                                                         double depth_max_m) {
+  const float z0 = static_cast<float>(depth_quantization);
+  InverseDepthQuantization q;
+  q.a = z0 * (z0 + 1.0f);
+  q.b = 1.0f - q.a / static_cast<float>(depth_max_m);
+  return q;
+}
+
+CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
+                                           const CompressedDepthOptions& options) {
+  PCCBF_THROW_UNLESS(options.depth_max_m > 0.0 && options.depth_max_m <= 1000.0, kConfig,
+                     "compressedDepth depth_max_m = " + std::to_string(options.depth_max_m) +
+                         ", expected a value in (0, 1000] m");
+  PCCBF_THROW_UNLESS(options.depth_quantization >= 1.0 && options.depth_quantization <= 10000.0,
+                     kConfig,
+                     "compressedDepth depth_quantization = " +
+                         std::to_string(options.depth_quantization) +
+                         ", expected a value in [1, 10000]");
+  PCCBF_THROW_UNLESS(options.png_level >= 0 && options.png_level <= 9, kConfig,
+                     "compressedDepth png_level = " + std::to_string(options.png_level) +
+                         ", expected 0 to 9");
+  const std::string size_error = internal::CheckImageSize(
+      static_cast<std::uint64_t>(std::max(frame.width_px, 0)),
+      static_cast<std::uint64_t>(std::max(frame.height_px, 0)));
+  PCCBF_THROW_UNLESS(size_error.empty(), kInput, "cannot encode a depth frame: " + size_error);
+  const std::size_t count = static_cast<std::size_t>(frame.width_px) * frame.height_px;
+  PCCBF_THROW_UNLESS(frame.depth_m.size() == count, kInput,
+                     "cannot encode a depth frame: it holds " +
+                         std::to_string(frame.depth_m.size()) + " values, expected " +
+                         std::to_string(frame.width_px) + " x " +
+                         std::to_string(frame.height_px) + " = " + std::to_string(count));
+
+  cv::Mat stored(frame.height_px, frame.width_px, CV_16UC1);
+  InverseDepthQuantization q{};
+  const bool inverse = options.encoding == CompressedDepthEncoding::kInverseDepth32F;
+  if (inverse) {
+    q = ComputeInverseDepthQuantization(options.depth_quantization, options.depth_max_m);
+  }
+  const float depth_max_m = static_cast<float>(options.depth_max_m);
+  const auto max_mm = static_cast<std::uint16_t>(std::min(options.depth_max_m * 1000.0, 65535.0));
+  for (int v = 0; v < frame.height_px; ++v) {
+    auto* row = stored.ptr<std::uint16_t>(v);
+    for (int u = 0; u < frame.width_px; ++u) {
+      const float depth = frame.at(u, v);
+      row[u] = inverse ? QuantizeInverseDepth(depth, q, depth_max_m)
+                       : QuantizeMillimetres(depth, max_mm);
+    }
+  }
+  std::vector<std::uint8_t> png;
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, options.png_level};
+  PCCBF_DEMAND(cv::imencode(".png", stored, png, params));
+
+  CompressedDepthImage result;
+  result.format = std::string(EncodingName(options.encoding)) +
+                  (options.use_png_suffix ? "; compressedDepth png" : "; compressedDepth");
+  result.data.resize(kConfigHeaderBytes);
+  // The codec writes the 32FC1 parameters and leaves them zero for 16UC1.
+  std::memcpy(result.data.data(), &kInverseDepthFormat, 4);
+  std::memcpy(result.data.data() + 4, &q.a, 4);
+  std::memcpy(result.data.data() + 8, &q.b, 4);
+  result.data.insert(result.data.end(), png.begin(), png.end());
+  return result;
+}
+
+DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
+                                                      const std::vector<std::uint8_t>& data) {
+  std::string encoding;
+  DecodeFailure failure = DecodeFailure::kNone;
+  const std::string format_error = ParseFormat(format, &encoding, &failure);
+  if (!format_error.empty()) return Fail<DepthFrame>(failure, format_error);
+  const bool inverse = encoding == "32FC1";
+  if (!inverse && encoding != "16UC1") {
+    return Fail<DepthFrame>(DecodeFailure::kInvalid,
+                            "compressedDepth encoding '" + encoding +
+                                "' is not a depth encoding, expected 32FC1 or 16UC1");
+  }
+  if (data.size() <= kConfigHeaderBytes) {
+    return Fail<DepthFrame>(DecodeFailure::kMalformed,
+                            "compressedDepth payload of " + std::to_string(data.size()) +
+                                " bytes has no PNG after its 12-byte header");
+  }
+  InverseDepthQuantization q;
+  std::memcpy(&q.a, data.data() + 4, 4);
+  std::memcpy(&q.b, data.data() + 8, 4);
+  if (inverse && !(std::isfinite(q.a) && std::isfinite(q.b) && q.a > 0.0f)) {
+    return Fail<DepthFrame>(DecodeFailure::kInvalid,
+                            "compressedDepth header holds quantisation A = " +
+                                std::to_string(q.a) + ", B = " + std::to_string(q.b) +
+                                ", expected finite values with A > 0");
+  }
+  const std::size_t png_size = data.size() - kConfigHeaderBytes;
+  const cv::Mat stored = internal::DecodeImagePayload(data.data() + kConfigHeaderBytes, png_size,
+                                                      cv::IMREAD_UNCHANGED);
+  if (stored.empty()) {
+    return Fail<DepthFrame>(DecodeFailure::kCorruptPayload,
+                            "compressedDepth PNG of " + std::to_string(png_size) +
+                                " bytes cannot be decoded");
+  }
+  if (stored.type() != CV_16UC1) {
+    return Fail<DepthFrame>(DecodeFailure::kInvalid,
+                            "compressedDepth PNG holds " + std::to_string(stored.channels()) +
+                                " channel(s) of " + std::to_string(8 * stored.elemSize1()) +
+                                " bits, expected 1 channel of 16 bits");
+  }
+  const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(stored.cols),
+                                                          static_cast<std::uint64_t>(stored.rows));
+  if (!size_error.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, size_error);
+
+  DepthFrame frame;
+  frame.width_px = stored.cols;
+  frame.height_px = stored.rows;
+  frame.depth_m.resize(static_cast<std::size_t>(stored.cols) * stored.rows);
+  const float no_return = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < stored.rows; ++v) {
+    const auto* row = stored.ptr<std::uint16_t>(v);
+    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * stored.cols;
+    for (int u = 0; u < stored.cols; ++u) {
+      if (row[u] == 0) {
+        out[u] = no_return;
+      } else if (inverse) {
+        const float depth = q.a / (static_cast<float>(row[u]) - q.b);
+        out[u] = std::isfinite(depth) && depth > 0.0f ? depth : no_return;
+      } else {
+        out[u] = static_cast<float>(row[u] / 1000.0);
+      }
+    }
+  }
+  return DecodeResult<DepthFrame>::Success(std::move(frame));
+}
+
+}  // namespace pccbf::replay

@@ -1,0 +1,94 @@
+#include "replay/decode_depth.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
+
+#include "replay/compressed_depth.hpp"
+#include "replay/internal/image_checks.hpp"
+#include "replay/internal/ros_decode.hpp"
+
+namespace pccbf::replay {
+namespace {
+
+using internal::FailAt;
+
+// Reads `count` samples of type T from `bytes` (in the byte order `swap` says) into `out`.
+template <typename T>
+void LoadRow(const std::uint8_t* bytes, std::size_t count, bool swap, T* out) {
+  std::memcpy(out, bytes, count * sizeof(T));
+  if (!swap) return;
+  for (std::size_t i = 0; i < count; ++i) {
+    auto* raw = reinterpret_cast<std::uint8_t*>(out + i);
+    for (std::size_t k = 0; k < sizeof(T) / 2; ++k) std::swap(raw[k], raw[sizeof(T) - 1 - k]);
+  }
+}
+
+float MetresOrNoReturn(float depth_m) {
+  return std::isfinite(depth_m) && depth_m > 0.0f ? depth_m
+                                                  : std::numeric_limits<float>::quiet_NaN();
+}
+
+float MillimetresToMetres(std::uint16_t depth_mm) {
+  return depth_mm == 0 ? std::numeric_limits<float>::quiet_NaN()
+                       : static_cast<float>(depth_mm / 1000.0);
+}
+
+}  // namespace
+
+DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) {
+  auto ros = internal::DeserializeRos<sensor_msgs::Image>(message);
+  if (!ros.ok()) return DecodeResult<DepthFrame>::FailureOf(ros);
+  const sensor_msgs::Image& image = ros.value();
+  const bool is_float = image.encoding == "32FC1";
+  if (!is_float && image.encoding != "16UC1") {
+    const char* kind = internal::IsColorEncoding(image.encoding) ? "a colour" : "not a depth";
+    return FailAt<DepthFrame>(message, DecodeFailure::kInvalid,
+                              "encoding " + image.encoding + " is " + kind +
+                                  " encoding, expected 32FC1 or 16UC1");
+  }
+  const std::size_t bytes_per_pixel = is_float ? 4 : 2;
+  DepthFrame frame;
+  const std::string layout_error = internal::StartFrameFromImage(image, bytes_per_pixel, &frame);
+  if (!layout_error.empty()) return FailAt<DepthFrame>(message, DecodeFailure::kInvalid, layout_error);
+  frame.depth_m.resize(static_cast<std::size_t>(image.width) * image.height);
+  const bool swap = image.is_bigendian != 0;
+  std::vector<std::uint16_t> millimetres(is_float ? 0 : image.width);
+  for (std::uint32_t v = 0; v < image.height; ++v) {
+    const std::uint8_t* row = image.data.data() + static_cast<std::size_t>(v) * image.step;
+    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * image.width;
+    if (is_float) {
+      LoadRow(row, image.width, swap, out);
+      for (std::uint32_t u = 0; u < image.width; ++u) out[u] = MetresOrNoReturn(out[u]);
+    } else {
+      LoadRow(row, image.width, swap, millimetres.data());
+      for (std::uint32_t u = 0; u < image.width; ++u) out[u] = MillimetresToMetres(millimetres[u]);
+    }
+  }
+  return DecodeResult<DepthFrame>::Success(std::move(frame));
+}
+
+DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
+  auto ros = internal::DeserializeRos<sensor_msgs::CompressedImage>(message);
+  if (!ros.ok()) return DecodeResult<DepthFrame>::FailureOf(ros);
+  const sensor_msgs::CompressedImage& compressed = ros.value();
+  auto decoded = DecodeCompressedDepthPayload(compressed.format, compressed.data);
+  if (!decoded.ok()) return FailAt<DepthFrame>(message, decoded.failure(), decoded.message());
+  DepthFrame& frame = decoded.value();
+  frame.stamp_ns = internal::ToTimeNs(compressed.header.stamp);
+  frame.frame_id = compressed.header.frame_id;
+  return decoded;
+}
+
+DecodeResult<DepthFrame> DecodeDepth(const RawMessage& message) {
+  return internal::DecodeByType<DepthFrame>(
+      message, {{"sensor_msgs/Image", DecodeDepthImage},
+                {"sensor_msgs/CompressedImage", DecodeCompressedDepthImage}});
+}
+
+}  // namespace pccbf::replay
