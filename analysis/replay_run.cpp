@@ -1,5 +1,6 @@
 #include "analysis/replay_run.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <utility>
@@ -55,7 +56,18 @@ CameraIntrinsics ConfiguredIntrinsics(const pipeline::CameraConfig& config) {
   return intrinsics;
 }
 
-// The scheduler's timers, in the pipeline's stage order.
+// The scheduler's timers, in the pipeline's stage order; StageTimers() lists them so.
+enum StageTimer {
+  kDetectionTimer,
+  kTrackingTimer,
+  kClassificationTimer,
+  kPredictionTimer,
+  kFreeMapTimer,
+  kMapUpdateTimer,
+  kStaticRiskTimer,
+  kPlannerTimer,
+};
+
 std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config,
                                            const replay::TopicProfile& topics) {
   using replay::SecondsToNs;
@@ -83,9 +95,11 @@ std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config
 class ReplaySink final : public replay::EventSink {
  public:
   ReplaySink(const Parameters& parameters, const std::map<std::string, Role>& roles,
-             replay::TimelineWriter& timeline, ReplaySummary& summary, const ReplayLog& log)
-      : parameters_(parameters), roles_(roles), timeline_(timeline), summary_(summary), log_(log),
-        detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}) {}
+             replay::TimelineWriter& timeline, ReplaySummary& summary, const ReplayHooks& hooks)
+      : parameters_(parameters), roles_(roles), timeline_(timeline), summary_(summary), hooks_(hooks),
+        detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}),
+        perception_(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map,
+                                                parameters.detector, parameters.tracker, parameters.classifier}) {}
 
   void OnEvent(const ScheduledEvent& event) override {
     if (event.kind == ScheduledEvent::Kind::kTimer) {
@@ -101,6 +115,64 @@ class ReplaySink final : public replay::EventSink {
   void OnTimer(const ScheduledEvent& event) {
     if (!inputs_.camera && inputs_.depth) SettleCameraModel(event.time_ns);
     timeline_.Write(event);
+    switch (event.timer_index) {
+      case kMapUpdateTimer:
+        UpdateMap();
+        return;
+      case kDetectionTimer:
+        DetectAndTrack(event.time_ns);
+        return;
+      default:
+        // Tracking and classification run inside DetectAndTrack, once per new depth frame;
+        // the later stages plug in here.
+        return;
+    }
+  }
+
+  // The pose at the current depth frame's stamp, or null (and counted) when none is known yet.
+  const OdometrySample* PoseAtDepth() {
+    const std::optional<replay::PoseAtStamp> pose =
+        inputs_.poses.At(inputs_.depth->stamp_ns, parameters_.scheduler.pose_lookup);
+    if (!pose) {
+      ++summary_.ticks_without_pose;
+      return nullptr;
+    }
+    depth_pose_ = pose->sample;
+    return &depth_pose_;
+  }
+
+  // Stage 1, as upstream: only when a depth frame arrived since the last update.
+  void UpdateMap() {
+    if (!inputs_.camera || depth_sequence_ == mapped_sequence_) return;
+    const OdometrySample* pose = PoseAtDepth();
+    if (pose == nullptr) return;
+    mapped_sequence_ = depth_sequence_;
+    const auto start = std::chrono::steady_clock::now();
+    perception_.UpdateMap({*inputs_.depth, *inputs_.camera, *pose, nullptr, nullptr});
+    map_cost_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++summary_.map_updates;
+  }
+
+  // Stage 2 on each new depth frame, with the person boxes that arrived since the last tick.
+  void DetectAndTrack(TimeNs time_ns) {
+    if (!inputs_.camera || depth_sequence_ == detected_sequence_) return;
+    const OdometrySample* pose = PoseAtDepth();
+    if (pose == nullptr) return;
+    detected_sequence_ = depth_sequence_;
+    const Detections2D* people = detections_sequence_ != used_detections_sequence_ && inputs_.detections
+                                     ? &*inputs_.detections
+                                     : nullptr;
+    used_detections_sequence_ = detections_sequence_;
+    const ColorFrame* color = inputs_.color ? &*inputs_.color : nullptr;
+    const auto start = std::chrono::steady_clock::now();
+    const pipeline::PerceptionOutput output =
+        perception_.DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color});
+    const double cost_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++summary_.perception_ticks;
+    if (hooks_.perception) {
+      hooks_.perception(PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, perception_,
+                                       map_cost_s_, cost_s});
+    }
   }
 
   void OnMessage(const ScheduledEvent& event) {
@@ -125,15 +197,17 @@ class ReplaySink final : public replay::EventSink {
       return;
     }
     ++counts.decoded;
+    if (role == Role::kDepth) ++depth_sequence_;
+    if (role == Role::kDetections) ++detections_sequence_;
     timeline_.Write(event);
   }
 
   void Skip(const ScheduledEvent& event, TopicDecodeCounts& counts, const std::string& reason,
             const std::string& line) {
     const std::uint64_t seen = ++counts.skipped[reason];
-    if (seen <= kLogLinesPerReason) log_(line);
+    if (seen <= kLogLinesPerReason) Log(line);
     if (seen == kLogLinesPerReason) {
-      log_(event.message->topic + ": further '" + reason + "' messages are only counted");
+      Log(event.message->topic + ": further '" + reason + "' messages are only counted");
     }
     timeline_.Write(event, "skipped: " + reason);
   }
@@ -213,7 +287,7 @@ class ReplaySink final : public replay::EventSink {
         pipeline::ExtrinsicToIsometry(config.extrinsic), summary_.topics.role(Role::kDepthInfo).topic);
     for (const std::string& warning : choice.warnings) {
       summary_.warnings.push_back(warning);
-      log_("warning: " + warning);
+      Log("warning: " + warning);
     }
     summary_.camera_model_settled = true;
     summary_.intrinsics_from_camera_info = choice.intrinsics_from_camera_info;
@@ -221,19 +295,33 @@ class ReplaySink final : public replay::EventSink {
     inputs_.camera = choice.model;
   }
 
+  void Log(const std::string& line) const {
+    if (hooks_.log) hooks_.log(line);
+  }
+
   const Parameters& parameters_;
   const std::map<std::string, Role>& roles_;
   replay::TimelineWriter& timeline_;
   ReplaySummary& summary_;
-  const ReplayLog& log_;
+  const ReplayHooks& hooks_;
   replay::DetectionDecoder detections_;
+  pipeline::PerceptionStage perception_;
   Inputs inputs_;
+  OdometrySample depth_pose_;
+  // Counters of decoded depth frames and detections, and the last ones each stage used.
+  std::uint64_t depth_sequence_ = 0;
+  std::uint64_t mapped_sequence_ = 0;
+  std::uint64_t detected_sequence_ = 0;
+  std::uint64_t detections_sequence_ = 0;
+  std::uint64_t used_detections_sequence_ = 0;
+  double map_cost_s_ = 0.0;
 };
 
 // Forwards the scheduler's events and reports progress now and then.
 class ProgressSink final : public replay::EventSink {
  public:
-  ProgressSink(replay::EventSink& inner, const ReplayProgress& progress, TimeNs begin_ns, TimeNs end_ns)
+  ProgressSink(replay::EventSink& inner, const std::function<void(double, double)>& progress, TimeNs begin_ns,
+               TimeNs end_ns)
       : inner_(inner), progress_(progress), begin_ns_(begin_ns), total_s_(1e-9 * static_cast<double>(end_ns - begin_ns)) {}
   void OnEvent(const ScheduledEvent& event) override {
     inner_.OnEvent(event);
@@ -244,7 +332,7 @@ class ProgressSink final : public replay::EventSink {
 
  private:
   replay::EventSink& inner_;
-  const ReplayProgress& progress_;
+  const std::function<void(double, double)>& progress_;
   TimeNs begin_ns_;
   double total_s_;
   std::uint64_t events_ = 0;
@@ -253,7 +341,7 @@ class ProgressSink final : public replay::EventSink {
 }  // namespace
 
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
-                        const ReplayProgress& progress, const ReplayLog& log) {
+                        const ReplayHooks& hooks) {
   PCCBF_THROW_UNLESS(request.start_s >= 0.0, kConfig,
                      "--start must be >= 0 s, got " + std::to_string(request.start_s));
   PCCBF_THROW_UNLESS(request.duration_s >= 0.0, kConfig,
@@ -308,9 +396,9 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   summary.timeline_path = (std::filesystem::path(request.out_dir) / "timeline.csv").string();
   replay::TimelineWriter timeline(summary.timeline_path, timers);
 
-  ReplaySink sink(parameters, roles, timeline, summary, log);
+  ReplaySink sink(parameters, roles, timeline, summary, hooks);
   const TimeNs end_ns = options.window_end_ns != 0 ? std::min(options.window_end_ns, bag.end_ns()) : bag.end_ns();
-  ProgressSink progress_sink(sink, progress, options.window_begin_ns, end_ns);
+  ProgressSink progress_sink(sink, hooks.progress, options.window_begin_ns, end_ns);
   // Latched topics are read from the start of the bag; the scheduler holds them back.
   auto source = bag.Messages(topics, 0, options.window_end_ns);
   summary.schedule = replay::Scheduler(timers, options).Run(*source, progress_sink);
@@ -324,7 +412,7 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   }
   replay::RequirePoseSamples(sink.inputs().pose_samples, pose_topics);
   timeline.Close();
-  if (progress) progress(1e-9 * static_cast<double>(end_ns - options.window_begin_ns), 1e-9 * static_cast<double>(end_ns - options.window_begin_ns));
+  if (hooks.progress) hooks.progress(1e-9 * static_cast<double>(end_ns - options.window_begin_ns), 1e-9 * static_cast<double>(end_ns - options.window_begin_ns));
   return summary;
 }
 

@@ -14,7 +14,7 @@
 ///   ReplayRequest request;
 ///   request.bag_path = "run.bag";
 ///   request.out_dir = "out";
-///   ReplaySummary summary = RunReplay(request, parameters, progress, log);
+///   ReplaySummary summary = RunReplay(request, parameters, ReplayHooks{});
 /// @endcode
 
 #include <cstdint>
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "analysis/parameters.hpp"
+#include "pipeline/perception/perception_stage.hpp"
 #include "replay/scheduler.hpp"
 #include "replay/topic_profile.hpp"
 
@@ -60,18 +61,39 @@ struct ReplaySummary {
   bool camera_model_settled = false;               ///< A camera model was chosen (a depth frame came).
   bool intrinsics_from_camera_info = false;
   bool extrinsic_from_tf = false;
+  std::uint64_t map_updates = 0;                   ///< Depth frames integrated into the map.
+  std::uint64_t perception_ticks = 0;              ///< Depth frames run through detection and tracking.
+  std::uint64_t ticks_without_pose = 0;            ///< Stage ticks skipped: no pose at the frame's stamp yet.
   std::string timeline_path;
 };
 
-/// Called now and then with the bag time replayed so far and the window's length, in seconds.
-using ReplayProgress = std::function<void(double done_s, double total_s)>;
-/// Receives one line per warning or skipped message, as it happens.
-using ReplayLog = std::function<void(const std::string& line)>;
+/// One perception tick (the detection timer with a new depth frame), as the bench and the
+/// report see it. References are valid during the call only.
+struct PerceptionTick {
+  TimeNs time_ns = 0;                            ///< The tick's bag time.
+  const DepthFrame& depth;                       ///< The frame processed.
+  const OdometrySample& pose;                    ///< Robot pose at the frame's stamp.
+  const CameraModel& camera;
+  const pipeline::PerceptionOutput& output;      ///< Dynamic obstacles and P_dyn,0.
+  const pipeline::PerceptionStage& stage;        ///< The map and tracker after the tick.
+  double map_cost_s = 0.0;     ///< Wall time of the latest map update, s (reports only).
+  double detect_cost_s = 0.0;  ///< Wall time of this detection and tracking, s (reports only).
+};
+
+/// Optional callbacks of a run; any may be empty. None of them can change a result.
+struct ReplayHooks {
+  /// Called now and then with the bag time replayed so far and the window's length, in s.
+  std::function<void(double done_s, double total_s)> progress;
+  /// Receives one line per warning or skipped message, as it happens.
+  std::function<void(const std::string& line)> log;
+  /// Called after each perception tick.
+  std::function<void(const PerceptionTick& tick)> perception;
+};
 
 /// Runs the replay.
 /// @throws pccbf::Error (kInput) if the bag cannot be read, has no depth topic, or holds no
 ///   usable odometry or pose; (kConfig) for a bad remap or window.
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
-                        const ReplayProgress& progress, const ReplayLog& log);
+                        const ReplayHooks& hooks);
 
 }  // namespace pccbf::analysis

@@ -155,7 +155,7 @@ void ReplayBag(benchmark::State& state, bool compressed_depth) {
   double replayed_s = 0.0;
   for (auto _ : state) {
     const pccbf::analysis::ReplaySummary summary =
-        pccbf::analysis::RunReplay(request, parameters.values(), nullptr, [](const std::string&) {});
+        pccbf::analysis::RunReplay(request, parameters.values(), pccbf::analysis::ReplayHooks{});
     replayed_s += 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
     benchmark::DoNotOptimize(summary.schedule.events);
   }

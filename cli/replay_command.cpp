@@ -60,16 +60,16 @@ void Run(ReplayOptions& options) {
   if (!options.timing.empty()) options.parameters.sets.push_back("scheduler.timing=" + options.timing);
   const analysis::ResolvedParameters parameters = analysis::ResolveParameters(options.parameters);
   auto progress = std::make_shared<ProgressReporter>("replay", 0.0, "s of bag", options.quiet);
-  const analysis::ReplayProgress on_progress = [progress](double done_s, double total_s) {
+  analysis::ReplayHooks hooks;
+  hooks.progress = [progress](double done_s, double total_s) {
     progress->SetTotal(total_s);
     progress->Update(done_s);
   };
   const bool quiet = options.quiet;
-  const analysis::ReplayLog on_log = [quiet](const std::string& line) {
+  hooks.log = [quiet](const std::string& line) {
     if (!quiet) std::fprintf(stderr, "replay: %s\n", line.c_str());
   };
-  const analysis::ReplaySummary summary =
-      analysis::RunReplay(options.request, parameters.values(), on_progress, on_log);
+  const analysis::ReplaySummary summary = analysis::RunReplay(options.request, parameters.values(), hooks);
   progress->Finish(1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns));
   if (!options.quiet) PrintSummary(summary);
 }

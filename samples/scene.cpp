@@ -1,0 +1,328 @@
+#include "samples/scene.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "common/error.hpp"
+#include "samples/internal/planar_overlap.hpp"
+
+namespace pccbf::samples {
+namespace {
+
+constexpr int kCylinderSides = 24;
+// Where the projected box is cut: corners closer to the camera plane than this are replaced
+// by the points where their edges cross it.
+constexpr double kProjectionNearM = 0.05;
+
+// A pose turned by yaw about the vertical, its origin at (x, y, z).
+Eigen::Isometry3d YawPose(const Eigen::Vector2d& xy_m, double z_m, double yaw_rad) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(xy_m.x(), xy_m.y(), z_m);
+  return X;
+}
+
+SolidPart Box(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WP,
+              render::ColorRgb color) {
+  return {SolidPart::Shape::kBox, size_m, X_WP, color};
+}
+
+// A vertical cylinder whose bottom is at bottom_m.
+SolidPart Cylinder(double radius_m, double height_m, const Eigen::Vector2d& xy_m,
+                   double bottom_m, render::ColorRgb color) {
+  return {SolidPart::Shape::kCylinder, Eigen::Vector3d(2 * radius_m, 2 * radius_m, height_m),
+          YawPose(xy_m, bottom_m + 0.5 * height_m, 0.0), color};
+}
+
+// A point given in an obstacle's own frame (centre, yaw) in W.
+Eigen::Vector2d Place(const Eigen::Vector2d& centre_m, double yaw_rad,
+                      const Eigen::Vector2d& offset_m) {
+  return centre_m + Eigen::Rotation2Dd(yaw_rad) * offset_m;
+}
+
+struct PartsOf {
+  std::vector<SolidPart>* parts;
+
+  void operator()(const BoxObstacle& box) const {
+    parts->push_back(Box(box.size_m, YawPose(box.centre_m, box.elevation_m + 0.5 * box.size_m.z(),
+                                             box.yaw_rad),
+                         box.color));
+  }
+  void operator()(const CylinderObstacle& c) const {
+    parts->push_back(Cylinder(c.radius_m, c.height_m, c.centre_m, c.elevation_m, c.color));
+  }
+  void operator()(const WallObstacle& wall) const {
+    const Eigen::Vector2d along = wall.to_m - wall.from_m;
+    parts->push_back(Box(Eigen::Vector3d(along.norm(), wall.thickness_m, wall.height_m),
+                         YawPose(0.5 * (wall.from_m + wall.to_m), 0.5 * wall.height_m,
+                                 std::atan2(along.y(), along.x())),
+                         wall.color));
+  }
+  void operator()(const TableObstacle& t) const {
+    const double top_z = t.top_height_m - 0.5 * t.top_thickness_m;
+    parts->push_back(Box(Eigen::Vector3d(t.top_size_m.x(), t.top_size_m.y(), t.top_thickness_m),
+                         YawPose(t.centre_m, top_z, t.yaw_rad), t.color));
+    const Eigen::Vector2d leg = 0.5 * t.top_size_m - t.leg_inset_m;
+    const double leg_height = t.top_height_m - t.top_thickness_m;
+    for (const Eigen::Vector2d& sign : {Eigen::Vector2d(1, 1), Eigen::Vector2d(1, -1),
+                                       Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1)}) {
+      parts->push_back(Cylinder(t.leg_radius_m, leg_height,
+                                Place(t.centre_m, t.yaw_rad, leg.cwiseProduct(sign)), 0.0,
+                                t.color));
+    }
+  }
+  void operator()(const BlackboardObstacle& b) const {
+    parts->push_back(Box(Eigen::Vector3d(b.board_width_m, b.board_thickness_m, b.board_height_m),
+                         YawPose(b.centre_m, b.bottom_height_m + 0.5 * b.board_height_m,
+                                 b.yaw_rad),
+                         b.color));
+    const double leg_x = 0.5 * b.board_width_m + b.leg_radius_m;
+    for (double sign : {1.0, -1.0}) {
+      parts->push_back(Cylinder(b.leg_radius_m, b.bottom_height_m + b.board_height_m,
+                                Place(b.centre_m, b.yaw_rad, Eigen::Vector2d(sign * leg_x, 0.0)),
+                                0.0, render::ColorRgb{90, 90, 95}));
+    }
+  }
+};
+
+// A pedestrian's body in its own frame (origin on the floor, x along the walk, y to the left):
+// two legs, a torso as wide and deep as the body, and a head, filling size_m's box.
+std::vector<SolidPart> PedestrianBodyParts(const Pedestrian& person) {
+  const double depth = person.size_m.y();
+  const double width = person.size_m.x();
+  const double height = person.size_m.z();
+  const double leg_height = 0.47 * height;
+  const double torso_top = 0.82 * height;
+  const render::ColorRgb trousers{50, 55, 80};
+  const render::ColorRgb skin{225, 180, 150};
+  std::vector<SolidPart> parts;
+  for (double side : {1.0, -1.0}) {
+    parts.push_back(Box(Eigen::Vector3d(0.6 * depth, 0.3 * width, leg_height),
+                        YawPose(Eigen::Vector2d(0.0, side * 0.22 * width), 0.5 * leg_height, 0.0),
+                        trousers));
+  }
+  parts.push_back(Box(Eigen::Vector3d(depth, width, torso_top - leg_height),
+                      YawPose(Eigen::Vector2d::Zero(), 0.5 * (leg_height + torso_top), 0.0),
+                      person.color));
+  parts.push_back(Cylinder(0.3 * std::min(width, depth), height - torso_top,
+                           Eigen::Vector2d::Zero(), torso_top, skin));
+  return parts;
+}
+
+render::Mesh MeshOf(const SolidPart& part) {
+  if (part.shape == SolidPart::Shape::kBox) return render::MakeBox(part.size_m, part.color);
+  return render::MakeCylinder(0.5 * part.size_m.x(), part.size_m.z(), kCylinderSides, part.color);
+}
+
+internal::PlanarShape PlanarOf(const SolidPart& part) {
+  internal::PlanarShape shape;
+  shape.is_disc = part.shape == SolidPart::Shape::kCylinder;
+  shape.centre_m = part.X_WP.translation().head<2>();
+  shape.radius_m = 0.5 * part.size_m.x();
+  shape.half_size_m = 0.5 * part.size_m.head<2>();
+  const Eigen::Vector3d x_axis = part.X_WP.linear().col(0);
+  shape.yaw_rad = std::atan2(x_axis.y(), x_axis.x());
+  return shape;
+}
+
+}  // namespace
+
+RobotFootprint DefaultFootprint(RobotProfile profile) {
+  RobotFootprint footprint;
+  if (profile == RobotProfile::kJackal) {
+    footprint.shape = RobotFootprint::Shape::kRectangle;
+    footprint.size_m = Eigen::Vector2d(0.508, 0.430);
+    footprint.height_m = 0.25;
+  } else {
+    footprint.shape = RobotFootprint::Shape::kDisc;
+    footprint.radius_m = 0.171;
+    footprint.height_m = 0.351;
+  }
+  return footprint;
+}
+
+Scene::Scene(Scenario scenario) : scenario_(std::move(scenario)) {
+  for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+    std::visit(PartsOf{&static_parts_}, scenario_.obstacles[i]);
+    static_part_obstacle_.resize(static_parts_.size(), i);
+  }
+  for (const SolidPart& part : static_parts_) static_meshes_.push_back(MeshOf(part));
+  floor_mesh_ = render::MakePlane(scenario_.floor.size_m.x(), scenario_.floor.size_m.y(),
+                                  scenario_.floor.color);
+  for (const Pedestrian& person : scenario_.pedestrians) {
+    PCCBF_DEMAND(person.waypoints_m.size() >= 2 && person.speed_mps > 0.0);
+    PedestrianModel model;
+    model.parts_B = PedestrianBodyParts(person);
+    for (const SolidPart& part : model.parts_B) model.meshes.push_back(MeshOf(part));
+    pedestrian_models_.push_back(std::move(model));
+    double length = 0.0;
+    for (std::size_t i = 1; i < person.waypoints_m.size(); ++i) {
+      length += (person.waypoints_m[i] - person.waypoints_m[i - 1]).norm();
+    }
+    path_lengths_m_.push_back(length);
+  }
+}
+
+PedestrianState Scene::PedestrianAt(std::size_t index, double t_s) const {
+  PCCBF_DEMAND(index < scenario_.pedestrians.size());
+  const Pedestrian& person = scenario_.pedestrians[index];
+  const std::vector<Eigen::Vector2d>& points = person.waypoints_m;
+  const double length = path_lengths_m_[index];
+  const auto heading = [&points](std::size_t segment) {
+    const Eigen::Vector2d d = points[segment + 1] - points[segment];
+    return std::atan2(d.y(), d.x());
+  };
+  PedestrianState state;
+  double s = (t_s - person.start_time_s) * person.speed_mps;  // Distance walked.
+  if (s < 0.0) {
+    state.position_m = points.front();
+    state.yaw_rad = heading(0);
+    return state;
+  }
+  if (person.loop) {
+    s = std::fmod(s, length);
+  } else if (s >= length) {
+    state.position_m = points.back();
+    state.yaw_rad = heading(points.size() - 2);
+    return state;
+  }
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d d = points[i + 1] - points[i];
+    const double segment = d.norm();
+    if (s < segment || i + 2 == points.size()) {
+      const Eigen::Vector2d direction = d / segment;
+      state.position_m = points[i] + std::min(s, segment) * direction;
+      state.velocity_mps = person.speed_mps * direction;
+      state.yaw_rad = heading(i);
+      state.walking = true;
+      return state;
+    }
+    s -= segment;
+  }
+  PCCBF_DEMAND(false);
+  return state;
+}
+
+Eigen::Isometry3d Scene::PedestrianBodyPose(std::size_t index, double t_s) const {
+  const PedestrianState state = PedestrianAt(index, t_s);
+  return YawPose(state.position_m, 0.5 * scenario_.pedestrians[index].size_m.z(), state.yaw_rad);
+}
+
+std::vector<SolidPart> Scene::PedestrianParts(std::size_t index, double t_s) const {
+  const PedestrianState state = PedestrianAt(index, t_s);
+  const Eigen::Isometry3d X_WB = YawPose(state.position_m, 0.0, state.yaw_rad);
+  std::vector<SolidPart> parts = pedestrian_models_[index].parts_B;
+  for (SolidPart& part : parts) part.X_WP = X_WB * part.X_WP;
+  return parts;
+}
+
+std::vector<render::MeshInstance> Scene::MeshesAt(double t_s) const {
+  std::vector<render::MeshInstance> instances;
+  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+  X_WF.translation().head<2>() = scenario_.floor.centre_m;
+  instances.push_back({&floor_mesh_, X_WF});
+  for (std::size_t i = 0; i < static_parts_.size(); ++i) {
+    instances.push_back({&static_meshes_[i], static_parts_[i].X_WP});
+  }
+  for (std::size_t p = 0; p < pedestrian_models_.size(); ++p) {
+    const std::vector<SolidPart> parts = PedestrianParts(p, t_s);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      instances.push_back({&pedestrian_models_[p].meshes[i], parts[i].X_WP});
+    }
+  }
+  return instances;
+}
+
+std::optional<Detection2D> Scene::ProjectPedestrianBox(std::size_t index, double t_s,
+                                                       const CameraIntrinsics& k,
+                                                       const Eigen::Isometry3d& X_WC) const {
+  const Eigen::Vector3d& size = scenario_.pedestrians[index].size_m;
+  // Body box edge lengths along its x (heading), y, z: depth, width, height.
+  const Eigen::Vector3d half(0.5 * size.y(), 0.5 * size.x(), 0.5 * size.z());
+  const Eigen::Isometry3d X_CB = X_WC.inverse() * PedestrianBodyPose(index, t_s);
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0);
+    corners[i] = X_CB * half.cwiseProduct(sign);
+  }
+  std::vector<Eigen::Vector3d> visible;
+  for (int i = 0; i < 8; ++i) {
+    if (corners[i].z() >= kProjectionNearM) visible.push_back(corners[i]);
+    // Edges join corners that differ in one bit; cut those crossing the near plane.
+    for (int bit : {1, 2, 4}) {
+      const int j = i ^ bit;
+      if (j < i) continue;
+      const double zi = corners[i].z() - kProjectionNearM;
+      const double zj = corners[j].z() - kProjectionNearM;
+      if ((zi < 0.0) != (zj < 0.0)) {
+        visible.push_back(corners[i] + (zi / (zi - zj)) * (corners[j] - corners[i]));
+      }
+    }
+  }
+  if (visible.empty()) return std::nullopt;
+  double u_min = std::numeric_limits<double>::infinity();
+  double v_min = u_min;
+  double u_max = -u_min;
+  double v_max = -u_min;
+  for (const Eigen::Vector3d& p : visible) {
+    const double u = k.fx_px * p.x() / p.z() + k.cx_px;
+    const double v = k.fy_px * p.y() / p.z() + k.cy_px;
+    u_min = std::min(u_min, u);
+    u_max = std::max(u_max, u);
+    v_min = std::min(v_min, v);
+    v_max = std::max(v_max, v);
+  }
+  u_min = std::max(u_min, 0.0);
+  v_min = std::max(v_min, 0.0);
+  u_max = std::min(u_max, static_cast<double>(k.width_px));
+  v_max = std::min(v_max, static_cast<double>(k.height_px));
+  if (u_max <= u_min || v_max <= v_min) return std::nullopt;
+  Detection2D box;
+  box.x_min_px = u_min;
+  box.y_min_px = v_min;
+  box.width_px = u_max - u_min;
+  box.height_px = v_max - v_min;
+  box.score = 1.0;
+  box.class_id = 0;
+  return box;
+}
+
+bool Scene::FootprintCollides(const Pose2D& pose, const RobotFootprint& footprint,
+                              double t_s) const {
+  return FindFootprintContact(pose, footprint, t_s).has_value();
+}
+
+std::optional<FootprintContact> Scene::FindFootprintContact(const Pose2D& pose,
+                                                            const RobotFootprint& footprint,
+                                                            double t_s) const {
+  internal::PlanarShape robot;
+  robot.is_disc = footprint.shape == RobotFootprint::Shape::kDisc;
+  robot.centre_m = Eigen::Vector2d(pose.x_m, pose.y_m);
+  robot.radius_m = footprint.radius_m;
+  robot.half_size_m = 0.5 * footprint.size_m;
+  robot.yaw_rad = pose.yaw_rad;
+  const auto hits = [&](const SolidPart& part) {
+    const double z = part.X_WP.translation().z();
+    const double bottom = z - 0.5 * part.size_m.z();
+    const double top = z + 0.5 * part.size_m.z();
+    if (bottom >= footprint.height_m || top <= 0.0) return false;
+    return internal::ShapesOverlap(robot, PlanarOf(part));
+  };
+  for (std::size_t i = 0; i < static_parts_.size(); ++i) {
+    if (hits(static_parts_[i])) {
+      return FootprintContact{FootprintContact::Kind::kObstacle, static_part_obstacle_[i]};
+    }
+  }
+  for (std::size_t p = 0; p < pedestrian_models_.size(); ++p) {
+    const std::vector<SolidPart> parts = PedestrianParts(p, t_s);
+    if (std::any_of(parts.begin(), parts.end(), hits)) {
+      return FootprintContact{FootprintContact::Kind::kPedestrian, p};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace pccbf::samples
