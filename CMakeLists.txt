@@ -18,7 +18,7 @@ include(cmake/PccbfLibrary.cmake)
 # One static library per top-level folder. The link lines encode DESIGN.md's one-way arrows:
 # cli -> analysis -> render -> pipeline, cli -> samples -> replay, render, pipeline,
 # analysis -> replay, replay -> the pipeline's input types (header-only) and common.
-pccbf_library(common DEPS yaml-cpp fmt::fmt)
+pccbf_library(common DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen ${OpenCV_LIBS} ${PCL_LIBRARIES}
   nanoflann::nanoflann PkgConfig::IPOPT)
 pccbf_library(replay DEPS pccbf_common rosbag_storage_plain Eigen3::Eigen ${OpenCV_LIBS})

@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
   CLI::App app{"pccbf: re-runs the PCCBF-MPC pipeline offline on recorded ROS 1 bags", "pccbf"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pccbf 0.1.0");
+  pccbf::cli::AddInfoCommand(app);
+  pccbf::cli::AddReplayCommand(app);
+  pccbf::cli::AddConfigCommand(app);
+  pccbf::cli::AddSampleCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,177 @@
+// The built-in parameter profiles, as YAML text. Each one lists only the values it sets; the
+// layering in parameters.cpp applies them over the built-in defaults in the order named.
+// Errors inside a profile point at "profile NAME:LINE", like a user's file.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/parameters.hpp"
+#include "common/error.hpp"
+
+namespace pccbf::analysis {
+namespace {
+
+// The paper (Liang, Yang, Dai, IROS 2025) as published. The in-class defaults already hold
+// these values; restating them here makes `config show` say where each published one comes from.
+constexpr const char* kPaperProfile = R"yaml(# Every value the paper states.
+map:
+  resolution_m: 0.1            # §IV: "a resolution of 0.1 meter"
+  local_update_x_m: 5.0        # §IV: local perception range 5 x 5 m
+  local_update_y_m: 5.0
+detector:
+  range_half_m: 5.0
+classifier:
+  dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
+  voting_ratio: 0.8            # §IV: V_vote = 0.8
+  max_skip_ratio: 0.5          # §IV: T_ratio = 0.5
+  dynamic_from_yolo: true      # §III-A: YOLO-Fusion plus the U-depth/DBSCAN ensemble
+  dynamic_from_voting: true
+tracker:
+  time_base: stamps            # DESIGN §3: Kalman time base from real stamps
+ftd:
+  num_steps: 30                # eq. (1): N predicted clouds
+  model: constant_velocity     # §III-B: constant velocity Kalman filter
+  time_base: stamps
+risk:
+  static_detection: barrier    # eq. (9)
+  history_dedup: true          # DESIGN §3: a de-duplicated historical set
+  history_removal: behind_robot
+  dynamic_source: point_cloud  # eq. (11): per-step dynamic point cloud risk points
+mpc:
+  horizon: 30                  # §IV: N = 30
+cbf:
+  gamma: 0.9                   # §IV-A: gamma = 0.9
+  delta_s_m: 0.271             # §IV-A: delta = 0.271 m
+  delta_d_m: 0.271             # eq. (12): delta_d >= delta_s
+  barrier: squared             # eqs. (6), (10), (12)
+robot:
+  max_linear_mps: 1.2          # §IV-B: Jackal, 1.2 m/s
+  max_angular_radps: 1.2       # §IV-B: 1.2 rad/s
+scheduler:
+  detection_period_s: 0.033    # §IV: perception at 33 Hz
+  tracking_period_s: 0.033
+  classification_period_s: 0.033
+  planner_period_s: 0.1        # §IV: planning at 10 Hz
+)yaml";
+
+// What the authors' released code does (upstream-algorithms.md), wherever it differs from the
+// paper profile, quirks included where they change behaviour.
+constexpr const char* kUpstreamProfile = R"yaml(# Faduo-Liang/PCCBF-MPC at 158ef1c, as the code runs.
+camera:
+  use_bag_camera_info: false   # §2.1: fixed yaml intrinsics
+  fx_px: 241.245043295
+  fy_px: 242.02536811
+  cx_px: 320.13062082
+  cy_px: 174.93689173
+  use_bag_tf: false            # §2.1: fixed body_to_camera
+  extrinsic:
+    x_m: 0.0
+    y_m: 0.0                   # no 6 cm lateral offset
+    z_m: 0.3
+  map_depth_scale: 10          # §1.2: 0.1 m depth quantisation for the map
+  detector_depth_scale: 100    # §1.2: 1 cm for the detector
+depth:
+  too_near: clamp              # §2.2: d < 0.3 clamps to 0.3 m and counts a hit
+map:
+  use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
+detector:
+  ground_height_m: 0.0         # §3 ground_height
+  dbscan_metric: squared       # §3.3: epsilon compared with the squared distance
+  dbscan_epsilon: 0.1
+  yolo_dbscan_epsilon: 0.05
+  yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
+  keep_stale_yolo_boxes: true  # §3.5
+  bag_center_is_top_left: true # §1.3: bbox.center carries the top-left corner
+  use_own_extrinsic: true      # §3: body_to_camera (0.065, 0.01, 0.12)
+tracker:
+  time_base: fixed             # §3.8: dt = 0.033 s whatever the real interval
+  fixed_dt_s: 0.033
+  clear_on_missed_tick: true   # §3.7
+classifier:
+  dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
+  reshape_first_box_only: true # §3.9
+ftd:
+  model: obs_kf                # §4.1
+  time_base: fixed             # §4.1: T = 0.1 s fixed
+  fixed_dt_s: 0.1
+  use_slot_hack: true          # §4.1: x > 10 m forced into one slot
+risk:
+  band_min_z_m: 0.0            # §5: voxel centre z in [0, 0.3]
+  band_max_z_m: 0.3
+  static_detection: thresholds # §5
+  forward_threshold_m: 0.533
+  inverse_threshold_m: 0.311
+  inverse_second_half_only: true
+  use_nearest_step1_point: true
+  use_occupied_state_point: true
+  use_last_step: false         # §6.2: slot 30 is never read
+  history_dedup: false         # §6.2: repeats are appended every cycle
+  history_removal: x_ahead     # §6.2: drop when o.x < x_robot + 0.3
+  history_margin_m: 0.3
+  dynamic_source: kf_centre    # §6.3
+cbf:
+  gamma: 0.7                   # §6.1
+  delta_s_m: 0.333
+  delta_d_m: 0.533
+  barrier: linear              # §6.1: |p - o| - delta
+solver:
+  use_warm_start: false        # §6.4: Opti starts from zeros
+)yaml";
+
+// The real-robot experiment of §IV-A.
+constexpr const char* kTurtlebot4Profile = R"yaml(# TurtleBot4, paper §IV-A.
+robot:
+  name: turtlebot4
+  max_linear_mps: 0.3
+  max_angular_radps: 1.2
+  length_m: 0.342              # 342 x 339 x 351 mm
+  width_m: 0.339
+  height_m: 0.351
+cbf:
+  gamma: 0.9
+  delta_s_m: 0.271
+  delta_d_m: 0.271
+risk:
+  band_max_z_m: 0.451          # robot height + 0.1 m
+)yaml";
+
+// The simulation robot of §IV-B with upstream's safe distances.
+constexpr const char* kJackalProfile = R"yaml(# Clearpath Jackal, paper §IV-B; safe distances of the upstream code.
+robot:
+  name: jackal
+  max_linear_mps: 1.2
+  max_angular_radps: 1.2
+  length_m: 0.508              # 508 x 430 x 250 mm
+  width_m: 0.43
+  height_m: 0.25
+cbf:
+  delta_s_m: 0.333
+  delta_d_m: 0.533
+risk:
+  band_max_z_m: 0.35           # robot height + 0.1 m
+)yaml";
+
+const std::map<std::string, std::string>& Profiles() {
+  static const std::map<std::string, std::string> profiles = {{"paper", kPaperProfile},
+                                                              {"upstream", kUpstreamProfile},
+                                                              {"turtlebot4", kTurtlebot4Profile},
+                                                              {"jackal", kJackalProfile}};
+  return profiles;
+}
+
+}  // namespace
+
+std::vector<std::string> ProfileNames() { return {"paper", "upstream", "turtlebot4", "jackal"}; }
+
+const std::string& ProfileYaml(const std::string& name) {
+  const auto found = Profiles().find(name);
+  if (found == Profiles().end()) {
+    std::string known;
+    for (const std::string& profile : ProfileNames()) known += (known.empty() ? "" : ", ") + profile;
+    ThrowConfigError("unknown profile '" + name + "'; known profiles: " + known);
+  }
+  return found->second;
+}
+
+}  // namespace pccbf::analysis

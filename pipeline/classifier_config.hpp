@@ -1,0 +1,77 @@
+#pragma once
+
+/// @file
+/// Configuration of dynamic classification (paper §III-A and §IV, upstream-algorithms.md §3.9):
+/// point-velocity voting, the skip ratio, force-dynamic and consistency rules, which detectors
+/// may make an obstacle dynamic, and the person size filter.
+
+#include "common/params/param_spec.hpp"
+
+namespace pccbf::pipeline {
+
+/// Section `classifier`.
+struct ClassifierConfig {
+  static constexpr const char* kSection = "classifier";
+
+  double dynamic_velocity_mps = 0.1;  ///< V_dyn: a point/box faster than this moves, m/s (paper §IV).
+  /// V_vote: fraction of voting points needed (the paper writes "0.8 m/s"; it is a ratio, upstream).
+  double voting_ratio = 0.8;
+  double max_skip_ratio = 0.5;   ///< T_ratio: maximum fraction of skipped points (paper §IV).
+  int frame_gap = 5;             ///< Compare with the cluster this many frames back (frame_skip).
+  double match_radius_m = 2.0;   ///< Nearest old point searched within this, m.
+  int force_dynamic_frames = 10; ///< Dynamic if >= this many of the last force_dynamic_range were.
+  int force_dynamic_range = 30;  ///< Window of the force-dynamic rule, frames.
+  int consistency_threshold = 5; ///< Minimum history for a voting candidate to become dynamic.
+  double fov_half_h_rad = 0.9599310885968813;  ///< Half horizontal FOV of the in-view test, rad (55 deg).
+  double fov_half_v_rad = 0.6108652381980153;  ///< Half vertical FOV of the in-view test, rad (35 deg).
+  double fov_max_depth_m = 5.0;  ///< In-view test depth limit, m.
+  /// YOLO-confirmed persons become dynamic immediately (case I).
+  bool dynamic_from_yolo = true;
+  /// U-depth/DBSCAN tracks may become dynamic by voting: the paper's "universal" ensemble.
+  /// Upstream never outputs them (§3.9): only YOLO-confirmed persons are dynamic.
+  bool dynamic_from_voting = true;
+  /// Upstream quirk (§3.9): only box 0 is re-shaped to the dynamic points' AABB.
+  bool reshape_first_box_only = false;
+  bool use_size_filter = true;   ///< Keep only boxes near the target size (constrain_size).
+  double target_size_x_m = 0.5;  ///< Target box size x, m (target_object_size).
+  double target_size_y_m = 0.4;  ///< Target box size y, m.
+  double target_size_z_m = 0.9;  ///< Target box size z, m.
+  double size_tolerance_x_m = 0.5;  ///< Keep iff |w_x - target_x| < this, m.
+  double size_tolerance_y_m = 0.7;  ///< Keep iff |w_y - target_y| < this, m.
+  double size_tolerance_z_m = 1.4;  ///< Keep iff |w_z - target_z| < this, m.
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using params::Range;
+    using params::Unit;
+    const Range kSize = Range(0, 10);
+    a->Visit("dynamic_velocity_mps", &dynamic_velocity_mps, Unit::kMps, Range(0, 10), "V_dyn: dynamic velocity threshold (paper 0.1 m/s)");
+    a->Visit("voting_ratio", &voting_ratio, Unit::kRatio, Range(0, 1), "V_vote: fraction of voting points (paper 0.8)");
+    a->Visit("max_skip_ratio", &max_skip_ratio, Unit::kRatio, Range(0, 1), "T_ratio: maximum skipped-point ratio (paper 0.5)");
+    a->Visit("frame_gap", &frame_gap, Unit::kCount, Range(1, 1000), "Compare with the cluster this many frames back");
+    a->Visit("match_radius_m", &match_radius_m, Unit::kMeters, Range::AboveTo(0, 100), "Old nearest point searched within this");
+    a->Visit("force_dynamic_frames", &force_dynamic_frames, Unit::kCount, Range(0, 100000), "Force dynamic after this many dynamic frames");
+    a->Visit("force_dynamic_range", &force_dynamic_range, Unit::kCount, Range(1, 100000), "Window of the force-dynamic rule");
+    a->Visit("consistency_threshold", &consistency_threshold, Unit::kCount, Range(0, 100000), "History needed before a candidate is dynamic");
+    a->Visit("fov_half_h_rad", &fov_half_h_rad, Unit::kRadians, Range::Open(0, 1.5707963267948966), "In-view test: half horizontal FOV");
+    a->Visit("fov_half_v_rad", &fov_half_v_rad, Unit::kRadians, Range::Open(0, 1.5707963267948966), "In-view test: half vertical FOV");
+    a->Visit("fov_max_depth_m", &fov_max_depth_m, Unit::kMeters, Range::AboveTo(0, 100), "In-view test: depth limit");
+    a->Visit("dynamic_from_yolo", &dynamic_from_yolo, "YOLO-confirmed persons are dynamic");
+    a->Visit("dynamic_from_voting", &dynamic_from_voting, "U-depth/DBSCAN tracks may become dynamic by voting (upstream: never)");
+    a->Visit("reshape_first_box_only", &reshape_first_box_only, "Upstream quirk: only box 0 is re-shaped to its points");
+    a->Visit("use_size_filter", &use_size_filter, "Keep only dynamic boxes near the target size");
+    a->Visit("target_size_x_m", &target_size_x_m, Unit::kMeters, kSize, "Target dynamic box size x");
+    a->Visit("target_size_y_m", &target_size_y_m, Unit::kMeters, kSize, "Target dynamic box size y");
+    a->Visit("target_size_z_m", &target_size_z_m, Unit::kMeters, kSize, "Target dynamic box size z");
+    a->Visit("size_tolerance_x_m", &size_tolerance_x_m, Unit::kMeters, kSize, "Size filter tolerance x");
+    a->Visit("size_tolerance_y_m", &size_tolerance_y_m, Unit::kMeters, kSize, "Size filter tolerance y");
+    a->Visit("size_tolerance_z_m", &size_tolerance_z_m, Unit::kMeters, kSize, "Size filter tolerance z");
+  }
+
+  /// Rules: force_dynamic_frames <= force_dynamic_range; at least one of dynamic_from_yolo and
+  /// dynamic_from_voting (otherwise nothing can ever be dynamic).
+  /// @throws pccbf::Error (kConfig).
+  void Validate() const;
+};
+
+}  // namespace pccbf::pipeline

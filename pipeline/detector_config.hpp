@@ -1,0 +1,147 @@
+#pragma once
+
+/// @file
+/// Configuration of dynamic obstacle detection (paper §III-A, upstream-algorithms.md §3.1-§3.6):
+/// the detector's own depth sampling, the voxel filter, the DBSCAN, U-depth and YOLO-Fusion
+/// detectors, their ensemble, and the 2-D person detector (recorded boxes or FastestDet).
+
+#include <string>
+
+#include "common/params/param_spec.hpp"
+#include "pipeline/camera_config.hpp"
+#include "pipeline/depth_projection_config.hpp"
+
+namespace pccbf::pipeline {
+
+/// How DBSCAN compares a neighbour distance with its epsilon.
+enum class DbscanMetric {
+  kEuclidean,  ///< neighbour iff distance <= epsilon (epsilon in m; paper).
+  kSquared,    ///< neighbour iff squared distance <= epsilon (epsilon in m^2; upstream quirk §7.2.11).
+};
+
+/// Where the 2-D person boxes come from.
+enum class PersonSource {
+  kBag,         ///< Boxes recorded in the bag (vision_msgs/Detection2DArray).
+  kFastestDet,  ///< FastestDet through OpenCV DNN on the colour frames (model_path).
+  kNone,        ///< No person boxes: YOLO-Fusion is off.
+};
+
+/// Section `detector`.
+struct DetectorConfig {
+  static constexpr const char* kSection = "detector";
+
+  int margin_px = 2;    ///< Image border skipped, px (upstream depth_filter_margin 2).
+  int skip_px = 2;      ///< Sample every n-th row and column (upstream depth_skip_pixel 2).
+  /// Pixels beyond camera.max_depth_m: upstream clamps them to max (they still count).
+  DepthPixelRule too_far = DepthPixelRule::kClamp;
+  double range_half_m = 5.0;      ///< Half-size of the sensing cube around the camera, m (±5 m).
+  /// Points below this height are dropped as floor, m. Upstream 0.0 with a too-low extrinsic;
+  /// with the true camera height the floor needs 0.1 (upstream §7.3).
+  double ground_height_m = 0.1;
+  double voxel_size_m = 0.1;      ///< Voxel filter cell, m (upstream 0.1).
+  int voxel_min_points = 15;      ///< A voxel emits one point at this count (voxel_occupied_thresh 15).
+  DbscanMetric dbscan_metric = DbscanMetric::kEuclidean;
+  int dbscan_min_points = 10;     ///< minPts including the point itself (upstream 10).
+  /// Neighbour radius, m (euclidean) or squared radius, m^2 (squared). Paper profile: the
+  /// upstream effective radius sqrt(0.1) = 0.316 m; upstream: 0.1 squared.
+  double dbscan_epsilon = 0.31622776601683794;
+  int yolo_dbscan_min_points = 10;   ///< YOLO-Fusion point filter minPts (upstream 10).
+  /// YOLO-Fusion filter radius, as dbscan_epsilon: sqrt(0.05) = 0.224 m; upstream 0.05 squared.
+  double yolo_dbscan_epsilon = 0.22360679774997896;
+  double min_box_width_m = 0.1;   ///< x and y box widths are floored at this, m.
+  double iou_threshold = 0.05;    ///< Ensemble match needs a 3-D IoU above this (upstream 0.05).
+  /// A YOLO box matching nothing is kept as a new obstacle only this far or farther, m (upstream 3).
+  double yolo_overwrite_distance_m = 3.0;
+  double yolo_max_distance_m = 5.0;  ///< YOLO boxes centred farther than this are ignored, m.
+  int yolo_box_shrink_px = 10;       ///< A point belongs to a box shrunk by this on every side, px.
+  /// Upstream quirk (§3.1): YOLO rectangles are drawn into the depth image as zero depth with
+  /// this thickness before detection, px; 0 = off (paper).
+  int yolo_border_erase_px = 0;
+  /// Upstream quirk (§3.5): an empty YOLO message keeps the previous boxes.
+  bool keep_stale_yolo_boxes = false;
+  PersonSource person_source = PersonSource::kBag;
+  /// Upstream quirk (§1.3): recorded Detection2D `bbox.center` holds the top-left corner.
+  bool bag_center_is_top_left = false;
+  std::string model_path;            ///< FastestDet ONNX file (person_source fastestdet).
+  int model_input_px = 352;          ///< FastestDet square input size, px (upstream §9: 352).
+  double score_threshold = 0.65;     ///< Keep boxes scoring above this (upstream node 0.65).
+  double nms_iou = 0.45;             ///< Class-wise NMS IoU (upstream 0.45).
+  int person_class_id = 0;           ///< COCO class that counts as a person.
+  /// Upstream quirk (§3, §7.2.15): the detector uses its own extrinsic, not camera.extrinsic.
+  bool use_own_extrinsic = false;
+  /// The detector's extrinsic when use_own_extrinsic (upstream body_to_camera (0.065, 0.01, 0.12)).
+  CameraExtrinsicConfig extrinsic{0.065, 0.01, 0.12, -1.5707963267948966, 0.0, -1.5707963267948966};
+  double uv_min_depth_m = 0.01;      ///< U-depth: nearest depth counted, m (10 mm).
+  double uv_max_depth_m = 5.0;       ///< U-depth: farthest depth counted, m (raycast length).
+  int uv_row_downsample = 3;         ///< U-map rows = image rows / this (upstream 3).
+  double uv_col_scale = 0.5;         ///< The depth image is resized to this width ratio first.
+  int uv_threshold_point = 3;        ///< A U-map cell is interesting at >= 3x3 = 9 counts.
+  int uv_threshold_line = 5;         ///< A run is a line if its sum > this x its max.
+  int uv_min_line_length = 10;       ///< A run is a line if longer than this, cells.
+  int uv_min_box_area = 25;          ///< Merged U-boxes smaller than this are dropped, cells.
+  double uv_occlusion_factor = 1.3;  ///< far = near + factor x depth extent.
+  int uv_vertical_run_px = 15;       ///< Rows below a pixel that must stay in [near, far], px.
+  int uv_blur_rows = 5;              ///< Gaussian blur kernel rows of the U-map.
+  int uv_blur_cols = 9;              ///< Gaussian blur kernel columns of the U-map.
+  double uv_blur_sigma = 10.0;       ///< Gaussian blur sigma, cells.
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using params::Range;
+    using params::Unit;
+    const Range kLength = Range::AboveTo(0, 100);
+    const Range kPoints = Range(1, 100000);
+    const params::Choices<DbscanMetric> metrics = {{"euclidean", DbscanMetric::kEuclidean},
+                                                   {"squared", DbscanMetric::kSquared}};
+    a->Visit("margin_px", &margin_px, Unit::kPixels, Range(0, 1000), "Image border skipped by the detector");
+    a->Visit("skip_px", &skip_px, Unit::kPixels, Range(1, 100), "Detector samples every n-th row and column");
+    a->Visit("too_far", &too_far, {{"skip", DepthPixelRule::kSkip}, {"clamp", DepthPixelRule::kClamp}},
+             "Pixels beyond camera.max_depth_m: skip|clamp (upstream clamp)");
+    a->Visit("range_half_m", &range_half_m, Unit::kMeters, kLength, "Half-size of the sensing cube around the camera");
+    a->Visit("ground_height_m", &ground_height_m, Unit::kMeters, Range(-10, 10), "Points below this height are floor");
+    a->Visit("voxel_size_m", &voxel_size_m, Unit::kMeters, Range::AboveTo(0, 2), "Voxel filter cell size");
+    a->Visit("voxel_min_points", &voxel_min_points, Unit::kCount, kPoints, "Voxel filter: points per cell to emit one");
+    a->Visit("dbscan_metric", &dbscan_metric, metrics, "DBSCAN epsilon is a distance (euclidean) or squared distance");
+    a->Visit("dbscan_min_points", &dbscan_min_points, Unit::kCount, kPoints, "DBSCAN minPts, the point itself included");
+    a->Visit("dbscan_epsilon", &dbscan_epsilon, Unit::kNone, Range::AboveTo(0, 10), "DBSCAN epsilon (m, or m^2 when squared)");
+    a->Visit("yolo_dbscan_min_points", &yolo_dbscan_min_points, Unit::kCount, kPoints, "YOLO-Fusion DBSCAN minPts");
+    a->Visit("yolo_dbscan_epsilon", &yolo_dbscan_epsilon, Unit::kNone, Range::AboveTo(0, 10), "YOLO-Fusion DBSCAN epsilon (as dbscan_epsilon)");
+    a->Visit("min_box_width_m", &min_box_width_m, Unit::kMeters, Range(0, 10), "Box x and y widths are floored at this");
+    a->Visit("iou_threshold", &iou_threshold, Unit::kRatio, Range(0, 1), "Ensemble match needs a 3-D IoU above this");
+    a->Visit("yolo_overwrite_distance_m", &yolo_overwrite_distance_m, Unit::kMeters, Range(0, 100), "Unmatched YOLO boxes kept from this distance on");
+    a->Visit("yolo_max_distance_m", &yolo_max_distance_m, Unit::kMeters, kLength, "YOLO boxes centred farther are ignored");
+    a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");
+    a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
+    a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old boxes");
+    a->Visit("person_source", &person_source, {{"bag", PersonSource::kBag}, {"fastestdet", PersonSource::kFastestDet}, {"none", PersonSource::kNone}},
+             "2-D person boxes: recorded in the bag, FastestDet, or none");
+    a->Visit("bag_center_is_top_left", &bag_center_is_top_left, "Upstream quirk: recorded bbox.center is the top-left corner");
+    a->Visit("model_path", &model_path, "FastestDet ONNX model file (person_source fastestdet)");
+    a->Visit("model_input_px", &model_input_px, Unit::kPixels, Range(32, 4096), "FastestDet square input size");
+    a->Visit("score_threshold", &score_threshold, Unit::kRatio, Range(0, 1), "FastestDet keeps boxes scoring above this");
+    a->Visit("nms_iou", &nms_iou, Unit::kRatio, Range(0, 1), "FastestDet class-wise NMS IoU");
+    a->Visit("person_class_id", &person_class_id, Unit::kCount, Range(0, 79), "COCO class index that counts as a person");
+    a->Visit("use_own_extrinsic", &use_own_extrinsic, "Upstream quirk: detector uses detector.extrinsic, not camera's");
+    a->Section("extrinsic", &extrinsic);
+    a->Visit("uv_min_depth_m", &uv_min_depth_m, Unit::kMeters, Range(0, 100), "U-depth: nearest depth counted");
+    a->Visit("uv_max_depth_m", &uv_max_depth_m, Unit::kMeters, kLength, "U-depth: farthest depth counted");
+    a->Visit("uv_row_downsample", &uv_row_downsample, Unit::kCount, Range(1, 100), "U-map depth bins = image rows / this");
+    a->Visit("uv_col_scale", &uv_col_scale, Unit::kRatio, Range::AboveTo(0, 1), "Depth image width ratio before the U-map");
+    a->Visit("uv_threshold_point", &uv_threshold_point, Unit::kCount, Range(1, 100), "U-map cell is interesting at this squared count");
+    a->Visit("uv_threshold_line", &uv_threshold_line, Unit::kCount, Range(1, 1000), "Line if run sum > this times run max");
+    a->Visit("uv_min_line_length", &uv_min_line_length, Unit::kCount, Range(1, 10000), "Line if the run is longer than this");
+    a->Visit("uv_min_box_area", &uv_min_box_area, Unit::kCount, Range(1, 1000000), "Merged U-boxes need this area, cells");
+    a->Visit("uv_occlusion_factor", &uv_occlusion_factor, Unit::kNone, Range(1, 10), "far = near + factor x depth extent");
+    a->Visit("uv_vertical_run_px", &uv_vertical_run_px, Unit::kPixels, Range(1, 1000), "Rows that must stay inside [near, far]");
+    a->Visit("uv_blur_rows", &uv_blur_rows, Unit::kCount, Range(1, 99), "U-map Gaussian kernel rows (odd)");
+    a->Visit("uv_blur_cols", &uv_blur_cols, Unit::kCount, Range(1, 99), "U-map Gaussian kernel columns (odd)");
+    a->Visit("uv_blur_sigma", &uv_blur_sigma, Unit::kNone, Range::AboveTo(0, 1000), "U-map Gaussian sigma, cells");
+  }
+
+  /// Rules: person_source fastestdet needs model_path; uv_min_depth_m < uv_max_depth_m; the
+  /// U-map blur kernel sizes are odd.
+  /// @throws pccbf::Error (kConfig) naming the key, the value and the rule.
+  void Validate() const;
+};
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,82 @@
+#pragma once
+
+/// @file
+/// Configuration of the occupancy voxel map (paper §III-A, upstream-algorithms.md §2): the grid,
+/// the log-odds sensor model, ray casting, the floor, and the free regions that keep confirmed
+/// dynamic obstacles out of the static map (upstream §3.11). Probabilities are stored as
+/// log-odds by the map: l = log(p / (1 - p)).
+
+#include "common/params/param_spec.hpp"
+
+namespace pccbf::pipeline {
+
+/// Section `map`.
+struct OccupancyMapConfig {
+  static constexpr const char* kSection = "map";
+
+  double resolution_m = 0.1;    ///< Voxel edge, m, (0, 2] (paper §IV: 0.1 m).
+  double size_x_m = 40.0;       ///< Map extent in x, centred on the world origin, m.
+  double size_y_m = 40.0;       ///< Map extent in y, centred on the world origin, m.
+  double size_z_m = 3.0;        ///< Map extent in z above ground_height_m, m.
+  /// Floor handling: the map starts at this height, so returns below it (the floor) only
+  /// clear space on their way (upstream ground_height 0.1 m).
+  double ground_height_m = 0.1;
+  double local_update_x_m = 5.0;  ///< Half-size in x of the update box around the camera, m (±5 m).
+  double local_update_y_m = 5.0;  ///< Half-size in y of the update box, m.
+  double local_update_z_m = 5.0;  ///< Half-size in z of the update box, m.
+  double raycast_max_m = 5.0;   ///< Rays longer than this are cut and end free, m.
+  double p_hit = 0.70;          ///< P(occupied | hit), (0.5, 1).
+  double p_miss = 0.25;         ///< P(occupied | miss), (0, 0.5).
+  double p_min = 0.12;          ///< Lower clamp; also the "free" level.
+  double p_max = 0.97;          ///< Upper clamp.
+  double p_occ = 0.80;          ///< A voxel at or above this is occupied.
+  double inflation_radius_m = 0.0;     ///< Obstacle inflation, m (upstream robot_size 0: none).
+  double local_bound_inflation_m = 3.0;  ///< Extra x,y margin of the inflation box, m.
+  bool clean_outside_local = false;    ///< Reset voxels outside the local box (upstream false).
+  /// Paper §III-A: a voxel filter removes noise before the map ("[Leveraging]"); upstream applies
+  /// it only in the detector (upstream §3.2). A voxel takes a hit only when at least
+  /// voxel_filter_min_points projected points fall in it this frame.
+  bool use_voxel_filter = true;
+  int voxel_filter_min_points = 15;   ///< Points per voxel per frame, [1, 10000] (upstream 15).
+  double free_margin_x_m = 0.3;  ///< Free region around a dynamic box, x margin, m (upstream §3.11).
+  double free_margin_y_m = 0.5;  ///< Free region y margin, m (upstream 0.3 + 2 resolution).
+  double free_margin_z_m = 0.3;  ///< Free region margin above the box, m.
+  int free_history_frames = 6;   ///< How many past free-region lists stay in force, [0, 1000].
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using params::Range;
+    using params::Unit;
+    const Range kLength = Range::AboveTo(0, 1000);
+    const Range kProbability = Range::Open(0, 1);
+    a->Visit("resolution_m", &resolution_m, Unit::kMeters, Range::AboveTo(0, 2), "Voxel edge length (paper: 0.1 m)");
+    a->Visit("size_x_m", &size_x_m, Unit::kMeters, kLength, "Map extent in x, centred on the origin");
+    a->Visit("size_y_m", &size_y_m, Unit::kMeters, kLength, "Map extent in y, centred on the origin");
+    a->Visit("size_z_m", &size_z_m, Unit::kMeters, kLength, "Map extent in z above ground_height_m");
+    a->Visit("ground_height_m", &ground_height_m, Unit::kMeters, Range(-10, 10), "Map floor: returns below it only clear space");
+    a->Visit("local_update_x_m", &local_update_x_m, Unit::kMeters, kLength, "Half-size x of the update box around the camera");
+    a->Visit("local_update_y_m", &local_update_y_m, Unit::kMeters, kLength, "Half-size y of the update box around the camera");
+    a->Visit("local_update_z_m", &local_update_z_m, Unit::kMeters, kLength, "Half-size z of the update box around the camera");
+    a->Visit("raycast_max_m", &raycast_max_m, Unit::kMeters, kLength, "Rays are cut to this length and end free");
+    a->Visit("p_hit", &p_hit, Unit::kProbability, Range::Open(0.5, 1), "Occupancy probability of a hit");
+    a->Visit("p_miss", &p_miss, Unit::kProbability, Range::Open(0, 0.5), "Occupancy probability of a miss");
+    a->Visit("p_min", &p_min, Unit::kProbability, kProbability, "Lower clamp of the occupancy probability (free level)");
+    a->Visit("p_max", &p_max, Unit::kProbability, kProbability, "Upper clamp of the occupancy probability");
+    a->Visit("p_occ", &p_occ, Unit::kProbability, kProbability, "Occupied at or above this probability");
+    a->Visit("inflation_radius_m", &inflation_radius_m, Unit::kMeters, Range(0, 10), "Obstacle inflation radius (upstream 0)");
+    a->Visit("local_bound_inflation_m", &local_bound_inflation_m, Unit::kMeters, Range(0, 100), "Extra x,y margin of the inflation box");
+    a->Visit("clean_outside_local", &clean_outside_local, "Reset voxels outside the local update box");
+    a->Visit("use_voxel_filter", &use_voxel_filter, "Voxel noise filter before the map (paper III-A; upstream: detector only)");
+    a->Visit("voxel_filter_min_points", &voxel_filter_min_points, Unit::kCount, Range(1, 10000), "Points per voxel per frame for a hit");
+    a->Visit("free_margin_x_m", &free_margin_x_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: x margin");
+    a->Visit("free_margin_y_m", &free_margin_y_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: y margin");
+    a->Visit("free_margin_z_m", &free_margin_z_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: margin above");
+    a->Visit("free_history_frames", &free_history_frames, Unit::kCount, Range(0, 1000), "Past free-region lists kept in force");
+  }
+
+  /// Rules: p_min < p_occ <= p_max (the local update box is clipped to the map, not checked).
+  /// @throws pccbf::Error (kConfig) naming the keys and values.
+  void Validate() const;
+};
+
+}  // namespace pccbf::pipeline

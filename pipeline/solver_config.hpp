@@ -1,0 +1,54 @@
+#pragma once
+
+/// @file
+/// Configuration of Ipopt for the NMPC (upstream-algorithms.md §6.4; DESIGN.md §2): options
+/// passed through, warm start, and the optional emulated time budget. Limits are iteration
+/// counts so that a replay does not depend on the machine; a time budget makes it depend.
+
+#include "common/params/param_spec.hpp"
+
+namespace pccbf::pipeline {
+
+/// Ipopt's linear solver. Debian's Ipopt 3.11 has only MUMPS (no HSL, no Pardiso).
+enum class LinearSolver { kMumps };
+
+/// Section `solver`.
+struct SolverConfig {
+  static constexpr const char* kSection = "solver";
+
+  int max_iter = 2000;                     ///< Ipopt max_iter (upstream 2000).
+  double tol = 1e-8;                       ///< Ipopt tol (Ipopt default).
+  double acceptable_tol = 1e-3;            ///< Ipopt acceptable_tol (upstream 1e-3).
+  double acceptable_obj_change_tol = 1e-3; ///< Ipopt acceptable_obj_change_tol (upstream 1e-3).
+  int acceptable_iter = 15;                ///< Ipopt acceptable_iter (Ipopt default 15).
+  /// Treat "Solved_To_Acceptable_Level" as success, as CasADi's Opti does (upstream Unsure).
+  bool accept_acceptable = true;
+  int print_level = 0;                     ///< Ipopt print_level, [0, 12].
+  LinearSolver linear_solver = LinearSolver::kMumps;
+  /// Start from the shifted previous solution (DESIGN §3); upstream starts from zeros.
+  bool use_warm_start = true;
+  /// Emulated wall-time budget per solve, s; 0 = off (results then depend on the machine).
+  double time_budget_s = 0.0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using params::Range;
+    using params::Unit;
+    a->Visit("max_iter", &max_iter, Unit::kCount, Range(1, 1000000), "Ipopt max_iter");
+    a->Visit("tol", &tol, Unit::kNone, Range::AboveTo(0, 1), "Ipopt tol");
+    a->Visit("acceptable_tol", &acceptable_tol, Unit::kNone, Range::AboveTo(0, 1e6), "Ipopt acceptable_tol");
+    a->Visit("acceptable_obj_change_tol", &acceptable_obj_change_tol, Unit::kNone, Range(0, 1e20), "Ipopt acceptable_obj_change_tol");
+    a->Visit("acceptable_iter", &acceptable_iter, Unit::kCount, Range(0, 1000000), "Ipopt acceptable_iter");
+    a->Visit("accept_acceptable", &accept_acceptable, "Solved_To_Acceptable_Level counts as success (CasADi)");
+    a->Visit("print_level", &print_level, Unit::kCount, Range(0, 12), "Ipopt print_level");
+    a->Visit("linear_solver", &linear_solver, {{"mumps", LinearSolver::kMumps}}, "Ipopt linear_solver (Debian: mumps only)");
+    a->Visit("use_warm_start", &use_warm_start, "Warm start from the shifted previous solution (upstream: cold)");
+    a->Visit("time_budget_s", &time_budget_s, Unit::kSeconds, Range(0, 60), "Emulated time budget per solve; 0 = off");
+  }
+
+  /// Rule: acceptable_tol >= tol (otherwise the acceptable level is stricter than the goal).
+  /// @throws pccbf::Error (kConfig).
+  void Validate() const;
+};
+
+}  // namespace pccbf::pipeline

@@ -1,0 +1,67 @@
+#pragma once
+
+/// @file
+/// Configuration of data association and Kalman tracking of detected boxes
+/// (upstream-algorithms.md §3.7-§3.8): a constant-acceleration filter on (x, y, vx, vy, ax, ay)
+/// per track, with pseudo-measurements of velocity and acceleration from the box history.
+
+#include "common/params/param_spec.hpp"
+
+namespace pccbf::pipeline {
+
+/// What the tracker's Kalman step dt is.
+enum class KalmanTimeBase {
+  kStamps,  ///< The difference of the depth frames' header stamps (paper profile).
+  kFixed,   ///< A fixed step (upstream: the 0.033 s timer period, whatever the real interval).
+};
+
+/// Section `tracker`.
+struct TrackerConfig {
+  static constexpr const char* kSection = "tracker";
+
+  double p0 = 0.25;      ///< Initial covariance P0 = p0 I (upstream e_p).
+  double q_pos = 0.01;   ///< Process noise, position (e_q_pos).
+  double q_vel = 0.05;   ///< Process noise, velocity (e_q_vel).
+  double q_acc = 0.05;   ///< Process noise, acceleration (e_q_acc).
+  double r_pos = 0.04;   ///< Measurement noise, position (e_r_pos).
+  double r_vel = 0.3;    ///< Measurement noise, velocity pseudo-measurement (e_r_vel).
+  double r_acc = 0.6;    ///< Measurement noise, acceleration pseudo-measurement (e_r_acc).
+  KalmanTimeBase time_base = KalmanTimeBase::kStamps;
+  double fixed_dt_s = 0.033;    ///< Step when time_base is fixed, s (upstream time_difference).
+  int history_size = 100;       ///< Boxes kept per track, [1, 100000].
+  int averaging_frames = 10;    ///< Frames for the velocity pseudo-measurement (kalman_filter_averaging_frames).
+  double similarity_threshold = 0.02;  ///< Association needs a cosine similarity above this.
+  int fix_size_history = 10;    ///< Sticky size applies after this many frames.
+  double fix_size_ratio = 0.4;  ///< Keep the old size if every dimension changed <= this ratio.
+  /// Upstream bug (§3.7, §7.2.12): a tracking tick without a fresh detection wipes all tracks.
+  bool clear_on_missed_tick = false;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    using params::Range;
+    using params::Unit;
+    const Range kVariance = Range::AboveTo(0, 1e6);
+    a->Visit("p0", &p0, Unit::kNone, kVariance, "Initial state covariance P0 = p0 I");
+    a->Visit("q_pos", &q_pos, Unit::kNone, kVariance, "Process noise Q, position");
+    a->Visit("q_vel", &q_vel, Unit::kNone, kVariance, "Process noise Q, velocity");
+    a->Visit("q_acc", &q_acc, Unit::kNone, kVariance, "Process noise Q, acceleration");
+    a->Visit("r_pos", &r_pos, Unit::kNone, kVariance, "Measurement noise R, position");
+    a->Visit("r_vel", &r_vel, Unit::kNone, kVariance, "Measurement noise R, velocity");
+    a->Visit("r_acc", &r_acc, Unit::kNone, kVariance, "Measurement noise R, acceleration");
+    a->Visit("time_base", &time_base, {{"stamps", KalmanTimeBase::kStamps}, {"fixed", KalmanTimeBase::kFixed}},
+             "Kalman step: real frame stamps or fixed_dt_s (upstream)");
+    a->Visit("fixed_dt_s", &fixed_dt_s, Unit::kSeconds, Range::AboveTo(0, 10), "Kalman step when time_base is fixed");
+    a->Visit("history_size", &history_size, Unit::kCount, Range(1, 100000), "Boxes kept per track");
+    a->Visit("averaging_frames", &averaging_frames, Unit::kCount, Range(1, 1000), "Frames for the velocity pseudo-measurement");
+    a->Visit("similarity_threshold", &similarity_threshold, Unit::kRatio, Range(-1, 1), "Association needs cosine similarity above this");
+    a->Visit("fix_size_history", &fix_size_history, Unit::kCount, Range(0, 100000), "Sticky box size after this many frames");
+    a->Visit("fix_size_ratio", &fix_size_ratio, Unit::kRatio, Range(0, 10), "Sticky size if every dimension changed <= this");
+    a->Visit("clear_on_missed_tick", &clear_on_missed_tick, "Upstream bug: a tick with no fresh detection wipes tracks");
+  }
+
+  /// Rule: averaging_frames <= history_size (the history must hold the averaging window).
+  /// @throws pccbf::Error (kConfig).
+  void Validate() const;
+};
+
+}  // namespace pccbf::pipeline
