@@ -1,0 +1,175 @@
+#include "replay/bag_info.hpp"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <exception>
+#include <map>
+#include <tuple>
+
+#include "replay/bag_file.hpp"
+
+namespace pccbf::replay {
+namespace {
+
+// The compressedDepth codec puts a 12-byte config header before the PNG.
+constexpr std::size_t kCompressedDepthHeaderBytes = 12;
+
+// Fills encoding and size from a compressed image's format and bytes.
+void DescribeCompressed(const sensor_msgs::CompressedImage& image, TopicInfo* topic) {
+  topic->encoding = image.format;
+  const std::size_t skip =
+      image.format.find("compressedDepth") != std::string::npos ? kCompressedDepthHeaderBytes : 0;
+  if (image.data.size() <= skip) return;
+  const cv::Mat bytes(1, static_cast<int>(image.data.size() - skip), CV_8UC1,
+                      const_cast<std::uint8_t*>(image.data.data() + skip));
+  const cv::Mat decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  if (decoded.empty()) return;
+  topic->width_px = decoded.cols;
+  topic->height_px = decoded.rows;
+}
+
+// Reads the first message of an image or camera_info topic for its encoding and size.
+void DescribeFirstMessage(const rosbag::MessageInstance& message, TopicInfo* topic) {
+  const std::string& type = message.getDataType();
+  if (type == "sensor_msgs/Image") {
+    const auto image = message.instantiate<sensor_msgs::Image>();
+    if (!image) return;
+    topic->encoding = image->encoding;
+    topic->width_px = static_cast<int>(image->width);
+    topic->height_px = static_cast<int>(image->height);
+  } else if (type == "sensor_msgs/CompressedImage") {
+    const auto image = message.instantiate<sensor_msgs::CompressedImage>();
+    if (image) DescribeCompressed(*image, topic);
+  } else if (type == "sensor_msgs/CameraInfo") {
+    const auto info = message.instantiate<sensor_msgs::CameraInfo>();
+    if (!info) return;
+    topic->encoding = info->distortion_model;
+    topic->width_px = static_cast<int>(info->width);
+    topic->height_px = static_cast<int>(info->height);
+  }
+}
+
+bool IsDescribedType(const std::string& type) {
+  return type == "sensor_msgs/Image" || type == "sensor_msgs/CompressedImage" ||
+         type == "sensor_msgs/CameraInfo";
+}
+
+// Counts, times and the first-message description of one topic.
+void ReadTopic(rosbag::Bag& bag, TopicInfo* topic) {
+  rosbag::View view(bag, rosbag::TopicQuery(topic->name));
+  topic->num_messages = view.size();
+  if (topic->num_messages == 0) return;
+  topic->first_ns = static_cast<TimeNs>(view.getBeginTime().toNSec());
+  topic->last_ns = static_cast<TimeNs>(view.getEndTime().toNSec());
+  if (topic->num_messages > 1 && topic->last_ns > topic->first_ns) {
+    topic->rate_hz = static_cast<double>(topic->num_messages - 1) /
+                     (static_cast<double>(topic->last_ns - topic->first_ns) * 1e-9);
+  }
+  if (!IsDescribedType(topic->datatype)) return;
+  // A first message that does not deserialize leaves the description empty; the counts stand.
+  try {
+    DescribeFirstMessage(*view.begin(), topic);
+  } catch (const std::exception&) {
+    topic->encoding.clear();
+    topic->width_px = topic->height_px = 0;
+  }
+}
+
+void FillCompressions(const BagFileCheck& check, BagInfo* info) {
+  std::map<std::string, CompressionInfo> by_name;
+  for (const BagChunkSummary& chunk : check.chunks) {
+    CompressionInfo& entry = by_name[chunk.compression];
+    entry.name = chunk.compression;
+    ++entry.num_chunks;
+    entry.uncompressed_bytes += chunk.uncompressed_bytes;
+    entry.compressed_bytes += chunk.compressed_bytes;
+    info->uncompressed_bytes += chunk.uncompressed_bytes;
+    info->compressed_bytes += chunk.compressed_bytes;
+  }
+  for (const auto& entry : by_name) info->compressions.push_back(entry.second);
+  std::sort(info->compressions.begin(), info->compressions.end(),
+            [](const CompressionInfo& a, const CompressionInfo& b) {
+              return std::tie(a.num_chunks, a.name) > std::tie(b.num_chunks, b.name);
+            });
+  info->num_chunks = check.chunks.size();
+  if (!info->compressions.empty()) info->compression = info->compressions.front().name;
+}
+
+// Everything that comes from the index, through rosbag. May throw rosbag::BagException.
+void ReadIndexed(const std::string& path, BagInfo* info) {
+  rosbag::Bag bag;
+  bag.open(path, rosbag::bagmode::Read);
+  rosbag::View everything(bag);
+  std::map<std::string, TopicInfo> topics;
+  std::map<std::string, TypeInfo> types;
+  std::vector<const rosbag::ConnectionInfo*> connections = everything.getConnections();
+  std::sort(connections.begin(), connections.end(),
+            [](const rosbag::ConnectionInfo* a, const rosbag::ConnectionInfo* b) { return a->id < b->id; });
+  for (const rosbag::ConnectionInfo* connection : connections) {
+    TopicInfo& topic = topics[connection->topic];
+    if (topic.num_connections++ == 0) {
+      topic.name = connection->topic;
+      topic.datatype = connection->datatype;
+    }
+    types.emplace(connection->datatype, TypeInfo{connection->datatype, connection->md5sum});
+  }
+  for (auto& entry : types) info->types.push_back(entry.second);
+  bool any = false;
+  for (auto& entry : topics) {
+    TopicInfo& topic = entry.second;
+    ReadTopic(bag, &topic);
+    info->num_messages += topic.num_messages;
+    if (topic.num_messages > 0) {
+      info->start_ns = any ? std::min(info->start_ns, topic.first_ns) : topic.first_ns;
+      info->end_ns = any ? std::max(info->end_ns, topic.last_ns) : topic.last_ns;
+      any = true;
+    }
+    info->topics.push_back(topic);
+  }
+  info->duration_s = static_cast<double>(info->end_ns - info->start_ns) * 1e-9;
+}
+
+}  // namespace
+
+std::vector<BagTopicType> BagInfo::topic_types() const {
+  std::vector<BagTopicType> result;
+  for (const TopicInfo& t : topics) result.push_back({t.name, t.datatype});
+  return result;
+}
+
+const TopicInfo* BagInfo::topic(const std::string& name) const {
+  for (const TopicInfo& t : topics) {
+    if (t.name == name) return &t;
+  }
+  return nullptr;
+}
+
+Status ReadBagInfo(const std::string& path, BagInfo* info) {
+  *info = BagInfo();
+  info->path = path;
+  BagFileCheck check;
+  const Status status = CheckBagFile(path, &check);
+  if (!status.ok()) return status;
+  info->version = check.version;
+  info->size_bytes = check.size_bytes;
+  info->has_records = !check.chunks.empty() || check.num_connections > 0;
+  FillCompressions(check, info);
+  // The file passed CheckBagFile, so rosbag sees a complete index; anything it still throws is
+  // damage inside the records.
+  try {
+    ReadIndexed(path, info);
+  } catch (const std::exception& e) {
+    return {StatusCode::kCorrupt, path + ": corrupt: rosbag cannot read it (" + std::string(e.what()) +
+                                      "); try `rosbag reindex " + path + "` or copy the recording again"};
+  }
+  return Status::Ok();
+}
+
+}  // namespace pccbf::replay

@@ -1,0 +1,115 @@
+#pragma once
+
+// The ROS bag 2.0 record format, parsed by hand so that a broken file can be checked and
+// scanned before (or instead of) the rosbag library touching it.
+//
+// A bag is the 13-byte magic "#ROSBAG V2.0\n" followed by records. A record is
+//   uint32 header_len, header (fields), uint32 data_len, data
+// with all integers little-endian. A header is a run of fields, each
+//   uint32 field_len, "name=value"
+// where the value is raw bytes. The field "op" (one byte) says what the record is. Every read
+// here is bounds-checked against the source's size, so a cut or corrupt file ends a walk with
+// a result instead of a crash or a hang; each record advances the walk by at least 8 bytes.
+
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <string>
+
+namespace pccbf::replay::internal {
+
+/// The bag 2.0 magic line.
+inline constexpr char kBagMagic[] = "#ROSBAG V2.0\n";
+inline constexpr std::uint64_t kBagMagicSize = 13;
+
+/// Record op codes of the 2.0 format.
+enum class BagOp : int {
+  kMessageData = 0x02,
+  kBagHeader = 0x03,
+  kIndexData = 0x04,
+  kChunk = 0x05,
+  kChunkInfo = 0x06,
+  kConnection = 0x07,
+};
+
+// Random-access bytes: a file, or a decompressed chunk in memory.
+class RecordSource {
+ public:
+  virtual ~RecordSource() = default;
+  virtual std::uint64_t size() const = 0;
+  // Reads exactly `length` bytes at `offset` into `bytes`; false when they are not all there.
+  virtual bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const = 0;
+};
+
+// A file opened for reading; is_open() is false when it cannot be opened.
+class FileRecordSource final : public RecordSource {
+ public:
+  explicit FileRecordSource(const std::string& path);
+  ~FileRecordSource() override;
+  FileRecordSource(const FileRecordSource&) = delete;
+  FileRecordSource& operator=(const FileRecordSource&) = delete;
+
+  bool is_open() const { return file_ != nullptr; }
+  std::uint64_t size() const override { return size_; }
+  bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const override;
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::uint64_t size_ = 0;
+};
+
+// Bytes held in memory (a decompressed chunk). Borrows `bytes`, which must outlive it.
+class MemoryRecordSource final : public RecordSource {
+ public:
+  explicit MemoryRecordSource(const std::string& bytes) : bytes_(bytes) {}
+  std::uint64_t size() const override { return bytes_.size(); }
+  bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const override;
+
+ private:
+  const std::string& bytes_;
+};
+
+// One record's header fields and where its data lies.
+struct BagRecordHeader {
+  std::uint64_t offset = 0;       // Where the record starts.
+  int op = -1;                    // The "op" field, or -1 when absent.
+  std::map<std::string, std::string> fields;
+  std::uint64_t data_offset = 0;  // Where its data starts.
+  std::uint32_t data_len = 0;
+
+  std::uint64_t end() const { return data_offset + data_len; }
+  bool has(const std::string& name) const { return fields.count(name) != 0; }
+  // The field as an unsigned little-endian integer of 4 or 8 bytes; false when absent or of
+  // another width.
+  bool GetU32(const std::string& name, std::uint32_t* value) const;
+  bool GetU64(const std::string& name, std::uint64_t* value) const;
+  // A ROS time field (uint32 sec, uint32 nsec) in nanoseconds.
+  bool GetTimeNs(const std::string& name, std::int64_t* value_ns) const;
+  // A text field ("" when absent).
+  std::string GetString(const std::string& name) const;
+};
+
+// How reading one record went.
+enum class RecordRead {
+  kOk,
+  kEnd,        // `offset` is exactly the end of the source: no record there.
+  kTruncated,  // The source ends inside the record.
+  kCorrupt,    // The bytes cannot be a record (a field without '=', a field past the header).
+};
+
+// Reads the record header at `offset`. With kTruncated or kCorrupt, `why` says what was wrong.
+// The data is not read; a record whose data runs past the end is kTruncated.
+RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
+                               BagRecordHeader* header, std::string* why);
+
+// Parses a block in header format (a connection record's data is one) into fields; false when
+// it is malformed.
+bool ParseHeaderFields(const std::string& block, std::map<std::string, std::string>* fields);
+
+// Decompresses one chunk's data ("none", "lz4" or "bz2") into `out` of exactly
+// `uncompressed_size` bytes. False with `why` when the compression is unknown or the data is
+// corrupt.
+bool DecompressChunk(const std::string& compression, const std::string& data,
+                     std::uint32_t uncompressed_size, std::string* out, std::string* why);
+
+}  // namespace pccbf::replay::internal

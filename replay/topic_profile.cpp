@@ -1,0 +1,241 @@
+#include "replay/topic_profile.hpp"
+
+#include <map>
+#include <set>
+
+#include "common/error.hpp"
+
+namespace pccbf::replay {
+namespace {
+
+constexpr char kImage[] = "sensor_msgs/Image";
+constexpr char kCompressedImage[] = "sensor_msgs/CompressedImage";
+
+// The defaults of one role.
+struct RoleSpec {
+  Role role;
+  const char* name;
+  bool under_camera;              // The topic is relative to the camera prefix.
+  const char* topic;              // The raw (or only) topic.
+  std::vector<std::string> types; // Types of the raw (or only) variant.
+  const char* compressed_suffix;  // Appended to the raw topic for the compressed variant, or "".
+};
+
+const std::array<RoleSpec, kNumRoles>& Specs() {
+  static const std::array<RoleSpec, kNumRoles> specs{{
+      {Role::kDepth, "depth", true, "depth/depth_registered", {kImage}, "/compressedDepth"},
+      {Role::kColor, "color", true, "rgb/image_rect_color", {kImage}, "/compressed"},
+      {Role::kDepthInfo, "depth_info", true, "depth/camera_info", {"sensor_msgs/CameraInfo"}, ""},
+      {Role::kColorInfo, "color_info", true, "rgb/camera_info", {"sensor_msgs/CameraInfo"}, ""},
+      {Role::kOdom, "odom", true, "odom", {"nav_msgs/Odometry"}, ""},
+      {Role::kPose, "pose", true, "pose", {"geometry_msgs/PoseStamped"}, ""},
+      {Role::kTf, "tf", false, "/tf", {"tf2_msgs/TFMessage", "tf/tfMessage"}, ""},
+      {Role::kTfStatic, "tf_static", false, "/tf_static", {"tf2_msgs/TFMessage", "tf/tfMessage"}, ""},
+      {Role::kDetections, "detections", false, "/yolo_detector/detected_bounding_boxes",
+       {"vision_msgs/Detection2DArray"}, ""},
+      {Role::kCmdVel, "cmd_vel", false, "/cmd_vel", {"geometry_msgs/Twist"}, ""},
+      {Role::kPath, "path", false, "/path_predict", {"nav_msgs/Path"}, ""},
+  }};
+  return specs;
+}
+
+const RoleSpec& Spec(Role role) { return Specs()[static_cast<std::size_t>(role)]; }
+
+bool HasCompressedVariant(const RoleSpec& spec) { return spec.compressed_suffix[0] != '\0'; }
+
+std::string RoleList() {
+  std::string list;
+  for (const RoleSpec& spec : Specs()) list += (list.empty() ? "" : ", ") + std::string(spec.name);
+  return list;
+}
+
+// The types a role accepts, for messages: "sensor_msgs/Image or sensor_msgs/CompressedImage".
+std::string ExpectedTypes(const RoleSpec& spec) {
+  std::string text;
+  for (const std::string& type : spec.types) text += (text.empty() ? "" : " or ") + type;
+  if (HasCompressedVariant(spec)) text += std::string(" or ") + kCompressedImage;
+  return text;
+}
+
+bool IsRawType(const RoleSpec& spec, const std::string& type) {
+  for (const std::string& accepted : spec.types) {
+    if (type == accepted) return true;
+  }
+  return false;
+}
+
+bool IsCompressedType(const RoleSpec& spec, const std::string& type) {
+  return HasCompressedVariant(spec) && type == kCompressedImage;
+}
+
+using TopicTypes = std::map<std::string, std::string>;
+
+// Counts the camera-relative default topics present under `prefix`.
+int CountCameraTopics(const TopicTypes& topics, const std::string& prefix) {
+  int count = 0;
+  for (const RoleSpec& spec : Specs()) {
+    if (!spec.under_camera) continue;
+    const std::string raw = prefix + spec.topic;
+    count += static_cast<int>(topics.count(raw));
+    if (HasCompressedVariant(spec)) count += static_cast<int>(topics.count(raw + spec.compressed_suffix));
+  }
+  return count;
+}
+
+// Uses `topic` for the role when the bag has it with a usable type. Returns false (and sets a
+// note when the bag has it with another type) otherwise.
+bool TryUse(const RoleSpec& spec, const TopicTypes& topics, const std::string& topic,
+            ResolvedRole* resolved) {
+  const auto it = topics.find(topic);
+  if (it == topics.end()) return false;
+  const bool raw = IsRawType(spec, it->second);
+  if (!raw && !IsCompressedType(spec, it->second)) {
+    if (!resolved->note.empty()) resolved->note += "; ";
+    resolved->note += topic + " has type " + it->second + ", expected " + ExpectedTypes(spec);
+    return false;
+  }
+  resolved->present = true;
+  resolved->topic = topic;
+  resolved->datatype = it->second;
+  resolved->variant = raw ? TopicVariant::kRaw : TopicVariant::kCompressed;
+  return true;
+}
+
+ResolvedRole ResolveRemapped(const RoleSpec& spec, const TopicTypes& topics, const std::string& topic) {
+  ResolvedRole resolved;
+  resolved.role = spec.role;
+  resolved.remapped = true;
+  const auto it = topics.find(topic);
+  if (it == topics.end()) {
+    resolved.note = "remapped to " + topic + ", which is not in the bag";
+    return resolved;
+  }
+  if (!TryUse(spec, topics, topic, &resolved)) {
+    ThrowConfigError("--topic " + std::string(spec.name) + ":=" + topic + ": " + topic + " has type " +
+                     it->second + ", expected " + ExpectedTypes(spec));
+  }
+  const std::string compressed = topic + spec.compressed_suffix;
+  if (HasCompressedVariant(spec) && resolved.variant == TopicVariant::kRaw && topics.count(compressed)) {
+    resolved.ignored.push_back(compressed);
+  }
+  return resolved;
+}
+
+ResolvedRole ResolveDefault(const RoleSpec& spec, const TopicTypes& topics, const std::string& prefix) {
+  ResolvedRole resolved;
+  resolved.role = spec.role;
+  const std::string raw = (spec.under_camera ? prefix : std::string()) + spec.topic;
+  const bool raw_used = TryUse(spec, topics, raw, &resolved);
+  if (!HasCompressedVariant(spec)) return resolved;
+  const std::string compressed = raw + spec.compressed_suffix;
+  if (raw_used) {
+    const auto it = topics.find(compressed);
+    if (it != topics.end() && IsCompressedType(spec, it->second)) resolved.ignored.push_back(compressed);
+    return resolved;
+  }
+  (void)TryUse(spec, topics, compressed, &resolved);
+  return resolved;
+}
+
+bool Missing(const TopicProfile& profile, Role role) { return !profile.role(role).present; }
+
+}  // namespace
+
+const std::array<Role, kNumRoles>& AllRoles() {
+  static const std::array<Role, kNumRoles> roles = [] {
+    std::array<Role, kNumRoles> all{};
+    for (std::size_t i = 0; i < kNumRoles; ++i) all[i] = Specs()[i].role;
+    return all;
+  }();
+  return roles;
+}
+
+const char* RoleName(Role role) { return Spec(role).name; }
+
+const char* VariantName(TopicVariant variant) {
+  return variant == TopicVariant::kRaw ? "raw" : "compressed";
+}
+
+std::vector<TopicRemap> ParseTopicRemaps(const std::vector<std::string>& specs) {
+  std::vector<TopicRemap> remaps;
+  std::set<Role> seen;
+  for (const std::string& text : specs) {
+    const std::size_t sep = text.find(":=");
+    const std::string usage = "--topic " + text + ": expected ROLE:=/TOPIC with ROLE one of " + RoleList();
+    if (sep == std::string::npos) ThrowConfigError(usage);
+    const std::string name = text.substr(0, sep);
+    const std::string topic = text.substr(sep + 2);
+    const RoleSpec* found = nullptr;
+    for (const RoleSpec& spec : Specs()) {
+      if (name == spec.name) found = &spec;
+    }
+    if (found == nullptr) {
+      ThrowConfigError("--topic " + text + ": unknown role '" + name + "'; the roles are " + RoleList());
+    }
+    if (topic.size() < 2 || topic[0] != '/' || topic.find_first_of(" \t") != std::string::npos) {
+      ThrowConfigError("--topic " + text + ": the topic must be an absolute name such as /my/" + name);
+    }
+    if (!seen.insert(found->role).second) {
+      ThrowConfigError("--topic " + text + ": role '" + name + "' is remapped more than once");
+    }
+    remaps.push_back({found->role, topic});
+  }
+  return remaps;
+}
+
+TopicProfile ResolveTopicProfile(const std::vector<BagTopicType>& topics,
+                                 const std::vector<TopicRemap>& remaps) {
+  TopicTypes types;
+  for (const BagTopicType& topic : topics) types.emplace(topic.name, topic.datatype);
+  TopicProfile profile;
+  profile.camera = "zed2i";
+  if (CountCameraTopics(types, "/zed2/zed_node/") > CountCameraTopics(types, "/zed2i/zed_node/")) {
+    profile.camera = "zed2";
+  }
+  profile.prefix = "/" + profile.camera + "/zed_node/";
+  for (const RoleSpec& spec : Specs()) {
+    const TopicRemap* remap = nullptr;
+    for (const TopicRemap& candidate : remaps) {
+      if (candidate.role == spec.role) remap = &candidate;
+    }
+    profile.roles[static_cast<std::size_t>(spec.role)] =
+        remap ? ResolveRemapped(spec, types, remap->topic) : ResolveDefault(spec, types, profile.prefix);
+  }
+  return profile;
+}
+
+bool CanReplay(const TopicProfile& profile) {
+  return !Missing(profile, Role::kDepth) &&
+         !(Missing(profile, Role::kOdom) && Missing(profile, Role::kPose));
+}
+
+std::vector<std::string> ReplayConsequences(const TopicProfile& profile) {
+  std::vector<std::string> lines;
+  const auto add_if = [&](bool condition, const char* line) {
+    if (condition) lines.emplace_back(line);
+  };
+  const bool no_color = Missing(profile, Role::kColor);
+  add_if(Missing(profile, Role::kDepth), "no depth image: a replay cannot run, the pipeline needs depth frames");
+  add_if(no_color, "no colour image: FastestDet cannot run offline and frames show depth only");
+  add_if(Missing(profile, Role::kDepthInfo), "no depth camera_info: the configured intrinsics will be used");
+  add_if(Missing(profile, Role::kColorInfo), "no colour camera_info: the configured intrinsics will be used");
+  if (Missing(profile, Role::kOdom)) {
+    add_if(Missing(profile, Role::kPose), "no odometry or pose: a replay cannot run, the pipeline needs a pose");
+    add_if(!Missing(profile, Role::kPose), "no odometry: the camera's pose topic gives the robot pose");
+  }
+  add_if(Missing(profile, Role::kTf), "no /tf: transforms come from odometry and /tf_static only");
+  add_if(Missing(profile, Role::kTfStatic), "no /tf_static: the configured camera extrinsics will be used");
+  if (Missing(profile, Role::kDetections)) {
+    add_if(!no_color, "no recorded 2-D detections: FastestDet will detect people offline in the colour images");
+    add_if(no_color,
+           "no recorded 2-D detections and no colour image: the YOLO-Fusion detector has no input, "
+           "only the depth detectors run");
+  }
+  add_if(Missing(profile, Role::kCmdVel),
+         "no /cmd_vel: no field record of the planner's commands to compare against, and "
+         "--timing recorded is not available");
+  add_if(Missing(profile, Role::kPath), "no /path_predict: no field record of predicted paths to compare against");
+  return lines;
+}
+
+}  // namespace pccbf::replay
