@@ -57,9 +57,10 @@ inline ros::Time ZedFrameTime(const ZedBagOptions& options, int k) {
 
 // A w x h image of 4-byte pixels (32FC1 or bgra8) with every byte `fill`.
 inline sensor_msgs::Image MakeImage(const ros::Time& stamp, const std::string& encoding, int w, int h,
-                                    std::uint8_t fill) {
+                                    std::uint8_t fill, const std::string& frame_id) {
   sensor_msgs::Image image;
   image.header.stamp = stamp;
+  image.header.frame_id = frame_id;
   image.encoding = encoding;
   image.width = w;
   image.height = h;
@@ -71,6 +72,7 @@ inline sensor_msgs::Image MakeImage(const ros::Time& stamp, const std::string& e
 inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& options) {
   rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
   const std::string prefix = "/" + options.camera + "/zed_node/";
+  const std::string optical_frame = options.camera + "_left_camera_optical_frame";
   const int w = options.width_px;
   const int h = options.height_px;
   for (int k = 0; k < options.num_frames; ++k) {
@@ -79,6 +81,7 @@ inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& 
       // The compressedDepth layout: a 12-byte config header, then a 16-bit PNG.
       sensor_msgs::CompressedImage depth;
       depth.header.stamp = stamp;
+      depth.header.frame_id = optical_frame;
       depth.format = "32FC1; compressedDepth png";
       std::vector<std::uint8_t> png;
       cv::imencode(".png", cv::Mat(h, w, CV_16UC1, cv::Scalar(1000 + k)), png);
@@ -86,10 +89,10 @@ inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& 
       depth.data.insert(depth.data.end(), png.begin(), png.end());
       bag.write(prefix + "depth/depth_registered/compressedDepth", stamp, depth);
     } else {
-      bag.write(prefix + "depth/depth_registered", stamp, MakeImage(stamp, "32FC1", w, h, 0));
+      bag.write(prefix + "depth/depth_registered", stamp, MakeImage(stamp, "32FC1", w, h, 0, optical_frame));
     }
     if (options.raw_color) {
-      bag.write(prefix + "rgb/image_rect_color", stamp, MakeImage(stamp, "bgra8", w, h, 128));
+      bag.write(prefix + "rgb/image_rect_color", stamp, MakeImage(stamp, "bgra8", w, h, 128, optical_frame));
     }
     if (options.compressed_color) {
       sensor_msgs::CompressedImage color;
@@ -101,9 +104,13 @@ inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& 
     if (options.camera_info) {
       sensor_msgs::CameraInfo info;
       info.header.stamp = stamp;
+      info.header.frame_id = optical_frame;
       info.width = w;
       info.height = h;
       info.distortion_model = "plumb_bob";
+      // The ZED2i at 640x360 (fx = fy = 264 px, principal point at the centre), scaled to w x h.
+      const double f = 264.0 * w / 640.0;
+      info.K = {f, 0.0, 0.5 * w, 0.0, f, 0.5 * h, 0.0, 0.0, 1.0};
       bag.write(prefix + "rgb/camera_info", stamp, info);
       bag.write(prefix + "depth/camera_info", stamp, info);
     }
@@ -134,7 +141,7 @@ inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& 
   geometry_msgs::TransformStamped camera;
   camera.header.stamp = start;
   camera.header.frame_id = "base_link";
-  camera.child_frame_id = options.camera + "_left_camera_optical_frame";
+  camera.child_frame_id = optical_frame;
   camera.transform.rotation.w = 1.0;
   statics.transforms.push_back(camera);
   bag.write("/tf_static", start, statics);

@@ -1,0 +1,99 @@
+// `pccbf sample`: the built binary writes a bag that `rosbag info` and `pccbf info` read, with
+// every ZED2i input present; listing, and the errors' exit codes and messages.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/test_support.hpp"
+
+namespace pccbf::cli {
+namespace {
+
+using testing::RunPccbf;
+using testing::TempDir;
+
+TEST(SampleCommand, ListNamesTheBuiltinScenarios) {
+  const testing::ProcessResult result = RunPccbf({"sample", "--list"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<std::string> lines = testing::SplitLines(result.out);
+  ASSERT_EQ(lines.size(), 4u) << result.out;
+  EXPECT_EQ(lines[0].rfind("comparison ", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("blackboard ", 0), 0u);
+  EXPECT_EQ(lines[2].rfind("crossing ", 0), 0u);
+  EXPECT_EQ(lines[3].rfind("dense ", 0), 0u);
+}
+
+TEST(SampleCommand, WritesABagThatInfoReadsWithEveryInputPresent) {
+  TempDir dir;
+  const std::string bag = (dir / "comparison.bag").string();
+  const testing::ProcessResult run =
+      RunPccbf({"sample", "comparison", "--out", bag, "--seconds", "0.5", "--seed", "4"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("pccbf: wrote " + bag), std::string::npos) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(bag));
+  EXPECT_FALSE(std::filesystem::exists(dir / ".comparison.bag.partial"));
+
+  const testing::ProcessResult rosbag = testing::RunProcess({"/usr/bin/python3", "/usr/bin/rosbag", "info", bag});
+  EXPECT_EQ(rosbag.exit_code, 0) << rosbag.err;
+
+  const testing::ProcessResult info = RunPccbf({"info", "--json", bag});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const nlohmann::json report = nlohmann::json::parse(info.out);
+  const nlohmann::json& zed = report.at("zed2i");
+  EXPECT_EQ(zed.at("prefix"), "/zed2i/zed_node/");
+  EXPECT_TRUE(zed.at("can_replay").get<bool>());
+  EXPECT_TRUE(zed.at("missing").empty()) << zed.dump(2);
+  for (const nlohmann::json& role : zed.at("roles")) {
+    EXPECT_TRUE(role.at("present").get<bool>()) << role.dump();
+  }
+  EXPECT_EQ(report.at("compression"), "lz4");
+}
+
+TEST(SampleCommand, CompressedUsesTheCompressedVariants) {
+  TempDir dir;
+  const std::string bag = (dir / "c.bag").string();
+  const testing::ProcessResult run =
+      RunPccbf({"sample", "crossing", "--out", bag, "--seconds", "0.2", "--compressed", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.err.empty()) << run.err;
+  const testing::ProcessResult info = RunPccbf({"info", "--json", bag});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const nlohmann::json report = nlohmann::json::parse(info.out);
+  for (const nlohmann::json& role : report.at("zed2i").at("roles")) {
+    if (role.at("role") == "depth") {
+      EXPECT_EQ(role.at("topic"), "/zed2i/zed_node/depth/depth_registered/compressedDepth");
+    }
+    if (role.at("role") == "color") {
+      EXPECT_EQ(role.at("topic"), "/zed2i/zed_node/rgb/image_rect_color/compressed");
+    }
+  }
+}
+
+TEST(SampleCommand, UnknownScenarioListsTheKnownOnes) {
+  TempDir dir;
+  const testing::ProcessResult result =
+      RunPccbf({"sample", "corridor", "--out", (dir / "x.bag").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err,
+            "pccbf: error: scenario 'corridor' is not a built-in scenario (known: comparison, "
+            "blackboard, crossing, dense) nor a .yaml file\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.bag"));
+}
+
+TEST(SampleCommand, BadScenarioFileNamesFileAndLine) {
+  TempDir dir;
+  const std::string yaml = (dir / "world.yaml").string();
+  std::ofstream(yaml) << "name: world\nrobot:\n  profile: jackal\n  goal_m: [1, 2, 3]\n";
+  const testing::ProcessResult result =
+      RunPccbf({"sample", yaml, "--out", (dir / "x.bag").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err.rfind("pccbf: error: " + yaml + ":4:", 0), 0u) << result.err;
+  EXPECT_NE(result.err.find("robot.goal_m"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.bag"));
+}
+
+}  // namespace
+}  // namespace pccbf::cli

@@ -1,0 +1,80 @@
+#include "samples/builtin_scenarios.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <variant>
+
+#include "common/error.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace pccbf::samples {
+namespace {
+
+TEST(BuiltinScenarios, AllParse) {
+  const std::vector<std::string> names = BuiltinScenarioNames();
+  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense"}));
+  for (const std::string& name : names) {
+    const Scenario scenario = LoadBuiltinScenario(name);
+    EXPECT_EQ(scenario.name, name);
+    EXPECT_FALSE(scenario.description.empty()) << name;
+  }
+}
+
+TEST(BuiltinScenarios, ComparisonIsThePapersWorld) {
+  const Scenario s = LoadBuiltinScenario("comparison");
+  EXPECT_EQ(s.robot.profile, RobotProfile::kJackal);
+  EXPECT_EQ(s.robot.goal_m, Eigen::Vector2d(15.0, 0.0));
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  const auto& table = std::get<TableObstacle>(s.obstacles[0]);
+  EXPECT_DOUBLE_EQ(table.yaw_rad, -1.0177);
+  EXPECT_DOUBLE_EQ(table.leg_radius_m, 0.02);
+  // Legs at table-frame (+-0.68, +-0.38): the inset from the 1.5 x 0.8 top's edges.
+  EXPECT_NEAR(0.5 * table.top_size_m.x() - table.leg_inset_m.x(), 0.68, 1e-12);
+  EXPECT_NEAR(0.5 * table.top_size_m.y() - table.leg_inset_m.y(), 0.38, 1e-12);
+  EXPECT_DOUBLE_EQ(std::get<CylinderObstacle>(s.obstacles[1]).radius_m, 0.5);
+  const auto& a = std::get<BoxObstacle>(s.obstacles[2]);
+  const auto& b = std::get<BoxObstacle>(s.obstacles[3]);
+  // The gap between the boxes is 3 m wide.
+  EXPECT_NEAR((a.centre_m.y() - 0.5 * a.size_m.y()) - (b.centre_m.y() + 0.5 * b.size_m.y()), 3.0, 1e-12);
+  ASSERT_EQ(s.pedestrians.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.pedestrians[0].speed_mps, 1.0);
+  EXPECT_TRUE(s.pedestrians[0].loop);
+  EXPECT_DOUBLE_EQ(s.pedestrians[0].waypoints_m[0].x(), 13.0);
+}
+
+TEST(BuiltinScenarios, OthersUseTheirProfiles) {
+  EXPECT_EQ(LoadBuiltinScenario("blackboard").robot.profile, RobotProfile::kTurtlebot4);
+  const Scenario crossing = LoadBuiltinScenario("crossing");
+  EXPECT_EQ(crossing.robot.profile, RobotProfile::kTurtlebot4);
+  EXPECT_DOUBLE_EQ(crossing.pedestrians.at(0).speed_mps, 1.2);
+  EXPECT_GE(LoadBuiltinScenario("dense").obstacles.size(), 10u);
+}
+
+TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
+  try {
+    LoadScenarioByNameOrFile("comparsion");
+    FAIL() << "unknown scenario accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kConfig);
+    EXPECT_STREQ(e.what(),
+                 "scenario 'comparsion' is not a built-in scenario (known: comparison, "
+                 "blackboard, crossing, dense) nor a .yaml file");
+  }
+}
+
+TEST(BuiltinScenarios, AFileSpecIsReadAsAFileWithLineNumbers) {
+  testing::TempDir dir;
+  const std::string path = (dir / "bad.yaml").string();
+  std::ofstream(path) << "name: bad\nrobot: {profile: jackal, goal_m: [1, 0]}\nduration_s: -3\n";
+  try {
+    LoadScenarioByNameOrFile(path);
+    FAIL() << "bad scenario accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("duration_s"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pccbf::samples
