@@ -94,9 +94,10 @@ std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config
 // Feeds the scheduler's events to the inputs and the timeline.
 class ReplaySink final : public replay::EventSink {
  public:
-  ReplaySink(const Parameters& parameters, const std::map<std::string, Role>& roles,
+  ReplaySink(const Parameters& parameters, bool run_stages, const std::map<std::string, Role>& roles,
              replay::TimelineWriter& timeline, ReplaySummary& summary, const ReplayHooks& hooks)
-      : parameters_(parameters), roles_(roles), timeline_(timeline), summary_(summary), hooks_(hooks),
+      : parameters_(parameters), run_stages_(run_stages), roles_(roles), timeline_(timeline), summary_(summary),
+        hooks_(hooks),
         detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}),
         perception_(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map,
                                                 parameters.detector, parameters.tracker, parameters.classifier}) {}
@@ -115,6 +116,7 @@ class ReplaySink final : public replay::EventSink {
   void OnTimer(const ScheduledEvent& event) {
     if (!inputs_.camera && inputs_.depth) SettleCameraModel(event.time_ns);
     timeline_.Write(event);
+    if (!run_stages_) return;
     switch (event.timer_index) {
       case kMapUpdateTimer:
         UpdateMap();
@@ -289,6 +291,16 @@ class ReplaySink final : public replay::EventSink {
       summary_.warnings.push_back(warning);
       Log("warning: " + warning);
     }
+    const CameraIntrinsics& intrinsics = choice.model.intrinsics;
+    const DepthFrame& depth = *inputs_.depth;
+    PCCBF_THROW_UNLESS(
+        intrinsics.width_px == depth.width_px && intrinsics.height_px == depth.height_px, kInput,
+        summary_.topics.role(Role::kDepth).topic + ": depth frames are " + std::to_string(depth.width_px) + "x" +
+            std::to_string(depth.height_px) + " px but the intrinsics " +
+            (choice.intrinsics_from_camera_info ? "of " + summary_.topics.role(Role::kDepthInfo).topic
+                                                : std::string("configured (camera.width_px, camera.height_px)")) +
+            " are for " + std::to_string(intrinsics.width_px) + "x" + std::to_string(intrinsics.height_px) +
+            " px; record camera_info at the depth resolution or set camera.* to match");
     summary_.camera_model_settled = true;
     summary_.intrinsics_from_camera_info = choice.intrinsics_from_camera_info;
     summary_.extrinsic_from_tf = choice.model.extrinsic_from_tf;
@@ -300,6 +312,7 @@ class ReplaySink final : public replay::EventSink {
   }
 
   const Parameters& parameters_;
+  const bool run_stages_;
   const std::map<std::string, Role>& roles_;
   replay::TimelineWriter& timeline_;
   ReplaySummary& summary_;
@@ -396,7 +409,7 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   summary.timeline_path = (std::filesystem::path(request.out_dir) / "timeline.csv").string();
   replay::TimelineWriter timeline(summary.timeline_path, timers);
 
-  ReplaySink sink(parameters, roles, timeline, summary, hooks);
+  ReplaySink sink(parameters, request.run_stages, roles, timeline, summary, hooks);
   const TimeNs end_ns = options.window_end_ns != 0 ? std::min(options.window_end_ns, bag.end_ns()) : bag.end_ns();
   ProgressSink progress_sink(sink, hooks.progress, options.window_begin_ns, end_ns);
   // Latched topics are read from the start of the bag; the scheduler holds them back.

@@ -37,6 +37,9 @@ struct ReplayRequest {
   std::vector<std::string> topic_remaps;   ///< `role:=/topic`, e.g. `depth:=/cam/depth`.
   double start_s = 0.0;      ///< Offset of the window from the bag's first message, s, >= 0.
   double duration_s = 0.0;   ///< Length of the window, s; 0 = to the end of the bag.
+  /// False: only the replay layer runs (reading, decoding, scheduling, the timeline); the
+  /// pipeline's stages are not called. For timeline-only runs and the replay benchmark.
+  bool run_stages = true;
 };
 
 /// Decode outcome of one topic.

@@ -151,6 +151,7 @@ void ReplayBag(benchmark::State& state, bool compressed_depth) {
   pccbf::analysis::ReplayRequest request;
   request.bag_path = compressed_depth ? compressed_bag : raw_bag;
   request.out_dir = (fs::temp_directory_path() / "pccbf-bench-replay").string();
+  request.run_stages = false;  // The replay layer alone: reading, decoding, scheduling.
   const pccbf::analysis::ResolvedParameters parameters = pccbf::analysis::ResolveParameters({});
   double replayed_s = 0.0;
   for (auto _ : state) {

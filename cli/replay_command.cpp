@@ -86,6 +86,8 @@ void AddReplayCommand(CLI::App& app) {
   command->add_option("--timing", options->timing, "Planner ticks: nominal periods or the recorded /cmd_vel times")
       ->check(CLI::IsMember({"nominal", "recorded"}));
   command->add_option("--topic", options->request.topic_remaps, "Remap a role's topic, e.g. depth:=/cam/depth");
+  command->add_flag("!--no-stages", options->request.run_stages,
+                    "Only read, decode and schedule (timeline.csv); do not run the pipeline's stages");
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
   AddParameterOptions(*command, &options->parameters);
   command->callback([options]() { Run(*options); });

@@ -1,0 +1,138 @@
+// `pccbf sample NAME|FILE.yaml --out FILE.bag [--seconds S] [--seed N] [--compressed]
+// [--driver scripted] [--quiet]`: a synthetic field run written as a ZED2i robot's bag
+// (samples/field_run.hpp). `pccbf sample --list` names the built-in scenarios.
+//
+// The bag is written under a hidden temporary name beside the target and renamed onto it at
+// the end, so a half-written bag never carries the final name.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "common/error.hpp"
+#include "samples/builtin_scenarios.hpp"
+#include "samples/driver.hpp"
+#include "samples/field_run.hpp"
+
+namespace pccbf::cli {
+namespace {
+
+struct SampleOptions {
+  std::string scenario;
+  std::string out;
+  double seconds = 0.0;
+  std::uint64_t seed = 1;
+  bool compressed = false;
+  std::string driver = "scripted";
+  bool list = false;
+  bool quiet = false;
+};
+
+void ListScenarios() {
+  for (const std::string& name : samples::BuiltinScenarioNames()) {
+    const samples::Scenario scenario = samples::LoadBuiltinScenario(name);
+    std::printf("%-12s %s\n", name.c_str(), scenario.description.c_str());
+  }
+}
+
+// Removes the temporary bag unless it was renamed onto the target.
+class TemporaryBag {
+ public:
+  explicit TemporaryBag(const std::filesystem::path& target)
+      : path_(target.parent_path() / ("." + target.filename().string() + ".partial")) {}
+  ~TemporaryBag() {
+    std::error_code ignored;
+    if (!committed_) std::filesystem::remove(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  void CommitTo(const std::filesystem::path& target) {
+    std::error_code error;
+    std::filesystem::rename(path_, target, error);
+    PCCBF_THROW_UNLESS(!error, kInput,
+                       target.string() + ": cannot rename the finished bag onto it (" +
+                           error.message() + ")");
+    committed_ = true;
+  }
+
+ private:
+  std::filesystem::path path_;
+  bool committed_ = false;
+};
+
+// A scenario the user named: a mistake in it is a usage mistake (exit 2), like a bad option.
+samples::Scenario LoadScenario(const std::string& spec) {
+  try {
+    return samples::LoadScenarioByNameOrFile(spec);
+  } catch (const Error& e) {
+    throw Error(ErrorKind::kConfig, e.what());
+  }
+}
+
+void Run(const SampleOptions& options) {
+  if (options.list) {
+    ListScenarios();
+    return;
+  }
+  PCCBF_THROW_UNLESS(!options.scenario.empty(), kConfig,
+                     "sample: give a scenario name or FILE.yaml (see pccbf sample --list)");
+  PCCBF_THROW_UNLESS(!options.out.empty(), kConfig, "sample: --out FILE.bag is required");
+  const samples::Scenario scenario = LoadScenario(options.scenario);
+  samples::FieldRunConfig config;
+  config.seconds = options.seconds;
+  config.seed = options.seed;
+  config.driver = options.driver;
+  config.bag.compressed = options.compressed;
+  config.Validate();
+  samples::MakeDriver(options.driver, scenario);  // Checks the name before any work.
+
+  const std::filesystem::path target = std::filesystem::absolute(options.out);
+  const double seconds = options.seconds > 0.0 ? options.seconds : scenario.duration_s;
+  ProgressReporter progress("sample " + scenario.name, seconds, "s of run", options.quiet);
+  TemporaryBag temporary(target);
+  const samples::FieldRunSummary summary = samples::RunFieldRun(
+      scenario, config, temporary.path().string(), [&](double t_s) { progress.Update(t_s); });
+  temporary.CommitTo(target);
+  progress.Finish(seconds);
+  if (options.quiet) return;
+  std::fprintf(stderr,
+               "pccbf: wrote %s: %.1f s, %lld depth and %lld colour frames, %lld messages, "
+               "%lld person boxes, %zu collision(s)%s\n",
+               target.string().c_str(), summary.seconds,
+               static_cast<long long>(summary.num_depth_frames),
+               static_cast<long long>(summary.num_color_frames),
+               static_cast<long long>(summary.num_messages),
+               static_cast<long long>(summary.num_detections), summary.collisions.size(),
+               summary.reached_goal ? ", goal reached" : "");
+  for (const samples::CollisionRecord& collision : summary.collisions) {
+    std::fprintf(stderr, "pccbf: collision at t = %.3f s, (%.2f, %.2f): %s\n", collision.t_s,
+                 collision.pose.x_m, collision.pose.y_m, collision.what.c_str());
+  }
+}
+
+}  // namespace
+
+void AddSampleCommand(CLI::App& app) {
+  auto options = std::make_shared<SampleOptions>();
+  CLI::App* command =
+      app.add_subcommand("sample", "Write a synthetic field run as a ZED2i robot's bag");
+  command->add_option("scenario", options->scenario, "A built-in scenario name or a FILE.yaml");
+  command->add_option("--out", options->out, "The bag to write (replaced if it exists)");
+  command->add_option("--seconds", options->seconds, "Length of the run, s (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--seed", options->seed, "Seed of every random draw (default 1)");
+  command->add_flag("--compressed", options->compressed,
+                    "compressedDepth depth and jpeg colour instead of raw images");
+  command->add_option("--driver", options->driver, "Who drives the robot")
+      ->check(CLI::IsMember(samples::DriverNames()));
+  command->add_flag("--list", options->list, "List the built-in scenarios and exit");
+  command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
+  command->callback([options]() { Run(*options); });
+}
+
+}  // namespace pccbf::cli

@@ -1,0 +1,293 @@
+#include "samples/bag_writer.hpp"
+
+#include <rosbag/bag.h>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstring>
+#include <exception>
+
+#include "common/error.hpp"
+#include "samples/internal/detection_array_message.hpp"
+
+namespace pccbf::samples {
+namespace {
+
+constexpr char kOdomFrame[] = "odom";
+constexpr char kBaseFrame[] = "base_link";
+
+ros::Time RosTime(TimeNs time_ns) {
+  ros::Time time;
+  time.fromNSec(static_cast<std::uint64_t>(time_ns));
+  return time;
+}
+
+std_msgs::Header MakeHeader(TimeNs stamp_ns, const std::string& frame_id, std::uint32_t seq) {
+  std_msgs::Header header;
+  header.seq = seq;
+  header.stamp = RosTime(stamp_ns);
+  header.frame_id = frame_id;
+  return header;
+}
+
+geometry_msgs::Pose PoseOf(const Eigen::Isometry3d& X) {
+  geometry_msgs::Pose pose;
+  pose.position.x = X.translation().x();
+  pose.position.y = X.translation().y();
+  pose.position.z = X.translation().z();
+  const Eigen::Quaterniond q(X.linear());
+  pose.orientation.x = q.x();
+  pose.orientation.y = q.y();
+  pose.orientation.z = q.z();
+  pose.orientation.w = q.w();
+  return pose;
+}
+
+Eigen::Isometry3d PlanarPose(double x_m, double y_m, double z_m, double yaw_rad) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x_m, y_m, z_m);
+  return X;
+}
+
+// A raw image of 4 bytes per pixel (32FC1 or bgra8), its data sized but not filled.
+void SetImageLayout(const std_msgs::Header& header, int width_px, int height_px,
+                    const char* encoding, sensor_msgs::Image* msg) {
+  msg->header = header;
+  msg->height = static_cast<std::uint32_t>(height_px);
+  msg->width = static_cast<std::uint32_t>(width_px);
+  msg->encoding = encoding;
+  msg->is_bigendian = 0;
+  msg->step = msg->width * 4;
+  msg->data.resize(static_cast<std::size_t>(msg->step) * msg->height);
+}
+
+}  // namespace
+
+struct BagWriter::Impl {
+  rosbag::Bag bag;
+  BagWriterOptions options;
+  bool open = false;
+  std::int64_t num_messages = 0;
+  std::uint32_t seq = 0;
+  // Reused per frame, so that the image buffers are not reallocated.
+  sensor_msgs::Image image;
+  sensor_msgs::CompressedImage compressed;
+
+  template <typename M>
+  void Write(const char* topic, TimeNs receive_ns, const M& message) {
+    bag.write(topic, RosTime(receive_ns), message);
+    ++num_messages;
+  }
+};
+
+BagWriter::BagWriter(const std::string& path, const BagWriterOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  PCCBF_THROW_UNLESS(options.jpeg_quality >= 1 && options.jpeg_quality <= 100, kConfig,
+                     "jpeg_quality must be in 1..100, got " + std::to_string(options.jpeg_quality));
+  impl_->options = options;
+  try {
+    impl_->bag.open(path, rosbag::bagmode::Write);
+  } catch (const std::exception& e) {
+    ThrowInputError(path + ": cannot create the bag (" + e.what() + ")");
+  }
+  impl_->bag.setCompression(rosbag::compression::LZ4);
+  impl_->open = true;
+}
+
+BagWriter::~BagWriter() {
+  if (impl_ != nullptr) Close();
+}
+BagWriter::BagWriter(BagWriter&&) noexcept = default;
+BagWriter& BagWriter::operator=(BagWriter&&) noexcept = default;
+
+void BagWriter::WriteDepth(const DepthFrame& frame, TimeNs receive_ns) {
+  const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->seq++);
+  if (impl_->options.compressed) {
+    replay::CompressedDepthImage payload = EncodeCompressedDepth(frame, impl_->options.depth_codec);
+    sensor_msgs::CompressedImage& msg = impl_->compressed;
+    msg.header = header;
+    msg.format = payload.format;
+    msg.data = std::move(payload.data);
+    impl_->Write(BagTopics::kDepthCompressed, receive_ns, msg);
+    return;
+  }
+  sensor_msgs::Image& msg = impl_->image;
+  SetImageLayout(header, frame.width_px, frame.height_px, "32FC1", &msg);
+  PCCBF_DEMAND(frame.depth_m.size() * sizeof(float) == msg.data.size());
+  std::memcpy(msg.data.data(), frame.depth_m.data(), msg.data.size());
+  impl_->Write(BagTopics::kDepth, receive_ns, msg);
+}
+
+void BagWriter::WriteColor(const ColorFrame& frame, TimeNs receive_ns) {
+  const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->seq++);
+  // The frame's bytes, viewed as an OpenCV image without copying.
+  const cv::Mat bgr(frame.height_px, frame.width_px, CV_8UC3,
+                    const_cast<std::uint8_t*>(frame.bgr.data()));
+  if (impl_->options.compressed) {
+    sensor_msgs::CompressedImage& msg = impl_->compressed;
+    msg.header = header;
+    msg.format = "bgr8; jpeg compressed bgr8";
+    PCCBF_DEMAND(cv::imencode(".jpg", bgr, msg.data,
+                              {cv::IMWRITE_JPEG_QUALITY, impl_->options.jpeg_quality}));
+    impl_->Write(BagTopics::kColorCompressed, receive_ns, msg);
+    return;
+  }
+  sensor_msgs::Image& msg = impl_->image;
+  SetImageLayout(header, frame.width_px, frame.height_px, "bgra8", &msg);
+  const std::size_t num_pixels = static_cast<std::size_t>(frame.width_px) * frame.height_px;
+  PCCBF_DEMAND(frame.bgr.size() == 3 * num_pixels);
+  for (std::size_t i = 0; i < num_pixels; ++i) {
+    std::memcpy(&msg.data[4 * i], &frame.bgr[3 * i], 3);
+    msg.data[4 * i + 3] = 255;
+  }
+  impl_->Write(BagTopics::kColor, receive_ns, msg);
+}
+
+void BagWriter::WriteCameraInfo(bool depth, const CameraIntrinsics& k, const std::string& frame_id,
+                                TimeNs stamp_ns, TimeNs receive_ns) {
+  sensor_msgs::CameraInfo msg;
+  msg.header = MakeHeader(stamp_ns, frame_id, impl_->seq++);
+  msg.height = static_cast<std::uint32_t>(k.height_px);
+  msg.width = static_cast<std::uint32_t>(k.width_px);
+  msg.distortion_model = "plumb_bob";
+  msg.D.assign(5, 0.0);
+  msg.K = {k.fx_px, 0.0, k.cx_px, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 1.0};
+  msg.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  msg.P = {k.fx_px, 0.0, k.cx_px, 0.0, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 0.0, 1.0, 0.0};
+  impl_->Write(depth ? BagTopics::kDepthInfo : BagTopics::kColorInfo, receive_ns, msg);
+}
+
+void BagWriter::WriteOdometry(const OdometrySample& odometry, TimeNs receive_ns) {
+  nav_msgs::Odometry msg;
+  msg.header = MakeHeader(odometry.stamp_ns, kOdomFrame, impl_->seq++);
+  msg.child_frame_id = kBaseFrame;
+  msg.pose.pose = PoseOf(odometry.X_WB);
+  msg.twist.twist.linear.x = odometry.v_B_mps.x();
+  msg.twist.twist.linear.y = odometry.v_B_mps.y();
+  msg.twist.twist.linear.z = odometry.v_B_mps.z();
+  msg.twist.twist.angular.x = odometry.w_B_radps.x();
+  msg.twist.twist.angular.y = odometry.w_B_radps.y();
+  msg.twist.twist.angular.z = odometry.w_B_radps.z();
+  impl_->Write(BagTopics::kOdom, receive_ns, msg);
+  geometry_msgs::PoseStamped pose;
+  pose.header = msg.header;
+  pose.pose = msg.pose.pose;
+  impl_->Write(BagTopics::kPose, receive_ns, pose);
+}
+
+void BagWriter::WriteTransforms(bool is_static, const std::vector<NamedTransform>& transforms,
+                                TimeNs stamp_ns, TimeNs receive_ns) {
+  tf2_msgs::TFMessage msg;
+  for (const NamedTransform& transform : transforms) {
+    geometry_msgs::TransformStamped stamped;
+    stamped.header = MakeHeader(stamp_ns, transform.parent_frame, 0);
+    stamped.child_frame_id = transform.child_frame;
+    const geometry_msgs::Pose pose = PoseOf(transform.X_PC);
+    stamped.transform.translation.x = pose.position.x;
+    stamped.transform.translation.y = pose.position.y;
+    stamped.transform.translation.z = pose.position.z;
+    stamped.transform.rotation = pose.orientation;
+    msg.transforms.push_back(stamped);
+  }
+  impl_->Write(is_static ? BagTopics::kTfStatic : BagTopics::kTf, receive_ns, msg);
+}
+
+void BagWriter::WriteCmdVel(const VelocityCommand& command, TimeNs receive_ns) {
+  geometry_msgs::Twist msg;
+  msg.linear.x = command.linear_mps;
+  msg.angular.z = command.angular_radps;
+  impl_->Write(BagTopics::kCmdVel, receive_ns, msg);
+}
+
+void BagWriter::WritePath(const PlannedPath& path, TimeNs receive_ns) {
+  nav_msgs::Path msg;
+  msg.header = MakeHeader(path.stamp_ns, kOdomFrame, impl_->seq++);
+  for (const Pose2D& pose : path.poses) {
+    geometry_msgs::PoseStamped stamped;
+    stamped.header = msg.header;
+    stamped.pose = PoseOf(PlanarPose(pose.x_m, pose.y_m, 0.0, pose.yaw_rad));
+    msg.poses.push_back(stamped);
+  }
+  impl_->Write(BagTopics::kPath, receive_ns, msg);
+}
+
+void BagWriter::WriteDetections(const Detections2D& detections, const std::string& frame_id,
+                                TimeNs receive_ns) {
+  impl_->Write(BagTopics::kDetections, receive_ns,
+               internal::SerializeDetections(detections, frame_id, impl_->seq++));
+}
+
+void BagWriter::WritePedestrianTruth(const PedestrianTruth& truth, TimeNs receive_ns) {
+  nav_msgs::Odometry msg;
+  msg.header = MakeHeader(truth.stamp_ns, kOdomFrame, impl_->seq++);
+  msg.child_frame_id = truth.name;
+  msg.pose.pose = PoseOf(PlanarPose(truth.position_m.x(), truth.position_m.y(),
+                                    truth.position_m.z(), truth.yaw_rad));
+  msg.twist.twist.linear.x = truth.speed_mps;
+  impl_->Write(BagTopics::kSimPedestrians, receive_ns, msg);
+}
+
+void BagWriter::WriteObjects(const std::vector<GroundTruthSolid>& solids, TimeNs stamp_ns,
+                             TimeNs receive_ns) {
+  visualization_msgs::MarkerArray msg;
+  const std_msgs::Header header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
+  for (const GroundTruthSolid& solid : solids) {
+    visualization_msgs::Marker marker;
+    marker.header = header;
+    marker.ns = solid.type;
+    marker.id = solid.id;
+    marker.type = solid.is_cylinder ? visualization_msgs::Marker::CYLINDER
+                                    : visualization_msgs::Marker::CUBE;
+    marker.action = visualization_msgs::Marker::ADD;
+    marker.pose = PoseOf(solid.X_WS);
+    marker.scale.x = solid.size_m.x();
+    marker.scale.y = solid.size_m.y();
+    marker.scale.z = solid.size_m.z();
+    marker.color.r = solid.rgb[0] / 255.0f;
+    marker.color.g = solid.rgb[1] / 255.0f;
+    marker.color.b = solid.rgb[2] / 255.0f;
+    marker.color.a = 1.0f;
+    marker.text = solid.name;
+    msg.markers.push_back(marker);
+  }
+  impl_->Write(BagTopics::kSimObjects, receive_ns, msg);
+}
+
+void BagWriter::WriteCollision(const Eigen::Vector3d& position_m, const std::string& what,
+                               TimeNs stamp_ns, TimeNs receive_ns) {
+  visualization_msgs::Marker marker;
+  marker.header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
+  marker.ns = "collision";
+  marker.id = static_cast<int>(impl_->num_messages % 1000000);
+  marker.type = visualization_msgs::Marker::SPHERE;
+  marker.action = visualization_msgs::Marker::ADD;
+  marker.pose = PoseOf(PlanarPose(position_m.x(), position_m.y(), position_m.z(), 0.0));
+  marker.scale.x = marker.scale.y = marker.scale.z = 0.3;
+  marker.color.r = 1.0f;
+  marker.color.a = 1.0f;
+  marker.text = what;
+  visualization_msgs::MarkerArray msg;
+  msg.markers.push_back(marker);
+  impl_->Write(BagTopics::kSimCollisions, receive_ns, msg);
+}
+
+std::int64_t BagWriter::num_messages() const { return impl_->num_messages; }
+
+void BagWriter::Close() {
+  if (!impl_->open) return;
+  impl_->bag.close();
+  impl_->open = false;
+}
+
+}  // namespace pccbf::samples

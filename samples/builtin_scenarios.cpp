@@ -1,0 +1,125 @@
+#include "samples/builtin_scenarios.hpp"
+
+#include <utility>
+
+#include "common/error.hpp"
+
+namespace pccbf::samples {
+namespace {
+
+// upstream-algorithms.md §8.1. The table's legs sit at table-frame (+-0.68, +-0.38) under a
+// 1.5 x 0.8 top: inset (0.07, 0.02). The top's upper surface is at 1.015 m (0.03 m thick,
+// centred at 1.0 m). The pedestrian's walk starts at y = 10.8 so that, at 1.0 m/s, it crosses
+// y = 0 at t = 10.8 s, when a robot at 1.2 m/s reaches x = 13.
+constexpr const char* kComparison = R"(name: comparison
+description: "The paper's comparison world (Table I): table, cylinder, two boxes with a 3 m gap, a pedestrian at 1.0 m/s"
+duration_s: 20
+floor: {size_m: [40, 30], centre_m: [7, 0]}
+robot: {profile: jackal, start_pose: [0, 0, 0], goal_m: [15, 0]}
+obstacles:
+  - {type: table, centre_m: [2.5, 0.5], yaw_rad: -1.0177, top_size_m: [1.5, 0.8],
+     top_height_m: 1.015, top_thickness_m: 0.03, leg_radius_m: 0.02, leg_inset_m: [0.07, 0.02]}
+  - {type: cylinder, centre_m: [5, 0], radius_m: 0.5, height_m: 1.0}
+  - {type: box, centre_m: [8.15, 2.06], size_m: [1.01, 1.0, 2.0]}
+  - {type: box, centre_m: [8.15, -1.94], size_m: [1.01, 1.0, 2.0]}
+pedestrians:
+  - {name: actor2, waypoints_m: [[13, 10.8], [13, -2.5]], speed_mps: 1.0, loop: true,
+     size_m: [0.5, 0.4, 1.8]}
+)";
+
+// The hollow obstacle of the paper's Fig. 7: the board (0.6 to 1.6 m) is above the
+// TurtleBot4 (0.351 m); its legs are 1.6 m apart across the path.
+constexpr const char* kBlackboard = R"(name: blackboard
+description: "The paper's hollow obstacle: a blackboard on two legs across the path of a TurtleBot4"
+duration_s: 20
+floor: {size_m: [20, 20], centre_m: [3, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [5, 0]}
+obstacles:
+  - {type: blackboard, centre_m: [2.5, 0], yaw_rad: 1.5708, board_width_m: 1.6,
+     board_height_m: 1.0, board_thickness_m: 0.05, bottom_height_m: 0.6, leg_radius_m: 0.03}
+  - {type: wall, from_m: [-1, 2.5], to_m: [7, 2.5], height_m: 1.5, thickness_m: 0.1}
+)";
+
+// The robot reaches x = 2.5 at about 8.3 s; the pedestrian needs 2.5 s from y = 3 to y = 0.
+constexpr const char* kCrossing = R"(name: crossing
+description: "A pedestrian crossing at 1.2 m/s in front of a TurtleBot4 at 0.3 m/s, a table beside the path"
+duration_s: 20
+floor: {size_m: [20, 20], centre_m: [3, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [6, 0]}
+obstacles:
+  - {type: table, centre_m: [3.5, 1.1], yaw_rad: 0, top_size_m: [1.2, 0.7], top_height_m: 0.75,
+     leg_radius_m: 0.025, leg_inset_m: [0.06, 0.05]}
+pedestrians:
+  - {name: crosser, waypoints_m: [[2.5, 3.0], [2.5, -3.0]], speed_mps: 1.2, start_time_s: 5.8,
+     size_m: [0.5, 0.35, 1.75]}
+)";
+
+// Tables (1.2 x 0.7) and chairs (a 0.42 m seat on four legs) in a 10 x 5 m room.
+constexpr const char* kDense = R"(name: dense
+description: "A room of tables and chairs: many thin legs around a TurtleBot4's path"
+duration_s: 40
+floor: {size_m: [20, 12], centre_m: [5, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [10, 0]}
+obstacles:
+  - {type: wall, from_m: [-1, 2.6], to_m: [11, 2.6], height_m: 2.0, thickness_m: 0.1}
+  - {type: wall, from_m: [-1, -2.6], to_m: [11, -2.6], height_m: 2.0, thickness_m: 0.1}
+  - {type: table, centre_m: [2.0, 1.2], yaw_rad: 0.1, top_size_m: [1.2, 0.7], top_height_m: 0.75, leg_radius_m: 0.02}
+  - {type: table, centre_m: [3.5, -0.9], yaw_rad: -0.2, top_size_m: [1.2, 0.7], top_height_m: 0.75, leg_radius_m: 0.02}
+  - {type: table, centre_m: [5.5, 0.3], yaw_rad: 1.5708, top_size_m: [1.2, 0.7], top_height_m: 0.75, leg_radius_m: 0.02}
+  - {type: table, centre_m: [7.2, -1.3], yaw_rad: 0.0, top_size_m: [1.2, 0.7], top_height_m: 0.75, leg_radius_m: 0.02}
+  - {type: table, centre_m: [8.4, 1.5], yaw_rad: 0.4, top_size_m: [1.2, 0.7], top_height_m: 0.75, leg_radius_m: 0.02}
+  - {type: table, centre_m: [1.0, -1.6], yaw_rad: 0.0, top_size_m: [1.2, 0.7], top_height_m: 0.75, leg_radius_m: 0.02}
+  - {type: table, centre_m: [1.5, 0.0], yaw_rad: 0.3, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [2.9, 0.6], yaw_rad: -0.5, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [4.3, -0.2], yaw_rad: 0.8, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [4.6, 1.4], yaw_rad: 0.1, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [6.4, -0.4], yaw_rad: -0.9, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [6.6, 1.0], yaw_rad: 0.4, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [8.0, 0.2], yaw_rad: 1.2, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+  - {type: table, centre_m: [9.1, -0.8], yaw_rad: 0.2, top_size_m: [0.45, 0.45], top_height_m: 0.45, top_thickness_m: 0.03, leg_radius_m: 0.015, leg_inset_m: [0.03, 0.03]}
+)";
+
+const std::vector<std::pair<std::string, std::string>>& Builtins() {
+  static const std::vector<std::pair<std::string, std::string>> builtins = {
+      {"comparison", kComparison},
+      {"blackboard", kBlackboard},
+      {"crossing", kCrossing},
+      {"dense", kDense}};
+  return builtins;
+}
+
+bool IsFileSpec(const std::string& spec) {
+  const auto ends_with = [&](const std::string& suffix) {
+    return spec.size() >= suffix.size() &&
+           spec.compare(spec.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return spec.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".yml");
+}
+
+}  // namespace
+
+std::vector<std::string> BuiltinScenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : Builtins()) names.push_back(name);
+  return names;
+}
+
+const std::string& BuiltinScenarioText(const std::string& name) {
+  for (const auto& entry : Builtins()) {
+    if (entry.first == name) return entry.second;
+  }
+  std::string known;
+  for (const std::string& n : BuiltinScenarioNames()) known += (known.empty() ? "" : ", ") + n;
+  ThrowConfigError("scenario '" + name + "' is not a built-in scenario (known: " + known +
+                   ") nor a .yaml file");
+}
+
+Scenario LoadBuiltinScenario(const std::string& name) {
+  return ParseScenario(BuiltinScenarioText(name), "builtin:" + name);
+}
+
+Scenario LoadScenarioByNameOrFile(const std::string& spec) {
+  return IsFileSpec(spec) ? LoadScenarioFile(spec) : LoadBuiltinScenario(spec);
+}
+
+}  // namespace pccbf::samples
