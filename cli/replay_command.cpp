@@ -50,6 +50,10 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
     ticks += (i == 0 ? "" : ", ") + summary.timer_names[i] + " " + std::to_string(summary.schedule.timer_ticks[i]);
   }
   std::fprintf(stderr, "  timer ticks: %s\n", ticks.c_str());
+  std::fprintf(stderr, "  perception: %llu map updates, %llu detection ticks, %llu ticks skipped without a pose\n",
+               static_cast<unsigned long long>(summary.map_updates),
+               static_cast<unsigned long long>(summary.perception_ticks),
+               static_cast<unsigned long long>(summary.ticks_without_pose));
   std::fprintf(stderr, "  camera: intrinsics from %s, extrinsic from %s\n",
                summary.intrinsics_from_camera_info ? "camera_info" : "the config",
                summary.extrinsic_from_tf ? "tf" : "the config");
