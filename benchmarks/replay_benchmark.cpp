@@ -26,6 +26,7 @@
 #include <string>
 
 #include "analysis/replay_run.hpp"
+#include "common/allocation.hpp"
 #include "replay/compressed_depth.hpp"
 
 namespace {
@@ -84,9 +85,22 @@ std::string WriteBag(bool compressed_depth) {
   statics.transforms.push_back(camera);
   bag.write("/tf_static", At(start_ns), statics);
 
+  // Messages are written in receive-time order, as a recorder does: odometry at 30 Hz (two
+  // samples per frame period), then the frame's images 20 ms after their stamp.
+  const auto write_odometry = [&](TimeNs t) {
+    nav_msgs::Odometry odom;
+    odom.header.stamp = At(t);
+    odom.header.frame_id = "odom";
+    odom.child_frame_id = "base_link";
+    odom.pose.pose.position.x = 1e-9 * static_cast<double>(t - start_ns);
+    odom.pose.pose.orientation.w = 1.0;
+    bag.write(prefix + "odom", At(t + 5'000'000), odom);
+  };
   cv::Mat color(kHeight, kWidth, CV_8UC3);
   for (int frame = 0; frame < frames; ++frame) {
     const TimeNs stamp_ns = start_ns + frame * period_ns;
+    write_odometry(stamp_ns);
+    write_odometry(stamp_ns + period_ns / 2);
     const ros::Time receive = At(stamp_ns + 20'000'000);  // 20 ms transport delay.
     pccbf::DepthFrame depth = SceneDepth(frame);
     if (compressed_depth) {
@@ -131,21 +145,13 @@ std::string WriteBag(bool compressed_depth) {
     bag.write(prefix + "depth/camera_info", receive, info);
     bag.write(prefix + "rgb/camera_info", receive, info);
   }
-  for (TimeNs t = start_ns; t < start_ns + static_cast<TimeNs>(kSeconds * 1e9); t += 33'333'333) {
-    nav_msgs::Odometry odom;
-    odom.header.stamp = At(t);
-    odom.header.frame_id = "odom";
-    odom.child_frame_id = "base_link";
-    odom.pose.pose.position.x = 1e-9 * static_cast<double>(t - start_ns);
-    odom.pose.pose.orientation.w = 1.0;
-    bag.write(prefix + "odom", At(t + 5'000'000), odom);
-  }
   bag.close();
   return path.string();
 }
 
 void ReplayBag(benchmark::State& state, bool compressed_depth) {
   cv::setNumThreads(1);
+  pccbf::ReuseLargeBuffers();
   static const std::string raw_bag = WriteBag(false);
   static const std::string compressed_bag = WriteBag(true);
   pccbf::analysis::ReplayRequest request;

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#include "common/allocation.hpp"
 #include "common/error.hpp"
 
 namespace {
@@ -15,6 +16,7 @@ constexpr int kExitUsage = 2;
 }  // namespace
 
 int main(int argc, char** argv) {
+  pccbf::ReuseLargeBuffers();
   CLI::App app{"pccbf: re-runs the PCCBF-MPC pipeline offline on recorded ROS 1 bags", "pccbf"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pccbf 0.1.0");
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
   pccbf::cli::AddReplayCommand(app);
   pccbf::cli::AddConfigCommand(app);
   pccbf::cli::AddSampleCommand(app);
+  pccbf::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
