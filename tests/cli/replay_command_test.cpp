@@ -121,6 +121,22 @@ TEST(ReplayCommand, ABagWithoutOdometryIsAnErrorAndWritesNoTimeline) {
   EXPECT_FALSE(fs::exists(dir / "out" / "timeline.csv"));
 }
 
+TEST(ReplayCommand, DepthFramesThatDoNotMatchTheConfiguredIntrinsicsAreAnError) {
+  TempDir dir;
+  ZedBagOptions options;  // 64x36 depth frames and no camera_info: the 640x360 defaults apply.
+  options.camera_info = false;
+  WriteZedBag(dir / "no-info.bag", options);
+  const ProcessResult result = RunPccbf({"replay", (dir / "no-info.bag").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(result.exit_code, 1);
+  const std::vector<std::string> lines = SplitLines(result.err);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back(),
+            "pccbf: error: /zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px but the intrinsics "
+            "configured (camera.width_px, camera.height_px) are for 640x360 px; record camera_info at the depth "
+            "resolution or set camera.* to match");
+  EXPECT_FALSE(fs::exists(dir / "out" / "timeline.csv"));
+}
+
 TEST(ReplayCommand, ABadWindowIsAUsageError) {
   TempDir dir;
   const fs::path bag = WriteBagWithABadDepthFrame(dir);
