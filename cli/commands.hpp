@@ -19,5 +19,8 @@ void AddConfigCommand(CLI::App& app);
 /// `pccbf sample NAME|FILE.yaml --out FILE.bag [--seconds S] [--seed N] [--compressed]
 /// [--driver scripted] [--quiet]`, `pccbf sample --list`: a synthetic field run (cli/sample_command.cpp).
 void AddSampleCommand(CLI::App& app);
+/// `pccbf bench perception BAG [--profile P]... [--set k=v]... [--json] [--quiet]`: perception
+/// figures against a synthetic bag's /sim/ ground truth (cli/bench_command.cpp).
+void AddBenchCommand(CLI::App& app);
 
 }  // namespace pccbf::cli

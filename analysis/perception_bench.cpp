@@ -1,0 +1,423 @@
+#include "analysis/perception_bench.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <unordered_set>
+#include <utility>
+
+#include "analysis/replay_run.hpp"
+#include "common/error.hpp"
+#include "pipeline/perception/occupancy_map.hpp"
+
+namespace pccbf::analysis {
+namespace {
+
+using pipeline::OccupancyMap;
+using pipeline::VoxelState;
+using replay::GroundTruth;
+using replay::GroundTruthSolidShape;
+using replay::PedestrianTruthSample;
+using replay::SolidKind;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A voxel's flat key in the map's grid; the voxel must be inside the map.
+std::int64_t KeyOf(const OccupancyMap& map, const Eigen::Vector3i& v) {
+  const Eigen::Vector3i& n = map.num_voxels();
+  return (static_cast<std::int64_t>(v.z()) * n.y() + v.y()) * n.x() + v.x();
+}
+
+bool IsOccupied(const OccupancyMap& map, const Eigen::Vector3i& v) {
+  return map.Contains(v) && map.StateOf(v) == VoxelState::kOccupied;
+}
+
+// A point of W in the depth image: its pixel and its depth along the optical axis.
+struct Projection {
+  int u = 0;
+  int v = 0;
+  double z_m = 0.0;
+};
+
+std::optional<Projection> Project(const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k,
+                                  const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p_C = X_CW * p_W;
+  if (p_C.z() <= 1e-6) return std::nullopt;
+  const int u = static_cast<int>(std::floor(k.fx_px * p_C.x() / p_C.z() + k.cx_px));
+  const int v = static_cast<int>(std::floor(k.fy_px * p_C.y() / p_C.z() + k.cy_px));
+  if (u < 0 || v < 0 || u >= k.width_px || v >= k.height_px) return std::nullopt;
+  return Projection{u, v, p_C.z()};
+}
+
+// True when the recorded depth at the point's pixel is within `tolerance_m` of its depth.
+bool DepthAgrees(const DepthFrame& depth, const Projection& projection, double tolerance_m) {
+  if (projection.u >= depth.width_px || projection.v >= depth.height_px) return false;
+  const float recorded = depth.at(projection.u, projection.v);
+  return std::isfinite(recorded) && std::abs(recorded - projection.z_m) <= tolerance_m;
+}
+
+// A sampled point of a solid's surface with its outward normal, in W.
+struct SurfacePoint {
+  Eigen::Vector3d p_W;
+  Eigen::Vector3d n_W;
+  const GroundTruthSolidShape* solid;  // Points into the ground truth.
+};
+
+// Evenly spaced values covering [-half, half] at most `step` apart, ends included.
+std::vector<double> Grid(double half, double step) {
+  const int n = std::max(1, static_cast<int>(std::ceil(2.0 * half / step)));
+  std::vector<double> values;
+  for (int i = 0; i <= n; ++i) values.push_back(-half + 2.0 * half * i / n);
+  return values;
+}
+
+void SampleSurface(const GroundTruthSolidShape& solid, double step, std::vector<SurfacePoint>* out) {
+  const Eigen::Vector3d half = 0.5 * solid.size_m;
+  auto add = [&](const Eigen::Vector3d& p_S, const Eigen::Vector3d& n_S) {
+    out->push_back({solid.X_WS * p_S, solid.X_WS.linear() * n_S, &solid});
+  };
+  if (solid.kind == SolidKind::kBox) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a = (axis + 1) % 3;
+      const int b = (axis + 2) % 3;
+      for (double sign : {-1.0, 1.0}) {
+        for (double s : Grid(half[a], step)) {
+          for (double t : Grid(half[b], step)) {
+            Eigen::Vector3d p = Eigen::Vector3d::Zero();
+            p[axis] = sign * half[axis];
+            p[a] = s;
+            p[b] = t;
+            add(p, sign * Eigen::Vector3d::Unit(axis));
+          }
+        }
+      }
+    }
+    return;
+  }
+  const double radius = half.x();
+  const int num_around = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * radius / step)));
+  for (int i = 0; i < num_around; ++i) {
+    const double angle = 2.0 * kPi * i / num_around;
+    const Eigen::Vector3d n(std::cos(angle), std::sin(angle), 0.0);
+    for (double z : Grid(half.z(), step)) add(radius * n + Eigen::Vector3d(0, 0, z), n);
+  }
+  for (double sign : {-1.0, 1.0}) {
+    for (double x : Grid(radius, step)) {
+      for (double y : Grid(radius, step)) {
+        if (std::hypot(x, y) <= radius) add({x, y, sign * half.z()}, {0, 0, sign});
+      }
+    }
+  }
+}
+
+// The static solids' surface voxels, for recall.
+struct SurfaceVoxel {
+  Eigen::Vector3i voxel;                     // Holds the surface points (just inside the solid).
+  std::vector<Eigen::Vector3i> outside;      // Half a voxel outward along each point's normal.
+  std::vector<Eigen::Vector3d> points_W;
+  std::string type;                          // "<type> box|cylinder" of the first solid sampled into it.
+  bool seen = false;
+};
+
+std::vector<SurfaceVoxel> SurfaceVoxelsOf(const GroundTruth& truth, const OccupancyMap& map) {
+  const double resolution = map.resolution_m();
+  const double z_min = map.config().ground_height_m;
+  const double z_max = z_min + map.config().size_z_m;
+  std::vector<SurfacePoint> points;
+  for (const GroundTruthSolidShape& solid : truth.static_solids()) SampleSurface(solid, 0.5 * resolution, &points);
+  std::map<std::int64_t, SurfaceVoxel> voxels;
+  for (const SurfacePoint& point : points) {
+    if (point.p_W.z() < z_min || point.p_W.z() > z_max) continue;
+    const Eigen::Vector3i inside = map.VoxelOf(point.p_W - 1e-3 * point.n_W);
+    if (!map.Contains(inside)) continue;
+    SurfaceVoxel& voxel = voxels[KeyOf(map, inside)];
+    if (voxel.points_W.empty()) {
+      voxel.type = point.solid->type + (point.solid->kind == SolidKind::kBox ? " box" : " cylinder");
+    }
+    voxel.voxel = inside;
+    voxel.outside.push_back(map.VoxelOf(point.p_W + 0.5 * resolution * point.n_W));
+    voxel.points_W.push_back(point.p_W);
+  }
+  std::vector<SurfaceVoxel> out;
+  for (auto& entry : voxels) out.push_back(std::move(entry.second));
+  return out;
+}
+
+// The voxels of every pedestrian's swept body: `centres` holds those whose centre lies in a
+// body box; `near` those within `margin_m` of one.
+struct PedestrianSweep {
+  std::unordered_set<std::int64_t> centres;
+  std::unordered_set<std::int64_t> near;
+};
+
+PedestrianSweep SweepOf(const GroundTruth& truth, const OccupancyMap& map, double margin_m) {
+  PedestrianSweep sweep;
+  for (const std::string& name : truth.pedestrian_names()) {
+    const Eigen::Vector3d size = truth.BodySizeOf(name);
+    const double half_width = 0.5 * std::hypot(size.x(), size.y());
+    for (const PedestrianTruthSample& sample : truth.SamplesOf(name)) {
+      const Eigen::Vector3d lo(sample.position_m.x() - half_width, sample.position_m.y() - half_width, 0.0);
+      const Eigen::Vector3d hi(sample.position_m.x() + half_width, sample.position_m.y() + half_width,
+                               std::max(size.z(), 2.0 * sample.position_m.z()));
+      const pipeline::Box3 body = pipeline::BoxFromCorners(lo, hi);
+      const Eigen::Vector3d margin = Eigen::Vector3d::Constant(margin_m);
+      const Eigen::Vector3i v_lo = map.VoxelOf(lo - margin);
+      const Eigen::Vector3i v_hi = map.VoxelOf(hi + margin);
+      for (int z = v_lo.z(); z <= v_hi.z(); ++z) {
+        for (int y = v_lo.y(); y <= v_hi.y(); ++y) {
+          for (int x = v_lo.x(); x <= v_hi.x(); ++x) {
+            const Eigen::Vector3i v(x, y, z);
+            if (!map.Contains(v)) continue;
+            sweep.near.insert(KeyOf(map, v));
+            if (body.Contains(map.CentreOf(v))) sweep.centres.insert(KeyOf(map, v));
+          }
+        }
+      }
+    }
+  }
+  return sweep;
+}
+
+// Everything the hook gathers over the run.
+class BenchRecorder {
+ public:
+  BenchRecorder(const GroundTruth& truth, const PerceptionBenchOptions& options)
+      : truth_(truth), options_(options) {}
+
+  void OnTick(const PerceptionTick& tick) {
+    const OccupancyMap& map = tick.stage.map();
+    if (!surface_ready_) {
+      surface_ = SurfaceVoxelsOf(truth_, map);
+      sweep_ = SweepOf(truth_, map, options_.false_occupied_margin_m);
+      surface_ready_ = true;
+    }
+    width_px_ = tick.depth.width_px;
+    height_px_ = tick.depth.height_px;
+    map_costs_.push_back(tick.map_cost_s);
+    detect_costs_.push_back(tick.detect_cost_s);
+    total_costs_.push_back(tick.map_cost_s + tick.detect_cost_s);
+    // Visibility is judged with the bag's true camera where it has one, so that every profile
+    // is measured against the same views.
+    const CameraModel& camera = truth_.camera() ? *truth_.camera() : tick.camera;
+    const Eigen::Isometry3d X_CW = (tick.pose.X_WB * camera.X_BC).inverse();
+    const CameraIntrinsics& k = camera.intrinsics;
+    MatchPedestrians(tick, X_CW, k);
+    const Eigen::Vector3d p_WC = X_CW.inverse().translation();
+    for (SurfaceVoxel& voxel : surface_) {
+      if (voxel.seen) continue;
+      for (const Eigen::Vector3d& p_W : voxel.points_W) {
+        if ((p_W - p_WC).norm() > options_.surface_view_range_m) continue;
+        const auto projection = Project(X_CW, k, p_W);
+        if (projection && DepthAgrees(tick.depth, *projection, options_.surface_depth_tolerance_m)) {
+          voxel.seen = true;
+          break;
+        }
+      }
+    }
+    // The map lives inside the replay, so its figures are taken after every tick and the
+    // last tick's are kept.
+    map_figures_ = PerceptionBenchResult{};
+    MeasureMap(map, &map_figures_);
+  }
+
+  PerceptionBenchResult Finish(TimeNs window_begin_ns) const {
+    PerceptionBenchResult result = map_figures_;
+    result.num_pedestrians = static_cast<int>(truth_.pedestrian_names().size());
+    result.alive_pedestrian_frames = alive_frames_;
+    result.visible_pedestrian_frames = visible_frames_;
+    result.matched_pedestrian_frames = static_cast<int>(position_errors_.size());
+    result.position_error_m = Summarize(position_errors_);
+    result.velocity_error_mps = Summarize(velocity_errors_);
+    std::vector<double> delays;
+    for (const std::string& name : truth_.pedestrian_names()) {
+      PedestrianDelay delay;
+      delay.name = name;
+      const auto visible = first_visible_.find(name);
+      const auto tracked = first_tracked_.find(name);
+      auto since_begin = [window_begin_ns](TimeNs t) { return 1e-9 * static_cast<double>(t - window_begin_ns); };
+      if (visible != first_visible_.end()) {
+        delay.visible = true;
+        delay.first_visible_s = since_begin(visible->second);
+      }
+      if (tracked != first_tracked_.end()) {
+        delay.tracked = true;
+        delay.first_tracked_s = since_begin(tracked->second);
+      }
+      if (delay.visible && delay.tracked) {
+        delay.delay_s = std::max(0.0, delay.first_tracked_s - delay.first_visible_s);
+        delays.push_back(delay.delay_s);
+      }
+      result.delays.push_back(delay);
+    }
+    result.detection_delay_s = Summarize(delays);
+    result.num_dynamic_tracks = static_cast<int>(track_ids_.size());
+    for (int id : track_ids_) result.num_false_dynamic_tracks += matched_ids_.count(id) == 0 ? 1 : 0;
+    result.map_cost_s = Summarize(map_costs_);
+    result.detect_cost_s = Summarize(detect_costs_);
+    result.total_cost_s = Summarize(total_costs_);
+    result.frame_width_px = width_px_;
+    result.frame_height_px = height_px_;
+    return result;
+  }
+
+ private:
+  void MatchPedestrians(const PerceptionTick& tick, const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k) {
+    const std::vector<PedestrianTruthSample> people = truth_.PedestriansAt(tick.depth.stamp_ns);
+    const std::vector<pipeline::DynamicObstacle>& obstacles = tick.output.dynamic_obstacles;
+    for (const pipeline::DynamicObstacle& obstacle : obstacles) track_ids_.insert(obstacle.track_id);
+    struct Pair {
+      double distance_m;
+      std::size_t person;
+      std::size_t obstacle;
+    };
+    std::vector<Pair> pairs;
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      ++alive_frames_;
+      const auto projection = Project(X_CW, k, people[i].position_m);
+      if (projection && projection->z_m <= options_.visible_range_m &&
+          DepthAgrees(tick.depth, *projection, options_.visible_depth_tolerance_m)) {
+        ++visible_frames_;
+        first_visible_.emplace(people[i].name, tick.time_ns);
+      }
+      for (std::size_t j = 0; j < obstacles.size(); ++j) {
+        const double d = (obstacles[j].position_m - people[i].position_m.head<2>()).norm();
+        if (d <= options_.max_match_distance_m) pairs.push_back({d, i, j});
+      }
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+      return std::tie(a.distance_m, a.person, a.obstacle) < std::tie(b.distance_m, b.person, b.obstacle);
+    });
+    std::vector<bool> person_used(people.size(), false);
+    std::vector<bool> obstacle_used(obstacles.size(), false);
+    for (const Pair& pair : pairs) {
+      if (person_used[pair.person] || obstacle_used[pair.obstacle]) continue;
+      person_used[pair.person] = obstacle_used[pair.obstacle] = true;
+      const pipeline::DynamicObstacle& obstacle = obstacles[pair.obstacle];
+      position_errors_.push_back(pair.distance_m);
+      velocity_errors_.push_back((obstacle.velocity_mps - people[pair.person].velocity_W_mps).norm());
+      matched_ids_.insert(obstacle.track_id);
+      first_tracked_.emplace(people[pair.person].name, tick.time_ns);
+    }
+  }
+
+  void MeasureMap(const OccupancyMap& map, PerceptionBenchResult* result) const {
+    const PedestrianSweep& sweep = sweep_;
+    for (const Eigen::Vector3d& centre : map.OccupiedCentres()) {
+      const std::int64_t key = KeyOf(map, map.VoxelOf(centre));
+      ++result->occupied_voxels;
+      if (sweep.centres.count(key) > 0) ++result->footprint_voxels;
+      if (sweep.near.count(key) > 0) continue;
+      bool near_solid = false;
+      for (const GroundTruthSolidShape& solid : truth_.static_solids()) {
+        if (solid.DistanceTo(centre) <= options_.false_occupied_margin_m) {
+          near_solid = true;
+          break;
+        }
+      }
+      if (!near_solid) ++result->false_occupied_voxels;
+    }
+    result->surface_voxels = static_cast<int>(surface_.size());
+    for (const SurfaceVoxel& voxel : surface_) {
+      if (!voxel.seen) continue;
+      ++result->surface_voxels_seen;
+      bool occupied = IsOccupied(map, voxel.voxel);
+      for (const Eigen::Vector3i& outside : voxel.outside) occupied = occupied || IsOccupied(map, outside);
+      if (occupied) ++result->surface_voxels_occupied;
+      std::pair<int, int>& by_type = result->surface_seen_occupied_by_type[voxel.type];
+      ++by_type.first;
+      by_type.second += occupied ? 1 : 0;
+    }
+    auto ratio = [](int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; };
+    result->static_recall = ratio(result->surface_voxels_occupied, result->surface_voxels_seen);
+    result->false_occupied_rate = ratio(result->false_occupied_voxels, result->occupied_voxels);
+  }
+
+  const GroundTruth& truth_;
+  PerceptionBenchOptions options_;
+  bool surface_ready_ = false;
+  std::vector<SurfaceVoxel> surface_;
+  PedestrianSweep sweep_;
+  PerceptionBenchResult map_figures_;  // Map figures after the latest tick.
+  int width_px_ = 0;
+  int height_px_ = 0;
+  int alive_frames_ = 0;
+  int visible_frames_ = 0;
+  std::vector<double> position_errors_, velocity_errors_;
+  std::vector<double> map_costs_, detect_costs_, total_costs_;
+  std::map<std::string, TimeNs> first_visible_, first_tracked_;
+  std::set<int> track_ids_, matched_ids_;
+};
+
+std::string LabelOf(const ParameterRequest& request) {
+  std::string label;
+  for (const std::string& profile : request.profiles) label += (label.empty() ? "" : "+") + profile;
+  if (label.empty()) label = "paper";
+  for (const std::string& set : request.sets) label += " --set " + set;
+  return label;
+}
+
+}  // namespace
+
+Distribution Summarize(std::vector<double> values) {
+  Distribution d;
+  d.count = static_cast<int>(values.size());
+  if (values.empty()) return d;
+  std::sort(values.begin(), values.end());
+  auto quantile = [&values](double q) {
+    const double rank = q * static_cast<double>(values.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(rank));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  };
+  d.median = quantile(0.5);
+  d.p95 = quantile(0.95);
+  d.max = values.back();
+  return d;
+}
+
+std::vector<BenchGoal> EvaluateGoals(const PerceptionBenchResult& r) {
+  const bool tracked = r.position_error_m.count > 0;
+  return {
+      {"position error median", r.position_error_m.median, "m", "<= 0.15", tracked && r.position_error_m.median <= 0.15},
+      {"velocity error median", r.velocity_error_mps.median, "m/s", "<= 0.25",
+       tracked && r.velocity_error_mps.median <= 0.25},
+      {"pedestrian footprint in static map", static_cast<double>(r.footprint_voxels), "voxels", "= 0",
+       r.footprint_voxels == 0},
+      {"static recall", 100.0 * r.static_recall, "%", ">= 90", r.surface_voxels_seen > 0 && r.static_recall >= 0.9},
+      {"false occupied", 100.0 * r.false_occupied_rate, "%", "< 2", r.false_occupied_rate < 0.02},
+      {"all stages per frame, median", 1e3 * r.total_cost_s.median, "ms", "<= 10",
+       r.total_cost_s.count > 0 && r.total_cost_s.median <= 0.010},
+  };
+}
+
+PerceptionBenchResult RunPerceptionBench(const std::string& bag_path, const std::string& out_dir,
+                                         const ParameterRequest& request, const GroundTruth& truth,
+                                         const PerceptionBenchOptions& options,
+                                         const std::function<void(double, double)>& progress) {
+  PCCBF_THROW_UNLESS(options.max_match_distance_m > 0.0 && options.surface_view_range_m > 0.0 && options.visible_range_m > 0.0 &&
+                         options.visible_depth_tolerance_m > 0.0 && options.surface_depth_tolerance_m > 0.0 &&
+                         options.false_occupied_margin_m >= 0.0,
+                     kConfig, "perception bench: distances and tolerances must be positive");
+  const ResolvedParameters resolved = ResolveParameters(request);
+  const Parameters& parameters = resolved.values();
+  BenchRecorder recorder(truth, options);
+  ReplayRequest replay;
+  replay.bag_path = bag_path;
+  replay.out_dir = out_dir;
+  ReplayHooks hooks;
+  hooks.progress = progress;
+  hooks.perception = [&recorder](const PerceptionTick& tick) { recorder.OnTick(tick); };
+  const ReplaySummary summary = RunReplay(replay, parameters, hooks);
+  PerceptionBenchResult result = recorder.Finish(summary.window_begin_ns);
+  result.label = LabelOf(request);
+  result.profiles = resolved.profiles();
+  result.sets = request.sets;
+  result.perception_ticks = summary.perception_ticks;
+  result.replayed_s = 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
+  result.fastestdet = parameters.detector.person_source == pipeline::PersonSource::kFastestDet;
+  return result;
+}
+
+}  // namespace pccbf::analysis

@@ -1,0 +1,216 @@
+// `pccbf bench perception BAG [--profile P]... [--config F]... [--set k=v]... [--json] [--quiet]`:
+// replays a synthetic bag (one `pccbf sample` wrote) once per profile and compares the
+// perception stages with the bag's /sim/ ground truth (analysis/perception_bench.hpp). Each
+// --profile is a run of its own (default: paper, then upstream); --config and --set apply to
+// every run. Prints a table per profile with each figure and the goal, met or not, or
+// with --json the same as one JSON document. Costs are wall times; everything else is
+// deterministic.
+
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "analysis/perception_bench.hpp"
+#include "cli/commands.hpp"
+#include "cli/parameter_options.hpp"
+#include "cli/progress.hpp"
+#include "common/error.hpp"
+#include "replay/decode_ground_truth.hpp"
+
+namespace pccbf::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+struct BenchOptions {
+  std::string bag;
+  analysis::ParameterRequest request;
+  bool json = false;
+  bool quiet = false;
+};
+
+// A scratch folder for the replays' timeline.csv, removed on destruction.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "pccbf-bench-XXXXXX").string();
+    PCCBF_THROW_UNLESS(mkdtemp(pattern.data()) != nullptr, kInput,
+                       "bench: cannot create a temporary folder under " +
+                           std::filesystem::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+json DistributionJson(const analysis::Distribution& d, double scale) {
+  return {{"count", d.count}, {"median", scale * d.median}, {"p95", scale * d.p95}, {"max", scale * d.max}};
+}
+
+json ByTypeJson(const analysis::PerceptionBenchResult& r) {
+  json by_type = json::object();
+  for (const auto& [type, counts] : r.surface_seen_occupied_by_type) {
+    by_type[type] = {{"seen", counts.first}, {"occupied", counts.second}};
+  }
+  return by_type;
+}
+
+json ResultJson(const analysis::PerceptionBenchResult& r) {
+  json delays = json::array();
+  for (const analysis::PedestrianDelay& d : r.delays) {
+    delays.push_back({{"name", d.name},
+                      {"visible", d.visible},
+                      {"tracked", d.tracked},
+                      {"first_visible_s", d.first_visible_s},
+                      {"first_tracked_s", d.first_tracked_s},
+                      {"delay_s", d.delay_s}});
+  }
+  json goals = json::array();
+  for (const analysis::BenchGoal& g : analysis::EvaluateGoals(r)) {
+    goals.push_back({{"name", g.name}, {"value", g.value}, {"unit", g.unit}, {"goal", g.goal}, {"met", g.met}});
+  }
+  return {{"label", r.label},
+          {"profiles", r.profiles},
+          {"sets", r.sets},
+          {"replayed_s", r.replayed_s},
+          {"perception_ticks", r.perception_ticks},
+          {"frame_px", {r.frame_width_px, r.frame_height_px}},
+          {"tracking",
+           {{"pedestrians", r.num_pedestrians},
+            {"alive_frames", r.alive_pedestrian_frames},
+            {"visible_frames", r.visible_pedestrian_frames},
+            {"matched_frames", r.matched_pedestrian_frames},
+            {"position_error_m", DistributionJson(r.position_error_m, 1.0)},
+            {"velocity_error_mps", DistributionJson(r.velocity_error_mps, 1.0)},
+            {"detection_delay_s", DistributionJson(r.detection_delay_s, 1.0)},
+            {"per_pedestrian", delays},
+            {"dynamic_tracks", r.num_dynamic_tracks},
+            {"false_dynamic_tracks", r.num_false_dynamic_tracks}}},
+          {"static_map",
+           {{"footprint_voxels", r.footprint_voxels},
+            {"surface_voxels", r.surface_voxels},
+            {"surface_voxels_seen", r.surface_voxels_seen},
+            {"surface_voxels_occupied", r.surface_voxels_occupied},
+            {"recall", r.static_recall},
+            {"seen_occupied_by_type", ByTypeJson(r)},
+            {"occupied_voxels", r.occupied_voxels},
+            {"false_occupied_voxels", r.false_occupied_voxels},
+            {"false_occupied_rate", r.false_occupied_rate}}},
+          {"wall_time_ms",
+           {{"map_update", DistributionJson(r.map_cost_s, 1e3)},
+            {"detect_track", DistributionJson(r.detect_cost_s, 1e3)},
+            {"total", DistributionJson(r.total_cost_s, 1e3)},
+            {"fastestdet_included_in_detect_track", r.fastestdet}}},
+          {"goals", goals}};
+}
+
+void PrintDistribution(const char* name, const analysis::Distribution& d, double scale, const char* unit) {
+  std::printf("  %-34s median %7.3f  p95 %7.3f  max %7.3f %s  (n %d)\n", name, scale * d.median,
+              scale * d.p95, scale * d.max, unit, d.count);
+}
+
+void PrintTable(const analysis::PerceptionBenchResult& r) {
+  std::printf("profile %s: %.1f s replayed, %llu perception ticks, %dx%d frames\n", r.label.c_str(),
+              r.replayed_s, static_cast<unsigned long long>(r.perception_ticks), r.frame_width_px,
+              r.frame_height_px);
+  std::printf("  pedestrians %d: frames alive %d, visible %d, matched %d\n", r.num_pedestrians,
+              r.alive_pedestrian_frames, r.visible_pedestrian_frames, r.matched_pedestrian_frames);
+  PrintDistribution("position error", r.position_error_m, 1.0, "m");
+  PrintDistribution("velocity error", r.velocity_error_mps, 1.0, "m/s");
+  PrintDistribution("first visible -> dynamic", r.detection_delay_s, 1.0, "s");
+  for (const analysis::PedestrianDelay& d : r.delays) {
+    if (!d.visible) {
+      std::printf("    %-12s never visible\n", d.name.c_str());
+    } else if (!d.tracked) {
+      std::printf("    %-12s visible at %.2f s, never tracked\n", d.name.c_str(), d.first_visible_s);
+    } else {
+      std::printf("    %-12s visible at %.2f s, tracked at %.2f s: %.2f s\n", d.name.c_str(),
+                  d.first_visible_s, d.first_tracked_s, d.delay_s);
+    }
+  }
+  std::printf("  dynamic tracks %d, false %d\n", r.num_dynamic_tracks, r.num_false_dynamic_tracks);
+  std::printf("  static map at the last tick: %d occupied, %d false (%.2f %%), %d in pedestrian sweeps\n",
+              r.occupied_voxels, r.false_occupied_voxels, 100.0 * r.false_occupied_rate, r.footprint_voxels);
+  std::printf("  surface voxels %d, seen within range %d, occupied %d: recall %.1f %%\n", r.surface_voxels,
+              r.surface_voxels_seen, r.surface_voxels_occupied, 100.0 * r.static_recall);
+  for (const auto& [type, counts] : r.surface_seen_occupied_by_type) {
+    std::printf("    %-12s seen %d, occupied %d\n", type.c_str(), counts.first, counts.second);
+  }
+  PrintDistribution("map update (wall)", r.map_cost_s, 1e3, "ms");
+  PrintDistribution(r.fastestdet ? "detect+track incl. FastestDet (wall)" : "detect+track (wall)",
+                    r.detect_cost_s, 1e3, "ms");
+  PrintDistribution("all stages (wall)", r.total_cost_s, 1e3, "ms");
+  std::printf("  goals:\n");
+  for (const analysis::BenchGoal& g : analysis::EvaluateGoals(r)) {
+    std::printf("    %-36s %9.3f %-6s goal %-8s %s\n", g.name.c_str(), g.value, g.unit.c_str(), g.goal.c_str(),
+                g.met ? "met" : "NOT MET");
+  }
+}
+
+void Run(const BenchOptions& options) {
+  PCCBF_THROW_UNLESS(!options.bag.empty(), kConfig, "bench perception: give the BAG to replay");
+  std::vector<std::string> profiles = options.request.profiles;
+  if (profiles.empty()) profiles = {"paper", "upstream"};
+  // Resolve every run's parameters before any work, so a bad key fails at once.
+  for (const std::string& profile : profiles) {
+    analysis::ResolveParameters({{profile}, options.request.config_files, options.request.sets});
+  }
+  const replay::GroundTruth truth = replay::LoadGroundTruth(options.bag);
+  const ScratchDir scratch;
+  std::vector<analysis::PerceptionBenchResult> results;
+  for (const std::string& profile : profiles) {
+    ProgressReporter progress("bench " + profile, 0.0, "s of bag", options.quiet);
+    double done_s = 0.0;
+    results.push_back(analysis::RunPerceptionBench(
+        options.bag, (scratch.path() / profile).string(),
+        {{profile}, options.request.config_files, options.request.sets}, truth, {},
+        [&](double done, double total) {
+          progress.SetTotal(total);
+          progress.Update(done);
+          done_s = done;
+        }));
+    progress.Finish(done_s);
+  }
+  if (options.json) {
+    json runs = json::array();
+    for (const analysis::PerceptionBenchResult& r : results) runs.push_back(ResultJson(r));
+    const json document = {{"bag", options.bag}, {"runs", runs}};
+    std::printf("%s\n", document.dump(2).c_str());
+    return;
+  }
+  for (const analysis::PerceptionBenchResult& r : results) PrintTable(r);
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* bench = app.add_subcommand("bench", "Measure the pipeline against a synthetic bag's ground truth");
+  bench->require_subcommand(1);
+  CLI::App* perception = bench->add_subcommand(
+      "perception", "Replay a `pccbf sample` bag and compare the perception stages with its /sim/ ground truth");
+  perception->add_option("bag", options->bag, "The bag (written by pccbf sample)")->required();
+  AddParameterOptions(*perception, &options->request);
+  perception->add_flag("--json", options->json, "Print one JSON document instead of tables");
+  perception->add_flag("--quiet", options->quiet, "No progress on stderr");
+  perception->footer("Each --profile is a run of its own (default: paper, then upstream); --config and --set apply to every run.");
+  perception->callback([options]() { Run(*options); });
+}
+
+}  // namespace pccbf::cli

@@ -1,0 +1,136 @@
+#include "analysis/perception_bench.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "tests/support/test_support.hpp"
+
+namespace pccbf::analysis {
+namespace {
+
+using testing::RunPccbf;
+using testing::TempDir;
+
+// A 4 s run: a TurtleBot4 creeps 1 m forward while a pedestrian crosses 3 m ahead, fully in
+// view, beside a box. Short enough for a unit test, and every figure has data.
+constexpr char kWalkScenario[] = R"(name: benchwalk
+duration_s: 4
+floor: {size_m: [20, 20], centre_m: [3, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [1, 0]}
+obstacles:
+  - {type: box, centre_m: [4.0, -1.2], size_m: [0.6, 0.6, 1.0]}
+pedestrians:
+  - {name: walker, waypoints_m: [[3.0, 1.6], [3.0, -1.6]], speed_mps: 1.0, size_m: [0.5, 0.35, 1.75]}
+)";
+
+std::string WriteWalkBag(const TempDir& dir) {
+  const std::string yaml = (dir / "walk.yaml").string();
+  std::ofstream(yaml) << kWalkScenario;
+  const std::string bag = (dir / "walk.bag").string();
+  const testing::ProcessResult sample = RunPccbf({"sample", yaml, "--out", bag, "--quiet"});
+  EXPECT_EQ(sample.exit_code, 0) << sample.err;
+  return bag;
+}
+
+TEST(Summarize, MedianAndPercentileInterpolateBetweenRanks) {
+  // Sorted: 1 2 3 4 10. Median rank 2 -> 3; p95 rank 3.8 -> 4 + 0.8 * 6 = 8.8.
+  const Distribution d = Summarize({10.0, 2.0, 4.0, 1.0, 3.0});
+  EXPECT_EQ(d.count, 5);
+  EXPECT_DOUBLE_EQ(d.median, 3.0);
+  EXPECT_DOUBLE_EQ(d.p95, 8.8);
+  EXPECT_DOUBLE_EQ(d.max, 10.0);
+  EXPECT_EQ(Summarize({}).count, 0);
+}
+
+TEST(EvaluateGoals, EachGoalChecksItsFigure) {
+  PerceptionBenchResult r;
+  r.position_error_m = Summarize({0.1, 0.12});
+  r.velocity_error_mps = Summarize({0.3});
+  r.footprint_voxels = 0;
+  r.surface_voxels_seen = 10;
+  r.static_recall = 0.9;
+  r.false_occupied_rate = 0.02;
+  r.total_cost_s = Summarize({0.004});
+  const std::vector<BenchGoal> goals = EvaluateGoals(r);
+  ASSERT_EQ(goals.size(), 6u);
+  EXPECT_TRUE(goals[0].met);    // 0.11 m <= 0.15 m.
+  EXPECT_FALSE(goals[1].met);   // 0.3 m/s > 0.25 m/s.
+  EXPECT_TRUE(goals[2].met);    // No footprint.
+  EXPECT_TRUE(goals[3].met);    // 90 % >= 90 %.
+  EXPECT_DOUBLE_EQ(goals[3].value, 90.0);
+  EXPECT_FALSE(goals[4].met);   // 2 % is not < 2 %.
+  EXPECT_TRUE(goals[5].met);    // 4 ms.
+  EXPECT_DOUBLE_EQ(goals[5].value, 4.0);
+  // Nothing tracked: the tracking goals cannot be met by zeros.
+  EXPECT_FALSE(EvaluateGoals(PerceptionBenchResult{})[0].met);
+}
+
+TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
+  TempDir dir;
+  const std::string bag = WriteWalkBag(dir);
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  ASSERT_EQ(truth.pedestrian_names(), std::vector<std::string>{"walker"});
+  // The sample's camera: 640x360 intrinsics, mounted 0.30 m above the base (scenario default).
+  ASSERT_TRUE(truth.camera().has_value());
+  EXPECT_EQ(truth.camera()->intrinsics.width_px, 640);
+  EXPECT_NEAR(truth.camera()->X_BC.translation().z(), 0.30, 1e-6);
+  const PerceptionBenchResult r =
+      RunPerceptionBench(bag, (dir / "out").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  EXPECT_EQ(r.label, "paper");
+  EXPECT_GT(r.perception_ticks, 50u);   // 15 Hz for 4 s.
+  EXPECT_EQ(r.frame_width_px, 640);
+  EXPECT_EQ(r.num_pedestrians, 1);
+  EXPECT_GT(r.visible_pedestrian_frames, 0);
+  EXPECT_GT(r.matched_pedestrian_frames, 0);
+  EXPECT_EQ(r.position_error_m.count, r.matched_pedestrian_frames);
+  EXPECT_LE(r.position_error_m.max, 1.0);   // The pairing radius.
+  EXPECT_LT(r.position_error_m.median, 0.5);
+  EXPECT_GE(r.velocity_error_mps.median, 0.0);
+  ASSERT_EQ(r.delays.size(), 1u);
+  EXPECT_TRUE(r.delays[0].visible);
+  EXPECT_TRUE(r.delays[0].tracked);
+  EXPECT_LT(r.delays[0].delay_s, 4.0);
+  EXPECT_GE(r.num_dynamic_tracks, 1);
+  EXPECT_LE(r.num_false_dynamic_tracks, r.num_dynamic_tracks);
+  EXPECT_GT(r.surface_voxels, 0);
+  EXPECT_GT(r.surface_voxels_seen, 0);
+  EXPECT_LE(r.surface_voxels_seen, r.surface_voxels);
+  int seen_by_type = 0;
+  for (const auto& entry : r.surface_seen_occupied_by_type) seen_by_type += entry.second.first;
+  EXPECT_EQ(seen_by_type, r.surface_voxels_seen);
+  EXPECT_EQ(r.surface_seen_occupied_by_type.count("box box"), 1u);  // The scenario's one box.
+  EXPECT_GT(r.static_recall, 0.0);
+  EXPECT_LE(r.static_recall, 1.0);
+  EXPECT_GE(r.false_occupied_rate, 0.0);
+  EXPECT_LE(r.false_occupied_rate, 1.0);
+  EXPECT_LE(r.footprint_voxels, r.occupied_voxels);
+  EXPECT_EQ(r.total_cost_s.count, static_cast<int>(r.perception_ticks));
+  EXPECT_GT(r.total_cost_s.median, 0.0);
+  // Everything but the wall times is deterministic.
+  const PerceptionBenchResult again =
+      RunPerceptionBench(bag, (dir / "again").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  EXPECT_EQ(again.position_error_m.median, r.position_error_m.median);
+  EXPECT_EQ(again.velocity_error_mps.p95, r.velocity_error_mps.p95);
+  EXPECT_EQ(again.surface_voxels_occupied, r.surface_voxels_occupied);
+  EXPECT_EQ(again.occupied_voxels, r.occupied_voxels);
+}
+
+TEST(PerceptionBench, TurningTheMapVoxelFilterOffRaisesRecall) {
+  // The map's voxel filter only withholds hits: without it, at least as many surface voxels
+  // are occupied on this run.
+  TempDir dir;
+  const std::string bag = WriteWalkBag(dir);
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  const PerceptionBenchResult filtered =
+      RunPerceptionBench(bag, (dir / "a").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  const PerceptionBenchResult unfiltered = RunPerceptionBench(
+      bag, (dir / "b").string(), {{"paper"}, {}, {"map.use_voxel_filter=false"}}, truth, {}, {});
+  EXPECT_EQ(unfiltered.label, "paper --set map.use_voxel_filter=false");
+  EXPECT_GE(unfiltered.surface_voxels_occupied, filtered.surface_voxels_occupied);
+  EXPECT_GT(unfiltered.static_recall, filtered.static_recall);
+}
+
+}  // namespace
+}  // namespace pccbf::analysis

@@ -1,0 +1,83 @@
+// `pccbf bench perception`, run as a binary on a short bag that `pccbf sample` wrote.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "tests/support/test_support.hpp"
+
+namespace pccbf::cli {
+namespace {
+
+using nlohmann::json;
+using pccbf::testing::ProcessResult;
+using pccbf::testing::RunPccbf;
+using pccbf::testing::TempDir;
+
+std::string SampleBag(const TempDir& dir) {
+  const std::string bag = (dir / "crossing.bag").string();
+  const ProcessResult sample = RunPccbf({"sample", "crossing", "--seconds", "2", "--out", bag, "--quiet"});
+  EXPECT_EQ(sample.exit_code, 0) << sample.err;
+  return bag;
+}
+
+TEST(BenchCommand, JsonHasOneRunPerDefaultProfileWithEveryFigure) {
+  TempDir dir;
+  const std::string bag = SampleBag(dir);
+  const ProcessResult run = RunPccbf({"bench", "perception", bag, "--json", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  const json document = json::parse(run.out);
+  EXPECT_EQ(document.at("bag"), bag);
+  const json& runs = document.at("runs");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].at("label"), "paper");
+  EXPECT_EQ(runs[1].at("label"), "upstream");
+  for (const json& r : runs) {
+    EXPECT_GT(r.at("perception_ticks").get<int>(), 20);  // 15 Hz for 2 s.
+    EXPECT_EQ(r.at("frame_px"), json::array({640, 360}));
+    EXPECT_EQ(r.at("tracking").at("pedestrians"), 1);
+    EXPECT_EQ(r.at("tracking").at("per_pedestrian")[0].at("name"), "crosser");
+    // The table's surface is in view from the start.
+    EXPECT_GT(r.at("static_map").at("surface_voxels_seen").get<int>(), 0);
+    const double recall = r.at("static_map").at("recall");
+    EXPECT_GE(recall, 0.0);
+    EXPECT_LE(recall, 1.0);
+    EXPECT_GT(r.at("wall_time_ms").at("total").at("median").get<double>(), 0.0);
+    ASSERT_EQ(r.at("goals").size(), 6u);
+    EXPECT_EQ(r.at("goals")[0].at("name"), "position error median");
+    EXPECT_EQ(r.at("goals")[3].at("goal"), ">= 90");
+  }
+}
+
+TEST(BenchCommand, TableNamesEachGoalForTheChosenProfile) {
+  TempDir dir;
+  const std::string bag = SampleBag(dir);
+  const ProcessResult run =
+      RunPccbf({"bench", "perception", bag, "--profile", "paper", "--set", "map.voxel_filter_min_points=3", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::vector<std::string> lines = testing::SplitLines(run.out);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0].rfind("profile paper --set map.voxel_filter_min_points=3: 2.0 s replayed", 0), 0u) << lines[0];
+  EXPECT_NE(run.out.find("static recall"), std::string::npos);
+  EXPECT_NE(run.out.find("goal >= 90"), std::string::npos);
+  EXPECT_EQ(run.out.find("profile upstream"), std::string::npos);
+}
+
+TEST(BenchCommand, MissingBagAndBadKeysAreErrors) {
+  TempDir dir;
+  const std::string bag = SampleBag(dir);
+  ProcessResult run = RunPccbf({"bench", "perception", bag, "--set", "map.voxel_filter_min=3", "--quiet"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err.rfind("pccbf: error: --set map.voxel_filter_min=3: unknown key", 0), 0u) << run.err;
+  run = RunPccbf({"bench", "perception", (dir / "missing.bag").string(), "--quiet"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, "");
+  run = RunPccbf({"bench"});
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace pccbf::cli
