@@ -15,7 +15,9 @@ constexpr const char* kComparison = R"(name: comparison
 description: "The paper's comparison world (Table I): table, cylinder, two boxes with a 3 m gap, a pedestrian at 1.0 m/s"
 duration_s: 20
 floor: {size_m: [40, 30], centre_m: [7, 0]}
-robot: {profile: jackal, start_pose: [0, 0, 0], goal_m: [15, 0]}
+# The scripted route passes right of the table's legs and the cylinder, then through the gap.
+robot: {profile: jackal, start_pose: [0, 0, 0], goal_m: [15, 0],
+        route: [[1.5, -0.8, 1.2], [3.5, -0.9, 1.2], [6.0, -0.95, 1.2], [7.2, 0.0, 1.2]]}
 obstacles:
   - {type: table, centre_m: [2.5, 0.5], yaw_rad: -1.0177, top_size_m: [1.5, 0.8],
      top_height_m: 1.015, top_thickness_m: 0.03, leg_radius_m: 0.02, leg_inset_m: [0.07, 0.02]}
@@ -45,7 +47,8 @@ constexpr const char* kCrossing = R"(name: crossing
 description: "A pedestrian crossing at 1.2 m/s in front of a TurtleBot4 at 0.3 m/s, a table beside the path"
 duration_s: 20
 floor: {size_m: [20, 20], centre_m: [3, 0]}
-robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [6, 0]}
+# The scripted route creeps up to 2.0 m and lets the pedestrian pass 0.15 m ahead of it.
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [6, 0], route: [[1.2, 0, 0.3], [2.0, 0, 0.1]]}
 obstacles:
   - {type: table, centre_m: [3.5, 1.1], yaw_rad: 0, top_size_m: [1.2, 0.7], top_height_m: 0.75,
      leg_radius_m: 0.025, leg_inset_m: [0.06, 0.05]}

@@ -58,6 +58,9 @@ void ScriptedDriverConfig::Validate() const {
   CheckPositive(limits.max_angular_radps, "max_angular_radps");
   CheckPositive(heading_gain_per_s, "heading_gain_per_s");
   CheckPositive(arrive_tolerance_m, "arrive_tolerance_m");
+  PCCBF_THROW_UNLESS(pass_radius_m >= arrive_tolerance_m, kConfig,
+                     "scripted driver: pass_radius_m must be >= arrive_tolerance_m, got " +
+                         std::to_string(pass_radius_m));
   PCCBF_THROW_UNLESS(turn_in_place_rad > 0.0 && turn_in_place_rad <= M_PI, kConfig,
                      "scripted driver: turn_in_place_rad must be in (0, pi], got " +
                          std::to_string(turn_in_place_rad));
@@ -71,8 +74,10 @@ ScriptedDriver::ScriptedDriver(ScriptedDriverConfig config) : config_(std::move(
 
 VelocityCommand ScriptedDriver::DoCommand(double /*t_s*/, const Pose2D& pose) {
   const Eigen::Vector2d position(pose.x_m, pose.y_m);
-  while (next_ < config_.waypoints.size() &&
-         (config_.waypoints[next_].position_m - position).norm() <= config_.arrive_tolerance_m) {
+  while (next_ < config_.waypoints.size()) {
+    const bool is_last = next_ + 1 == config_.waypoints.size();
+    const double radius_m = is_last ? config_.arrive_tolerance_m : config_.pass_radius_m;
+    if ((config_.waypoints[next_].position_m - position).norm() > radius_m) break;
     ++next_;
   }
   VelocityCommand command;
@@ -97,6 +102,9 @@ VelocityCommand ScriptedDriver::DoCommand(double /*t_s*/, const Pose2D& pose) {
 ScriptedDriverConfig DefaultScript(const Scenario& scenario) {
   ScriptedDriverConfig config;
   config.limits = LimitsOf(scenario.robot.profile);
+  for (const Eigen::Vector3d& point : scenario.robot.route) {
+    config.waypoints.push_back(Waypoint{point.head<2>(), std::min(point.z(), config.limits.max_linear_mps)});
+  }
   config.waypoints.push_back(Waypoint{scenario.robot.goal_m, config.limits.max_linear_mps});
   return config;
 }

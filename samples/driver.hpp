@@ -76,7 +76,10 @@ struct ScriptedDriverConfig {
   double heading_gain_per_s = 2.0;     ///< k in w = k * heading error, 1/s, > 0.
   /// Heading error beyond which the robot turns on the spot (v = 0), rad, in (0, pi].
   double turn_in_place_rad = 0.8;
-  double arrive_tolerance_m = 0.05;    ///< A waypoint is reached within this distance, m, > 0.
+  double arrive_tolerance_m = 0.05;    ///< The last waypoint is reached within this distance, m, > 0.
+  /// Waypoints before the last are passed within this distance, m, >= arrive_tolerance_m: a
+  /// robot at speed cannot stop on a point it only drives through.
+  double pass_radius_m = 0.3;
   /// Distance before the last waypoint over which the speed ramps down linearly, m, >= 0.
   double slow_down_m = 0.3;
 
@@ -87,8 +90,8 @@ struct ScriptedDriverConfig {
 /// Drives through waypoints: turns toward the current one with a proportional heading law
 /// (w = k e, e the heading error wrapped to (-pi, pi], clamped to the angular limit); drives
 /// at the waypoint's speed scaled by cos(e) (zero when |e| > turn_in_place_rad), slowing down
-/// before the last one; moves to the next waypoint within arrive_tolerance_m; stops (zero
-/// command) once the last is reached.
+/// before the last one; moves on from a waypoint within pass_radius_m (the last one:
+/// arrive_tolerance_m); stops (zero command) once the last is reached.
 class ScriptedDriver final : public Driver {
  public:
   /// @throws pccbf::Error (kConfig) for an invalid config.
@@ -104,8 +107,8 @@ class ScriptedDriver final : public Driver {
   std::size_t next_ = 0;
 };
 
-/// The scripted driver's default script for a scenario: straight from the start to the goal
-/// at the profile's top speed, with the profile's limits.
+/// The scripted driver's script for a scenario: through the scenario's route points at their
+/// speeds, then straight to the goal at the profile's top speed, with the profile's limits.
 ScriptedDriverConfig DefaultScript(const Scenario& scenario);
 
 /// The names MakeDriver accepts ("scripted").

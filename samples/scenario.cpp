@@ -137,7 +137,7 @@ Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
 }
 
 RobotSetup ReadRobot(const YamlField& f) {
-  f.RejectUnknown({"profile", "start_pose", "goal_m"});
+  f.RejectUnknown({"profile", "start_pose", "goal_m", "route"});
   RobotSetup robot;
   const YamlField profile = f.Child("profile", "jackal or turtlebot4");
   const std::string name = profile.Text();
@@ -154,6 +154,13 @@ RobotSetup ReadRobot(const YamlField& f) {
     robot.start = Pose2D{pose[0], pose[1], pose[2]};
   }
   robot.goal_m = f.Child("goal_m", "2 numbers").Vector2(Range::kAny);
+  if (f.Has("route")) {
+    for (const YamlField& point : f.Child("route", "a list of points [x_m, y_m, speed_mps]").Elements()) {
+      const std::vector<double> values = point.Numbers(3, Range::kAny);
+      if (!(values[2] > 0.0)) point.Fail("a point [x_m, y_m, speed_mps] with speed_mps > 0");
+      robot.route.emplace_back(values[0], values[1], values[2]);
+    }
+  }
   return robot;
 }
 

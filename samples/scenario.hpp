@@ -20,6 +20,8 @@
 ///     profile: jackal                # jackal | turtlebot4 (required)
 ///     start_pose: [0, 0, 0]          # x_m, y_m, yaw_rad (default 0 0 0)
 ///     goal_m: [15, 0]                # required
+///     route: [[1.5, -0.7, 1.0]]      # default none: points [x_m, y_m, speed_mps] the
+///                                    # scripted driver passes, in order, before the goal
 ///   camera:                          # optional as a whole
 ///     preset: zed2i_640x360          # zed2i_640x360 (default) | upstream_sim_110deg
 ///     intrinsics: {width_px: 640, height_px: 360, fx_px: 264, fy_px: 264, cx_px: 320, cy_px: 180}
@@ -138,6 +140,9 @@ struct RobotSetup {
   RobotProfile profile = RobotProfile::kJackal;
   Pose2D start;                                  ///< Start pose in W.
   Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+  /// Points the scripted driver passes before the goal: x_m, y_m in W and the speed to drive
+  /// there with, m/s (> 0; clamped to the profile's limit).
+  std::vector<Eigen::Vector3d> route;
 };
 
 /// The simulated depth/colour camera: intrinsics, mount and rates.

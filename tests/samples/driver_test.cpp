@@ -97,6 +97,29 @@ TEST(ScriptedDriver, DefaultScriptGoesStraightToTheGoalAtTopSpeed) {
   EXPECT_LT(result.arrival_s, 6.0);
 }
 
+TEST(ScriptedDriver, DrivesThroughTheScenarioRouteBeforeTheGoal) {
+  Scenario scenario;
+  scenario.robot.profile = RobotProfile::kJackal;
+  scenario.robot.goal_m = Eigen::Vector2d(6.0, 0.0);
+  // The first point asks more than the Jackal's 1.2 m/s; the second is slow.
+  scenario.robot.route = {Eigen::Vector3d(2.0, -1.0, 2.0), Eigen::Vector3d(4.0, -1.0, 0.5)};
+  std::unique_ptr<Driver> driver = MakeDriver("scripted", scenario);
+  const VelocityCommand first = driver->Command(0.0, Pose2D{0.0, 0.0, std::atan2(-1.0, 2.0)});
+  EXPECT_DOUBLE_EQ(first.linear_mps, 1.2);
+  double min_y_m = 0.0;
+  Pose2D pose{0.0, 0.0, std::atan2(-1.0, 2.0)};
+  VelocityCommand command;
+  for (int ms = 0; ms < 20000; ++ms) {
+    if (ms % 100 == 0) command = driver->Command(ms / 1000.0, pose);
+    pose = IntegrateUnicycle(pose, command, 0.001);
+    min_y_m = std::min(min_y_m, pose.y_m);
+  }
+  // It went out to y = -1 (within the pass radius) and ended at the goal.
+  EXPECT_LT(min_y_m, -0.7);
+  EXPECT_NEAR(pose.x_m, 6.0, 0.05);
+  EXPECT_NEAR(pose.y_m, 0.0, 0.05);
+}
+
 TEST(ScriptedDriver, IsDeterministic) {
   ScriptedDriverConfig config;
   config.waypoints = {{Eigen::Vector2d(2.0, 1.0), 1.0}};

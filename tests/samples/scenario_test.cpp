@@ -246,3 +246,20 @@ TEST(ScenarioLoader, SyntaxErrorsAndMissingFilesNameTheFile) {
 
 }  // namespace
 }  // namespace pccbf::samples
+
+namespace pccbf::samples {
+namespace {
+
+TEST(ScenarioLoader, ReadsTheRobotsScriptedRoute) {
+  const Scenario s = ParseScenario(
+      "name: routed\nrobot: {profile: turtlebot4, goal_m: [6, 0], route: [[1.2, -0.4, 0.3], [2.0, 0.5, 0.1]]}\n",
+      "routed.yaml");
+  ASSERT_EQ(s.robot.route.size(), 2u);
+  EXPECT_EQ(s.robot.route[0], Eigen::Vector3d(1.2, -0.4, 0.3));
+  EXPECT_EQ(s.robot.route[1], Eigen::Vector3d(2.0, 0.5, 0.1));
+  EXPECT_EQ(ErrorOf("name: x\nrobot: {profile: jackal, goal_m: [1, 1], route: [[1, 1, 0]]}\n"),
+            "test.yaml:2: field 'robot.route[0]': expected a point [x_m, y_m, speed_mps] with speed_mps > 0");
+}
+
+}  // namespace
+}  // namespace pccbf::samples
