@@ -362,11 +362,8 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   const std::vector<replay::TopicRemap> remaps = replay::ParseTopicRemaps(request.topic_remaps);
 
   replay::BagReader bag(request.bag_path);
-  std::vector<replay::BagTopicType> bag_topics;
-  for (const replay::BagTopic& topic : bag.topics()) bag_topics.push_back({topic.name, topic.datatype});
-
   ReplaySummary summary;
-  summary.topics = replay::ResolveTopicProfile(bag_topics, remaps);
+  summary.topics = replay::ResolveTopicProfile(bag.topics(), remaps);
   if (!replay::CanReplay(summary.topics)) {
     std::string why;
     for (const std::string& consequence : replay::ReplayConsequences(summary.topics)) {

@@ -15,7 +15,7 @@ struct BagReader::Impl {
   rosbag::Bag bag;
   TimeNs begin_ns = 0;
   TimeNs end_ns = 0;
-  std::vector<BagTopic> topics;
+  std::vector<BagTopicType> topics;
 };
 
 namespace {
@@ -85,17 +85,11 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
       impl_->begin_ns = ToNs(all.getBeginTime());
       impl_->end_ns = ToNs(all.getEndTime());
     }
-    std::map<std::string, BagTopic> by_name;
+    std::map<std::string, std::string> type_by_topic;
     for (const rosbag::ConnectionInfo* connection : all.getConnections()) {
-      BagTopic& topic = by_name[connection->topic];
-      topic.name = connection->topic;
-      topic.datatype = connection->datatype;
-      topic.md5sum = connection->md5sum;
+      type_by_topic[connection->topic] = connection->datatype;
     }
-    for (auto& [name, topic] : by_name) {
-      topic.messages = rosbag::View(impl_->bag, rosbag::TopicQuery(name)).size();
-      impl_->topics.push_back(topic);
-    }
+    for (const auto& [name, datatype] : type_by_topic) impl_->topics.push_back({name, datatype});
   } catch (const rosbag::BagException& e) {
     ThrowInputError(path + ": cannot read the bag: " + e.what());
   }
@@ -108,7 +102,7 @@ BagReader& BagReader::operator=(BagReader&&) noexcept = default;
 const std::string& BagReader::path() const { return impl_->path; }
 TimeNs BagReader::begin_ns() const { return impl_->begin_ns; }
 TimeNs BagReader::end_ns() const { return impl_->end_ns; }
-const std::vector<BagTopic>& BagReader::topics() const { return impl_->topics; }
+const std::vector<BagTopicType>& BagReader::topics() const { return impl_->topics; }
 
 std::unique_ptr<MessageSource> BagReader::Messages(const std::vector<std::string>& topics, TimeNs begin_ns,
                                                    TimeNs end_ns) const {

@@ -13,16 +13,9 @@
 
 #include "replay/raw_message.hpp"
 #include "replay/scheduler.hpp"
+#include "replay/topic_profile.hpp"  // BagTopicType
 
 namespace pccbf::replay {
-
-/// A topic as the bag's connections declare it.
-struct BagTopic {
-  std::string name;
-  std::string datatype;
-  std::string md5sum;
-  std::uint64_t messages = 0;
-};
 
 /// An open bag. Move-only; the file stays open until destruction.
 class BagReader {
@@ -37,7 +30,7 @@ class BagReader {
   const std::string& path() const;
   TimeNs begin_ns() const;   ///< Receive time of the first message (0 for an empty bag).
   TimeNs end_ns() const;     ///< Receive time of the last message.
-  const std::vector<BagTopic>& topics() const;   ///< Sorted by name.
+  const std::vector<BagTopicType>& topics() const;   ///< The bag's topics and types, sorted by name.
 
   /// A source of the messages on `topics` (all topics if empty) with receive times in
   /// [begin_ns, end_ns] (end_ns == 0: to the end). The source borrows this reader, which must

@@ -192,7 +192,7 @@ GroundTruth LoadGroundTruth(const std::string& bag_path) {
   const BagReader reader(bag_path);
   bool has_truth = false;
   std::string depth_info_topic;
-  for (const BagTopic& topic : reader.topics()) {
+  for (const BagTopicType& topic : reader.topics()) {
     has_truth = has_truth || topic.name == kPedestriansTopic || topic.name == kObjectsTopic;
     if (depth_info_topic.empty() && EndsWith(topic.name, kDepthInfoSuffix)) depth_info_topic = topic.name;
   }
