@@ -117,8 +117,11 @@ struct SurfaceVoxel {
   Eigen::Vector3i voxel;                     // Holds the surface points (just inside the solid).
   std::vector<Eigen::Vector3i> outside;      // Half a voxel outward along each point's normal.
   std::vector<Eigen::Vector3d> points_W;
+  std::vector<Eigen::Vector3d> normals_W;    // Outward, one per point.
   std::string type;                          // "<type> box|cylinder" of the first solid sampled into it.
   bool seen = false;
+  double nearest_view_m = 0.0;               // Once seen: the nearest distance it was seen from.
+  double best_view_cos = 0.0;                // Once seen: cos of the smallest viewing angle.
 };
 
 std::vector<SurfaceVoxel> SurfaceVoxelsOf(const GroundTruth& truth, const OccupancyMap& map) {
@@ -139,6 +142,7 @@ std::vector<SurfaceVoxel> SurfaceVoxelsOf(const GroundTruth& truth, const Occupa
     voxel.voxel = inside;
     voxel.outside.push_back(map.VoxelOf(point.p_W + 0.5 * resolution * point.n_W));
     voxel.points_W.push_back(point.p_W);
+    voxel.normals_W.push_back(point.n_W);
   }
   std::vector<SurfaceVoxel> out;
   for (auto& entry : voxels) out.push_back(std::move(entry.second));
@@ -206,14 +210,16 @@ class BenchRecorder {
     MatchPedestrians(tick, X_CW, k);
     const Eigen::Vector3d p_WC = X_CW.inverse().translation();
     for (SurfaceVoxel& voxel : surface_) {
-      if (voxel.seen) continue;
-      for (const Eigen::Vector3d& p_W : voxel.points_W) {
-        if ((p_W - p_WC).norm() > options_.surface_view_range_m) continue;
-        const auto projection = Project(X_CW, k, p_W);
-        if (projection && DepthAgrees(tick.depth, *projection, options_.surface_depth_tolerance_m)) {
-          voxel.seen = true;
-          break;
-        }
+      for (std::size_t i = 0; i < voxel.points_W.size(); ++i) {
+        const Eigen::Vector3d to_camera = p_WC - voxel.points_W[i];
+        const double distance_m = to_camera.norm();
+        const double view_cos = voxel.normals_W[i].dot(to_camera) / distance_m;
+        if (distance_m > options_.surface_view_range_m || !(view_cos > 0.0)) continue;
+        const auto projection = Project(X_CW, k, voxel.points_W[i]);
+        if (!projection || !DepthAgrees(tick.depth, *projection, options_.surface_depth_tolerance_m)) continue;
+        voxel.nearest_view_m = voxel.seen ? std::min(voxel.nearest_view_m, distance_m) : distance_m;
+        voxel.best_view_cos = voxel.seen ? std::max(voxel.best_view_cos, view_cos) : view_cos;
+        voxel.seen = true;
       }
     }
     // The map lives inside the replay, so its figures are taken after every tick and the
@@ -319,16 +325,30 @@ class BenchRecorder {
       if (!near_solid) ++result->false_occupied_voxels;
     }
     result->surface_voxels = static_cast<int>(surface_.size());
+    std::map<std::string, RecallGroup> by_type;
+    const int num_distance_bands = static_cast<int>(std::ceil(options_.surface_view_range_m));
+    std::vector<RecallGroup> by_distance(num_distance_bands);
+    for (int b = 0; b < num_distance_bands; ++b) by_distance[b].label = std::to_string(b) + "-" + std::to_string(b + 1) + " m";
+    std::vector<RecallGroup> by_angle = {{"0-30 deg"}, {"30-60 deg"}, {"60-90 deg"}};
     for (const SurfaceVoxel& voxel : surface_) {
       if (!voxel.seen) continue;
       ++result->surface_voxels_seen;
       bool occupied = IsOccupied(map, voxel.voxel);
       for (const Eigen::Vector3i& outside : voxel.outside) occupied = occupied || IsOccupied(map, outside);
       if (occupied) ++result->surface_voxels_occupied;
-      std::pair<int, int>& by_type = result->surface_seen_occupied_by_type[voxel.type];
-      ++by_type.first;
-      by_type.second += occupied ? 1 : 0;
+      const double angle_deg = std::acos(std::min(1.0, voxel.best_view_cos)) * 180.0 / kPi;
+      const int distance_band = std::min(num_distance_bands - 1, static_cast<int>(voxel.nearest_view_m));
+      const int angle_band = std::min(2, static_cast<int>(angle_deg / 30.0));
+      RecallGroup& type = by_type[voxel.type];
+      type.label = voxel.type;
+      for (RecallGroup* group : {&type, &by_distance[distance_band], &by_angle[angle_band]}) {
+        ++group->seen;
+        group->occupied += occupied ? 1 : 0;
+      }
     }
+    for (auto& entry : by_type) result->recall_by_type.push_back(std::move(entry.second));
+    result->recall_by_distance = std::move(by_distance);
+    result->recall_by_view_angle = std::move(by_angle);
     auto ratio = [](int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; };
     result->static_recall = ratio(result->surface_voxels_occupied, result->surface_voxels_seen);
     result->false_occupied_rate = ratio(result->false_occupied_voxels, result->occupied_voxels);

@@ -25,11 +25,14 @@
 ///   body (the union over its samples of an upright box of half width 0.5 hypot(w, d) around
 ///   the body centre, floor to head). Goal 0.
 /// - Static recall: each static solid's surface is sampled at half the map resolution within
-///   the map's height band; a surface voxel is "seen" when at some tick one of its points is in
-///   the image, within surface_view_range_m of the camera, and the recorded depth at its pixel
-///   is within surface_depth_tolerance_m of the point's depth. Recall = seen surface voxels
-///   occupied at the end (the voxel itself or the one half a voxel outside along the surface
-///   normal) / seen surface voxels.
+///   the map's height band; a surface voxel is "seen" when at some tick one of its points faces
+///   the camera (its outward normal within 90 degrees of the line of sight), is in the image,
+///   within surface_view_range_m of the camera, and the recorded depth at its pixel is within
+///   surface_depth_tolerance_m of the point's depth. Recall = seen surface voxels occupied at
+///   the end (the voxel itself or the one half a voxel outside along the surface normal) / seen
+///   surface voxels. It is also given per solid type, per band of the nearest distance the voxel
+///   was seen from (1 m bands) and per band of the smallest angle it was seen at between the
+///   surface normal and the line of sight (30 degree bands).
 /// - False occupied: occupied static voxels at the end whose centre is farther than
 ///   false_occupied_margin_m from every static solid and every pedestrian sweep, over all
 ///   occupied static voxels at the end.
@@ -70,6 +73,13 @@ struct Distribution {
 /// The summary of values (any order). Percentiles by linear interpolation between ranks.
 Distribution Summarize(std::vector<double> values);
 
+/// Seen and occupied surface voxels of one group: a solid type, a distance or an angle band.
+struct RecallGroup {
+  std::string label;  ///< e.g. "box box", "2-3 m", "30-60 deg".
+  int seen = 0;
+  int occupied = 0;   ///< Of the seen ones, at the end.
+};
+
 /// When a pedestrian was first visible and first tracked.
 struct PedestrianDelay {
   std::string name;
@@ -102,9 +112,11 @@ struct PerceptionBenchResult {
   int surface_voxels_seen = 0;
   int surface_voxels_occupied = 0;      ///< Of the seen ones, at the end.
   double static_recall = 0.0;           ///< surface_voxels_occupied / surface_voxels_seen (0 if none seen).
-  /// Seen and occupied surface voxels by solid type and shape ("table cylinder" are a table's
-  /// legs, "table box" its top, "box box", "cylinder cylinder"), to say what is missed.
-  std::map<std::string, std::pair<int, int>> surface_seen_occupied_by_type;
+  /// By solid type and shape ("table cylinder" are a table's legs, "table box" its top, "box
+  /// box", "cylinder cylinder"), sorted by label, to say what is missed.
+  std::vector<RecallGroup> recall_by_type;
+  std::vector<RecallGroup> recall_by_distance;    ///< By nearest viewing distance, 1 m bands.
+  std::vector<RecallGroup> recall_by_view_angle;  ///< By smallest viewing angle, 30 degree bands.
   int occupied_voxels = 0;
   int false_occupied_voxels = 0;
   double false_occupied_rate = 0.0;     ///< false_occupied_voxels / occupied_voxels (0 if none).

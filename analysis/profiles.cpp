@@ -75,9 +75,11 @@ depth:
   too_near: clamp              # §2.2: d < 0.3 clamps to 0.3 m and counts a hit
 map:
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
+  clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
 detector:
   ground_height_m: 0.0         # §3 ground_height
   dbscan_metric: squared       # §3.3: epsilon compared with the squared distance
+  voxel_representative: filling_point  # §3.2: the point that reaches 15, camera-centred grid
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth

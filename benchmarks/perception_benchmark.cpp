@@ -91,22 +91,15 @@ BENCHMARK(BM_OccupiedCentres)->Unit(benchmark::kMillisecond);
 void BM_DetectorProjectionAndVoxelFilter(benchmark::State& state) {
   for (auto _ : state) {
     const DepthPoints points = DetectorPoints();
-    benchmark::DoNotOptimize(VoxelFilterIndices(points, VoxelFilterSettings{}));
+    benchmark::DoNotOptimize(FilterVoxels(points, VoxelFilterSettings{}));
   }
 }
 BENCHMARK(BM_DetectorProjectionAndVoxelFilter)->Unit(benchmark::kMillisecond);
 
-std::vector<Eigen::Vector3d> FilteredPoints(std::vector<int>* kept = nullptr) {
-  const DepthPoints points = DetectorPoints();
-  const std::vector<int> idx = VoxelFilterIndices(points, VoxelFilterSettings{});
-  std::vector<Eigen::Vector3d> out;
-  for (const int i : idx) out.push_back(points.points_W[i]);
-  if (kept != nullptr) *kept = idx;
-  return out;
-}
+FilteredPoints FilteredFramePoints() { return FilterVoxels(DetectorPoints(), VoxelFilterSettings{}); }
 
 void BM_DbscanDetector(benchmark::State& state) {
-  const auto filtered = FilteredPoints();
+  const auto filtered = FilteredFramePoints().points_W;
   const DetectorConfig config = Detector();
   for (auto _ : state) benchmark::DoNotOptimize(DetectDbscanBoxes(filtered, config));
   state.counters["points"] = static_cast<double>(filtered.size());
@@ -125,8 +118,7 @@ BENCHMARK(BM_UDepthDetector)->Unit(benchmark::kMillisecond);
 void BM_YoloFusion(benchmark::State& state) {
   const Frame& f = TheFrame();
   const DepthPoints points = DetectorPoints();
-  std::vector<int> kept;
-  FilteredPoints(&kept);
+  const FilteredPoints kept = FilteredFramePoints();
   const DetectorConfig config = Detector();
   for (auto _ : state) {
     benchmark::DoNotOptimize(

@@ -63,12 +63,10 @@ json DistributionJson(const analysis::Distribution& d, double scale) {
   return {{"count", d.count}, {"median", scale * d.median}, {"p95", scale * d.p95}, {"max", scale * d.max}};
 }
 
-json ByTypeJson(const analysis::PerceptionBenchResult& r) {
-  json by_type = json::object();
-  for (const auto& [type, counts] : r.surface_seen_occupied_by_type) {
-    by_type[type] = {{"seen", counts.first}, {"occupied", counts.second}};
-  }
-  return by_type;
+json RecallGroupsJson(const std::vector<analysis::RecallGroup>& groups) {
+  json out = json::object();
+  for (const analysis::RecallGroup& g : groups) out[g.label] = {{"seen", g.seen}, {"occupied", g.occupied}};
+  return out;
 }
 
 json ResultJson(const analysis::PerceptionBenchResult& r) {
@@ -108,7 +106,9 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
             {"surface_voxels_seen", r.surface_voxels_seen},
             {"surface_voxels_occupied", r.surface_voxels_occupied},
             {"recall", r.static_recall},
-            {"seen_occupied_by_type", ByTypeJson(r)},
+            {"recall_by_type", RecallGroupsJson(r.recall_by_type)},
+            {"recall_by_nearest_view", RecallGroupsJson(r.recall_by_distance)},
+            {"recall_by_best_view_angle", RecallGroupsJson(r.recall_by_view_angle)},
             {"occupied_voxels", r.occupied_voxels},
             {"false_occupied_voxels", r.false_occupied_voxels},
             {"false_occupied_rate", r.false_occupied_rate}}},
@@ -149,9 +149,17 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
               r.occupied_voxels, r.false_occupied_voxels, 100.0 * r.false_occupied_rate, r.footprint_voxels);
   std::printf("  surface voxels %d, seen within range %d, occupied %d: recall %.1f %%\n", r.surface_voxels,
               r.surface_voxels_seen, r.surface_voxels_occupied, 100.0 * r.static_recall);
-  for (const auto& [type, counts] : r.surface_seen_occupied_by_type) {
-    std::printf("    %-12s seen %d, occupied %d\n", type.c_str(), counts.first, counts.second);
-  }
+  auto print_groups = [](const char* title, const std::vector<analysis::RecallGroup>& groups) {
+    std::printf("    %s:", title);
+    for (const analysis::RecallGroup& g : groups) {
+      if (g.seen == 0) continue;
+      std::printf("  %s %.0f %% of %d", g.label.c_str(), 100.0 * g.occupied / g.seen, g.seen);
+    }
+    std::printf("\n");
+  };
+  print_groups("by type", r.recall_by_type);
+  print_groups("by nearest view", r.recall_by_distance);
+  print_groups("by best view angle", r.recall_by_view_angle);
   PrintDistribution("map update (wall)", r.map_cost_s, 1e3, "ms");
   PrintDistribution(r.fastestdet ? "detect+track incl. FastestDet (wall)" : "detect+track (wall)",
                     r.detect_cost_s, 1e3, "ms");

@@ -19,6 +19,17 @@ enum class DbscanMetric {
   kSquared,    ///< neighbour iff squared distance <= epsilon (epsilon in m^2; upstream quirk §7.2.11).
 };
 
+/// Which point stands for a kept voxel of the detector's voxel filter.
+enum class VoxelRepresentative {
+  /// The point that brings the count to voxel_min_points, on a grid centred on the camera
+  /// (upstream). It lies anywhere in its voxel and the grid moves with the camera, so a static
+  /// surface's points jump by up to a voxel between frames and point voting sees motion.
+  kFillingPoint,
+  /// The mean of the voxel's points, on a grid fixed in W: a static surface's points stay
+  /// within millimetres from frame to frame.
+  kCentroid,
+};
+
 /// Where the 2-D person boxes come from.
 enum class PersonSource {
   kBag,         ///< Boxes recorded in the bag (vision_msgs/Detection2DArray).
@@ -39,7 +50,13 @@ struct DetectorConfig {
   /// with the true camera height the floor needs 0.1 (upstream §7.3).
   double ground_height_m = 0.1;
   double voxel_size_m = 0.1;      ///< Voxel filter cell, m (upstream 0.1).
-  int voxel_min_points = 15;      ///< A voxel emits one point at this count (voxel_occupied_thresh 15).
+  int voxel_min_points = 15;      ///< A voxel is kept at this count (voxel_occupied_thresh 15).
+  /// The point that stands for a kept voxel: its centroid (paper profile) or the point that
+  /// filled it (upstream).
+  VoxelRepresentative voxel_representative = VoxelRepresentative::kCentroid;
+  /// Range-normalised voxel count, [0, 1]: far voxels need this fraction of what a face
+  /// squarely in view gives when that is under voxel_min_points; 0 = fixed count (upstream).
+  double voxel_range_fraction = 0.0;
   DbscanMetric dbscan_metric = DbscanMetric::kEuclidean;
   int dbscan_min_points = 10;     ///< minPts including the point itself (upstream 10).
   /// Neighbour radius, m (euclidean) or squared radius, m^2 (squared). Paper profile: the
@@ -100,7 +117,12 @@ struct DetectorConfig {
     a->Visit("range_half_m", &range_half_m, Unit::kMeters, kLength, "Half-size of the sensing cube around the camera");
     a->Visit("ground_height_m", &ground_height_m, Unit::kMeters, Range(-10, 10), "Points below this height are floor");
     a->Visit("voxel_size_m", &voxel_size_m, Unit::kMeters, Range::AboveTo(0, 2), "Voxel filter cell size");
-    a->Visit("voxel_min_points", &voxel_min_points, Unit::kCount, kPoints, "Voxel filter: points per cell to emit one");
+    a->Visit("voxel_min_points", &voxel_min_points, Unit::kCount, kPoints, "Voxel filter: points per cell to keep it");
+    a->Visit("voxel_representative", &voxel_representative,
+             {{"centroid", VoxelRepresentative::kCentroid}, {"filling_point", VoxelRepresentative::kFillingPoint}},
+             "A kept voxel's point: centroid|filling_point (upstream: the point reaching the count)");
+    a->Visit("voxel_range_fraction", &voxel_range_fraction, Unit::kRatio, Range(0, 1),
+             "Far voxels need this fraction of a square-on face's points instead; 0 = fixed count");
     a->Visit("dbscan_metric", &dbscan_metric, metrics, "DBSCAN epsilon is a distance (euclidean) or squared distance");
     a->Visit("dbscan_min_points", &dbscan_min_points, Unit::kCount, kPoints, "DBSCAN minPts, the point itself included");
     a->Visit("dbscan_epsilon", &dbscan_epsilon, Unit::kNone, Range::AboveTo(0, 10), "DBSCAN epsilon (m, or m^2 when squared)");

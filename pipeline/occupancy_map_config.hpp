@@ -38,6 +38,13 @@ struct OccupancyMapConfig {
   /// voxel_filter_min_points projected points fall in it this frame.
   bool use_voxel_filter = true;
   int voxel_filter_min_points = 15;   ///< Points per voxel per frame, [1, 10000] (upstream 15).
+  /// Beyond the range where a face squarely in view gives voxel_filter_min_points, a voxel
+  /// needs this fraction of what it gives instead, [0, 1]; 0 = the fixed count.
+  double voxel_filter_range_fraction = 0.3;
+  /// A miss clears a voxel only when its centre is in the camera's view. A voxel cut by the
+  /// edge of the view is crossed by rays beside whatever it holds out of view (a table leg the
+  /// robot drives past); upstream clears every voxel a ray crosses.
+  bool clear_only_in_view = true;
   double free_margin_x_m = 0.3;  ///< Free region around a dynamic box, x margin, m (upstream §3.11).
   double free_margin_y_m = 0.5;  ///< Free region y margin, m (upstream 0.3 + 2 resolution).
   double free_margin_z_m = 0.3;  ///< Free region margin above the box, m.
@@ -68,6 +75,9 @@ struct OccupancyMapConfig {
     a->Visit("clean_outside_local", &clean_outside_local, "Reset voxels outside the local update box");
     a->Visit("use_voxel_filter", &use_voxel_filter, "Voxel noise filter before the map (paper III-A; upstream: detector only)");
     a->Visit("voxel_filter_min_points", &voxel_filter_min_points, Unit::kCount, Range(1, 10000), "Points per voxel per frame for a hit");
+    a->Visit("voxel_filter_range_fraction", &voxel_filter_range_fraction, Unit::kRatio, Range(0, 1),
+             "Far voxels need this fraction of a square-on face's points instead; 0 = fixed count");
+    a->Visit("clear_only_in_view", &clear_only_in_view, "A miss clears only voxels whose centre is in view (upstream: any voxel crossed)");
     a->Visit("free_margin_x_m", &free_margin_x_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: x margin");
     a->Visit("free_margin_y_m", &free_margin_y_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: y margin");
     a->Visit("free_margin_z_m", &free_margin_z_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: margin above");

@@ -58,6 +58,14 @@ bool ApplyRule(DepthPixelRule rule, double clamp_to_m, const DepthSampling& s, d
 
 }  // namespace
 
+bool ImageView::Contains(const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector3d p_C = X_CW * p_W;
+  if (!(p_C.z() > 0.0)) return false;
+  const double u = fx_px * p_C.x() / p_C.z() + cx_px;
+  const double v = fy_px * p_C.y() / p_C.z() + cy_px;
+  return u >= u_min_px && u <= u_max_px && v >= v_min_px && v <= v_max_px;
+}
+
 DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrinsics,
                          const Eigen::Isometry3d& X_WC, const DepthSampling& s) {
   PCCBF_THROW_UNLESS(frame.width_px == intrinsics.width_px &&
@@ -76,6 +84,16 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   PCCBF_DEMAND(s.skip_px >= 1 && s.margin_px >= 0 && intrinsics.fx_px > 0 && intrinsics.fy_px > 0);
   DepthPoints out;
   out.camera_W = X_WC.translation();
+  out.samples_per_radian = std::sqrt(intrinsics.fx_px * intrinsics.fy_px) / s.skip_px;
+  out.view.X_CW = X_WC.inverse();
+  out.view.fx_px = intrinsics.fx_px;
+  out.view.fy_px = intrinsics.fy_px;
+  out.view.cx_px = intrinsics.cx_px;
+  out.view.cy_px = intrinsics.cy_px;
+  out.view.u_min_px = s.margin_px - 0.5;
+  out.view.u_max_px = frame.width_px - s.margin_px - 0.5;
+  out.view.v_min_px = s.margin_px - 0.5;
+  out.view.v_max_px = frame.height_px - s.margin_px - 0.5;
   const int cols = (frame.width_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
   const int rows = (frame.height_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
   if (cols > 0 && rows > 0) {

@@ -50,9 +50,24 @@ DepthSampling MapDepthSampling(const DepthProjectionConfig& depth, const CameraC
 /// quantisation; pixels without a return and too-near pixels are skipped (upstream §3.1).
 DepthSampling DetectorDepthSampling(const DetectorConfig& detector, const CameraConfig& camera);
 
+/// What a projection looked at: the pyramid from the camera through its sampled pixel area.
+struct ImageView {
+  Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();  ///< World to optical frame.
+  double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
+  double u_min_px = 0.0, u_max_px = -1.0;  ///< Sampled columns, pixel centres at integers.
+  double v_min_px = 0.0, v_max_px = -1.0;  ///< Sampled rows.
+
+  /// True when p_W is in front of the camera and projects inside the sampled pixel area.
+  bool Contains(const Eigen::Vector3d& p_W) const;
+};
+
 /// The projected points of one depth frame, in sampling order (row by row).
 struct DepthPoints {
   Eigen::Vector3d camera_W = Eigen::Vector3d::Zero();  ///< Camera centre in W (every ray's start).
+  /// Sampled pixels per radian of view, sqrt(fx fy) / skip: a surface squarely in view at
+  /// distance d gives (this * edge / d)^2 points per square of that edge.
+  double samples_per_radian = 0.0;
+  ImageView view;                          ///< Where the rays can go.
   std::vector<Eigen::Vector3d> points_W;   ///< Ray ends in W.
   std::vector<std::uint8_t> is_hit;        ///< 1 for a surface return, 0 for a free ray end.
   std::vector<float> depth_m;              ///< Depth used for the point, m.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "pipeline/perception/voxel_filter.hpp"
 #include "pipeline/perception/voxel_raycast.hpp"
 
 namespace pccbf::pipeline {
@@ -174,10 +175,14 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d half(config_.local_update_x_m, config_.local_update_y_m,
                              config_.local_update_z_m);
   const Eigen::Vector3d box_lo = cam - half, box_hi = cam + half;
-  const int min_hits = config_.use_voxel_filter ? std::max(1, config_.voxel_filter_min_points) : 1;
   for (const Touched& t : touched_) {
     const Eigen::Vector3d c = CentreOf(t.voxel);
     if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
+    const int min_hits = config_.use_voxel_filter
+                             ? VoxelCountThreshold(config_.voxel_filter_min_points,
+                                                   config_.voxel_filter_range_fraction, res,
+                                                   (c - cam).norm(), scan.samples_per_radian)
+                             : 1;
     float& l = log_odds_[t.index];
     const bool has_hits = t.hits > 0;
     if (!free_history_.empty() && InFreeRegion(c)) {
@@ -186,6 +191,8 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
       continue;  // Too few returns to trust either way (the voxel filter).
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
+    } else if (config_.clear_only_in_view && !scan.view.Contains(c)) {
+      continue;  // Cut by the edge of the view: the ray may have passed beside what it holds.
     } else if (l < l_min_) {
       l = l_min_;  // A miss on an unknown voxel makes it free.
     } else {

@@ -114,10 +114,10 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   filter.voxel_size_m = c.detector.voxel_size_m;
   filter.min_points = c.detector.voxel_min_points;
   filter.max_depth_m = c.camera.max_depth_m;
-  const std::vector<int> kept = VoxelFilterIndices(points, filter);
-  std::vector<Eigen::Vector3d> filtered_W;
-  filtered_W.reserve(kept.size());
-  for (const int i : kept) filtered_W.push_back(points.points_W[i]);
+  filter.representative = c.detector.voxel_representative;
+  filter.range_fraction = c.detector.voxel_range_fraction;
+  const FilteredPoints kept = FilterVoxels(points, filter);
+  const std::vector<Eigen::Vector3d>& filtered_W = kept.points_W;
 
   const std::vector<DetectedBox> dbscan = DetectDbscanBoxes(filtered_W, c.detector);
   const std::vector<DetectedBox> u_depth =

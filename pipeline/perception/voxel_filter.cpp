@@ -1,5 +1,6 @@
 #include "pipeline/perception/voxel_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -7,13 +8,26 @@
 
 namespace pccbf::pipeline {
 
-std::vector<int> VoxelFilterIndices(const DepthPoints& points, const VoxelFilterSettings& s) {
+int VoxelCountThreshold(int min_points, double range_fraction, double voxel_m, double distance_m,
+                        double samples_per_radian) {
+  if (range_fraction <= 0.0 || distance_m <= 0.0) return min_points;
+  const double face = voxel_m * samples_per_radian / distance_m;
+  const int scaled = static_cast<int>(std::ceil(range_fraction * face * face));
+  return std::max(1, std::min(min_points, scaled));
+}
+
+FilteredPoints FilterVoxels(const DepthPoints& points, const VoxelFilterSettings& s) {
   PCCBF_DEMAND(s.range_half_m > 0 && s.voxel_size_m > 0 && s.min_points >= 1);
   const int n = static_cast<int>(std::ceil(2.0 * s.range_half_m / s.voxel_size_m - 1e-9));
-  std::vector<std::uint16_t> counts(static_cast<std::size_t>(n) * n * n, 0);
-  const Eigen::Vector3d lo = points.camera_W - Eigen::Vector3d::Constant(s.range_half_m);
+  // Per voxel: its count while >= 0; once kept, -(slot + 1) into the output.
+  std::vector<std::int32_t> state(static_cast<std::size_t>(n) * n * n, 0);
+  std::vector<std::int32_t> voxel_of(points.size(), -1);
+  Eigen::Vector3d lo = points.camera_W - Eigen::Vector3d::Constant(s.range_half_m);
+  if (s.representative == VoxelRepresentative::kCentroid) {
+    lo = (lo / s.voxel_size_m).array().floor().matrix() * s.voxel_size_m;  // Fixed in W.
+  }
   const double inv = 1.0 / s.voxel_size_m;
-  std::vector<int> emitted;
+  FilteredPoints out;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points.is_hit[i] || points.depth_m[i] > s.max_depth_m) continue;
     const Eigen::Vector3d& p = points.points_W[i];
@@ -23,11 +37,30 @@ std::vector<int> VoxelFilterIndices(const DepthPoints& points, const VoxelFilter
     const int y = static_cast<int>(std::floor(q.y()));
     const int z = static_cast<int>(std::floor(q.z()));
     if (x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n) continue;
-    std::uint16_t& c = counts[(static_cast<std::size_t>(z) * n + y) * n + x];
-    if (c < 65535) ++c;
-    if (c == s.min_points) emitted.push_back(static_cast<int>(i));
+    const std::int32_t key = (z * n + y) * n + x;
+    voxel_of[i] = key;
+    std::int32_t& c = state[key];
+    if (c < 0) continue;
+    const int needed = VoxelCountThreshold(s.min_points, s.range_fraction, s.voxel_size_m,
+                                           (p - points.camera_W).norm(), points.samples_per_radian);
+    if (++c >= needed) {
+      c = -static_cast<std::int32_t>(out.indices.size()) - 1;
+      out.indices.push_back(static_cast<int>(i));
+      out.points_W.push_back(p);
+    }
   }
-  return emitted;
+  if (s.representative == VoxelRepresentative::kCentroid) {
+    std::vector<Eigen::Vector3d> sums(out.size(), Eigen::Vector3d::Zero());
+    std::vector<int> counts(out.size(), 0);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (voxel_of[i] < 0 || state[voxel_of[i]] >= 0) continue;
+      const std::size_t slot = static_cast<std::size_t>(-state[voxel_of[i]] - 1);
+      sums[slot] += points.points_W[i];
+      ++counts[slot];
+    }
+    for (std::size_t k = 0; k < out.size(); ++k) out.points_W[k] = sums[k] / counts[k];
+  }
+  return out;
 }
 
 }  // namespace pccbf::pipeline

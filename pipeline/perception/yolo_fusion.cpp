@@ -21,7 +21,7 @@ int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px
 
 std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
                                                const DepthPoints& points,
-                                               const std::vector<int>& filtered,
+                                               const FilteredPoints& filtered,
                                                int depth_width_px, int depth_height_px,
                                                int color_width_px, int color_height_px,
                                                const DetectorConfig& config) {
@@ -35,10 +35,11 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
   }
   std::vector<std::vector<Eigen::Vector3d>> tagged(boxes.size());
   if (boxes.empty()) return {};
-  for (const int i : filtered) {
+  for (std::size_t k = 0; k < filtered.size(); ++k) {
+    const int i = filtered.indices[k];
     const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i],
                               config.yolo_box_shrink_px);
-    if (j >= 0) tagged[j].push_back(points.points_W[i]);
+    if (j >= 0) tagged[j].push_back(filtered.points_W[k]);
   }
   const double radius = DbscanRadius(config.dbscan_metric, config.yolo_dbscan_epsilon);
   std::vector<DetectedBox> result;

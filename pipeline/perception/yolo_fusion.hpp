@@ -14,6 +14,7 @@
 #include "pipeline/inputs.hpp"
 #include "pipeline/perception/depth_projection.hpp"
 #include "pipeline/perception/perception_types.hpp"
+#include "pipeline/perception/voxel_filter.hpp"
 
 namespace pccbf::pipeline {
 
@@ -23,13 +24,14 @@ int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px
                 double shrink_px);
 
 /// The 3-D person boxes. `points` is the detector's projection of the depth frame and
-/// `filtered` the voxel filter's indices into it. Person boxes are given in colour-image pixels
+/// `filtered` the voxel filter's output for it: a kept voxel belongs to a box by its filling
+/// point's pixel and contributes its representative. Person boxes are given in colour-image pixels
 /// of a color_width_px x color_height_px image and scaled to the depth image (same optical
 /// frame, K = C); pass 0 for both when the two images have the same size. Only boxes of
 /// detector.person_class_id are used.
 std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
                                                const DepthPoints& points,
-                                               const std::vector<int>& filtered,
+                                               const FilteredPoints& filtered,
                                                int depth_width_px, int depth_height_px,
                                                int color_width_px, int color_height_px,
                                                const DetectorConfig& config);

@@ -97,10 +97,20 @@ TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   EXPECT_GT(r.surface_voxels, 0);
   EXPECT_GT(r.surface_voxels_seen, 0);
   EXPECT_LE(r.surface_voxels_seen, r.surface_voxels);
-  int seen_by_type = 0;
-  for (const auto& entry : r.surface_seen_occupied_by_type) seen_by_type += entry.second.first;
-  EXPECT_EQ(seen_by_type, r.surface_voxels_seen);
-  EXPECT_EQ(r.surface_seen_occupied_by_type.count("box box"), 1u);  // The scenario's one box.
+  // Each grouping splits the same seen voxels.
+  for (const auto* groups : {&r.recall_by_type, &r.recall_by_distance, &r.recall_by_view_angle}) {
+    int seen = 0, occupied = 0;
+    for (const RecallGroup& g : *groups) {
+      EXPECT_LE(g.occupied, g.seen) << g.label;
+      seen += g.seen;
+      occupied += g.occupied;
+    }
+    EXPECT_EQ(seen, r.surface_voxels_seen);
+    EXPECT_EQ(occupied, r.surface_voxels_occupied);
+  }
+  ASSERT_EQ(r.recall_by_type.size(), 1u);  // The scenario's one box.
+  EXPECT_EQ(r.recall_by_type[0].label, "box box");
+  EXPECT_EQ(r.recall_by_distance.size(), 4u);  // 0-1 m to 3-4 m.
   EXPECT_GT(r.static_recall, 0.0);
   EXPECT_LE(r.static_recall, 1.0);
   EXPECT_GE(r.false_occupied_rate, 0.0);

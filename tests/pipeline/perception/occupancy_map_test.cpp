@@ -150,16 +150,50 @@ TEST(OccupancyMap, OnlyLocalBoxIsUpdated) {
   EXPECT_EQ(map.StateAt({1.05, 0.05, 0.55}), VoxelState::kFree);
 }
 
-TEST(OccupancyMap, VoxelFilterNeedsEnoughReturnsPerVoxel) {
+TEST(OccupancyMap, AFixedVoxelCountIsARangeCutTheRangeFractionLifts) {
   // A wall 4.0 m ahead: with f = 200 px and skip 2, a 0.1 m voxel holds about
-  // (0.1 x 200 / (2 x 4.0))^2 = 6 returns, fewer than the filter's 15, so the wall stays
-  // unknown with the filter (paper profile) and becomes occupied without it (upstream).
+  // (0.1 x 200 / (2 x 4.0))^2 = 6 returns, fewer than a fixed 15, so the wall stays unknown
+  // with the fixed count. The range fraction 0.3 asks for ceil(0.3 x 6.25) = 2 there.
   const Box3 wall = BoxFromCorners({4.03, -1.0, 0.0}, {4.13, 1.0, 1.5});
   OccupancyMapConfig config = SmallMap();
+  config.voxel_filter_range_fraction = 0.0;
   EXPECT_TRUE(MapOf({wall}, 4, config).OccupiedCentres().empty());
   EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kUnknown);
+  config.voxel_filter_range_fraction = 0.3;
+  EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kOccupied);
   config.use_voxel_filter = false;
   EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kOccupied);
+}
+
+TEST(OccupancyMap, AMissClearsOnlyVoxelsWhoseCentreIsInView) {
+  // Four frames of returns make a voxel occupied; then rays cross it while its centre is out
+  // of view (as when the edge of the view cuts a voxel whose leg has left it).
+  const Eigen::Vector3d centre(2.05, 0.05, 0.55);
+  DepthPoints hits;
+  hits.camera_W = {0.0, 0.05, 0.55};
+  hits.view.X_CW = TestCamera().X_BC.inverse();
+  hits.view.fx_px = hits.view.fy_px = 200.0;
+  hits.view.u_max_px = hits.view.v_max_px = 1e9;
+  hits.view.u_min_px = hits.view.v_min_px = -1e9;
+  for (int k = 0; k < 20; ++k) {
+    hits.points_W.push_back(centre + Eigen::Vector3d(0.0, 0.002 * k, 0.0));
+    hits.is_hit.push_back(1);
+  }
+  DepthPoints passing = hits;
+  passing.points_W = {{4.0, 0.05, 0.55}};  // A free ray end behind the voxel.
+  passing.is_hit = {0};
+  passing.view.u_min_px = 1e8;  // Nothing is in this view.
+  for (const bool clear_only_in_view : {true, false}) {
+    OccupancyMapConfig config = SmallMap();
+    config.clear_only_in_view = clear_only_in_view;
+    OccupancyMap map(config);
+    for (int f = 0; f < 4; ++f) map.Integrate(hits);
+    ASSERT_EQ(map.StateAt(centre), VoxelState::kOccupied);
+    for (int f = 0; f < 4; ++f) map.Integrate(passing);
+    EXPECT_EQ(map.StateAt(centre), clear_only_in_view ? VoxelState::kOccupied : VoxelState::kFree);
+    // Beyond the voxel only the passing ray went.
+    EXPECT_EQ(map.StateAt({3.05, 0.05, 0.55}), clear_only_in_view ? VoxelState::kUnknown : VoxelState::kFree);
+  }
 }
 
 TEST(DepthProjection, BackProjectsWithMarginAndSkip) {
@@ -181,6 +215,23 @@ TEST(DepthProjection, BackProjectsWithMarginAndSkip) {
   EXPECT_EQ(pts.is_hit[1], 0);
   EXPECT_FLOAT_EQ(pts.depth_m[1], 5.0f);  // A free ray of the raycast length.
   EXPECT_EQ(pts.is_hit[0], 1);
+}
+
+TEST(DepthProjection, ItsViewHoldsWhatTheSampledPixelsSee) {
+  const CameraModel camera = TestCamera(20, 12, 10.0);
+  DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, {});
+  DepthSampling s;
+  s.margin_px = 3;
+  const DepthPoints pts = ProjectDepth(frame, camera.intrinsics, camera.X_BC, s);
+  // 2 m ahead, one pixel is 0.2 m: the image spans y in [-2, 2]; the margin leaves
+  // columns 3..16, that is y in (-(16.5 - 10), 10 - 2.5] x 0.2.
+  EXPECT_TRUE(pts.view.Contains({2.0, 0.0, 0.5}));
+  EXPECT_TRUE(pts.view.Contains({2.0, 1.4, 0.5}));
+  EXPECT_FALSE(pts.view.Contains({2.0, 1.6, 0.5}));
+  EXPECT_TRUE(pts.view.Contains({2.0, -1.2, 0.5}));
+  EXPECT_FALSE(pts.view.Contains({2.0, -1.4, 0.5}));
+  EXPECT_FALSE(pts.view.Contains({-2.0, 0.0, 0.5}));  // Behind the camera.
+  EXPECT_DOUBLE_EQ(pts.samples_per_radian, 10.0 / s.skip_px);
 }
 
 TEST(DepthProjection, QuantisesLikeUpstream) {

@@ -20,8 +20,8 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
   const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
                                           DetectorDepthSampling(config, CameraConfig{}));
   VoxelFilterSettings filter;
-  const std::vector<int> kept = VoxelFilterIndices(points, filter);
-  ASSERT_FALSE(kept.empty());
+  const FilteredPoints kept = FilterVoxels(points, filter);
+  ASSERT_GT(kept.size(), 0u);
   // The person spans u = 320 +- 264 * 0.2 / 2.0 = 293.6..346.4 and the whole image height.
   Detections2D people;
   people.boxes.push_back({268.6, 0.0, 102.8, 360.0, 0.9, 0});
@@ -29,7 +29,7 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
   const auto boxes = DetectYoloFusionBoxes(people, points, kept, 640, 360, 0, 0, config);
   ASSERT_EQ(boxes.size(), 1u);
   int wall_points_in_box = 0;
-  for (const int i : kept) {
+  for (const int i : kept.indices) {
     wall_points_in_box += points.points_W[i].x() > 2.8 &&
                           PersonBoxAt(people.boxes, points.pixel_u[i], points.pixel_v[i], 10) == 0;
   }
@@ -62,7 +62,7 @@ TEST(YoloFusion, ColourBoxesAreScaledToTheDepthImage) {
   const DetectorConfig config;
   const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
                                           DetectorDepthSampling(config, CameraConfig{}));
-  const std::vector<int> kept = VoxelFilterIndices(points, VoxelFilterSettings{});
+  const FilteredPoints kept = FilterVoxels(points, VoxelFilterSettings{});
   Detections2D people;
   people.boxes.push_back({2 * 253.6, 2 * 40.0, 2 * 132.8, 2 * 320.0, 0.9, 0});
   const auto same = DetectYoloFusionBoxes(people, points, kept, 640, 360, 1280, 720, config);
