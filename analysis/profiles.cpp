@@ -76,10 +76,12 @@ depth:
 map:
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
+  people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
 detector:
   ground_height_m: 0.0         # §3 ground_height
   dbscan_metric: squared       # §3.3: epsilon compared with the squared distance
   voxel_representative: filling_point  # §3.2: the point that reaches 15, camera-centred grid
+  voxel_range_fraction: 0.0    # §3.2: a fixed 15 points per voxel
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth

@@ -56,7 +56,7 @@ struct DetectorConfig {
   VoxelRepresentative voxel_representative = VoxelRepresentative::kCentroid;
   /// Range-normalised voxel count, [0, 1]: far voxels need this fraction of what a face
   /// squarely in view gives when that is under voxel_min_points; 0 = fixed count (upstream).
-  double voxel_range_fraction = 0.0;
+  double voxel_range_fraction = 0.3;
   DbscanMetric dbscan_metric = DbscanMetric::kEuclidean;
   int dbscan_min_points = 10;     ///< minPts including the point itself (upstream 10).
   /// Neighbour radius, m (euclidean) or squared radius, m^2 (squared). Paper profile: the

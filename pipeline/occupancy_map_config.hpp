@@ -45,6 +45,10 @@ struct OccupancyMapConfig {
   /// edge of the view is crossed by rays beside whatever it holds out of view (a table leg the
   /// robot drives past); upstream clears every voxel a ray crosses.
   bool clear_only_in_view = true;
+  /// Pixels inside the latest person boxes, when those are at most this old at the depth
+  /// frame's stamp, are left out of the map: people are dynamic (paper §III-A), even where
+  /// YOLO-Fusion cannot place them (too few points at the edge of the view), s. 0 = off (upstream).
+  double people_mask_max_age_s = 0.2;
   double free_margin_x_m = 0.3;  ///< Free region around a dynamic box, x margin, m (upstream §3.11).
   double free_margin_y_m = 0.5;  ///< Free region y margin, m (upstream 0.3 + 2 resolution).
   double free_margin_z_m = 0.3;  ///< Free region margin above the box, m.
@@ -78,6 +82,8 @@ struct OccupancyMapConfig {
     a->Visit("voxel_filter_range_fraction", &voxel_filter_range_fraction, Unit::kRatio, Range(0, 1),
              "Far voxels need this fraction of a square-on face's points instead; 0 = fixed count");
     a->Visit("clear_only_in_view", &clear_only_in_view, "A miss clears only voxels whose centre is in view (upstream: any voxel crossed)");
+    a->Visit("people_mask_max_age_s", &people_mask_max_age_s, Unit::kSeconds, Range(0, 10),
+             "Leave pixels in person boxes this recent out of the map; 0 = off (upstream)");
     a->Visit("free_margin_x_m", &free_margin_x_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: x margin");
     a->Visit("free_margin_y_m", &free_margin_y_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: y margin");
     a->Visit("free_margin_z_m", &free_margin_z_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: margin above");

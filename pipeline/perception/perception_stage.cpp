@@ -33,6 +33,7 @@ struct PerceptionStage::Impl {
   ObstacleTracker tracker;
   std::optional<FastestDet> fastestdet;
   Detections2D last_people;
+  Detections2D mask_people;  // The latest person boxes received, in depth pixels.
   DetectionSummary summary;
   std::vector<DetectedBox> fused;
 };
@@ -67,13 +68,50 @@ DepthFrame EraseBoxBorders(const DepthFrame& depth, const Detections2D& people, 
   return copy;
 }
 
+// Person boxes of a width x height colour image in the pixels of the depth image (same optical
+// frame); 0 x 0 means the boxes are already in depth pixels.
+std::vector<Detection2D> InDepthPixels(const std::vector<Detection2D>& boxes, int color_w, int color_h,
+                                       const DepthFrame& depth) {
+  const double sx = color_w > 0 ? double(depth.width_px) / color_w : 1.0;
+  const double sy = color_h > 0 ? double(depth.height_px) / color_h : 1.0;
+  std::vector<Detection2D> scaled;
+  for (const Detection2D& d : boxes) {
+    scaled.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy, d.score, d.class_id});
+  }
+  return scaled;
+}
+
+// Removes the points whose pixel lies in one of the boxes.
+void DropPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* points) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    if (PersonBoxAt(boxes, points->pixel_u[i], points->pixel_v[i], 0.0) >= 0) continue;
+    points->points_W[kept] = points->points_W[i];
+    points->is_hit[kept] = points->is_hit[i];
+    points->depth_m[kept] = points->depth_m[i];
+    points->pixel_u[kept] = points->pixel_u[i];
+    points->pixel_v[kept] = points->pixel_v[i];
+    ++kept;
+  }
+  points->points_W.resize(kept);
+  points->is_hit.resize(kept);
+  points->depth_m.resize(kept);
+  points->pixel_u.resize(kept);
+  points->pixel_v.resize(kept);
+}
+
 }  // namespace
 
 IntegrateSummary PerceptionStage::UpdateMap(const PerceptionInputs& in) {
   const PerceptionConfigs& c = impl_->configs;
   const Eigen::Isometry3d X_WC = in.odometry.X_WB * in.camera.X_BC;
-  const DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC,
-                                          MapDepthSampling(c.depth, c.camera, c.map));
+  DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC,
+                                    MapDepthSampling(c.depth, c.camera, c.map));
+  const Detections2D& people = impl_->mask_people;
+  const double age_s = 1e-9 * static_cast<double>(in.depth.stamp_ns - people.stamp_ns);
+  if (c.map.people_mask_max_age_s > 0.0 && !people.boxes.empty() && std::abs(age_s) <= c.map.people_mask_max_age_s) {
+    DropPointsInBoxes(people.boxes, &points);
+  }
   return impl_->map.Integrate(points);
 }
 
@@ -98,6 +136,15 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   }
   if (c.detector.keep_stale_yolo_boxes && people.boxes.empty()) people = impl_->last_people;
   impl_->last_people = people;
+  const bool fresh = (c.detector.person_source == PersonSource::kBag && in.people != nullptr) ||
+                     (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr);
+  if (fresh) {
+    impl_->mask_people.stamp_ns = people.stamp_ns;
+    impl_->mask_people.boxes.clear();
+    for (const Detection2D& d : InDepthPixels(people.boxes, color_w, color_h, in.depth)) {
+      if (d.class_id == c.detector.person_class_id) impl_->mask_people.boxes.push_back(d);
+    }
+  }
   summary.num_people_2d = static_cast<int>(people.boxes.size());
 
   const DepthFrame* depth = &in.depth;

@@ -137,5 +137,22 @@ TEST(PerceptionStage, UpstreamNeedsYoloToCallAWalkerDynamic) {
             kDetectorUDepth | kDetectorDbscan | kDetectorYolo);
 }
 
+TEST(PerceptionStage, PixelsInRecentPersonBoxesStayOutOfTheMap) {
+  // A person standing 2.5 m ahead whom YOLO-Fusion does not lift (boxes beyond 1 m are
+  // ignored) and voting cannot move: only the person mask keeps them out of the static map.
+  PerceptionConfigs c = SmallConfigs();
+  c.detector.person_source = PersonSource::kBag;
+  c.detector.yolo_max_distance_m = 1.0;
+  c.classifier.dynamic_from_voting = false;
+  const Box3 person = BoxFromCorners({2.5, -0.2, 0.0}, {2.8, 0.2, 1.7});
+  auto scene = [&](double) { return std::vector<Box3>{person}; };
+  const RunResult masked = RunScene(c, 10, 0.0, scene, /*with_people=*/true);
+  EXPECT_EQ(masked.max_dynamic, 0);
+  EXPECT_TRUE(masked.last.static_occupied_W.empty());
+  c.map.people_mask_max_age_s = 0.0;
+  const RunResult unmasked = RunScene(c, 10, 0.0, scene, /*with_people=*/true);
+  EXPECT_GE(unmasked.last.static_occupied_W.size(), 30u);
+}
+
 }  // namespace
 }  // namespace pccbf::pipeline
