@@ -37,8 +37,8 @@
 ///   false_occupied_margin_m from every static solid and every pedestrian sweep, over all
 ///   occupied static voxels at the end.
 /// - Costs: per tick, the latest map update and the detection + tracking wall time, s, and
-///   their sum. With person_source fastestdet the network runs inside detection + tracking and
-///   is not reported apart (the replay's PerceptionTick does not time it separately).
+///   their sum. With person_source fastestdet the network's time is taken out of detection +
+///   tracking and reported apart, as person_detector_cost_s.
 
 #include <cstdint>
 #include <functional>
@@ -121,8 +121,9 @@ struct PerceptionBenchResult {
   int false_occupied_voxels = 0;
   double false_occupied_rate = 0.0;     ///< false_occupied_voxels / occupied_voxels (0 if none).
   Distribution map_cost_s;              ///< Wall time.
-  Distribution detect_cost_s;           ///< Wall time (includes FastestDet when it runs).
-  Distribution total_cost_s;            ///< Wall time, per tick.
+  Distribution detect_cost_s;           ///< Wall time, without FastestDet.
+  Distribution total_cost_s;            ///< Wall time, per tick, without FastestDet.
+  Distribution person_detector_cost_s;  ///< FastestDet's wall time per tick (0 unless it runs).
   bool fastestdet = false;              ///< person_source was fastestdet.
   int frame_width_px = 0;
   int frame_height_px = 0;

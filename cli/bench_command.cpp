@@ -116,7 +116,8 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
            {{"map_update", DistributionJson(r.map_cost_s, 1e3)},
             {"detect_track", DistributionJson(r.detect_cost_s, 1e3)},
             {"total", DistributionJson(r.total_cost_s, 1e3)},
-            {"fastestdet_included_in_detect_track", r.fastestdet}}},
+            {"person_detector", DistributionJson(r.person_detector_cost_s, 1e3)},
+            {"fastestdet", r.fastestdet}}},
           {"goals", goals}};
 }
 
@@ -161,9 +162,9 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
   print_groups("by nearest view", r.recall_by_distance);
   print_groups("by best view angle", r.recall_by_view_angle);
   PrintDistribution("map update (wall)", r.map_cost_s, 1e3, "ms");
-  PrintDistribution(r.fastestdet ? "detect+track incl. FastestDet (wall)" : "detect+track (wall)",
-                    r.detect_cost_s, 1e3, "ms");
+  PrintDistribution("detect+track (wall)", r.detect_cost_s, 1e3, "ms");
   PrintDistribution("all stages (wall)", r.total_cost_s, 1e3, "ms");
+  if (r.fastestdet) PrintDistribution("FastestDet, apart (wall)", r.person_detector_cost_s, 1e3, "ms");
   std::printf("  goals:\n");
   for (const analysis::BenchGoal& g : analysis::EvaluateGoals(r)) {
     std::printf("    %-36s %9.3f %-6s goal %-8s %s\n", g.name.c_str(), g.value, g.unit.c_str(), g.goal.c_str(),

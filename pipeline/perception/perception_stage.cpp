@@ -1,5 +1,6 @@
 #include "pipeline/perception/perception_stage.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -130,7 +131,10 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   if (c.detector.person_source == PersonSource::kBag && in.people != nullptr) {
     people = *in.people;
   } else if (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr) {
+    const auto start = std::chrono::steady_clock::now();
     people = impl_->fastestdet->Detect(*in.color);
+    summary.person_detector_cost_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     color_w = in.color->width_px;
     color_h = in.color->height_px;
   }

@@ -6,7 +6,8 @@
 /// classification, and the removal of dynamic obstacles from the static map.
 ///
 /// The stage owns the map, the tracks and, when detector.person_source is `fastestdet`, the
-/// network. Time is passed in with the frames; nothing reads a clock. The replay may call the
+/// network. Time is passed in with the frames; the clock is read only to report how long
+/// FastestDet took. The replay may call the
 /// two halves at their own timer periods (upstream: map 0.05 s, detection 0.033 s) or Step()
 /// once per depth frame.
 ///
@@ -61,6 +62,9 @@ struct DetectionSummary {
   int num_people_2d = 0;   ///< 2-D person boxes used.
   int num_fused = 0;       ///< Boxes after the ensemble.
   int num_tracks = 0;
+  /// Wall time FastestDet took on this frame, s (0 unless person_source is fastestdet). For
+  /// reports only: it changes no result.
+  double person_detector_cost_s = 0.0;
 };
 
 class PerceptionStage {
