@@ -73,8 +73,14 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
     }
     if (MutualMatch(yolo_boxes, i, depth_fused, config.iou_threshold) != j) continue;
     DetectedBox& target = fused[j];
-    target.box = UnionBox(target.box, yolo.box);
-    target.detectors |= yolo.detectors;
+    if (config.person_box_from_yolo) {
+      const std::uint8_t detectors = target.detectors | yolo.detectors;
+      target = yolo;
+      target.detectors = detectors;
+    } else {
+      target.box = UnionBox(target.box, yolo.box);
+      target.detectors |= yolo.detectors;
+    }
     target.is_human = true;
   }
   return fused;

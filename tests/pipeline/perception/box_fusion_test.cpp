@@ -60,5 +60,26 @@ TEST(BoxFusion, YoloMarksPeopleAndFarOnesAreAdded) {
   EXPECT_EQ(fused[1].detectors, kDetectorYolo);
 }
 
+TEST(BoxFusion, AMatchedPersonTakesYoloFusionsBoxOrTheUnion) {
+  // The depth detectors merged a person with a table leg 0.45 m behind; YOLO-Fusion did not.
+  const Eigen::Vector3d cam(0, 0, 0.3);
+  const std::vector<DetectedBox> uv = {Detected({2.0, -0.3, 0}, {2.75, 0.3, 1.7}, kDetectorUDepth)};
+  const std::vector<DetectedBox> db = {Detected({2.0, -0.3, 0}, {2.75, 0.3, 1.7}, kDetectorDbscan, 30)};
+  const std::vector<DetectedBox> yolo = {Detected({2.0, -0.25, 0.1}, {2.3, 0.25, 1.7}, kDetectorYolo, 20)};
+  DetectorConfig config;
+  ASSERT_TRUE(config.person_box_from_yolo);  // paper
+  auto fused = FuseDetections(uv, db, yolo, cam, config);
+  ASSERT_EQ(fused.size(), 1u);
+  EXPECT_TRUE(fused[0].is_human);
+  EXPECT_EQ(fused[0].detectors, kDetectorUDepth | kDetectorDbscan | kDetectorYolo);
+  EXPECT_NEAR(fused[0].box.max_m().x(), 2.3, 1e-12);
+  EXPECT_EQ(fused[0].points_W.size(), 20u);
+  config.person_box_from_yolo = false;  // upstream
+  fused = FuseDetections(uv, db, yolo, cam, config);
+  ASSERT_EQ(fused.size(), 1u);
+  EXPECT_NEAR(fused[0].box.max_m().x(), 2.75, 1e-12);
+  EXPECT_EQ(fused[0].points_W.size(), 30u);
+}
+
 }  // namespace
 }  // namespace pccbf::pipeline
