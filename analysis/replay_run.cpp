@@ -98,9 +98,13 @@ class ReplaySink final : public replay::EventSink {
              replay::TimelineWriter& timeline, ReplaySummary& summary, const ReplayHooks& hooks)
       : parameters_(parameters), run_stages_(run_stages), roles_(roles), timeline_(timeline), summary_(summary),
         hooks_(hooks),
-        detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}),
-        perception_(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map,
-                                                parameters.detector, parameters.tracker, parameters.classifier}) {}
+        detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}) {
+    // Only a run with stages builds them (and loads FastestDet).
+    if (run_stages_) {
+      perception_.emplace(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map,
+                                                      parameters.detector, parameters.tracker, parameters.classifier});
+    }
+  }
 
   void OnEvent(const ScheduledEvent& event) override {
     if (event.kind == ScheduledEvent::Kind::kTimer) {
@@ -150,7 +154,7 @@ class ReplaySink final : public replay::EventSink {
     if (pose == nullptr) return;
     mapped_sequence_ = depth_sequence_;
     const auto start = std::chrono::steady_clock::now();
-    perception_.UpdateMap({*inputs_.depth, *inputs_.camera, *pose, nullptr, nullptr});
+    perception_->UpdateMap({*inputs_.depth, *inputs_.camera, *pose, nullptr, nullptr});
     map_cost_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++summary_.map_updates;
   }
@@ -168,12 +172,12 @@ class ReplaySink final : public replay::EventSink {
     const ColorFrame* color = inputs_.color ? &*inputs_.color : nullptr;
     const auto start = std::chrono::steady_clock::now();
     const pipeline::PerceptionOutput output =
-        perception_.DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color});
+        perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color});
     const double cost_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++summary_.perception_ticks;
     if (hooks_.perception) {
-      hooks_.perception(PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, perception_,
-                                       map_cost_s_, cost_s, perception_.last_detection().person_detector_cost_s});
+      hooks_.perception(PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, *perception_,
+                                       map_cost_s_, cost_s, perception_->last_detection().person_detector_cost_s});
     }
   }
 
@@ -318,7 +322,7 @@ class ReplaySink final : public replay::EventSink {
   ReplaySummary& summary_;
   const ReplayHooks& hooks_;
   replay::DetectionDecoder detections_;
-  pipeline::PerceptionStage perception_;
+  std::optional<pipeline::PerceptionStage> perception_;  // Only when stages run.
   Inputs inputs_;
   OdometrySample depth_pose_;
   // Counters of decoded depth frames and detections, and the last ones each stage used.

@@ -145,5 +145,25 @@ TEST(ReplayCommand, ABadWindowIsAUsageError) {
   EXPECT_NE(result.err.find("--start 99"), std::string::npos) << result.err;
 }
 
+TEST(ReplayCommand, OnlyARunWithStagesLoadsTheFastestDetModel) {
+  TempDir dir;
+  ZedBagOptions options;
+  options.num_frames = 4;
+  WriteZedBag(dir / "field.bag", options);
+  const std::string missing = (dir / "missing.onnx").string();
+  const std::vector<std::string> fastestdet = {"--set", "detector.person_source=fastestdet", "--set",
+                                               "detector.model_path=" + missing, "--quiet"};
+  std::vector<std::string> args = {"replay", (dir / "field.bag").string(), "--out", (dir / "a").string()};
+  args.insert(args.end(), fastestdet.begin(), fastestdet.end());
+  const ProcessResult with_stages = RunPccbf(args);
+  EXPECT_EQ(with_stages.exit_code, 1);
+  EXPECT_NE(with_stages.err.find(missing), std::string::npos) << with_stages.err;
+  args[3] = (dir / "b").string();
+  args.push_back("--no-stages");
+  const ProcessResult without = RunPccbf(args);
+  EXPECT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_TRUE(fs::exists(dir / "b" / "timeline.csv"));
+}
+
 }  // namespace
 }  // namespace pccbf::testing
