@@ -370,8 +370,8 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   summary.topics = replay::ResolveTopicProfile(bag.topics(), remaps);
   if (!replay::CanReplay(summary.topics)) {
     std::string why;
-    for (const std::string& consequence : replay::ReplayConsequences(summary.topics)) {
-      if (consequence.find("cannot run") != std::string::npos) why += (why.empty() ? "" : "; ") + consequence;
+    for (const replay::ReplayConsequence& consequence : replay::ReplayConsequences(summary.topics)) {
+      if (consequence.blocks_replay) why += (why.empty() ? "" : "; ") + consequence.text;
     }
     ThrowInputError(request.bag_path + ": " + why + " (see `pccbf info " + request.bag_path + "`)");
   }

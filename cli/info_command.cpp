@@ -218,7 +218,7 @@ std::string InfoText(const BagInfo& info, const TopicProfile& profile) {
   }
   text += std::string("replay:      ") +
           (replay::CanReplay(profile) ? "can run" : "cannot run (it needs depth and odometry or pose)") + "\n";
-  for (const std::string& line : replay::ReplayConsequences(profile)) text += "  - " + line + "\n";
+  for (const replay::ReplayConsequence& line : replay::ReplayConsequences(profile)) text += "  - " + line.text + "\n";
   return text;
 }
 
@@ -258,12 +258,14 @@ json ProfileJson(const BagInfo& info, const TopicProfile& profile) {
     if (!role.note.empty()) entry["note"] = role.note;
     roles.push_back(entry);
   }
+  json consequences = json::array();
+  for (const replay::ReplayConsequence& c : replay::ReplayConsequences(profile)) consequences.push_back(c.text);
   return {{"camera", profile.camera},
           {"prefix", profile.prefix},
           {"can_replay", replay::CanReplay(profile)},
           {"roles", roles},
           {"missing", missing},
-          {"consequences", replay::ReplayConsequences(profile)}};
+          {"consequences", consequences}};
 }
 
 json InfoJson(const BagInfo& info, const TopicProfile& profile) {

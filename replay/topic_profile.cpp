@@ -209,18 +209,18 @@ bool CanReplay(const TopicProfile& profile) {
          !(Missing(profile, Role::kOdom) && Missing(profile, Role::kPose));
 }
 
-std::vector<std::string> ReplayConsequences(const TopicProfile& profile) {
-  std::vector<std::string> lines;
-  const auto add_if = [&](bool condition, const char* line) {
-    if (condition) lines.emplace_back(line);
+std::vector<ReplayConsequence> ReplayConsequences(const TopicProfile& profile) {
+  std::vector<ReplayConsequence> lines;
+  const auto add_if = [&](bool condition, const char* line, bool blocks = false) {
+    if (condition) lines.push_back({line, blocks});
   };
   const bool no_color = Missing(profile, Role::kColor);
-  add_if(Missing(profile, Role::kDepth), "no depth image: a replay cannot run, the pipeline needs depth frames");
+  add_if(Missing(profile, Role::kDepth), "no depth image: a replay cannot run, the pipeline needs depth frames", true);
   add_if(no_color, "no colour image: FastestDet cannot run offline and frames show depth only");
   add_if(Missing(profile, Role::kDepthInfo), "no depth camera_info: the configured intrinsics will be used");
   add_if(Missing(profile, Role::kColorInfo), "no colour camera_info: the configured intrinsics will be used");
   if (Missing(profile, Role::kOdom)) {
-    add_if(Missing(profile, Role::kPose), "no odometry or pose: a replay cannot run, the pipeline needs a pose");
+    add_if(Missing(profile, Role::kPose), "no odometry or pose: a replay cannot run, the pipeline needs a pose", true);
     add_if(!Missing(profile, Role::kPose), "no odometry: the camera's pose topic gives the robot pose");
   }
   add_if(Missing(profile, Role::kTf), "no /tf: transforms come from odometry and /tf_static only");

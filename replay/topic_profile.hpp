@@ -121,9 +121,14 @@ TopicProfile ResolveTopicProfile(const std::vector<BagTopicType>& topics,
 /// True when a replay can run: depth is present, and odom or pose is.
 bool CanReplay(const TopicProfile& profile);
 
-/// One sentence per missing input saying what that means for a replay, in role order, e.g.
-/// "no odometry or pose: a replay cannot run, the pipeline needs a pose". Empty when nothing
-/// is missing.
-std::vector<std::string> ReplayConsequences(const TopicProfile& profile);
+/// What one missing input means for a replay.
+struct ReplayConsequence {
+  std::string text;            ///< e.g. "no odometry or pose: a replay cannot run, the pipeline needs a pose".
+  bool blocks_replay = false;  ///< The replay cannot run without it.
+};
+
+/// One consequence per missing input, in role order. Empty when nothing is missing; some
+/// entry blocks the replay exactly when CanReplay is false.
+std::vector<ReplayConsequence> ReplayConsequences(const TopicProfile& profile);
 
 }  // namespace pccbf::replay

@@ -11,6 +11,12 @@
 namespace pccbf::replay {
 namespace {
 
+std::vector<std::string> ConsequenceTexts(const TopicProfile& profile) {
+  std::vector<std::string> texts;
+  for (const ReplayConsequence& c : ReplayConsequences(profile)) texts.push_back(c.text);
+  return texts;
+}
+
 constexpr char kRoleList[] =
     "depth, color, depth_info, color_info, odom, pose, tf, tf_static, detections, cmd_vel, path";
 
@@ -78,7 +84,7 @@ TEST(ResolveTopicProfile, FindsTheZed2iDefaultsAndPrefersRaw) {
   EXPECT_FALSE(profile.role(Role::kPose).present);
   EXPECT_FALSE(profile.role(Role::kDetections).present);
   EXPECT_TRUE(CanReplay(profile));
-  EXPECT_EQ(ReplayConsequences(profile),
+  EXPECT_EQ(ConsequenceTexts(profile),
             (std::vector<std::string>{
                 "no recorded 2-D detections: FastestDet will detect people offline in the colour images",
                 "no /cmd_vel: no field record of the planner's commands to compare against, and --timing "
@@ -103,7 +109,7 @@ TEST(ResolveTopicProfile, UsesTheCompressedVariantWhenItIsTheOnlyOne) {
   EXPECT_EQ(depth.variant, TopicVariant::kCompressed);
   EXPECT_EQ(depth.topic, "/zed2i/zed_node/depth/depth_registered/compressedDepth");
   EXPECT_TRUE(CanReplay(profile));
-  const auto lines = ReplayConsequences(profile);
+  const auto lines = ConsequenceTexts(profile);
   EXPECT_NE(std::find(lines.begin(), lines.end(), "no odometry: the camera's pose topic gives the robot pose"),
             lines.end());
 }
@@ -114,11 +120,15 @@ TEST(ResolveTopicProfile, ADefaultTopicOfAnotherTypeIsNotUsed) {
   EXPECT_FALSE(cmd_vel.present);
   EXPECT_EQ(cmd_vel.note, "/cmd_vel has type geometry_msgs/TwistStamped, expected geometry_msgs/Twist");
   EXPECT_FALSE(CanReplay(profile));
-  const auto lines = ReplayConsequences(profile);
+  const auto lines = ConsequenceTexts(profile);
   EXPECT_EQ(lines.front(), "no depth image: a replay cannot run, the pipeline needs depth frames");
   EXPECT_NE(std::find(lines.begin(), lines.end(),
                       "no odometry or pose: a replay cannot run, the pipeline needs a pose"),
             lines.end());
+  // Exactly those two block the replay.
+  int blocking = 0;
+  for (const ReplayConsequence& c : ReplayConsequences(profile)) blocking += c.blocks_replay ? 1 : 0;
+  EXPECT_EQ(blocking, 2);
 }
 
 TEST(ResolveTopicProfile, RemapsChooseTheirTopic) {
