@@ -201,10 +201,12 @@ class BenchRecorder {
     height_px_ = tick.depth.height_px;
     map_costs_.push_back(tick.map_cost_s);
     // YOLO inference is reported apart from the stages it feeds.
-    const double detect_s = tick.detect_cost_s - tick.person_detector_cost_s;
-    detect_costs_.push_back(detect_s);
-    person_detector_costs_.push_back(tick.person_detector_cost_s);
-    total_costs_.push_back(tick.map_cost_s + detect_s);
+    const pipeline::DetectionSummary& parts = tick.stage.last_detection();
+    detection_costs_.push_back(parts.detection_cost_s);
+    tracking_costs_.push_back(parts.tracking_cost_s);
+    classification_costs_.push_back(parts.classification_cost_s);
+    person_detector_costs_.push_back(parts.person_detector_cost_s);
+    total_costs_.push_back(tick.map_cost_s + tick.detect_cost_s - parts.person_detector_cost_s);
     // Visibility is judged with the bag's true camera where it has one, so that every profile
     // is measured against the same views.
     const CameraModel& camera = truth_.camera() ? *truth_.camera() : tick.camera;
@@ -264,7 +266,9 @@ class BenchRecorder {
     result.num_dynamic_tracks = static_cast<int>(track_ids_.size());
     for (int id : track_ids_) result.num_false_dynamic_tracks += matched_ids_.count(id) == 0 ? 1 : 0;
     result.map_cost_s = Summarize(map_costs_);
-    result.detect_cost_s = Summarize(detect_costs_);
+    result.detection_cost_s = Summarize(detection_costs_);
+    result.tracking_cost_s = Summarize(tracking_costs_);
+    result.classification_cost_s = Summarize(classification_costs_);
     result.total_cost_s = Summarize(total_costs_);
     result.person_detector_cost_s = Summarize(person_detector_costs_);
     result.frame_width_px = width_px_;
@@ -369,7 +373,8 @@ class BenchRecorder {
   int alive_frames_ = 0;
   int visible_frames_ = 0;
   std::vector<double> position_errors_, velocity_errors_;
-  std::vector<double> map_costs_, detect_costs_, total_costs_, person_detector_costs_;
+  std::vector<double> map_costs_, detection_costs_, tracking_costs_, classification_costs_;
+  std::vector<double> total_costs_, person_detector_costs_;
   std::map<std::string, TimeNs> first_visible_, first_tracked_;
   std::set<int> track_ids_, matched_ids_;
 };

@@ -36,8 +36,8 @@
 /// - False occupied: occupied static voxels at the end whose centre is farther than
 ///   false_occupied_margin_m from every static solid and every pedestrian sweep, over all
 ///   occupied static voxels at the end.
-/// - Costs: per tick, the latest map update and the detection + tracking wall time, s, and
-///   their sum. With person_source fastestdet the network's time is taken out of detection +
+/// - Costs: per tick, the wall time of the latest map update, of detection, tracking and
+///   classification, s, and of all of them together. With person_source fastestdet the network's time is taken out of detection +
 ///   tracking and reported apart, as person_detector_cost_s.
 
 #include <cstdint>
@@ -121,8 +121,10 @@ struct PerceptionBenchResult {
   int false_occupied_voxels = 0;
   double false_occupied_rate = 0.0;     ///< false_occupied_voxels / occupied_voxels (0 if none).
   Distribution map_cost_s;              ///< Wall time.
-  Distribution detect_cost_s;           ///< Wall time, without FastestDet.
-  Distribution total_cost_s;            ///< Wall time, per tick, without FastestDet.
+  Distribution detection_cost_s;        ///< Wall time: projection, filter, detectors, ensemble.
+  Distribution tracking_cost_s;         ///< Wall time: association and Kalman filters.
+  Distribution classification_cost_s;  ///< Wall time: voting and dynamic-region removal.
+  Distribution total_cost_s;            ///< Wall time of all stages per tick, without FastestDet.
   Distribution person_detector_cost_s;  ///< FastestDet's wall time per tick (0 unless it runs).
   bool fastestdet = false;              ///< person_source was fastestdet.
   int frame_width_px = 0;

@@ -177,7 +177,7 @@ class ReplaySink final : public replay::EventSink {
     ++summary_.perception_ticks;
     if (hooks_.perception) {
       hooks_.perception(PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, *perception_,
-                                       map_cost_s_, cost_s, perception_->last_detection().person_detector_cost_s});
+                                       map_cost_s_, cost_s});
     }
   }
 

@@ -80,8 +80,8 @@ struct PerceptionTick {
   const pipeline::PerceptionOutput& output;      ///< Dynamic obstacles and P_dyn,0.
   const pipeline::PerceptionStage& stage;        ///< The map and tracker after the tick.
   double map_cost_s = 0.0;     ///< Wall time of the latest map update, s (reports only).
-  double detect_cost_s = 0.0;  ///< Wall time of this detection and tracking, s (reports only).
-  double person_detector_cost_s = 0.0;  ///< Of detect_cost_s, FastestDet's share, s (reports only).
+  double detect_cost_s = 0.0;  ///< Wall time of this detection and tracking, s (reports only);
+                               ///< stage.last_detection() splits it.
 };
 
 /// Optional callbacks of a run; any may be empty. None of them can change a result.

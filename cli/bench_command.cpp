@@ -114,7 +114,9 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
             {"false_occupied_rate", r.false_occupied_rate}}},
           {"wall_time_ms",
            {{"map_update", DistributionJson(r.map_cost_s, 1e3)},
-            {"detect_track", DistributionJson(r.detect_cost_s, 1e3)},
+            {"detection", DistributionJson(r.detection_cost_s, 1e3)},
+            {"tracking", DistributionJson(r.tracking_cost_s, 1e3)},
+            {"classification", DistributionJson(r.classification_cost_s, 1e3)},
             {"total", DistributionJson(r.total_cost_s, 1e3)},
             {"person_detector", DistributionJson(r.person_detector_cost_s, 1e3)},
             {"fastestdet", r.fastestdet}}},
@@ -162,7 +164,9 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
   print_groups("by nearest view", r.recall_by_distance);
   print_groups("by best view angle", r.recall_by_view_angle);
   PrintDistribution("map update (wall)", r.map_cost_s, 1e3, "ms");
-  PrintDistribution("detect+track (wall)", r.detect_cost_s, 1e3, "ms");
+  PrintDistribution("detection (wall)", r.detection_cost_s, 1e3, "ms");
+  PrintDistribution("tracking (wall)", r.tracking_cost_s, 1e3, "ms");
+  PrintDistribution("classification (wall)", r.classification_cost_s, 1e3, "ms");
   PrintDistribution("all stages (wall)", r.total_cost_s, 1e3, "ms");
   if (r.fastestdet) PrintDistribution("FastestDet, apart (wall)", r.person_detector_cost_s, 1e3, "ms");
   std::printf("  goals:\n");

@@ -69,6 +69,17 @@ DepthFrame EraseBoxBorders(const DepthFrame& depth, const Detections2D& people, 
   return copy;
 }
 
+// Wall time since construction, for DetectionSummary's costs only.
+class SectionClock {
+ public:
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 // Person boxes of a width x height colour image in the pixels of the depth image (same optical
 // frame); 0 x 0 means the boxes are already in depth pixels.
 std::vector<Detection2D> InDepthPixels(const std::vector<Detection2D>& boxes, int color_w, int color_h,
@@ -131,10 +142,9 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   if (c.detector.person_source == PersonSource::kBag && in.people != nullptr) {
     people = *in.people;
   } else if (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr) {
-    const auto start = std::chrono::steady_clock::now();
+    const SectionClock clock;
     people = impl_->fastestdet->Detect(*in.color);
-    summary.person_detector_cost_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.person_detector_cost_s = clock.Seconds();
     color_w = in.color->width_px;
     color_h = in.color->height_px;
   }
@@ -151,6 +161,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   }
   summary.num_people_2d = static_cast<int>(people.boxes.size());
 
+  const SectionClock detection_clock;
   const DepthFrame* depth = &in.depth;
   DepthFrame erased;
   if (c.detector.yolo_border_erase_px > 0 && !people.boxes.empty()) {
@@ -183,12 +194,16 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   summary.num_dbscan = static_cast<int>(dbscan.size());
   summary.num_yolo = static_cast<int>(yolo.size());
   summary.num_fused = static_cast<int>(impl_->fused.size());
+  summary.detection_cost_s = detection_clock.Seconds();
 
+  const SectionClock tracking_clock;
   if (impl_->fused.empty()) {
     impl_->tracker.MissedTick();
   }
   impl_->tracker.Update(in.depth.stamp_ns, impl_->fused, X_WC);
   summary.num_tracks = static_cast<int>(impl_->tracker.tracks().size());
+  summary.tracking_cost_s = tracking_clock.Seconds();
+  const SectionClock classification_clock;
 
   PerceptionOutput out;
   out.stamp_ns = in.depth.stamp_ns;
@@ -200,6 +215,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
     out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
   }
   impl_->map.AddDynamicBoxes(dynamic_boxes);
+  summary.classification_cost_s = classification_clock.Seconds();
   return out;
 }
 

@@ -6,8 +6,8 @@
 /// classification, and the removal of dynamic obstacles from the static map.
 ///
 /// The stage owns the map, the tracks and, when detector.person_source is `fastestdet`, the
-/// network. Time is passed in with the frames; the clock is read only to report how long
-/// FastestDet took. The replay may call the
+/// network. Time is passed in with the frames; the clock is read only to report how long the
+/// parts took (DetectionSummary). The replay may call the
 /// two halves at their own timer periods (upstream: map 0.05 s, detection 0.033 s) or Step()
 /// once per depth frame.
 ///
@@ -62,9 +62,13 @@ struct DetectionSummary {
   int num_people_2d = 0;   ///< 2-D person boxes used.
   int num_fused = 0;       ///< Boxes after the ensemble.
   int num_tracks = 0;
-  /// Wall time FastestDet took on this frame, s (0 unless person_source is fastestdet). For
-  /// reports only: it changes no result.
+  /// Wall times of this frame's parts, s, for reports only (they change no result): FastestDet
+  /// (0 unless person_source is fastestdet); projection, voxel filter, the three detectors and
+  /// the ensemble; tracking; classification with the removal of dynamic regions from the map.
   double person_detector_cost_s = 0.0;
+  double detection_cost_s = 0.0;
+  double tracking_cost_s = 0.0;
+  double classification_cost_s = 0.0;
 };
 
 class PerceptionStage {
