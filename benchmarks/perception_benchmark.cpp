@@ -139,13 +139,23 @@ void BM_PerceptionStep(benchmark::State& state) {
   PerceptionStage stage(StageConfigs(PersonSource::kBag));
   OdometrySample odom;
   TimeNs t = 0;
+  double detection_s = 0.0, tracking_s = 0.0, classification_s = 0.0;
   for (auto _ : state) {
     DepthFrame depth = f.depth;  // a copy per frame, as a replay hands one over
     depth.stamp_ns = t;
     odom.stamp_ns = t;
     benchmark::DoNotOptimize(stage.Step({depth, f.camera, odom, &f.people}));
     t += 66'666'667;
+    const DetectionSummary& parts = stage.last_detection();
+    detection_s += parts.detection_cost_s;
+    tracking_s += parts.tracking_cost_s;
+    classification_s += parts.classification_cost_s;
   }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["detection_ms"] = 1e3 * detection_s / frames;
+  state.counters["tracking_ms"] = 1e3 * tracking_s / frames;
+  state.counters["classification_ms"] = 1e3 * classification_s / frames;
+  state.counters["filtered_points"] = stage.last_detection().num_filtered;
 }
 BENCHMARK(BM_PerceptionStep)->Unit(benchmark::kMillisecond);
 

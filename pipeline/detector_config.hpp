@@ -70,7 +70,10 @@ struct DetectorConfig {
   /// A YOLO box matching nothing is kept as a new obstacle only this far or farther, m (upstream 3).
   double yolo_overwrite_distance_m = 3.0;
   double yolo_max_distance_m = 5.0;  ///< YOLO boxes centred farther than this are ignored, m.
-  int yolo_box_shrink_px = 10;       ///< A point belongs to a box shrunk by this on every side, px.
+  int yolo_box_shrink_px = 0;        ///< A point belongs to a box shrunk by this on every side, px (upstream 10).
+  /// ... or by this share of the box's width and height, if more: a fixed 10 px keeps only the
+  /// middle half of a person 2.5 m away (47 px wide), too few points to cluster in one piece.
+  double yolo_box_shrink_ratio = 0.05;
   /// A person that the depth detectors found too takes YOLO-Fusion's box and points (paper:
   /// the precise person box); upstream unites both boxes, which takes in whatever the depth
   /// clusters merged with the person (a table leg beside them).
@@ -137,6 +140,7 @@ struct DetectorConfig {
     a->Visit("yolo_overwrite_distance_m", &yolo_overwrite_distance_m, Unit::kMeters, Range(0, 100), "Unmatched YOLO boxes kept from this distance on");
     a->Visit("yolo_max_distance_m", &yolo_max_distance_m, Unit::kMeters, kLength, "YOLO boxes centred farther are ignored");
     a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");
+    a->Visit("yolo_box_shrink_ratio", &yolo_box_shrink_ratio, Unit::kRatio, Range(0, 0.45), "... or by this share of its width and height, if more");
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
     a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old boxes");

@@ -46,10 +46,11 @@ void KdTree3::RadiusSearch(const Eigen::Vector3d& query, double radius_m,
                            std::vector<std::uint32_t>* indices) const {
   indices->clear();
   if (impl_->points.empty()) return;
-  // nanoflann 1.4 takes the squared radius and fills (index, squared distance) pairs.
-  std::vector<std::pair<std::uint32_t, double>> matches;
+  // nanoflann 1.4 takes the squared radius and fills (index, squared distance) pairs. DBSCAN
+  // asks hundreds of thousands of these per frame: no sort, and one buffer per thread.
+  thread_local std::vector<std::pair<std::uint32_t, double>> matches;
   nanoflann::SearchParams params;
-  params.sorted = true;
+  params.sorted = false;
   impl_->tree->radiusSearch(query.data(), radius_m * radius_m, matches, params);
   indices->reserve(matches.size());
   for (const auto& match : matches) indices->push_back(match.first);

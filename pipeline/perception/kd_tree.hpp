@@ -26,8 +26,8 @@ class KdTree3 {
   KdTree3(KdTree3&&) noexcept;
   KdTree3& operator=(KdTree3&&) noexcept;
 
-  /// Indices of all points within `radius_m` (Euclidean, inclusive) of `query`, by rising
-  /// distance, into *indices (cleared first). radius_m >= 0.
+  /// Indices of all points within `radius_m` (Euclidean, inclusive) of `query`, in the tree's
+  /// order (the same for the same points and query), into *indices (cleared first). radius_m >= 0.
   void RadiusSearch(const Eigen::Vector3d& query, double radius_m,
                     std::vector<std::uint32_t>* indices) const;
 

@@ -19,8 +19,11 @@ int VoxelCountThreshold(int min_points, double range_fraction, double voxel_m, d
 FilteredPoints FilterVoxels(const DepthPoints& points, const VoxelFilterSettings& s) {
   PCCBF_DEMAND(s.range_half_m > 0 && s.voxel_size_m > 0 && s.min_points >= 1);
   const int n = static_cast<int>(std::ceil(2.0 * s.range_half_m / s.voxel_size_m - 1e-9));
-  // Per voxel: its count while >= 0; once kept, -(slot + 1) into the output.
-  std::vector<std::int32_t> state(static_cast<std::size_t>(n) * n * n, 0);
+  // Per voxel: its count while >= 0; once kept, -(slot + 1) into the output. A million cells
+  // per frame: one zeroed buffer per thread, and each call resets only the cells it touched.
+  thread_local std::vector<std::int32_t> state;
+  const std::size_t num_cells = static_cast<std::size_t>(n) * n * n;
+  if (state.size() != num_cells) state.assign(num_cells, 0);
   std::vector<std::int32_t> voxel_of(points.size(), -1);
   Eigen::Vector3d lo = points.camera_W - Eigen::Vector3d::Constant(s.range_half_m);
   if (s.representative == VoxelRepresentative::kCentroid) {
@@ -59,6 +62,9 @@ FilteredPoints FilterVoxels(const DepthPoints& points, const VoxelFilterSettings
       ++counts[slot];
     }
     for (std::size_t k = 0; k < out.size(); ++k) out.points_W[k] = sums[k] / counts[k];
+  }
+  for (const std::int32_t key : voxel_of) {
+    if (key >= 0) state[key] = 0;
   }
   return out;
 }

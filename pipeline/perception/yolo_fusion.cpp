@@ -8,11 +8,13 @@
 namespace pccbf::pipeline {
 
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
-                double shrink_px) {
+                double shrink_px, double shrink_ratio) {
   for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
     const Detection2D& b = people[j];
-    if (u_px >= b.x_min_px + shrink_px && u_px <= b.x_min_px + b.width_px - shrink_px &&
-        v_px >= b.y_min_px + shrink_px && v_px <= b.y_min_px + b.height_px - shrink_px) {
+    const double su = std::max(shrink_px, shrink_ratio * b.width_px);
+    const double sv = std::max(shrink_px, shrink_ratio * b.height_px);
+    if (u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su &&
+        v_px >= b.y_min_px + sv && v_px <= b.y_min_px + b.height_px - sv) {
       return j;
     }
   }
@@ -38,7 +40,7 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
   for (std::size_t k = 0; k < filtered.size(); ++k) {
     const int i = filtered.indices[k];
     const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i],
-                              config.yolo_box_shrink_px);
+                              config.yolo_box_shrink_px, config.yolo_box_shrink_ratio);
     if (j >= 0) tagged[j].push_back(filtered.points_W[k]);
   }
   const double radius = DbscanRadius(config.dbscan_metric, config.yolo_dbscan_epsilon);

@@ -3,7 +3,7 @@
 /// @file
 /// YOLO-Fusion (paper §III-A, Fig. 3; upstream-algorithms.md §3.1, §3.5): lifts 2-D person
 /// boxes to 3-D boxes. The voxel-filtered depth points whose pixel lies inside a person box
-/// (shrunk by detector.yolo_box_shrink_px on every side; a later box wins a pixel) are
+/// (shrunk by detector.yolo_box_shrink_px or _ratio on every side; a later box wins a pixel) are
 /// clustered with DBSCAN (detector.yolo_dbscan_*); the largest cluster is the person, and its
 /// axis-aligned box (x, y widths floored at detector.min_box_width_m) the detection. A box
 /// with no point or no cluster yields nothing.
@@ -19,9 +19,10 @@
 namespace pccbf::pipeline {
 
 /// Index of the person box (in `people`) containing pixel (u, v) after shrinking, or -1.
-/// Boxes are in depth-image pixels.
+/// Boxes are in depth-image pixels. Each side moves in by shrink_px or by shrink_ratio of the
+/// box's width (left, right) or height (top, bottom), whichever is more.
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
-                double shrink_px);
+                double shrink_px, double shrink_ratio = 0.0);
 
 /// The 3-D person boxes. `points` is the detector's projection of the depth frame and
 /// `filtered` the voxel filter's output for it: a kept voxel belongs to a box by its filling

@@ -1,5 +1,6 @@
 #include "pipeline/perception/dbscan.hpp"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -63,12 +64,12 @@ TEST(KdTree3, RadiusSearchMatchesBruteForce) {
   std::vector<std::uint32_t> found;
   const Eigen::Vector3d query(0.3, -0.2, 0.1);
   tree.RadiusSearch(query, 0.9, &found);
-  std::size_t expected = 0;
-  for (const auto& p : points) expected += (p - query).norm() <= 0.9 ? 1 : 0;
-  EXPECT_EQ(found.size(), expected);
-  for (std::size_t k = 1; k < found.size(); ++k) {
-    EXPECT_LE((points[found[k - 1]] - query).norm(), (points[found[k]] - query).norm());
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    if ((points[i] - query).norm() <= 0.9) expected.push_back(i);
   }
+  std::sort(found.begin(), found.end());
+  EXPECT_EQ(found, expected);
   int best = 0;
   for (int i = 1; i < static_cast<int>(points.size()); ++i)
     if ((points[i] - query).norm() < (points[best] - query).norm()) best = i;

@@ -122,6 +122,9 @@ TEST(PerceptionStage, WalkerBecomesDynamicByVotingWithItsVelocity) {
 TEST(PerceptionStage, UpstreamNeedsYoloToCallAWalkerDynamic) {
   PerceptionConfigs upstream = SmallConfigs();
   upstream.classifier.dynamic_from_voting = false;
+  upstream.detector.voxel_range_fraction = 0.0;
+  upstream.detector.yolo_box_shrink_px = 10;
+  upstream.detector.yolo_box_shrink_ratio = 0.0;
   EXPECT_EQ(RunScene(upstream, 20, 0.0, Walker).max_dynamic, 0);
   // With recorded person boxes the walker is a person, dynamic as soon as YOLO-Fusion lifts
   // its box: the voxel filter's 15 points per 0.1 m voxel at f = 264 px and skip 2 are
@@ -135,6 +138,10 @@ TEST(PerceptionStage, UpstreamNeedsYoloToCallAWalkerDynamic) {
   EXPECT_TRUE(r.last.dynamic_obstacles[0].is_human);
   EXPECT_EQ(r.last.dynamic_obstacles[0].detectors,
             kDetectorUDepth | kDetectorDbscan | kDetectorYolo);
+  // The paper profile's range-normalised voxel filter and proportional rim lift it at once.
+  PerceptionConfigs paper = SmallConfigs();
+  paper.detector.person_source = PersonSource::kBag;
+  EXPECT_EQ(RunScene(paper, 20, 0.0, Walker, /*with_people=*/true).first_dynamic_frame, 0);
 }
 
 TEST(PerceptionStage, PixelsInRecentPersonBoxesStayOutOfTheMap) {

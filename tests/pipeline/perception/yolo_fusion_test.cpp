@@ -16,7 +16,9 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
   const Box3 person = BoxFromCorners({2.0, -0.2, 0.0}, {2.3, 0.2, 1.7});
   const Box3 wall = BoxFromCorners({2.9, -3.0, 0.0}, {3.0, 3.0, 2.0});
   const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, {person, wall}, 0, 0.0, 1, 8.0);
-  const DetectorConfig config;
+  DetectorConfig config;  // Upstream's fixed 10 px rim.
+  config.yolo_box_shrink_px = 10;
+  config.yolo_box_shrink_ratio = 0.0;
   const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
                                           DetectorDepthSampling(config, CameraConfig{}));
   VoxelFilterSettings filter;
@@ -52,6 +54,12 @@ TEST(YoloFusion, PixelTestShrinksBoxesAndLaterBoxesWin) {
   EXPECT_EQ(PersonBoxAt(boxes, 20, 20, 10), 0);
   EXPECT_EQ(PersonBoxAt(boxes, 70, 70, 10), 1);    // in both: the later one
   EXPECT_EQ(PersonBoxAt(boxes, 95, 30, 10), -1);
+  // A rim of 5 % of the size: 2 px on a 40 x 200 px person, 10 px top and bottom.
+  const std::vector<Detection2D> far = {{100, 0, 40, 200, 1, 0}};
+  EXPECT_EQ(PersonBoxAt(far, 103, 100, 0, 0.05), 0);
+  EXPECT_EQ(PersonBoxAt(far, 101, 100, 0, 0.05), -1);
+  EXPECT_EQ(PersonBoxAt(far, 103, 100, 10, 0.05), -1);  // the larger of the two rims
+  EXPECT_EQ(PersonBoxAt(far, 120, 8, 0, 0.05), -1);
 }
 
 TEST(YoloFusion, ColourBoxesAreScaledToTheDepthImage) {
