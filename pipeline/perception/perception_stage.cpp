@@ -80,19 +80,6 @@ class SectionClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Person boxes of a width x height colour image in the pixels of the depth image (same optical
-// frame); 0 x 0 means the boxes are already in depth pixels.
-std::vector<Detection2D> InDepthPixels(const std::vector<Detection2D>& boxes, int color_w, int color_h,
-                                       const DepthFrame& depth) {
-  const double sx = color_w > 0 ? double(depth.width_px) / color_w : 1.0;
-  const double sy = color_h > 0 ? double(depth.height_px) / color_h : 1.0;
-  std::vector<Detection2D> scaled;
-  for (const Detection2D& d : boxes) {
-    scaled.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy, d.score, d.class_id});
-  }
-  return scaled;
-}
-
 // Removes the points whose pixel lies in one of the boxes.
 void DropPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* points) {
   std::size_t kept = 0;
@@ -139,9 +126,12 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   Detections2D people;
   people.stamp_ns = in.depth.stamp_ns;
   int color_w = 0, color_h = 0;
+  bool fresh = false;  // Boxes of this tick, not an absence of them.
   if (c.detector.person_source == PersonSource::kBag && in.people != nullptr) {
     people = *in.people;
+    fresh = true;
   } else if (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr) {
+    fresh = true;
     const SectionClock clock;
     people = impl_->fastestdet->Detect(*in.color);
     summary.person_detector_cost_s = clock.Seconds();
@@ -150,14 +140,10 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   }
   if (c.detector.keep_stale_yolo_boxes && people.boxes.empty()) people = impl_->last_people;
   impl_->last_people = people;
-  const bool fresh = (c.detector.person_source == PersonSource::kBag && in.people != nullptr) ||
-                     (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr);
   if (fresh) {
     impl_->mask_people.stamp_ns = people.stamp_ns;
-    impl_->mask_people.boxes.clear();
-    for (const Detection2D& d : InDepthPixels(people.boxes, color_w, color_h, in.depth)) {
-      if (d.class_id == c.detector.person_class_id) impl_->mask_people.boxes.push_back(d);
-    }
+    impl_->mask_people.boxes = PersonBoxesInDepthPixels(people, in.depth.width_px, in.depth.height_px,
+                                                        color_w, color_h, c.detector.person_class_id);
   }
   summary.num_people_2d = static_cast<int>(people.boxes.size());
 

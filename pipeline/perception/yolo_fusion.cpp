@@ -21,20 +21,29 @@ int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px
   return -1;
 }
 
+std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, int depth_width_px,
+                                                  int depth_height_px, int color_width_px,
+                                                  int color_height_px, int person_class_id) {
+  const double sx = color_width_px > 0 ? double(depth_width_px) / color_width_px : 1.0;
+  const double sy = color_height_px > 0 ? double(depth_height_px) / color_height_px : 1.0;
+  std::vector<Detection2D> boxes;
+  for (const Detection2D& d : people.boxes) {
+    if (d.class_id != person_class_id) continue;
+    boxes.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy,
+                     d.score, d.class_id});
+  }
+  return boxes;
+}
+
 std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
                                                const DepthPoints& points,
                                                const FilteredPoints& filtered,
                                                int depth_width_px, int depth_height_px,
                                                int color_width_px, int color_height_px,
                                                const DetectorConfig& config) {
-  const double sx = color_width_px > 0 ? double(depth_width_px) / color_width_px : 1.0;
-  const double sy = color_height_px > 0 ? double(depth_height_px) / color_height_px : 1.0;
-  std::vector<Detection2D> boxes;
-  for (const Detection2D& d : people.boxes) {
-    if (d.class_id != config.person_class_id) continue;
-    boxes.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy,
-                     d.score, d.class_id});
-  }
+  const std::vector<Detection2D> boxes =
+      PersonBoxesInDepthPixels(people, depth_width_px, depth_height_px, color_width_px,
+                               color_height_px, config.person_class_id);
   std::vector<std::vector<Eigen::Vector3d>> tagged(boxes.size());
   if (boxes.empty()) return {};
   for (std::size_t k = 0; k < filtered.size(); ++k) {

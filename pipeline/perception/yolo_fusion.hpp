@@ -24,6 +24,13 @@ namespace pccbf::pipeline {
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
                 double shrink_px, double shrink_ratio = 0.0);
 
+/// The boxes of detector.person_class_id in `people`, given on a color_width_px x
+/// color_height_px image, in the pixels of the depth image (same optical frame, K = C); pass 0
+/// for both colour sizes when the boxes are already in depth pixels.
+std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, int depth_width_px,
+                                                  int depth_height_px, int color_width_px,
+                                                  int color_height_px, int person_class_id);
+
 /// The 3-D person boxes. `points` is the detector's projection of the depth frame and
 /// `filtered` the voxel filter's output for it: a kept voxel belongs to a box by its filling
 /// point's pixel and contributes its representative. Person boxes are given in colour-image pixels
