@@ -92,6 +92,7 @@ detector:
   bag_center_is_top_left: true # §1.3: bbox.center carries the top-left corner
   use_own_extrinsic: true      # §3: body_to_camera (0.065, 0.01, 0.12)
 tracker:
+  motion_model: constant_acceleration  # §3.8
   time_base: fixed             # §3.8: dt = 0.033 s whatever the real interval
   fixed_dt_s: 0.033
   clear_on_missed_tick: true   # §3.7

@@ -2,8 +2,9 @@
 
 /// @file
 /// Configuration of data association and Kalman tracking of detected boxes
-/// (upstream-algorithms.md §3.7-§3.8): a constant-acceleration filter on (x, y, vx, vy, ax, ay)
-/// per track, with pseudo-measurements of velocity and acceleration from the box history.
+/// (upstream-algorithms.md §3.7-§3.8): a Kalman filter on (x, y, vx, vy, ax, ay) per track,
+/// constant velocity (paper §III-B) or constant acceleration (upstream), with
+/// pseudo-measurements of velocity and acceleration from the box history.
 
 #include "common/params/param_spec.hpp"
 
@@ -13,6 +14,16 @@ namespace pccbf::pipeline {
 enum class KalmanTimeBase {
   kStamps,  ///< The difference of the depth frames' header stamps (paper profile).
   kFixed,   ///< A fixed step (upstream: the 0.033 s timer period, whatever the real interval).
+};
+
+/// The motion model of the tracker's Kalman filter.
+enum class TrackMotionModel {
+  /// p += v dt; the acceleration stays zero and its pseudo-measurement has no effect (paper
+  /// §III-B: "a constant velocity model"). A track starting on a walker does not overshoot.
+  kConstantVelocity,
+  /// p += v dt + a dt^2 / 2, v += a dt (upstream §3.8). The acceleration pseudo-measurement of
+  /// a new track (from zero to walking speed) drives the velocity past the walker's for ~1 s.
+  kConstantAcceleration,
 };
 
 /// Section `tracker`.
@@ -26,6 +37,7 @@ struct TrackerConfig {
   double r_pos = 0.04;   ///< Measurement noise, position (e_r_pos).
   double r_vel = 0.3;    ///< Measurement noise, velocity pseudo-measurement (e_r_vel).
   double r_acc = 0.6;    ///< Measurement noise, acceleration pseudo-measurement (e_r_acc).
+  TrackMotionModel motion_model = TrackMotionModel::kConstantVelocity;
   KalmanTimeBase time_base = KalmanTimeBase::kStamps;
   double fixed_dt_s = 0.033;    ///< Step when time_base is fixed, s (upstream time_difference).
   int history_size = 100;       ///< Boxes kept per track, [1, 100000].
@@ -48,6 +60,10 @@ struct TrackerConfig {
     a->Visit("r_pos", &r_pos, Unit::kNone, kVariance, "Measurement noise R, position");
     a->Visit("r_vel", &r_vel, Unit::kNone, kVariance, "Measurement noise R, velocity");
     a->Visit("r_acc", &r_acc, Unit::kNone, kVariance, "Measurement noise R, acceleration");
+    a->Visit("motion_model", &motion_model,
+             {{"constant_velocity", TrackMotionModel::kConstantVelocity},
+              {"constant_acceleration", TrackMotionModel::kConstantAcceleration}},
+             "Kalman motion model: constant_velocity (paper) or constant_acceleration (upstream)");
     a->Visit("time_base", &time_base, {{"stamps", KalmanTimeBase::kStamps}, {"fixed", KalmanTimeBase::kFixed}},
              "Kalman step: real frame stamps or fixed_dt_s (upstream)");
     a->Visit("fixed_dt_s", &fixed_dt_s, Unit::kSeconds, Range::AboveTo(0, 10), "Kalman step when time_base is fixed");

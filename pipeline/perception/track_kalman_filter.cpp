@@ -34,7 +34,8 @@ Vector6d TrackPseudoMeasurement(const Eigen::Vector2d& center_m, TimeNs stamp_ns
 }
 
 TrackKalmanFilter::TrackKalmanFilter(const TrackerConfig& config,
-                                     const Eigen::Vector2d& position_m) {
+                                     const Eigen::Vector2d& position_m)
+    : model_(config.motion_model) {
   x_ = Vector6d::Zero();
   x_.head<2>() = position_m;
   P_ = config.p0 * Matrix6d::Identity();
@@ -50,11 +51,16 @@ void TrackKalmanFilter::Predict(double dt_s) {
   Matrix6d F = Matrix6d::Identity();
   for (int i = 0; i < 2; ++i) {
     F(i, 2 + i) = dt_s;
-    F(i, 4 + i) = 0.5 * dt_s * dt_s;
-    F(2 + i, 4 + i) = dt_s;
+    if (model_ == TrackMotionModel::kConstantAcceleration) {
+      F(i, 4 + i) = 0.5 * dt_s * dt_s;
+      F(2 + i, 4 + i) = dt_s;
+    } else {
+      F(4 + i, 4 + i) = 0.0;  // No acceleration state: with P's rows zero, its measurement is ignored.
+    }
   }
   x_ = F * x_;
   P_ = F * P_ * F.transpose() + Q_;
+  if (model_ == TrackMotionModel::kConstantVelocity) P_.bottomRightCorner<2, 2>().setZero();
 }
 
 void TrackKalmanFilter::Step(double dt_s, const Vector6d& z) {

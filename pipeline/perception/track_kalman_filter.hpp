@@ -3,8 +3,9 @@
 /// @file
 /// The per-track Kalman filter of the obstacle tracker (upstream-algorithms.md §3.8).
 ///
-/// State s = (x, y, vx, vy, ax, ay) in W (m, m/s, m/s^2) with a constant-acceleration model:
-/// p += v dt + a dt^2 / 2, v += a dt. The measurement is the full state (H = I): the detected
+/// State s = (x, y, vx, vy, ax, ay) in W (m, m/s, m/s^2) with tracker.motion_model: constant
+/// velocity, p += v dt and a = 0 (paper), or constant acceleration, p += v dt + a dt^2 / 2,
+/// v += a dt (upstream). The measurement is the full state (H = I): the detected
 /// box centre and velocity/acceleration pseudo-measurements from the track's history
 /// (TrackPseudoMeasurement). P0 = p0 I, Q = diag(q_pos, q_pos, q_vel, q_vel, q_acc, q_acc),
 /// R = diag(r_pos, r_pos, r_vel, r_vel, r_acc, r_acc) (tracker.* keys).
@@ -64,6 +65,7 @@ class TrackKalmanFilter {
   Eigen::Matrix2d velocity_covariance() const { return P_.block<2, 2>(2, 2); }
 
  private:
+  TrackMotionModel model_;
   Vector6d x_;
   Matrix6d P_;
   Matrix6d Q_;

@@ -1,5 +1,7 @@
 #include "pipeline/perception/track_kalman_filter.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 namespace pccbf::pipeline {
@@ -7,8 +9,10 @@ namespace {
 
 // Feeds a target moving at constant velocity through the filter the way the tracker does:
 // pseudo-measurements from the history, dt from the stamps.
+// *peak_speed_mps, when given, gets the highest speed the filter estimated on the way.
 TrackKalmanFilter Follow(const Eigen::Vector2d& start, const Eigen::Vector2d& velocity,
-                         TimeNs period_ns, int frames, const TrackerConfig& config) {
+                         TimeNs period_ns, int frames, const TrackerConfig& config,
+                         double* peak_speed_mps = nullptr) {
   TrackKalmanFilter kf(config, start);
   std::vector<TrackSample> previous;  // newest first
   previous.push_back({0, start, Eigen::Vector2d::Zero()});
@@ -18,6 +22,7 @@ TrackKalmanFilter Follow(const Eigen::Vector2d& start, const Eigen::Vector2d& ve
     const Vector6d z = TrackPseudoMeasurement(c, t, previous, config);
     kf.Step(KalmanStep(previous.front().stamp_ns, t, config), z);
     previous.insert(previous.begin(), {t, c, kf.velocity_mps()});
+    if (peak_speed_mps != nullptr) *peak_speed_mps = std::max(*peak_speed_mps, kf.velocity_mps().norm());
   }
   return kf;
 }
@@ -33,6 +38,23 @@ TEST(TrackKalmanFilter, ConstantVelocityTargetGivesItsVelocity) {
   EXPECT_NEAR(kf.state()[4], 0.0, 0.05);  // no acceleration
   EXPECT_GT(kf.velocity_covariance()(0, 0), 0.0);
   EXPECT_LT(kf.velocity_covariance()(0, 0), 0.3);
+}
+
+TEST(TrackKalmanFilter, ConstantVelocityDoesNotOvershootAWalkerItPicksUp) {
+  // A track starts at rest on a walker at 1 m/s. The acceleration pseudo-measurement of the
+  // constant-acceleration model (upstream) drives the estimate well past 1 m/s; the paper's
+  // constant-velocity model approaches it from below.
+  TrackerConfig config;
+  ASSERT_EQ(config.motion_model, TrackMotionModel::kConstantVelocity);
+  double cv_peak = 0.0;
+  const TrackKalmanFilter cv = Follow({0.0, 0.0}, {1.0, 0.0}, 66'666'667, 45, config, &cv_peak);
+  EXPECT_LE(cv_peak, 1.05);
+  EXPECT_NEAR(cv.velocity_mps().x(), 1.0, 0.02);
+  EXPECT_EQ(cv.state().tail<2>(), Eigen::Vector2d::Zero());
+  config.motion_model = TrackMotionModel::kConstantAcceleration;
+  double ca_peak = 0.0;
+  Follow({0.0, 0.0}, {1.0, 0.0}, 66'666'667, 45, config, &ca_peak);
+  EXPECT_GT(ca_peak, 1.2);
 }
 
 TEST(TrackKalmanFilter, FixedStepMisjudgesSpeedAtOtherFrameRates) {
