@@ -118,6 +118,14 @@ TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   EXPECT_LE(r.footprint_voxels, r.occupied_voxels);
   EXPECT_EQ(r.total_cost_s.count, static_cast<int>(r.perception_ticks));
   EXPECT_GT(r.total_cost_s.median, 0.0);
+  // The paper profile follows this walker as one track, within the goals (measured:
+  // 0.07 m and 0.12 m/s), and leaves no trace of it in the static map.
+  EXPECT_EQ(r.num_dynamic_tracks, 1);
+  EXPECT_EQ(r.num_false_dynamic_tracks, 0);
+  EXPECT_LE(r.position_error_m.median, 0.15);
+  EXPECT_LE(r.velocity_error_mps.median, 0.25);
+  EXPECT_EQ(r.footprint_voxels, 0);
+  EXPECT_EQ(r.false_occupied_voxels, 0);
   // Everything but the wall times is deterministic.
   const PerceptionBenchResult again =
       RunPerceptionBench(bag, (dir / "again").string(), {{"paper"}, {}, {}}, truth, {}, {});
