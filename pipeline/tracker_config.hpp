@@ -43,6 +43,10 @@ struct TrackerConfig {
   int history_size = 100;       ///< Boxes kept per track, [1, 100000].
   int averaging_frames = 10;    ///< Frames for the velocity pseudo-measurement (kalman_filter_averaging_frames).
   double similarity_threshold = 0.02;  ///< Association needs a cosine similarity above this.
+  /// A detection continues only tracks whose propagated centre is this near, m; 0 = any track
+  /// (upstream). The cosine of the features ignores scale, so without a gate a chair met after
+  /// a frame without it continued the track of a table 1.3 m away, which then looked dynamic.
+  double max_match_distance_m = 0.6;
   int fix_size_history = 10;    ///< Sticky size applies after this many frames.
   double fix_size_ratio = 0.4;  ///< Keep the old size if every dimension changed <= this ratio.
   /// Upstream bug (§3.7, §7.2.12): a tracking tick without a fresh detection wipes all tracks.
@@ -70,6 +74,8 @@ struct TrackerConfig {
     a->Visit("history_size", &history_size, Unit::kCount, Range(1, 100000), "Boxes kept per track");
     a->Visit("averaging_frames", &averaging_frames, Unit::kCount, Range(1, 1000), "Frames for the velocity pseudo-measurement");
     a->Visit("similarity_threshold", &similarity_threshold, Unit::kRatio, Range(-1, 1), "Association needs cosine similarity above this");
+    a->Visit("max_match_distance_m", &max_match_distance_m, Unit::kMeters, Range(0, 100),
+             "A detection continues only tracks this near; 0 = any (upstream)");
     a->Visit("fix_size_history", &fix_size_history, Unit::kCount, Range(0, 100000), "Sticky box size after this many frames");
     a->Visit("fix_size_ratio", &fix_size_ratio, Unit::kRatio, Range(0, 10), "Sticky size if every dimension changed <= this");
     a->Visit("clear_on_missed_tick", &clear_on_missed_tick, "Upstream bug: a tick with no fresh detection wipes tracks");

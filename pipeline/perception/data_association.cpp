@@ -20,7 +20,8 @@ double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b
 
 std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
                                 const std::vector<DetectedBox>& propagated,
-                                const Eigen::Vector3d& camera_W, double similarity_threshold) {
+                                const Eigen::Vector3d& camera_W, double similarity_threshold,
+                                double max_distance_m) {
   std::vector<AssociationFeature> track_features;
   track_features.reserve(propagated.size());
   for (const DetectedBox& p : propagated) track_features.push_back(AssociationFeatureOf(p, camera_W));
@@ -30,6 +31,9 @@ std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
     int best = -1;
     double best_similarity = -2.0;
     for (std::size_t j = 0; j < propagated.size(); ++j) {
+      const double distance_m =
+          (current[i].box.center_m.head<2>() - propagated[j].box.center_m.head<2>()).norm();
+      if (max_distance_m > 0.0 && distance_m > max_distance_m) continue;
       const double s = CosineSimilarity(f, track_features[j]);
       if (s >= best_similarity) {
         best_similarity = s;

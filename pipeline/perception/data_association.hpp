@@ -26,9 +26,13 @@ AssociationFeature AssociationFeatureOf(const DetectedBox& box, const Eigen::Vec
 /// a.b / (|a| |b|), 0 when either is zero.
 double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b);
 
-/// For each current box, the index into `propagated` of the track it continues, or -1.
+/// For each current box, the index into `propagated` of the track it continues, or -1: the
+/// track of highest cosine similarity among those whose propagated centre (x, y) lies within
+/// max_distance_m (0 = every track, upstream), if that similarity exceeds
+/// similarity_threshold and the two boxes overlap.
 std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
                                 const std::vector<DetectedBox>& propagated,
-                                const Eigen::Vector3d& camera_W, double similarity_threshold);
+                                const Eigen::Vector3d& camera_W, double similarity_threshold,
+                                double max_distance_m);
 
 }  // namespace pccbf::pipeline

@@ -37,7 +37,8 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     propagated.push_back(std::move(p));
   }
   const std::vector<int> match = AssociateBoxes(detections, propagated, camera_W,
-                                                config_.similarity_threshold);
+                                                config_.similarity_threshold,
+                                                config_.max_match_distance_m);
   std::vector<Track> next;
   next.reserve(detections.size());
   std::vector<bool> taken(tracks_.size(), false);

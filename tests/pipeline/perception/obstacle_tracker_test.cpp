@@ -37,8 +37,25 @@ TEST(DataAssociation, FeatureAndCosineSimilarity) {
 TEST(DataAssociation, OverlapIsRequired) {
   const std::vector<DetectedBox> tracks = {BoxAt(2.0, 0.0), BoxAt(2.0, 1.5)};
   const std::vector<DetectedBox> now = {BoxAt(2.0, 1.45), BoxAt(2.05, 0.02), BoxAt(4.0, -2.0)};
-  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, 0.02);
+  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, 0.02, 0.0);
   EXPECT_EQ(match, (std::vector<int>{1, 0, -1}));
+}
+
+TEST(DataAssociation, TheGateKeepsAFarTrackOfTheSameShapeAway) {
+  // The cosine of the features ignores scale: a track 1.4 times as far from the camera and
+  // 1.4 times as large (points and spread too) matches a new box perfectly, 0.8 m away. A
+  // track 0.1 m away matches a little less well.
+  const Eigen::Vector3d camera(0, 0, 0.3);
+  const DetectedBox now = BoxAt(2.0, 0.0, 1.2);
+  DetectedBox far = now;
+  far.box.center_m = camera + 1.4 * (now.box.center_m - camera);
+  far.box.size_m *= 1.4;
+  far.point_std_m *= 1.4;
+  far.points_W.assign(56, far.box.center_m);
+  const std::vector<DetectedBox> tracks = {far, BoxAt(2.1, 0.0, 1.2)};
+  ASSERT_NEAR(CosineSimilarity(AssociationFeatureOf(now, camera), AssociationFeatureOf(far, camera)), 1.0, 1e-12);
+  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.0), (std::vector<int>{0}));  // upstream
+  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.6), (std::vector<int>{1}));
 }
 
 TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {
