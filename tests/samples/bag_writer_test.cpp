@@ -11,21 +11,15 @@
 #include "replay/decode_depth.hpp"
 #include "replay/decode_detections.hpp"
 #include "replay/decode_pose.hpp"
+#include "tests/samples/read_topic.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace pccbf::samples {
 namespace {
 
-constexpr TimeNs kStampNs = 1700000003250000000LL;
+using testing::ReadTopic;
 
-std::vector<replay::RawMessage> ReadTopic(const std::string& path, const std::string& topic) {
-  replay::BagReader reader(path);
-  std::unique_ptr<replay::MessageSource> source = reader.Messages({topic});
-  std::vector<replay::RawMessage> messages;
-  replay::RawMessage message;
-  while (source->Next(&message)) messages.push_back(message);
-  return messages;
-}
+constexpr TimeNs kStampNs = 1700000003250000000LL;
 
 // A 7 x 5 depth image with a NaN and distinct values.
 DepthFrame SmallDepth() {

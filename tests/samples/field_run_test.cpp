@@ -20,19 +20,13 @@
 #include "replay/decode_pose.hpp"
 #include "replay/tf_tree.hpp"
 #include "samples/builtin_scenarios.hpp"
+#include "tests/samples/read_topic.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace pccbf::samples {
 namespace {
 
-std::vector<replay::RawMessage> ReadTopic(const std::string& path, const std::string& topic) {
-  replay::BagReader reader(path);
-  std::unique_ptr<replay::MessageSource> source = reader.Messages({topic});
-  std::vector<replay::RawMessage> messages;
-  replay::RawMessage message;
-  while (source->Next(&message)) messages.push_back(message);
-  return messages;
-}
+using testing::ReadTopic;
 
 std::string FileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
