@@ -175,19 +175,20 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d half(config_.local_update_x_m, config_.local_update_y_m,
                              config_.local_update_z_m);
   const Eigen::Vector3d box_lo = cam - half, box_hi = cam + half;
+  // The returns a voxel at c needs this frame (the voxel filter); asked only of voxels hit.
+  const auto min_hits_at = [&](const Eigen::Vector3d& c) {
+    if (!config_.use_voxel_filter) return 1;
+    return VoxelCountThreshold(config_.voxel_filter_min_points, config_.voxel_filter_range_fraction,
+                               res, (c - cam).norm(), scan.samples_per_radian);
+  };
   for (const Touched& t : touched_) {
     const Eigen::Vector3d c = CentreOf(t.voxel);
     if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
-    const int min_hits = config_.use_voxel_filter
-                             ? VoxelCountThreshold(config_.voxel_filter_min_points,
-                                                   config_.voxel_filter_range_fraction, res,
-                                                   (c - cam).norm(), scan.samples_per_radian)
-                             : 1;
     float& l = log_odds_[t.index];
     const bool has_hits = t.hits > 0;
     if (!free_history_.empty() && InFreeRegion(c)) {
       l = l_min_;
-    } else if (has_hits && t.hits < min_hits) {
+    } else if (has_hits && t.hits < min_hits_at(c)) {
       continue;  // Too few returns to trust either way (the voxel filter).
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
