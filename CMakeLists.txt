@@ -12,6 +12,7 @@ endif()
 option(PCCBF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCCBF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/PccbfLibrary.cmake)
 
@@ -31,6 +32,18 @@ add_executable(pccbf ${PCCBF_CLI_SOURCES})
 target_link_libraries(pccbf PRIVATE pccbf_analysis pccbf_samples CLI11::CLI11
   nlohmann_json::nlohmann_json)
 pccbf_warnings(pccbf)
+
+# The data that ships with pccbf (common/data_dir.hpp): under share/pccbf/ of the build tree,
+# where build/pccbf and the test programs find it, and of the install prefix.
+set(PCCBF_SHIPPED_FILES models/fastestdet/FastestDet.onnx models/fastestdet/coco.names
+  models/fastestdet/LICENSE.md)
+foreach(file ${PCCBF_SHIPPED_FILES})
+  configure_file(${PROJECT_SOURCE_DIR}/${file} ${PROJECT_BINARY_DIR}/share/pccbf/${file} COPYONLY)
+  get_filename_component(folder ${file} DIRECTORY)
+  install(FILES ${file} DESTINATION ${CMAKE_INSTALL_DATADIR}/pccbf/${folder})
+endforeach()
+install(TARGETS pccbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(cmake/Package.cmake)
 
 if(PCCBF_BUILD_TESTS)
   enable_testing()

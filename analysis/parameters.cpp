@@ -1,5 +1,6 @@
 #include "analysis/parameters.hpp"
 
+#include "common/data_dir.hpp"
 #include "common/params/check.hpp"
 #include "common/params/yaml_layer.hpp"
 
@@ -35,6 +36,9 @@ ResolvedParameters ResolveParameters(const ParameterRequest& request) {
   ResolvedParameters resolved(request.profiles.empty() ? std::vector<std::string>{"paper"}
                                                        : request.profiles);
   params::ParamTable& table = resolved.mutable_table();
+  params::ParamEntry& model_path = table.FindOrThrow(params::Key(pipeline::DetectorConfig::kSection, "model_path"), "");
+  model_path.SetFromText(ShippedFastestDetModel().string(), kShippedSource);
+  model_path.set_source(kShippedSource);
   for (const std::string& profile : resolved.profiles()) {
     params::ApplyYamlText(ProfileYaml(profile),
                           params::LayerOrigin{"profile " + profile, "profile:" + profile, false}, &table);

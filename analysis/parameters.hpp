@@ -12,6 +12,8 @@
 ///   < `--set key=value` assignments, in order.
 ///
 /// Each value remembers its layer: "default", "profile:NAME", "file:PATH:LINE" or "--set".
+/// `detector.model_path` starts as the FastestDet model that ships with pccbf (found beside the
+/// binary, common/data_dir.hpp), with the source "shipped".
 /// After all layers the ranges and every config's Validate() run once; a stage then trusts
 /// its config.
 ///
@@ -96,6 +98,9 @@ std::vector<std::string> ProfileNames();
 /// @throws pccbf::Error (kConfig) "unknown profile 'x'; known profiles: paper, upstream,
 ///   turtlebot4, jackal".
 const std::string& ProfileYaml(const std::string& name);
+
+/// The source label of `detector.model_path` while it names the model shipped with pccbf.
+inline constexpr const char* kShippedSource = "shipped";
 
 /// The layers to resolve, each applied in order.
 struct ParameterRequest {

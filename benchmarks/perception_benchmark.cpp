@@ -4,9 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <string>
 
+#include "common/data_dir.hpp"
 #include "pipeline/perception/box_fusion.hpp"
 #include "pipeline/perception/dbscan_detector.hpp"
 #include "pipeline/perception/depth_projection.hpp"
@@ -41,11 +41,8 @@ const Frame& TheFrame() {
 
 DetectorConfig Detector() { return DetectorConfig{}; }
 
-// The shared model beside the checkout: <repo>/../shared/models/FastestDet.onnx.
-std::string ModelPath() {
-  const std::filesystem::path repo = std::filesystem::path(__FILE__).parent_path().parent_path();
-  return (repo / ".." / "shared" / "models" / "FastestDet.onnx").lexically_normal().string();
-}
+// The model that ships in the build tree (build/share/pccbf/), as pccbf itself finds it.
+std::string ModelPath() { return ShippedFastestDetModel().string(); }
 
 DepthPoints DetectorPoints() {
   const Frame& f = TheFrame();

@@ -1,7 +1,7 @@
 # Every dependency comes from a Debian 12 package; scripts/setup installs them.
 find_package(PkgConfig REQUIRED)
 
-# ROS 1 rosbag without catkin (see shared/reference/debian-stack.md §3). rosbag/bag.h includes
+# ROS 1 rosbag without catkin, from plain pkg-config and find_library. rosbag/bag.h includes
 # the ROS 2 pluginlib that Debian ships, so its nested include folders and libraries are added.
 pkg_check_modules(ROSMSGS REQUIRED IMPORTED_TARGET
   roscpp_serialization rostime cpp_common std_msgs geometry_msgs sensor_msgs nav_msgs

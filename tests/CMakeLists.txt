@@ -1,14 +1,10 @@
 include(GoogleTest)
 
-# Where the read-only shared fixtures live: ../shared beside the checkout, as on CI.
-set(PCCBF_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with models and fixtures")
-get_filename_component(PCCBF_SHARED_DIR "${PCCBF_SHARED_DIR}" ABSOLUTE)
-
 add_library(pccbf_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
 target_include_directories(pccbf_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pccbf_test_support PUBLIC
-  PCCBF_SHARED_DIR="${PCCBF_SHARED_DIR}"
   PCCBF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PCCBF_BINARY_DIR="${PROJECT_BINARY_DIR}"
   PCCBF_BINARY="$<TARGET_FILE:pccbf>")
 pccbf_warnings(pccbf_test_support)
 target_link_libraries(pccbf_test_support PUBLIC GTest::gtest GTest::gtest_main)

@@ -11,7 +11,7 @@
 /// w = sigmoid(r2), h = sigmoid(r3), all normalised to the image; then class-wise NMS.
 ///
 /// Usage:
-///   FastestDet det({.model_path = "../shared/models/FastestDet.onnx"});
+///   FastestDet det({.model_path = pccbf::ShippedFastestDetModel().string()});
 ///   Detections2D people = det.Detect(color_frame);
 
 #include <memory>

@@ -172,7 +172,9 @@ TEST(Parameters, ErrorsNameProfileKeyAndRule) {
             "invalid parameters: ftd.num_steps = 30 must be >= mpc.horizon = 31 "
             "(the FTD map must predict every MPC step)");
   EXPECT_NO_THROW(Resolve({}, {"mpc.horizon=31", "ftd.num_steps=31"}));
-  EXPECT_EQ(ConfigErrorOf([] { Resolve({}, {"detector.person_source=fastestdet"}); }),
+  // The shipped model is the default; clearing the path breaks the rule.
+  EXPECT_NO_THROW(Resolve({}, {"detector.person_source=fastestdet"}));
+  EXPECT_EQ(ConfigErrorOf([] { Resolve({}, {"detector.person_source=fastestdet", "detector.model_path="}); }),
             "invalid parameter: detector.model_path = \"\": detector.person_source fastestdet needs an "
             "ONNX model file");
   EXPECT_EQ(ConfigErrorOf([] { Resolve({}, {"render.trajectory_color=green"}); }),

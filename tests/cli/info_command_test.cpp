@@ -23,7 +23,7 @@ using pccbf::testing::ProcessResult;
 using pccbf::testing::RunPccbf;
 using pccbf::testing::RunProcess;
 using pccbf::testing::FixtureBag;
-using pccbf::testing::SharedPath;
+using pccbf::testing::SourcePath;
 using pccbf::testing::SplitLines;
 using pccbf::testing::TempDir;
 using pccbf::testing::ZedBagOptions;
@@ -62,7 +62,7 @@ const json& Role(const json& info, const std::string& name) {
 
 TEST(InfoCommand, AgreesWithRosbagInfoOnEveryFixtureBag) {
   int compared = 0;
-  for (const auto& entry : fs::directory_iterator(SharedPath("fixtures/rosbag_js"))) {
+  for (const auto& entry : fs::directory_iterator(SourcePath("tests/fixtures/rosbag_js"))) {
     const std::string path = entry.path().string();
     if (entry.path().extension() != ".bag" || fs::file_size(entry.path()) == 0) continue;
     SCOPED_TRACE(path);

@@ -27,11 +27,6 @@
 
 namespace pccbf::testing {
 
-// A bag of ../shared/fixtures/rosbag_js/ (real bags written by ROS tools).
-inline std::string FixtureBag(const std::string& name) {
-  return SharedPath("fixtures/rosbag_js/" + name).string();
-}
-
 // What WriteZedBag puts in the bag.
 struct ZedBagOptions {
   std::string camera = "zed2i";       // The prefix is /<camera>/zed_node/.

@@ -18,7 +18,7 @@
 namespace pccbf::replay {
 namespace {
 
-using pccbf::testing::SharedPath;
+using pccbf::testing::FixtureBag;
 using pccbf::testing::TempDir;
 
 ros::Time Seconds(double s) {
@@ -210,7 +210,7 @@ TEST(Scheduler, CountsDuplicateAndBackwardHeaderStampsAndGaps) {
 }
 
 TEST(Scheduler, ReadsUnsortedChunksInTimeOrder) {
-  BagReader reader(SharedPath("fixtures/rosbag_js/example-unsorted-chunks.bag").string());
+  BagReader reader(FixtureBag("example-unsorted-chunks.bag"));
   auto source = reader.Messages({});
   RecordingSink sink({});
   const ScheduleSummary summary = Scheduler({}, ScheduleOptions{}).Run(*source, sink);

@@ -16,9 +16,13 @@
 namespace pccbf::testing {
 namespace fs = std::filesystem;
 
-fs::path SharedPath(const std::string& relative) { return fs::path(PCCBF_SHARED_DIR) / relative; }
+fs::path SourcePath(const std::string& relative) { return fs::path(PCCBF_SOURCE_DIR) / relative; }
+
+std::string FixtureBag(const std::string& name) { return SourcePath("tests/fixtures/rosbag_js/" + name).string(); }
 
 fs::path PccbfBinary() { return fs::path(PCCBF_BINARY); }
+
+fs::path BuildDir() { return fs::path(PCCBF_BINARY_DIR); }
 
 TempDir::TempDir() {
   std::random_device device;
@@ -49,6 +53,11 @@ std::string ReadWhole(const fs::path& path) {
 }  // namespace
 
 ProcessResult RunProcess(const std::vector<std::string>& argv, double timeout_s) {
+  return RunProcessIn({}, argv, timeout_s);
+}
+
+ProcessResult RunProcessIn(const fs::path& working_dir, const std::vector<std::string>& argv,
+                           double timeout_s) {
   TempDir capture;
   const fs::path out_path = capture / "stdout";
   const fs::path err_path = capture / "stderr";
@@ -61,6 +70,7 @@ ProcessResult RunProcess(const std::vector<std::string>& argv, double timeout_s)
     dup2(in_fd, 0);
     dup2(out_fd, 1);
     dup2(err_fd, 2);
+    if (!working_dir.empty() && chdir(working_dir.c_str()) != 0) _exit(126);
     std::vector<char*> args;
     for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
     args.push_back(nullptr);

@@ -9,8 +9,11 @@
 
 namespace pccbf::testing {
 
-/// Absolute path of a file under the shared/ folder (models, fixtures).
-std::filesystem::path SharedPath(const std::string& relative);
+/// Absolute path of a file in the source tree, e.g. "models/fastestdet/images/fastestdet-1.jpg".
+std::filesystem::path SourcePath(const std::string& relative);
+
+/// Absolute path of a vendored real ROS 1 bag under tests/fixtures/rosbag_js/ (Apache-2.0).
+std::string FixtureBag(const std::string& name);
 
 /// Absolute path of the built pccbf binary.
 std::filesystem::path PccbfBinary();
@@ -41,6 +44,13 @@ struct ProcessResult {
 /// Runs `argv[0]` with the arguments, no shell involved, stdin from /dev/null, and kills it
 /// after `timeout_s` seconds.
 ProcessResult RunProcess(const std::vector<std::string>& argv, double timeout_s = 120.0);
+
+/// RunProcess in `working_dir` (the caller's when empty).
+ProcessResult RunProcessIn(const std::filesystem::path& working_dir,
+                           const std::vector<std::string>& argv, double timeout_s = 120.0);
+
+/// Absolute path of the build folder (where `cmake --install` reads from).
+std::filesystem::path BuildDir();
 
 /// RunProcess with the pccbf binary prepended.
 ProcessResult RunPccbf(const std::vector<std::string>& args, double timeout_s = 120.0);

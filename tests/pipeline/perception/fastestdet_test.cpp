@@ -5,22 +5,24 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/data_dir.hpp"
 #include "common/error.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace pccbf::pipeline {
 namespace {
 
-using pccbf::testing::SharedPath;
+using pccbf::testing::SourcePath;
 
 FastestDetOptions ModelOptions() {
   FastestDetOptions options;
-  options.model_path = SharedPath("models/FastestDet.onnx").string();
+  // The copy that ships in the build tree, found as an installed pccbf finds its own.
+  options.model_path = ShippedFastestDetModel().string();
   return options;
 }
 
 ColorFrame LoadImage(const std::string& name) {
-  const cv::Mat image = cv::imread(SharedPath("models/images/" + name).string(), cv::IMREAD_COLOR);
+  const cv::Mat image = cv::imread(SourcePath("models/fastestdet/images/" + name).string(), cv::IMREAD_COLOR);
   EXPECT_FALSE(image.empty()) << name;
   ColorFrame frame;
   frame.stamp_ns = 123;
