@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string_view>
 #include <utility>
 
@@ -177,45 +178,76 @@ Scheduler::Scheduler(std::vector<TimerSpec> timers, ScheduleOptions options)
                      kConfig, "replay window is empty: it ends before it begins");
 }
 
-ScheduleSummary Scheduler::Run(MessageSource& source, EventSink& sink) const {
-  EventLoop run(timers_, options_, sink);
+// The pending group of equal receive times and the latched messages from before the window,
+// around the event loop.
+struct ScheduleRun::Impl {
+  Impl(const Scheduler& scheduler, EventSink& sink)
+      : options(scheduler.options()), loop(scheduler.timers(), options, sink),
+        latched_delivered(options.window_begin_ns == 0) {}
+
+  void FlushGroup() {
+    if (!group.empty()) loop.DeliverGroup(group, group_time, /*latched_from_before=*/false);
+    group.clear();
+  }
+
+  void DeliverLatched() {
+    if (latched_delivered) return;
+    latched_delivered = true;
+    if (!latched.empty()) loop.DeliverGroup(latched, options.window_begin_ns, /*latched_from_before=*/true);
+    latched.clear();
+  }
+
+  const ScheduleOptions& options;
+  EventLoop loop;
   std::vector<RawMessage> group;
   std::vector<RawMessage> latched;
   TimeNs group_time = -1;
   TimeNs last_receive = std::numeric_limits<TimeNs>::min();
-  bool latched_delivered = options_.window_begin_ns == 0;
+  bool latched_delivered;
+};
 
-  auto flush_group = [&]() {
-    if (!group.empty()) run.DeliverGroup(group, group_time, /*latched_from_before=*/false);
-    group.clear();
-  };
-  auto deliver_latched = [&]() {
-    if (latched_delivered) return;
-    latched_delivered = true;
-    if (!latched.empty()) run.DeliverGroup(latched, options_.window_begin_ns, /*latched_from_before=*/true);
-    latched.clear();
-  };
+ScheduleRun::ScheduleRun(const Scheduler& scheduler, EventSink& sink)
+    : impl_(std::make_unique<Impl>(scheduler, sink)) {}
 
-  RawMessage message;
-  while (source.Next(&message)) {
-    if (message.receive_ns < last_receive) run.CountOutOfOrder();
-    last_receive = std::max(last_receive, message.receive_ns);
-    if (message.receive_ns < options_.window_begin_ns) {
-      if (run.IsLatched(message.topic)) latched.push_back(std::move(message));
-      continue;
-    }
-    if (!run.InWindow(message.receive_ns)) continue;
-    deliver_latched();
-    if (message.receive_ns != group_time) {
-      flush_group();
-      group_time = message.receive_ns;
-    }
-    group.push_back(std::move(message));
+ScheduleRun::~ScheduleRun() = default;
+
+void ScheduleRun::Push(RawMessage message) {
+  Impl& run = *impl_;
+  if (message.receive_ns < run.last_receive) run.loop.CountOutOfOrder();
+  run.last_receive = std::max(run.last_receive, message.receive_ns);
+  if (message.receive_ns < run.options.window_begin_ns) {
+    if (run.loop.IsLatched(message.topic)) run.latched.push_back(std::move(message));
+    return;
   }
-  flush_group();
-  deliver_latched();
-  run.Finish();
-  return run.TakeSummary();
+  if (!run.loop.InWindow(message.receive_ns)) return;
+  run.DeliverLatched();
+  if (message.receive_ns != run.group_time) {
+    run.FlushGroup();
+    run.group_time = message.receive_ns;
+  }
+  run.group.push_back(std::move(message));
+}
+
+void ScheduleRun::AdvanceTo(TimeNs time_ns) {
+  Impl& run = *impl_;
+  if (time_ns < run.options.window_begin_ns || !run.loop.InWindow(time_ns)) return;
+  run.DeliverLatched();
+  if (run.group_time < time_ns) run.FlushGroup();
+  run.loop.FireTicksBefore(time_ns);
+}
+
+ScheduleSummary ScheduleRun::Finish() {
+  impl_->FlushGroup();
+  impl_->DeliverLatched();
+  impl_->loop.Finish();
+  return impl_->loop.TakeSummary();
+}
+
+ScheduleSummary Scheduler::Run(MessageSource& source, EventSink& sink) const {
+  ScheduleRun run(*this, sink);
+  RawMessage message;
+  while (source.Next(&message)) run.Push(std::move(message));
+  return run.Finish();
 }
 
 TimeNs HeaderStampNs(const RawMessage& message) {

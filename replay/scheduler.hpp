@@ -23,10 +23,12 @@
 /// @code
 ///   Scheduler scheduler(timers, options);
 ///   ScheduleSummary summary = scheduler.Run(source, sink);
+///   // or, message by message: ScheduleRun run(scheduler, sink); run.Push(m); run.AdvanceTo(t); ...
 /// @endcode
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -115,10 +117,36 @@ class Scheduler {
   ScheduleSummary Run(MessageSource& source, EventSink& sink) const;
 
   const std::vector<TimerSpec>& timers() const { return timers_; }
+  const ScheduleOptions& options() const { return options_; }
 
  private:
   std::vector<TimerSpec> timers_;
   ScheduleOptions options_;
+};
+
+/// A run fed by its caller instead of a MessageSource: the closed loop, whose messages are made
+/// as the run goes and depend on what earlier timer callbacks did. Push() the messages in
+/// receive-time order; AdvanceTo(t) promises that none will come before t, so every event before
+/// t is handed to the sink now (a timer callback at t' < t sees exactly what a replay of the
+/// same messages shows it). Scheduler::Run is this loop over a source, so both give the same
+/// events. Borrows the scheduler and the sink, which must outlive it.
+class ScheduleRun {
+ public:
+  ScheduleRun(const Scheduler& scheduler, EventSink& sink);
+  ~ScheduleRun();
+  ScheduleRun(const ScheduleRun&) = delete;
+  ScheduleRun& operator=(const ScheduleRun&) = delete;
+
+  /// The next message; one received before the previous is delivered and counted as out of order.
+  void Push(RawMessage message);
+  /// Delivers every message and fires every timer tick before `time_ns`.
+  void AdvanceTo(TimeNs time_ns);
+  /// Delivers the rest, fires the ticks to the window's end, and returns the summary.
+  ScheduleSummary Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// The header stamp of a serialized message whose definition starts with a std_msgs/Header,

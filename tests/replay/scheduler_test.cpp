@@ -209,6 +209,61 @@ TEST(Scheduler, CountsDuplicateAndBackwardHeaderStampsAndGaps) {
   EXPECT_EQ(counts.largest_gap_ns, SecondsToNs(0.5));
 }
 
+// A sink that answers each timer tick the way the closed loop does: it records which messages
+// had been pushed when the tick fired.
+class PushCountingSink final : public EventSink {
+ public:
+  explicit PushCountingSink(const std::size_t* pushed) : pushed_(pushed) {}
+  void OnEvent(const ScheduledEvent& event) override {
+    if (event.kind == ScheduledEvent::Kind::kTimer) pushed_at_tick.push_back(*pushed_);
+    else ++delivered;
+  }
+  std::vector<std::size_t> pushed_at_tick;
+  std::size_t delivered = 0;
+
+ private:
+  const std::size_t* pushed_;
+};
+
+TEST(Scheduler, RunFedMessageByMessageGivesTheSameEventsAndFiresTicksBeforeLaterMessagesExist) {
+  TempDir dir;
+  const std::string path = WriteKnownBag(dir);
+  const std::vector<TimerSpec> timers{{"map", SecondsToNs(0.05), ""}, {"planner", SecondsToNs(0.1), ""}};
+  ScheduleOptions options;
+  options.anchor_topic = "/depth";
+  const std::vector<std::string> pulled = RunOn(path, timers, options);
+
+  std::vector<RawMessage> messages;
+  BagReader reader(path);
+  auto source = reader.Messages({});
+  for (RawMessage message; source->Next(&message);) messages.push_back(message);
+
+  const Scheduler scheduler(timers, options);
+  RecordingSink sink(timers);
+  ScheduleRun run(scheduler, sink);
+  for (RawMessage& message : messages) {
+    run.AdvanceTo(message.receive_ns);
+    run.Push(message);
+  }
+  run.Finish();
+  EXPECT_EQ(sink.lines, pulled);
+
+  // Each tick fires as soon as AdvanceTo passes it: before any later message is pushed.
+  std::size_t pushed = 0;
+  PushCountingSink counting(&pushed);
+  ScheduleRun live(scheduler, counting);
+  for (RawMessage& message : messages) {
+    live.AdvanceTo(message.receive_ns);
+    live.Push(message);
+    ++pushed;
+  }
+  live.Finish();
+  // Ticks at 101.0 (x2, after the two messages at 101.0 once 101.05 is announced), 101.05,
+  // 101.1 (x2), 101.15 and 101.2 (x2, at Finish).
+  EXPECT_EQ(counting.pushed_at_tick, (std::vector<std::size_t>{3, 3, 4, 5, 5, 7, 8, 8}));
+  EXPECT_EQ(counting.delivered, messages.size());
+}
+
 TEST(Scheduler, ReadsUnsortedChunksInTimeOrder) {
   BagReader reader(FixtureBag("example-unsorted-chunks.bag"));
   auto source = reader.Messages({});
