@@ -33,3 +33,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
+
+# Our bag reader decompresses chunks itself (replay/internal/bag_records.cpp).
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(BZip2 REQUIRED)

@@ -1,16 +1,24 @@
 #pragma once
 
 /// @file
-/// Reads the messages of a ROS 1 bag in receive-time order, as RawMessages.
+/// Reads the messages of a ROS 1 bag (format 2.0) in receive-time order, as RawMessages.
 ///
-/// The reader opens the bag with the rosbag C++ API (no roscore, no ROS environment). Chunks
-/// out of time order are fine: rosbag's index orders the messages. Messages with equal receive
-/// times come in the bag index's order; the scheduler then orders them by topic.
+/// Our own reader of the format (replay/internal/bag_records.hpp), with liblz4 and libbz2:
+/// - an indexed bag is read through its index section; a bag cut by a crash or a full disk,
+///   or one that never wrote its index, is indexed by walking its records (no reindex step);
+/// - chunks out of time order are fine: messages are merged across connections in exactly the
+///   order rosbag::View gives (ties between connections included), and within a connection in
+///   receive-time order, ties in file order; the scheduler then orders equal times by topic;
+/// - each chunk is decompressed once, when its first message is due, and dropped after its
+///   last, so memory does not grow with the bag's length;
+/// - a chunk that does not decompress is skipped with its messages, and listed in damage()
+///   with its byte offset and time span, as is the cut end of a truncated file.
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "replay/bag_damage.hpp"
 #include "replay/raw_message.hpp"
 #include "replay/scheduler.hpp"
 #include "replay/topic_profile.hpp"  // BagTopicType
@@ -21,7 +29,8 @@ namespace pccbf::replay {
 class BagReader {
  public:
   /// Opens `path` for reading.
-  /// @throws pccbf::Error (kInput) naming the file when it cannot be opened as an indexed bag.
+  /// @throws pccbf::Error (kInput) with CheckBagFile's one line when the file is missing, empty,
+  ///   not a ROS bag 2.0, or has no readable bag header.
   explicit BagReader(const std::string& path);
   ~BagReader();
   BagReader(BagReader&&) noexcept;
@@ -31,6 +40,11 @@ class BagReader {
   TimeNs begin_ns() const;   ///< Receive time of the first message (0 for an empty bag).
   TimeNs end_ns() const;     ///< Receive time of the last message.
   const std::vector<BagTopicType>& topics() const;   ///< The bag's topics and types, sorted by name.
+  /// True when the bag's index section was read; false when its records were walked.
+  bool indexed() const;
+  /// What could not be read: found at open (a cut end, chunks that do not decompress while
+  /// walking) and, for an indexed bag, while streaming. Grows as sources read.
+  const std::vector<BagDamage>& damage() const;
 
   /// A source of the messages on `topics` (all topics if empty) with receive times in
   /// [begin_ns, end_ns] (end_ns == 0: to the end). The source borrows this reader, which must

@@ -1,10 +1,7 @@
 #include "replay/internal/bag_records.hpp"
 
-#include <rosbag/chunked_file.h>
-#include <rosbag/constants.h>
-
-#include <exception>
-#include <vector>
+#include <bzlib.h>
+#include <lz4frame.h>
 
 namespace pccbf::replay::internal {
 namespace {
@@ -22,6 +19,39 @@ std::uint32_t LoadU32(const char* bytes) {
 std::uint64_t LoadU64(const char* bytes) {
   return static_cast<std::uint64_t>(LoadU32(bytes)) |
          (static_cast<std::uint64_t>(LoadU32(bytes + 4)) << 32);
+}
+
+// Decompresses one LZ4 frame (what roslz4 writes) into `out`, which has exactly the expected
+// size; liblz4 checks the frame's content checksum (XXH32) on the way, which is cheap there.
+bool DecompressLz4Frame(const std::string& data, std::string* out, std::string* why) {
+  LZ4F_dctx* context = nullptr;
+  if (LZ4F_isError(LZ4F_createDecompressionContext(&context, LZ4F_VERSION))) {
+    *why = "an lz4 chunk: no decompression context";
+    return false;
+  }
+  std::size_t written = 0;
+  std::size_t consumed = 0;
+  std::size_t hint = 1;
+  while (hint != 0 && consumed < data.size()) {
+    std::size_t out_size = out->size() - written;
+    std::size_t in_size = data.size() - consumed;
+    hint = LZ4F_decompress(context, out->data() + written, &out_size, data.data() + consumed, &in_size, nullptr);
+    if (LZ4F_isError(hint)) {
+      *why = std::string("an lz4 chunk that does not decompress (") + LZ4F_getErrorName(hint) + ")";
+      LZ4F_freeDecompressionContext(context);
+      return false;
+    }
+    written += out_size;
+    consumed += in_size;
+    if (out_size == 0 && in_size == 0) break;
+  }
+  LZ4F_freeDecompressionContext(context);
+  if (hint != 0 || written != out->size()) {
+    *why = "an lz4 chunk that ends early (" + std::to_string(written) + " of " + std::to_string(out->size()) +
+           " bytes)";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -141,7 +171,7 @@ RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
 
 bool DecompressChunk(const std::string& compression, const std::string& data,
                      std::uint32_t uncompressed_size, std::string* out, std::string* why) {
-  if (compression == rosbag::COMPRESSION_NONE) {
+  if (compression == "none") {
     if (data.size() != uncompressed_size) {
       *why = "an uncompressed chunk of " + std::to_string(data.size()) + " bytes that says " +
              std::to_string(uncompressed_size);
@@ -150,27 +180,20 @@ bool DecompressChunk(const std::string& compression, const std::string& data,
     *out = data;
     return true;
   }
-  rosbag::CompressionType type = rosbag::compression::Uncompressed;
-  if (compression == rosbag::COMPRESSION_LZ4) {
-    type = rosbag::compression::LZ4;
-  } else if (compression == rosbag::COMPRESSION_BZ2) {
-    type = rosbag::compression::BZ2;
-  } else {
-    *why = "an unknown chunk compression '" + compression + "'";
+  out->resize(uncompressed_size);
+  if (compression == "lz4") return DecompressLz4Frame(data, out, why);
+  if (compression == "bz2") {
+    unsigned int size = uncompressed_size;
+    const int result = BZ2_bzBuffToBuffDecompress(out->data(), &size, const_cast<char*>(data.data()),
+                                                  static_cast<unsigned int>(data.size()), 0, 0);
+    if (result == BZ_OK && size == uncompressed_size) return true;
+    *why = "a bz2 chunk that does not decompress (" +
+           (result == BZ_OK ? std::to_string(size) + " bytes where the chunk says " + std::to_string(uncompressed_size)
+                            : "libbz2 error " + std::to_string(result)) + ")";
     return false;
   }
-  out->assign(uncompressed_size, '\0');
-  std::vector<std::uint8_t> source(data.begin(), data.end());
-  // rosbag's codecs throw on corrupt data; that is expected here and becomes a false return.
-  try {
-    rosbag::ChunkedFile codec;
-    codec.decompress(type, reinterpret_cast<std::uint8_t*>(out->data()), uncompressed_size,
-                     source.data(), static_cast<unsigned int>(source.size()));
-  } catch (const std::exception& e) {
-    *why = "a " + compression + " chunk that does not decompress (" + e.what() + ")";
-    return false;
-  }
-  return true;
+  *why = "an unknown chunk compression '" + compression + "'";
+  return false;
 }
 
 }  // namespace pccbf::replay::internal

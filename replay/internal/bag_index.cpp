@@ -1,0 +1,215 @@
+#include "replay/internal/bag_index.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace pccbf::replay::internal {
+namespace {
+
+std::uint32_t LoadU32(const char* bytes) {
+  std::uint32_t value = 0;
+  std::memcpy(&value, bytes, 4);  // The format is little-endian, as is every target we build for.
+  return value;
+}
+
+TimeNs LoadTimeNs(const char* bytes) {
+  return static_cast<TimeNs>(LoadU32(bytes)) * 1000000000 + LoadU32(bytes + 4);
+}
+
+// Adds the connection record `header` (its data read from `source`); false when malformed.
+bool AddConnection(const RecordSource& source, const BagRecordHeader& header, BagIndex* index) {
+  std::uint32_t id = 0;
+  std::string data;
+  std::map<std::string, std::string> fields;
+  if (!header.GetU32("conn", &id) || !source.Read(header.data_offset, header.data_len, &data) ||
+      !ParseHeaderFields(data, &fields)) {
+    return false;
+  }
+  if (index->connections.count(id) != 0) return true;  // Repeated in every chunk that uses it.
+  BagConnection connection;
+  connection.id = id;
+  connection.topic = header.GetString("topic");
+  connection.type = std::make_shared<const ConnectionType>(
+      ConnectionType{fields["type"], fields["md5sum"], fields["message_definition"]});
+  index->connections.emplace(id, std::move(connection));
+  return true;
+}
+
+// Reads the index data records that follow a chunk (one per connection in it) into the
+// entries; false when one is missing or malformed.
+bool ReadChunkIndexRecords(const RecordSource& file, std::uint64_t offset, std::size_t num_records,
+                           std::uint32_t chunk, BagIndex* index) {
+  std::string why;
+  std::string data;
+  for (std::size_t i = 0; i < num_records; ++i) {
+    BagRecordHeader header;
+    if (ReadBagRecordHeader(file, offset, &header, &why) != RecordRead::kOk ||
+        header.op != static_cast<int>(BagOp::kIndexData)) {
+      return false;
+    }
+    std::uint32_t connection = 0;
+    std::uint32_t count = 0;
+    if (!header.GetU32("conn", &connection) || !header.GetU32("count", &count) ||
+        header.data_len != static_cast<std::uint64_t>(count) * 12 ||
+        !file.Read(header.data_offset, header.data_len, &data)) {
+      return false;
+    }
+    std::vector<BagIndexEntry>& entries = index->entries[connection];
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const char* entry = data.data() + 12 * k;
+      entries.push_back({LoadTimeNs(entry), chunk, LoadU32(entry + 8)});
+    }
+    offset = header.end();
+  }
+  return true;
+}
+
+// The chunk record at `offset` (header only); false when it is not a whole chunk record.
+bool ReadChunkHeader(const RecordSource& file, std::uint64_t offset, BagChunk* chunk,
+                     BagRecordHeader* header) {
+  std::string why;
+  if (ReadBagRecordHeader(file, offset, header, &why) != RecordRead::kOk ||
+      header->op != static_cast<int>(BagOp::kChunk) || !header->GetU32("size", &chunk->uncompressed_size)) {
+    return false;
+  }
+  chunk->offset = offset;
+  chunk->compression = header->GetString("compression");
+  chunk->data_offset = header->data_offset;
+  chunk->data_len = header->data_len;
+  return true;
+}
+
+// The index section: connection records, then chunk info records, each chunk's index records
+// after its data. False (and `index` to be discarded) when any part is missing or malformed.
+bool ReadIndexSection(const RecordSource& file, const BagRecordHeader& bag_header, BagIndex* index) {
+  std::uint64_t index_pos = 0;
+  std::uint32_t num_connections = 0;
+  std::uint32_t num_chunks = 0;
+  if (!bag_header.GetU64("index_pos", &index_pos) || !bag_header.GetU32("conn_count", &num_connections) ||
+      !bag_header.GetU32("chunk_count", &num_chunks) || index_pos == 0) {
+    return false;
+  }
+  std::string why;
+  std::uint64_t offset = index_pos;
+  for (std::uint32_t i = 0; i < num_connections; ++i) {
+    BagRecordHeader header;
+    if (ReadBagRecordHeader(file, offset, &header, &why) != RecordRead::kOk ||
+        header.op != static_cast<int>(BagOp::kConnection) || !AddConnection(file, header, index)) {
+      return false;
+    }
+    offset = header.end();
+  }
+  std::string data;
+  for (std::uint32_t i = 0; i < num_chunks; ++i) {
+    BagRecordHeader info;
+    std::uint64_t chunk_pos = 0;
+    std::uint32_t count = 0;
+    BagChunk chunk;
+    if (ReadBagRecordHeader(file, offset, &info, &why) != RecordRead::kOk ||
+        info.op != static_cast<int>(BagOp::kChunkInfo) || !info.GetU64("chunk_pos", &chunk_pos) ||
+        !info.GetTimeNs("start_time", &chunk.start_ns) || !info.GetTimeNs("end_time", &chunk.end_ns) ||
+        !info.GetU32("count", &count)) {
+      return false;
+    }
+    offset = info.end();
+    BagRecordHeader chunk_header;
+    if (!ReadChunkHeader(file, chunk_pos, &chunk, &chunk_header) ||
+        !ReadChunkIndexRecords(file, chunk_header.end(), count, static_cast<std::uint32_t>(index->chunks.size()),
+                               index)) {
+      return false;
+    }
+    chunk.start_ns = std::min(chunk.start_ns, chunk.end_ns);
+    index->chunks.push_back(chunk);
+  }
+  index->from_index_section = true;
+  return true;
+}
+
+// Walks the records of one decompressed chunk, adding its connections and messages.
+void WalkChunk(const std::string& records, std::uint32_t chunk_number, BagIndex* index) {
+  const MemoryRecordSource source(records);
+  BagChunk& chunk = index->chunks[chunk_number];
+  chunk.start_ns = -1;
+  std::uint64_t offset = 0;
+  std::string why;
+  while (true) {
+    BagRecordHeader header;
+    if (ReadBagRecordHeader(source, offset, &header, &why) != RecordRead::kOk) break;
+    if (header.op == static_cast<int>(BagOp::kConnection)) {
+      AddConnection(source, header, index);
+    } else if (header.op == static_cast<int>(BagOp::kMessageData)) {
+      std::uint32_t connection = 0;
+      TimeNs time_ns = 0;
+      if (header.GetU32("conn", &connection) && header.GetTimeNs("time", &time_ns)) {
+        index->entries[connection].push_back({time_ns, chunk_number, static_cast<std::uint32_t>(offset)});
+        chunk.start_ns = chunk.start_ns < 0 ? time_ns : std::min(chunk.start_ns, time_ns);
+        chunk.end_ns = std::max(chunk.end_ns, time_ns);
+      }
+    }
+    offset = header.end();
+  }
+  if (chunk.start_ns < 0) chunk.start_ns = 0;
+}
+
+// Builds the index by walking every record from the end of the bag header, as `rosbag
+// reindex` does: whole chunks are kept, a chunk that does not decompress is skipped, and the
+// walk ends at the first record that is cut or cannot be parsed.
+void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index) {
+  std::string why;
+  std::string data;
+  std::string records;
+  while (true) {
+    BagRecordHeader header;
+    const RecordRead read = ReadBagRecordHeader(file, offset, &header, &why);
+    if (read == RecordRead::kEnd) return;
+    if (read != RecordRead::kOk) {
+      index->damage.push_back({offset, -1, -1, why + "; the rest of the file is unreadable"});
+      return;
+    }
+    if (header.op == static_cast<int>(BagOp::kConnection)) {
+      AddConnection(file, header, index);
+    } else if (header.op == static_cast<int>(BagOp::kChunk)) {
+      BagChunk chunk;
+      ReadChunkHeader(file, offset, &chunk, &header);
+      // A recorder that crashed inside a chunk leaves its sizes at 0: nothing more is whole.
+      if (chunk.uncompressed_size == 0 && chunk.data_len == 0) return;
+      const std::uint32_t number = static_cast<std::uint32_t>(index->chunks.size());
+      index->chunks.push_back(chunk);
+      if (file.Read(chunk.data_offset, chunk.data_len, &data) &&
+          DecompressChunk(chunk.compression, data, chunk.uncompressed_size, &records, &why)) {
+        WalkChunk(records, number, index);
+      } else {
+        index->damage.push_back({offset, -1, -1, why});
+      }
+    }
+    offset = header.end();
+  }
+}
+
+}  // namespace
+
+BagIndex BuildBagIndex(const RecordSource& file) {
+  BagIndex index;
+  std::string why;
+  BagRecordHeader bag_header;
+  if (ReadBagRecordHeader(file, kBagMagicSize, &bag_header, &why) != RecordRead::kOk) {
+    index.damage.push_back({kBagMagicSize, -1, -1, why});
+    return index;
+  }
+  if (!ReadIndexSection(file, bag_header, &index)) {
+    index = BagIndex();
+    WalkRecords(file, bag_header.end(), &index);
+  }
+  for (auto& [connection, entries] : index.entries) {
+    // Stable: ties keep file order, as rosbag's multiset keeps insertion order.
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const BagIndexEntry& a, const BagIndexEntry& b) { return a.time_ns < b.time_ns; });
+  }
+  // Entries of connections without a connection record cannot be typed; rosbag drops them too.
+  for (auto it = index.entries.begin(); it != index.entries.end();) {
+    it = index.connections.count(it->first) != 0 ? std::next(it) : index.entries.erase(it);
+  }
+  return index;
+}
+
+}  // namespace pccbf::replay::internal

@@ -1,0 +1,234 @@
+// Our bag reader against rosbag::View, the reference: the same messages, byte for byte, in the
+// same order, on the real fixture bags and on sample bags; and what it still reads from bags
+// that are cut, unindexed or hold a damaged chunk.
+
+#include "replay/bag_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <std_msgs/String.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "replay/bag_file.hpp"
+#include "replay/internal/bag_index.hpp"
+#include "tests/replay/info_test_bags.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace pccbf::replay {
+namespace {
+
+namespace fs = std::filesystem;
+using pccbf::testing::CopyPrefix;
+using pccbf::testing::FixtureBag;
+using pccbf::testing::ReadBytes;
+using pccbf::testing::RunPccbf;
+using pccbf::testing::TempDir;
+using pccbf::testing::WithoutIndexPos;
+using pccbf::testing::WriteBytes;
+
+// One message as both readers give it, in one comparable line plus its bytes.
+struct Seen {
+  std::string what;   // topic, time, type, md5 and the definition's size.
+  std::string bytes;
+  bool operator==(const Seen& other) const { return what == other.what && bytes == other.bytes; }
+};
+
+std::string Describe(const std::string& topic, TimeNs time_ns, const std::string& datatype,
+                     const std::string& md5, std::size_t definition_size) {
+  return topic + " " + std::to_string(time_ns) + " " + datatype + " " + md5 + " " + std::to_string(definition_size);
+}
+
+std::vector<Seen> ReadWithRosbag(const std::string& path, const std::vector<std::string>& topics = {}) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  const rosbag::View view = topics.empty() ? rosbag::View(bag) : rosbag::View(bag, rosbag::TopicQuery(topics));
+  std::vector<Seen> seen;
+  for (const rosbag::MessageInstance& instance : const_cast<rosbag::View&>(view)) {
+    std::string bytes(instance.size(), '\0');
+    ros::serialization::OStream stream(reinterpret_cast<std::uint8_t*>(bytes.data()),
+                                       static_cast<std::uint32_t>(bytes.size()));
+    instance.write(stream);
+    seen.push_back({Describe(instance.getTopic(), static_cast<TimeNs>(instance.getTime().toNSec()),
+                             instance.getDataType(), instance.getMD5Sum(), instance.getMessageDefinition().size()),
+                    bytes});
+  }
+  return seen;
+}
+
+std::vector<Seen> ReadWithOurs(const BagReader& reader, const std::vector<std::string>& topics = {}) {
+  std::vector<Seen> seen;
+  auto source = reader.Messages(topics);
+  for (RawMessage message; source->Next(&message);) {
+    seen.push_back({Describe(message.topic, message.receive_ns, message.type->datatype, message.type->md5sum,
+                             message.type->definition.size()),
+                    std::string(message.bytes.begin(), message.bytes.end())});
+  }
+  return seen;
+}
+
+void ExpectSameAsRosbag(const std::string& path) {
+  SCOPED_TRACE(path);
+  const BagReader reader(path);
+  EXPECT_TRUE(reader.indexed());
+  EXPECT_TRUE(reader.damage().empty());
+  const std::vector<Seen> expected = ReadWithRosbag(path);
+  const std::vector<Seen> ours = ReadWithOurs(reader);
+  ASSERT_EQ(ours.size(), expected.size());
+  for (std::size_t i = 0; i < ours.size(); ++i) ASSERT_EQ(ours[i], expected[i]) << "message " << i;
+}
+
+TEST(BagReader, GivesRosbagsMessagesInRosbagsOrderOnEveryFixtureBag) {
+  for (const char* name : {"example.bag", "example-lz4.bag", "example-bz2.bag", "example-unsorted-chunks.bag",
+                           "no-messages.bag"}) {
+    ExpectSameAsRosbag(FixtureBag(name));
+  }
+  // A topic query keeps rosbag's order too.
+  const std::string path = FixtureBag("example.bag");
+  const std::vector<std::string> topics{"/rosout", "/turtle1/cmd_vel"};
+  EXPECT_EQ(ReadWithOurs(BagReader(path), topics), ReadWithRosbag(path, topics));
+}
+
+TEST(BagReader, BreaksTiesBetweenConnectionsAsRosbagDoes) {
+  // Many connections with equal receive times across several chunks: the merge order of ties
+  // is where a reader most easily departs from rosbag's.
+  TempDir dir;
+  const std::string path = (dir / "ties.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    bag.setCompression(rosbag::compression::LZ4);
+    bag.setChunkThreshold(2048);
+    for (int k = 0; k < 200; ++k) {
+      ros::Time time(100 + k / 7, 0);
+      std_msgs::String text;
+      text.data = std::string(40 + k % 13, static_cast<char>('a' + k % 26));
+      bag.write("/topic_" + std::to_string((k * 5) % 11), time, text);
+    }
+  }
+  ExpectSameAsRosbag(path);
+}
+
+TEST(BagReader, GivesRosbagsMessagesOnRawAndCompressedSampleBags) {
+  TempDir dir;
+  for (const bool compressed : {false, true}) {
+    const std::string path = (dir / (compressed ? "lz4.bag" : "raw.bag")).string();
+    std::vector<std::string> args{"sample", "crossing", "--seconds", "1", "--out", path, "--quiet"};
+    if (compressed) args.push_back("--compressed");
+    const testing::ProcessResult sampled = RunPccbf(args, 300);
+    ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+    ExpectSameAsRosbag(path);
+  }
+}
+
+TEST(BagReader, ReadsAnUnindexedBagByWalkingItsRecords) {
+  TempDir dir;
+  const fs::path unindexed = dir / "crashed.bag";
+  WriteBytes(unindexed, WithoutIndexPos(ReadBytes(FixtureBag("example-lz4.bag"))));
+  const BagReader reader(unindexed.string());
+  EXPECT_FALSE(reader.indexed());
+  EXPECT_EQ(ReadWithOurs(reader), ReadWithRosbag(FixtureBag("example-lz4.bag")));
+}
+
+TimeNs TimeOf(const Seen& message) { return std::stoll(message.what.substr(message.what.find(' ') + 1)); }
+
+// The messages of `messages` received before `time_ns`.
+std::vector<Seen> Before(const std::vector<Seen>& messages, TimeNs time_ns) {
+  std::vector<Seen> before;
+  for (const Seen& message : messages) {
+    if (TimeOf(message) < time_ns) before.push_back(message);
+  }
+  return before;
+}
+
+// A sample bag with many chunks, cut at a fraction of its length: every message received before
+// the first chunk the cut lost is read, identical to the intact bag's, and the cut is named.
+TEST(BagReader, ACutBagGivesTheIntactBagsMessagesUpToTheCut) {
+  TempDir dir;
+  const std::string intact = (dir / "intact.bag").string();
+  const testing::ProcessResult sampled =
+      RunPccbf({"sample", "comparison", "--seconds", "3", "--out", intact, "--compressed", "--quiet"}, 300);
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const std::vector<Seen> whole = ReadWithOurs(BagReader(intact));
+  const internal::FileRecordSource file(intact);
+  const internal::BagIndex index = internal::BuildBagIndex(file);
+  const std::size_t size = fs::file_size(intact);
+  std::size_t previous = 0;
+  for (const double fraction : {0.03, 0.17, 0.5, 0.83}) {
+    SCOPED_TRACE(fraction);
+    const std::size_t cut_size = static_cast<std::size_t>(fraction * static_cast<double>(size));
+    const fs::path cut = dir / ("cut-" + std::to_string(fraction) + ".bag");
+    CopyPrefix(intact, cut, cut_size);
+    // Chunks overlap in receive time (images arrive later than odometry stamped after them), so
+    // completeness ends where the first lost chunk's messages begin.
+    TimeNs complete_until = std::numeric_limits<TimeNs>::max();
+    for (const internal::BagChunk& chunk : index.chunks) {
+      if (chunk.data_offset + chunk.data_len > cut_size) complete_until = std::min(complete_until, chunk.start_ns);
+    }
+    const BagReader reader(cut.string());
+    EXPECT_FALSE(reader.indexed());
+    ASSERT_EQ(reader.damage().size(), 1u);
+    EXPECT_NE(reader.damage()[0].what.find("the rest of the file is unreadable"), std::string::npos)
+        << reader.damage()[0].what;
+    const std::vector<Seen> read = ReadWithOurs(reader);
+    // From 17 % on, each later cut keeps more, and some of it is complete.
+    const bool past_first_chunks = fraction > 0.1;
+    EXPECT_TRUE(past_first_chunks ? read.size() > previous : read.size() >= previous);
+    EXPECT_EQ(Before(read, complete_until), Before(whole, complete_until));
+    EXPECT_FALSE(past_first_chunks && Before(whole, complete_until).empty());
+    previous = read.size();
+  }
+}
+
+TEST(BagReader, SkipsADamagedChunkAndNamesItsOffsetAndTimeSpan) {
+  TempDir dir;
+  const std::string intact = (dir / "intact.bag").string();
+  const testing::ProcessResult sampled =
+      RunPccbf({"sample", "comparison", "--seconds", "2", "--out", intact, "--compressed", "--quiet"}, 300);
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const internal::FileRecordSource file(intact);
+  const internal::BagIndex index = internal::BuildBagIndex(file);
+  ASSERT_GT(index.chunks.size(), 4u);
+  const internal::BagChunk& chunk = index.chunks[index.chunks.size() / 2];
+  std::string bytes = ReadBytes(intact);
+  bytes.replace(chunk.data_offset + chunk.data_len / 2, 8, "DAMAGED!");
+  const fs::path damaged = dir / "damaged.bag";
+  WriteBytes(damaged, bytes);
+
+  const std::vector<Seen> whole = ReadWithOurs(BagReader(intact));
+  const BagReader reader(damaged.string());
+  const std::vector<Seen> read = ReadWithOurs(reader);
+  ASSERT_EQ(reader.damage().size(), 1u);
+  EXPECT_EQ(reader.damage()[0].offset_bytes, chunk.offset);
+  EXPECT_EQ(reader.damage()[0].start_ns, chunk.start_ns);
+  EXPECT_EQ(reader.damage()[0].end_ns, chunk.end_ns);
+  EXPECT_NE(reader.damage()[0].what.find("lz4"), std::string::npos) << reader.damage()[0].what;
+  // Everything outside the chunk is still there, in order.
+  const auto outside = [&](const std::vector<Seen>& messages) {
+    std::vector<Seen> kept;
+    for (const Seen& message : messages) {
+      if (TimeOf(message) < chunk.start_ns || TimeOf(message) > chunk.end_ns) kept.push_back(message);
+    }
+    return kept;
+  };
+  ASSERT_LT(read.size(), whole.size());
+  EXPECT_EQ(outside(read), outside(whole));
+}
+
+TEST(BagReader, FilesThatAreNoBagsGiveTheCheckersWords) {
+  try {
+    BagReader reader(FixtureBag("empty-file.bag"));
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    BagFileCheck check;
+    EXPECT_EQ(std::string(e.what()), CheckBagFile(FixtureBag("empty-file.bag"), &check).message());
+    EXPECT_EQ(e.kind(), ErrorKind::kInput);
+  }
+}
+
+}  // namespace
+}  // namespace pccbf::replay
