@@ -1,8 +1,9 @@
 #pragma once
 
 /// @file
-/// Configuration of the replay report (DESIGN.md §5): what counts as a near-collision and
-/// which optional outputs are written.
+/// Configuration of the replay report (DESIGN.md §5): what counts as a near-collision. The
+/// optional outputs (frames/, video.mp4, results.bag) get their switches with the code that
+/// writes them; a switch that wrote nothing would only mislead.
 
 #include "common/params/param_spec.hpp"
 
@@ -16,9 +17,6 @@ struct ReportConfig {
   /// obstacle point (static or dynamic, in the height band) falls below this, m.
   double near_collision_distance_m = 0.2;
   double event_merge_gap_s = 1.0;  ///< Events closer in time than this are one event, s.
-  bool write_frames = false;       ///< Write frames/ (one PNG per planner tick).
-  bool write_video = true;         ///< Write video.mp4.
-  bool write_results_bag = false;  ///< Write results.bag (paths, risk points, FTD clouds).
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -27,9 +25,6 @@ struct ReportConfig {
     a->Visit("near_collision_distance_m", &near_collision_distance_m, Unit::kMeters, Range::AboveTo(0, 100),
              "Near-collision when robot-to-obstacle distance falls below this");
     a->Visit("event_merge_gap_s", &event_merge_gap_s, Unit::kSeconds, Range(0, 3600), "Events closer than this are merged");
-    a->Visit("write_frames", &write_frames, "Write one PNG per planner tick under frames/");
-    a->Visit("write_video", &write_video, "Write video.mp4");
-    a->Visit("write_results_bag", &write_results_bag, "Write results.bag with paths, risk points and FTD clouds");
   }
 
   /// No cross-field rule.
