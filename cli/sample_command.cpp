@@ -2,8 +2,10 @@
 // [--driver scripted] [--quiet]`: a synthetic field run written as a ZED2i robot's bag
 // (samples/field_run.hpp). `pccbf sample --list` names the built-in scenarios.
 //
-// The bag is written under a hidden temporary name beside the target and renamed onto it at
-// the end, so a half-written bag never carries the final name.
+// The output path is checked before the run. The bag is written under a hidden temporary name
+// beside the target, registered for removal on SIGINT and SIGTERM (common/temporary_files.hpp),
+// and renamed onto the target at the end, so a half-written bag never carries the final name
+// and an interrupted run leaves nothing behind.
 
 #include <CLI/CLI.hpp>
 
@@ -14,8 +16,11 @@
 #include <system_error>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
 #include "common/error.hpp"
+#include "common/output_paths.hpp"
+#include "common/temporary_files.hpp"
 #include "samples/builtin_scenarios.hpp"
 #include "samples/driver.hpp"
 #include "samples/field_run.hpp"
@@ -45,7 +50,7 @@ void ListScenarios() {
 class TemporaryBag {
  public:
   explicit TemporaryBag(const std::filesystem::path& target)
-      : path_(target.parent_path() / ("." + target.filename().string() + ".partial")) {}
+      : path_(target.parent_path() / ("." + target.filename().string() + ".partial")), registration_(path_.string()) {}
   ~TemporaryBag() {
     std::error_code ignored;
     if (!committed_) std::filesystem::remove(path_, ignored);
@@ -62,6 +67,7 @@ class TemporaryBag {
 
  private:
   std::filesystem::path path_;
+  RegisteredTemporary registration_;
   bool committed_ = false;
 };
 
@@ -90,6 +96,7 @@ void Run(const SampleOptions& options) {
   config.bag.compressed = options.compressed;
   config.Validate();
   samples::MakeDriver(options.driver, scenario);  // Checks the name before any work.
+  CheckOutputFile("--out", options.out);
 
   const std::filesystem::path target = std::filesystem::absolute(options.out);
   const double seconds = options.seconds > 0.0 ? options.seconds : scenario.duration_s;
@@ -124,12 +131,11 @@ void AddSampleCommand(CLI::App& app) {
   command->add_option("scenario", options->scenario, "A built-in scenario name or a FILE.yaml");
   command->add_option("--out", options->out, "The bag to write (replaced if it exists)");
   command->add_option("--seconds", options->seconds, "Length of the run, s (default: the scenario's)")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--seed", options->seed, "Seed of every random draw (default 1)");
+      ->check(NonNegativeNumber("seconds"));
+  command->add_option("--seed", options->seed, "Seed of every random draw (default 1)")->check(NonNegativeInteger());
   command->add_flag("--compressed", options->compressed,
                     "compressedDepth depth and jpeg colour instead of raw images");
-  command->add_option("--driver", options->driver, "Who drives the robot")
-      ->check(CLI::IsMember(samples::DriverNames()));
+  command->add_option("--driver", options->driver, "Who drives the robot")->check(OneOf(samples::DriverNames()));
   command->add_flag("--list", options->list, "List the built-in scenarios and exit");
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
   command->callback([options]() { Run(*options); });

@@ -11,11 +11,18 @@
 
 namespace pccbf {
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  const std::filesystem::path target(path_);
-  temporary_path_ = (target.parent_path() / ("." + target.filename().string() + ".partial-" +
-                                             std::to_string(::getpid())))
-                        .string();
+namespace {
+
+std::string TemporaryPathFor(const std::string& path) {
+  const std::filesystem::path target(path);
+  return (target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid())))
+      .string();
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temporary_path_(TemporaryPathFor(path_)), registration_(temporary_path_) {
   stream_.open(temporary_path_, std::ios::binary | std::ios::trunc);
   PCCBF_THROW_UNLESS(stream_.is_open(), kInput,
                      path_ + ": cannot create the file: " + std::strerror(errno));

@@ -6,10 +6,13 @@
 /// An AtomicFile writes into a hidden temporary file beside the target and renames it over
 /// the target on Commit(). If the writer is destroyed without Commit() (an exception, a
 /// crash, a cancelled run) the temporary file is removed and the target is left as it was,
-/// so a half-written output is never taken for a whole one.
+/// so a half-written output is never taken for a whole one. The temporary file is registered
+/// with temporary_files.hpp, so SIGINT and SIGTERM remove it too.
 
 #include <fstream>
 #include <string>
+
+#include "common/temporary_files.hpp"
 
 namespace pccbf {
 
@@ -34,6 +37,7 @@ class AtomicFile {
  private:
   std::string path_;
   std::string temporary_path_;
+  RegisteredTemporary registration_;
   std::ofstream stream_;
   bool committed_ = false;
 };
