@@ -435,6 +435,7 @@ PerceptionBenchResult RunPerceptionBench(const std::string& bag_path, const std:
   ReplayRequest replay;
   replay.bag_path = bag_path;
   replay.out_dir = out_dir;
+  replay.camera_ns = options.camera_ns;
   ReplayHooks hooks;
   hooks.progress = progress;
   hooks.perception = [&recorder](const PerceptionTick& tick) { recorder.OnTick(tick); };

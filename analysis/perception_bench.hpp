@@ -60,6 +60,7 @@ struct PerceptionBenchOptions {
   double surface_view_range_m = 4.0;       ///< Surface points count as in view up to this range, m.
   double surface_depth_tolerance_m = 0.2;  ///< Visible surface point: depth within this, m (2 voxels).
   double false_occupied_margin_m = 0.15;   ///< Occupied voxels nearer than this to truth are not false, m.
+  std::string camera_ns;                   ///< The camera's namespace; "" = detected (replay/topic_profile.hpp).
 };
 
 /// Median, 95th percentile and maximum of a sample; all zero when count is 0.

@@ -290,7 +290,7 @@ class ReplaySink final : public replay::EventSink {
     const replay::TfTree& tf = config.use_bag_tf ? inputs_.tf : no_tf;
     replay::CameraModelChoice choice = replay::ChooseCameraModel(
         recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id, time_ns,
-        pipeline::ExtrinsicToIsometry(config.extrinsic), summary_.topics.role(Role::kDepthInfo).topic);
+        pipeline::ExtrinsicToIsometry(config.extrinsic), summary_.topics.role(Role::kDepthInfo).looked_for);
     for (const std::string& warning : choice.warnings) {
       summary_.warnings.push_back(warning);
       Log("warning: " + warning);
@@ -367,7 +367,8 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
 
   replay::BagReader bag(request.bag_path);
   ReplaySummary summary;
-  summary.topics = replay::ResolveTopicProfile(bag.topics(), remaps);
+  summary.topics = replay::ResolveTopicProfile(bag.topics(), remaps, request.camera_ns);
+  replay::RequireRemappedTopics(summary.topics);
   if (!replay::CanReplay(summary.topics)) {
     std::string why;
     for (const replay::ReplayConsequence& consequence : replay::ReplayConsequences(summary.topics)) {

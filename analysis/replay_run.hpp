@@ -35,6 +35,7 @@ struct ReplayRequest {
   std::string bag_path;
   std::string out_dir;                     ///< Created if missing.
   std::vector<std::string> topic_remaps;   ///< `role:=/topic`, e.g. `depth:=/cam/depth`.
+  std::string camera_ns;                   ///< The camera's namespace; "" = detected (topic_profile.hpp).
   double start_s = 0.0;      ///< Offset of the window from the bag's first message, s, >= 0.
   double duration_s = 0.0;   ///< Length of the window, s; 0 = to the end of the bag.
   /// False: only the replay layer runs (reading, decoding, scheduling, the timeline); the
@@ -96,7 +97,8 @@ struct ReplayHooks {
 
 /// Runs the replay.
 /// @throws pccbf::Error (kInput) if the bag cannot be read, has no depth topic, or holds no
-///   usable odometry or pose; (kConfig) for a bad remap or window.
+///   usable odometry or pose; (kConfig) for a bad remap (a topic not in the bag included),
+///   camera namespace or window.
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
                         const ReplayHooks& hooks);
 

@@ -1,4 +1,4 @@
-// `pccbf info BAG... [--json] [--topic role:=/name]...`: what `rosbag info` shows about each
+// `pccbf info BAG... [--json] [--topic role:=/name]... [--camera-ns NS]`: what `rosbag info` shows about each
 // bag, then the ZED2i section: which inputs of a replay are present, with their encodings,
 // resolutions and measured rates, and what the missing ones mean for a replay.
 //
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/topic_options.hpp"
 #include "common/error.hpp"
 #include "replay/bag_info.hpp"
 #include "replay/topic_profile.hpp"
@@ -210,6 +211,9 @@ std::string InfoText(const BagInfo& info, const TopicProfile& profile) {
     text += PadRight(row.first.empty() ? "" : row.first + ":", width) + " " + row.second + "\n";
   }
   text += "\nZED2i inputs (camera " + profile.camera + ", prefix " + profile.prefix + "):\n";
+  for (const std::string& other : profile.other_prefixes) {
+    text += "  another camera: " + other + " (choose it with --camera-ns " + other.substr(0, other.size() - 1) + ")\n";
+  }
   std::vector<std::string> names;
   for (Role role : replay::AllRoles()) names.push_back(replay::RoleName(role));
   for (Role role : replay::AllRoles()) {
@@ -262,6 +266,7 @@ json ProfileJson(const BagInfo& info, const TopicProfile& profile) {
   for (const replay::ReplayConsequence& c : replay::ReplayConsequences(profile)) consequences.push_back(c.text);
   return {{"camera", profile.camera},
           {"prefix", profile.prefix},
+          {"other_prefixes", profile.other_prefixes},
           {"can_replay", replay::CanReplay(profile)},
           {"roles", roles},
           {"missing", missing},
@@ -301,6 +306,7 @@ json InfoJson(const BagInfo& info, const TopicProfile& profile) {
 struct InfoOptions {
   std::vector<std::string> bags;
   std::vector<std::string> topic_remaps;
+  std::string camera_ns;
   bool json = false;
 };
 
@@ -316,7 +322,7 @@ void RunInfo(const InfoOptions& options) {
       documents.push_back({{"path", options.bags[i]}, {"error", status.message()}});
       continue;
     }
-    const TopicProfile profile = replay::ResolveTopicProfile(info.topic_types(), remaps);
+    const TopicProfile profile = replay::ResolveTopicProfile(info.topic_types(), remaps, options.camera_ns);
     if (options.json) {
       documents.push_back(InfoJson(info, profile));
     } else {
@@ -341,10 +347,7 @@ void AddInfoCommand(CLI::App& app) {
       "info", "Show what bags hold, like `rosbag info`, and which ZED2i inputs a replay would use");
   command->add_option("bags", options->bags, "ROS 1 bag files")->required();
   command->add_flag("--json", options->json, "Print one JSON document (an array for several bags)");
-  command->add_option("--topic", options->topic_remaps,
-                      "Remap a role to a topic, ROLE:=/TOPIC (roles: depth, color, depth_info, "
-                      "color_info, odom, pose, tf, tf_static, detections, cmd_vel, path)")
-      ->allow_extra_args(false);
+  AddTopicOptions(*command, &options->topic_remaps, &options->camera_ns);
   command->callback([options] { RunInfo(*options); });
 }
 

@@ -1,7 +1,10 @@
 #include "replay/topic_profile.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "common/error.hpp"
 
@@ -70,16 +73,102 @@ bool IsCompressedType(const RoleSpec& spec, const std::string& type) {
 
 using TopicTypes = std::map<std::string, std::string>;
 
+constexpr char kDefaultPrefix[] = "/zed2i/zed_node/";
+constexpr char kZed2Prefix[] = "/zed2/zed_node/";
+
+// True when `relative` is a camera role's default topic or its compressed variant.
+bool IsCameraTopic(const std::string& relative) {
+  for (const RoleSpec& spec : Specs()) {
+    if (!spec.under_camera) continue;
+    if (relative == spec.topic) return true;
+    if (HasCompressedVariant(spec) && relative == spec.topic + std::string(spec.compressed_suffix)) return true;
+  }
+  return false;
+}
+
 // Counts the camera-relative default topics present under `prefix`.
 int CountCameraTopics(const TopicTypes& topics, const std::string& prefix) {
   int count = 0;
-  for (const RoleSpec& spec : Specs()) {
-    if (!spec.under_camera) continue;
-    const std::string raw = prefix + spec.topic;
-    count += static_cast<int>(topics.count(raw));
-    if (HasCompressedVariant(spec)) count += static_cast<int>(topics.count(raw + spec.compressed_suffix));
+  for (const auto& [name, type] : topics) {
+    if (name.compare(0, prefix.size(), prefix) == 0 && IsCameraTopic(name.substr(prefix.size()))) ++count;
   }
   return count;
+}
+
+// Every prefix ending in "zed2i/zed_node/" or "zed2/zed_node/" that holds camera topics, best
+// first: most camera topics, then the root ZED2i and ZED2 prefixes, then name order.
+std::vector<std::string> CameraPrefixes(const TopicTypes& topics) {
+  std::map<std::string, int> counts;
+  for (const auto& [name, type] : topics) {
+    for (const char* marker : {kDefaultPrefix, kZed2Prefix}) {
+      const std::size_t at = name.rfind(marker);
+      if (at == std::string::npos) continue;
+      const std::string prefix = name.substr(0, at + std::strlen(marker));
+      if (IsCameraTopic(name.substr(prefix.size()))) ++counts[prefix];
+    }
+  }
+  std::vector<std::string> prefixes;
+  for (const auto& entry : counts) prefixes.push_back(entry.first);
+  const auto rank = [](const std::string& prefix) { return prefix == kDefaultPrefix ? 0 : prefix == kZed2Prefix ? 1 : 2; };
+  std::stable_sort(prefixes.begin(), prefixes.end(), [&](const std::string& a, const std::string& b) {
+    if (counts[a] != counts[b]) return counts[a] > counts[b];
+    return rank(a) < rank(b);
+  });
+  return prefixes;
+}
+
+// "/robot1/zed2i/zed_node/" -> "--camera-ns /robot1/zed2i/zed_node".
+std::string CameraNsOption(const std::string& prefix) { return "--camera-ns " + prefix.substr(0, prefix.size() - 1); }
+
+std::string CameraName(const std::string& prefix) {
+  const std::string zed2 = kZed2Prefix;
+  const bool is_zed2 = prefix.size() >= zed2.size() && prefix.compare(prefix.size() - zed2.size(), zed2.size(), zed2) == 0;
+  return is_zed2 ? "zed2" : "zed2i";
+}
+
+// Chooses the camera prefix: the one `camera_ns` names, else the best detected.
+void ChoosePrefix(const TopicTypes& topics, const std::string& camera_ns, TopicProfile* profile) {
+  std::vector<std::string> detected = CameraPrefixes(topics);
+  if (!camera_ns.empty()) {
+    PCCBF_THROW_UNLESS(camera_ns[0] == '/', kConfig,
+                       "--camera-ns " + camera_ns + ": expected an absolute namespace such as /robot1/zed2i/zed_node");
+    std::string prefix = camera_ns;
+    while (prefix.size() > 1 && prefix.back() == '/') prefix.pop_back();
+    prefix += prefix == "/" ? "" : "/";
+    if (CountCameraTopics(topics, prefix) == 0) {
+      std::string options;
+      for (const std::string& p : detected) options += (options.empty() ? "" : " or ") + CameraNsOption(p);
+      ThrowConfigError("--camera-ns " + camera_ns + ": the bag has no camera topics under " + prefix +
+                       (options.empty() ? "; it has no ZED2i or ZED2 camera topics at all"
+                                        : "; did you mean " + options + "?"));
+    }
+    profile->prefix = prefix;
+    detected.erase(std::remove(detected.begin(), detected.end(), prefix), detected.end());
+  } else if (detected.empty()) {
+    profile->prefix = kDefaultPrefix;
+  } else {
+    profile->prefix = detected.front();
+    profile->prefix_detected = profile->prefix != kDefaultPrefix && profile->prefix != kZed2Prefix;
+    detected.erase(detected.begin());
+  }
+  profile->camera = CameraName(profile->prefix);
+  profile->other_prefixes = detected;
+}
+
+// Levenshtein distance, for ranking close topic names.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
 }
 
 // Uses `topic` for the role when the bag has it with a usable type. Returns false (and sets a
@@ -105,11 +194,9 @@ ResolvedRole ResolveRemapped(const RoleSpec& spec, const TopicTypes& topics, con
   ResolvedRole resolved;
   resolved.role = spec.role;
   resolved.remapped = true;
+  resolved.looked_for = topic;
   const auto it = topics.find(topic);
-  if (it == topics.end()) {
-    resolved.note = "remapped to " + topic + ", which is not in the bag";
-    return resolved;
-  }
+  if (it == topics.end()) return resolved;
   if (!TryUse(spec, topics, topic, &resolved)) {
     ThrowConfigError("--topic " + std::string(spec.name) + ":=" + topic + ": " + topic + " has type " +
                      it->second + ", expected " + ExpectedTypes(spec));
@@ -125,6 +212,7 @@ ResolvedRole ResolveDefault(const RoleSpec& spec, const TopicTypes& topics, cons
   ResolvedRole resolved;
   resolved.role = spec.role;
   const std::string raw = (spec.under_camera ? prefix : std::string()) + spec.topic;
+  resolved.looked_for = raw;
   const bool raw_used = TryUse(spec, topics, raw, &resolved);
   if (!HasCompressedVariant(spec)) return resolved;
   const std::string compressed = raw + spec.compressed_suffix;
@@ -135,6 +223,43 @@ ResolvedRole ResolveDefault(const RoleSpec& spec, const TopicTypes& topics, cons
   }
   (void)TryUse(spec, topics, compressed, &resolved);
   return resolved;
+}
+
+// "did you mean --topic color:=/a or --topic color:=/b?", or which types the bag lacks.
+std::string RemapHint(const ResolvedRole& role) {
+  const RoleSpec& spec = Spec(role.role);
+  if (role.close_matches.empty()) return "the bag has no topic of type " + ExpectedTypes(spec);
+  std::string hint;
+  for (const std::string& match : role.close_matches) {
+    hint += (hint.empty() ? "" : " or ") + ("--topic " + std::string(spec.name) + ":=" + match);
+  }
+  return "did you mean " + hint + "?";
+}
+
+// Fills close_matches and the note of each missing role: the bag's topics of a usable type
+// that no other role uses, nearest to the name looked for.
+void SuggestCloseMatches(const TopicTypes& topics, TopicProfile* profile) {
+  std::set<std::string> used;
+  for (const ResolvedRole& role : profile->roles) {
+    if (role.present) used.insert(role.topic);
+  }
+  for (ResolvedRole& role : profile->roles) {
+    if (role.present) continue;
+    const RoleSpec& spec = Spec(role.role);
+    std::vector<std::pair<std::size_t, std::string>> ranked;
+    for (const auto& [name, type] : topics) {
+      if (used.count(name) == 0 && (IsRawType(spec, type) || IsCompressedType(spec, type))) {
+        ranked.emplace_back(EditDistance(name, role.looked_for), name);
+      }
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (std::size_t i = 0; i < ranked.size() && i < 3; ++i) role.close_matches.push_back(ranked[i].second);
+    if (role.remapped) {
+      role.note = "remapped to " + role.looked_for + ", which is not in the bag; " + RemapHint(role);
+    } else if (!role.close_matches.empty()) {
+      role.note += (role.note.empty() ? "" : "; ") + role.looked_for + " is not in the bag; " + RemapHint(role);
+    }
+  }
 }
 
 bool Missing(const TopicProfile& profile, Role role) { return !profile.role(role).present; }
@@ -184,15 +309,11 @@ std::vector<TopicRemap> ParseTopicRemaps(const std::vector<std::string>& specs) 
 }
 
 TopicProfile ResolveTopicProfile(const std::vector<BagTopicType>& topics,
-                                 const std::vector<TopicRemap>& remaps) {
+                                 const std::vector<TopicRemap>& remaps, const std::string& camera_ns) {
   TopicTypes types;
   for (const BagTopicType& topic : topics) types.emplace(topic.name, topic.datatype);
   TopicProfile profile;
-  profile.camera = "zed2i";
-  if (CountCameraTopics(types, "/zed2/zed_node/") > CountCameraTopics(types, "/zed2i/zed_node/")) {
-    profile.camera = "zed2";
-  }
-  profile.prefix = "/" + profile.camera + "/zed_node/";
+  ChoosePrefix(types, camera_ns, &profile);
   for (const RoleSpec& spec : Specs()) {
     const TopicRemap* remap = nullptr;
     for (const TopicRemap& candidate : remaps) {
@@ -201,7 +322,16 @@ TopicProfile ResolveTopicProfile(const std::vector<BagTopicType>& topics,
     profile.roles[static_cast<std::size_t>(spec.role)] =
         remap ? ResolveRemapped(spec, types, remap->topic) : ResolveDefault(spec, types, profile.prefix);
   }
+  SuggestCloseMatches(types, &profile);
   return profile;
+}
+
+void RequireRemappedTopics(const TopicProfile& profile) {
+  for (const ResolvedRole& role : profile.roles) {
+    if (!role.remapped || role.present) continue;
+    ThrowConfigError("--topic " + std::string(RoleName(role.role)) + ":=" + role.looked_for + ": " + role.looked_for +
+                     " is not in the bag; " + RemapHint(role));
+  }
 }
 
 bool CanReplay(const TopicProfile& profile) {
@@ -214,13 +344,21 @@ std::vector<ReplayConsequence> ReplayConsequences(const TopicProfile& profile) {
   const auto add_if = [&](bool condition, const char* line, bool blocks = false) {
     if (condition) lines.push_back({line, blocks});
   };
+  // The lines of the image inputs carry the role's note: where it was looked for, what to remap.
+  const auto add_with_note = [&](Role role, const std::string& line, bool blocks) {
+    if (!Missing(profile, role)) return;
+    const std::string& note = profile.role(role).note;
+    lines.push_back({line + (note.empty() ? "" : " (" + note + ")"), blocks});
+  };
   const bool no_color = Missing(profile, Role::kColor);
-  add_if(Missing(profile, Role::kDepth), "no depth image: a replay cannot run, the pipeline needs depth frames", true);
-  add_if(no_color, "no colour image: FastestDet cannot run offline and frames show depth only");
+  add_with_note(Role::kDepth, "no depth image: a replay cannot run, the pipeline needs depth frames", true);
+  add_with_note(Role::kColor, "no colour image: FastestDet cannot run offline and frames show depth only", false);
   add_if(Missing(profile, Role::kDepthInfo), "no depth camera_info: the configured intrinsics will be used");
   add_if(Missing(profile, Role::kColorInfo), "no colour camera_info: the configured intrinsics will be used");
   if (Missing(profile, Role::kOdom)) {
-    add_if(Missing(profile, Role::kPose), "no odometry or pose: a replay cannot run, the pipeline needs a pose", true);
+    if (Missing(profile, Role::kPose)) {
+      add_with_note(Role::kOdom, "no odometry or pose: a replay cannot run, the pipeline needs a pose", true);
+    }
     add_if(!Missing(profile, Role::kPose), "no odometry: the camera's pose topic gives the robot pose");
   }
   add_if(Missing(profile, Role::kTf), "no /tf: transforms come from odometry and /tf_static only");

@@ -13,7 +13,7 @@
 /// Usage:
 /// @code
 ///   const std::vector<TopicRemap> remaps = ParseTopicRemaps({"depth:=/cam/depth"});
-///   const TopicProfile profile = ResolveTopicProfile(bag_topics, remaps);
+///   const TopicProfile profile = ResolveTopicProfile(bag_topics, remaps, "/robot1/zed2i/zed_node");
 ///   if (!CanReplay(profile)) ...;   // ReplayConsequences(profile) says why
 ///   const ResolvedRole& depth = profile.role(Role::kDepth);
 /// @endcode
@@ -93,14 +93,23 @@ struct ResolvedRole {
   std::string datatype;       ///< Its type ("" when missing).
   TopicVariant variant = TopicVariant::kRaw;
   bool remapped = false;      ///< True when the topic came from a remap.
+  /// The topic looked for, present or not: the remap's target, else the default (raw variant)
+  /// under the camera prefix. Messages about a missing role name it.
+  std::string looked_for;
   std::vector<std::string> ignored;  ///< Other variants present but not used (raw is preferred).
-  std::string note;           ///< Why a candidate was not used (e.g. it has another type); or "".
+  /// When missing: up to three bag topics of a type the role accepts, not used by another role,
+  /// closest in name first (what a `--topic role:=` remap could name).
+  std::vector<std::string> close_matches;
+  std::string note;           ///< Why a candidate was not used, or what to remap to; or "".
 };
 
 /// The outcome of ResolveTopicProfile.
 struct TopicProfile {
   std::string camera;  ///< "zed2i" or "zed2": the camera name the prefix was taken from.
-  std::string prefix;  ///< The camera topics' prefix, e.g. "/zed2i/zed_node/".
+  std::string prefix;  ///< The camera topics' prefix, e.g. "/zed2i/zed_node/" or "/robot1/zed2i/zed_node/".
+  bool prefix_detected = false;  ///< The prefix was found under a namespace, not given or the default.
+  /// Other prefixes under which the bag holds ZED camera topics (a second camera), best first.
+  std::vector<std::string> other_prefixes;
   std::array<ResolvedRole, kNumRoles> roles;  ///< Indexed by Role.
 
   const ResolvedRole& role(Role r) const { return roles[static_cast<std::size_t>(r)]; }
@@ -108,15 +117,24 @@ struct TopicProfile {
 
 /// Chooses a topic per role among `topics`.
 ///
-/// The camera prefix is `/zed2i/zed_node/` unless more of the default camera topics are found
-/// under `/zed2/zed_node/`. A remapped role uses exactly its remap's topic (missing when the bag
-/// lacks it). For depth and color, the raw topic is preferred when both variants are present;
-/// the other goes into `ignored`. A default topic of another type than the role's is not used
-/// (see `note`).
+/// The camera prefix is `camera_ns` + "/" when given (`--camera-ns /robot1/zed2i/zed_node`).
+/// Otherwise it is detected: every prefix ending in `zed2i/zed_node/` or `zed2/zed_node/`, under
+/// any namespace, is scored by how many of the default camera topics it holds; the most wins,
+/// a tie goes to `/zed2i/zed_node/`, then `/zed2/zed_node/`, then the first in name order. With
+/// no camera topics at all the prefix is `/zed2i/zed_node/`. A remapped role uses exactly its
+/// remap's topic (missing when the bag lacks it; see `close_matches`). For depth and color, the
+/// raw topic is preferred when both variants are present; the other goes into `ignored`. A
+/// default topic of another type than the role's is not used (see `note`).
 /// @throws pccbf::Error (kConfig) when a remapped topic is in the bag with a type the role
-///   cannot use; the message names the remap, the type found and the types expected.
+///   cannot use (the message names the remap, the type found and the types expected), or when
+///   `camera_ns` is not absolute or holds no camera topic (the message lists the prefixes that do).
 TopicProfile ResolveTopicProfile(const std::vector<BagTopicType>& topics,
-                                 const std::vector<TopicRemap>& remaps);
+                                 const std::vector<TopicRemap>& remaps, const std::string& camera_ns = "");
+
+/// For commands that run on the bag (replay, bench): a remap must name a topic of the bag.
+/// @throws pccbf::Error (kConfig) "--topic color:=/nope: /nope is not in the bag; did you mean
+///   /zed2i/zed_node/rgb/image_rect_color?" for the first remapped role that is missing.
+void RequireRemappedTopics(const TopicProfile& profile);
 
 /// True when a replay can run: depth is present, and odom or pose is.
 bool CanReplay(const TopicProfile& profile);
@@ -127,8 +145,8 @@ struct ReplayConsequence {
   bool blocks_replay = false;  ///< The replay cannot run without it.
 };
 
-/// One consequence per missing input, in role order. Empty when nothing is missing; some
-/// entry blocks the replay exactly when CanReplay is false.
+/// One consequence per missing input, in role order, with the role's note when it has one.
+/// Empty when nothing is missing; some entry blocks the replay exactly when CanReplay is false.
 std::vector<ReplayConsequence> ReplayConsequences(const TopicProfile& profile);
 
 }  // namespace pccbf::replay
