@@ -123,8 +123,9 @@ class ResolvedParameters {
 
 /// Applies the layers of `request` onto the defaults, then checks ranges and runs Validate().
 /// @throws pccbf::Error (kConfig), one line naming the profile, file (and line) or `--set`
-///   argument at fault: unknown profile, unreadable or malformed file, unknown key (with the
-///   nearest known key), wrong type, out-of-range value, or a broken cross-field rule.
+///   argument at fault: unknown profile, malformed file, unknown key (with the nearest known
+///   key), wrong type, out-of-range value, or a broken cross-field rule; (kInput) for a
+///   missing or unreadable file.
 ResolvedParameters ResolveParameters(const ParameterRequest& request);
 
 }  // namespace pccbf::analysis

@@ -1,10 +1,11 @@
-// `pccbf bench perception BAG [--profile P]... [--config F]... [--set k=v]... [--json] [--quiet]`:
-// replays a synthetic bag (one `pccbf sample` wrote) once per profile and compares the
-// perception stages with the bag's /sim/ ground truth (analysis/perception_bench.hpp). Each
-// --profile is a run of its own (default: paper, then upstream); --config and --set apply to
-// every run. Prints a table per profile with each figure and the goal, met or not, or
-// with --json the same as one JSON document. Costs are wall times; everything else is
-// deterministic.
+// `pccbf bench perception BAG [--compare P]... [--profile P]... [--config F]... [--set k=v]...
+// [--camera-ns NS] [--json] [--quiet]`: replays a synthetic bag (one `pccbf sample` wrote) once
+// per run and compares the perception stages with the bag's /sim/ ground truth
+// (analysis/perception_bench.hpp). --profile layers as in every command (later wins); each
+// --compare P is a run of its own with P layered over them, and --config and --set apply to
+// every run. With no --compare, --profile makes one run; with neither, paper and upstream are
+// compared. Prints a table per run with each figure and the goal, met or not, or with
+// --json the same as one JSON document. Costs are wall times; everything else is deterministic.
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +23,7 @@
 #include "cli/commands.hpp"
 #include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
+#include "cli/topic_options.hpp"
 #include "common/error.hpp"
 #include "replay/decode_ground_truth.hpp"
 
@@ -33,6 +35,8 @@ using json = nlohmann::ordered_json;
 struct BenchOptions {
   std::string bag;
   analysis::ParameterRequest request;
+  std::vector<std::string> compare;
+  std::string camera_ns;
   bool json = false;
   bool quiet = false;
 };
@@ -178,21 +182,28 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
 
 void Run(const BenchOptions& options) {
   PCCBF_THROW_UNLESS(!options.bag.empty(), kConfig, "bench perception: give the BAG to replay");
-  std::vector<std::string> profiles = options.request.profiles;
-  if (profiles.empty()) profiles = {"paper", "upstream"};
-  // Resolve every run's parameters before any work, so a bad key fails at once.
-  for (const std::string& profile : profiles) {
-    analysis::ResolveParameters({{profile}, options.request.config_files, options.request.sets});
+  std::vector<std::string> compare = options.compare;
+  if (compare.empty() && options.request.profiles.empty()) compare = {"paper", "upstream"};
+  std::vector<analysis::ParameterRequest> runs;
+  for (const std::string& profile : compare) {
+    runs.push_back(options.request);
+    runs.back().profiles.push_back(profile);
   }
+  if (runs.empty()) runs.push_back(options.request);
+  // Resolve every run's parameters before any work, so a bad key fails at once.
+  for (const analysis::ParameterRequest& run : runs) analysis::ResolveParameters(run);
   const replay::GroundTruth truth = replay::LoadGroundTruth(options.bag);
   const ScratchDir scratch;
+  analysis::PerceptionBenchOptions bench_options;
+  bench_options.camera_ns = options.camera_ns;
   std::vector<analysis::PerceptionBenchResult> results;
-  for (const std::string& profile : profiles) {
-    ProgressReporter progress("bench " + profile, 0.0, "s of bag", options.quiet);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::string label;
+    for (const std::string& profile : runs[i].profiles) label += (label.empty() ? "" : "+") + profile;
+    ProgressReporter progress("bench " + label, 0.0, "s of bag", options.quiet);
     double done_s = 0.0;
     results.push_back(analysis::RunPerceptionBench(
-        options.bag, (scratch.path() / profile).string(),
-        {{profile}, options.request.config_files, options.request.sets}, truth, {},
+        options.bag, (scratch.path() / ("run" + std::to_string(i))).string(), runs[i], truth, bench_options,
         [&](double done, double total) {
           progress.SetTotal(total);
           progress.Update(done);
@@ -219,10 +230,18 @@ void AddBenchCommand(CLI::App& app) {
   CLI::App* perception = bench->add_subcommand(
       "perception", "Replay a `pccbf sample` bag and compare the perception stages with its /sim/ ground truth");
   perception->add_option("bag", options->bag, "The bag (written by pccbf sample)")->required();
+  perception
+      ->add_option("--compare", options->compare,
+                   "A run of its own with profile P layered over the --profile ones, repeatable")
+      ->allow_extra_args(false)
+      ->type_name("P");
   AddParameterOptions(*perception, &options->request);
+  AddTopicOptions(*perception, nullptr, &options->camera_ns);
   perception->add_flag("--json", options->json, "Print one JSON document instead of tables");
   perception->add_flag("--quiet", options->quiet, "No progress on stderr");
-  perception->footer("Each --profile is a run of its own (default: paper, then upstream); --config and --set apply to every run.");
+  perception->footer(
+      "--profile layers as in every command. Each --compare P is a separate run with P over the --profile "
+      "layers; with no --compare, --profile makes one run, and with neither, paper and upstream are compared.");
   perception->callback([options]() { Run(*options); });
 }
 

@@ -10,8 +10,12 @@ class App;
 
 namespace pccbf::cli {
 
-/// `pccbf info BAG... [--json] [--topic role:=/name]...`: what a bag holds (cli/info_command.cpp).
+/// `pccbf info BAG... [--json] [--topic role:=/name]... [--camera-ns NS]`: what a bag holds
+/// (cli/info_command.cpp).
 void AddInfoCommand(CLI::App& app);
+/// `pccbf replay BAG --out DIR [--start S] [--duration S] [--timing nominal|recorded]
+/// [--topic role:=/name]... [--camera-ns NS] [--no-stages] [--profile P]... [--config F]...
+/// [--set k=v]... [--quiet]`: the bag-time replay (cli/replay_command.cpp).
 void AddReplayCommand(CLI::App& app);
 /// `pccbf config show [--profile P]... [--config F]... [--set k=v]... [--json|--yaml]`: the
 /// effective parameter tree and each value's source (cli/config_command.cpp).
@@ -19,8 +23,9 @@ void AddConfigCommand(CLI::App& app);
 /// `pccbf sample NAME|FILE.yaml --out FILE.bag [--seconds S] [--seed N] [--compressed]
 /// [--driver scripted] [--quiet]`, `pccbf sample --list`: a synthetic field run (cli/sample_command.cpp).
 void AddSampleCommand(CLI::App& app);
-/// `pccbf bench perception BAG [--profile P]... [--set k=v]... [--json] [--quiet]`: perception
-/// figures against a synthetic bag's /sim/ ground truth (cli/bench_command.cpp).
+/// `pccbf bench perception BAG [--compare P]... [--profile P]... [--set k=v]... [--camera-ns NS]
+/// [--json] [--quiet]`: perception figures against a synthetic bag's /sim/ ground truth, one
+/// run per --compare (cli/bench_command.cpp).
 void AddBenchCommand(CLI::App& app);
 
 }  // namespace pccbf::cli

@@ -4,8 +4,10 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "common/allocation.hpp"
 #include "common/error.hpp"
+#include "common/temporary_files.hpp"
 
 namespace {
 
@@ -17,6 +19,7 @@ constexpr int kExitUsage = 2;
 
 int main(int argc, char** argv) {
   pccbf::ReuseLargeBuffers();
+  pccbf::RemoveTemporariesOnSignals();
   CLI::App app{"pccbf: re-runs the PCCBF-MPC pipeline offline on recorded ROS 1 bags", "pccbf"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pccbf 0.1.0");
@@ -28,8 +31,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitUsage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version.
+    std::fprintf(stderr, "pccbf: error: %s\n", pccbf::cli::DescribeParseError(app, e).c_str());
+    return kExitUsage;
   } catch (const pccbf::Error& e) {
     std::fprintf(stderr, "pccbf: error: %s\n", e.what());
     return e.kind() == pccbf::ErrorKind::kConfig ? kExitUsage : kExitInput;

@@ -1,5 +1,8 @@
 // `pccbf replay BAG --out DIR`: runs the bag through the bag-time scheduler and the pipeline's
 // stage timers, writes DIR/timeline.csv and prints a summary on stderr.
+//
+// Before the run, DIR is emptied of pccbf's own outputs of an earlier run (DESIGN.md §5), so
+// that a reused folder never mixes two runs; other files in it are left alone.
 
 #include <CLI/CLI.hpp>
 
@@ -10,12 +13,20 @@
 
 #include "analysis/replay_run.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
+#include "cli/topic_options.hpp"
+#include "common/output_paths.hpp"
+#include "replay/bag_file.hpp"
 #include "replay/decode_result.hpp"
 
 namespace pccbf::cli {
 namespace {
+
+// Every file and folder a replay writes now or DESIGN.md §5 lists, removed before a new run.
+const std::vector<std::string> kReplayOutputs = {"timeline.csv", "ticks.csv", "report.html", "report.json",
+                                                 "frames",       "video.mp4", "results.bag"};
 
 struct ReplayOptions {
   analysis::ReplayRequest request;
@@ -63,6 +74,8 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
 void Run(ReplayOptions& options) {
   if (!options.timing.empty()) options.parameters.sets.push_back("scheduler.timing=" + options.timing);
   const analysis::ResolvedParameters parameters = analysis::ResolveParameters(options.parameters);
+  replay::RequireSoundBag(options.request.bag_path);
+  PrepareOutputFolder("--out", options.request.out_dir, kReplayOutputs);
   auto progress = std::make_shared<ProgressReporter>("replay", 0.0, "s of bag", options.quiet);
   analysis::ReplayHooks hooks;
   hooks.progress = [progress](double done_s, double total_s) {
@@ -84,12 +97,16 @@ void AddReplayCommand(CLI::App& app) {
   auto options = std::make_shared<ReplayOptions>();
   CLI::App* command = app.add_subcommand("replay", "Replay a bag through the bag-time scheduler");
   command->add_option("bag", options->request.bag_path, "The ROS 1 bag to replay")->required();
-  command->add_option("--out", options->request.out_dir, "Output folder (created if missing)")->required();
-  command->add_option("--start", options->request.start_s, "Start of the window, s after the bag's first message");
-  command->add_option("--duration", options->request.duration_s, "Length of the window, s (0: to the end)");
+  command->add_option("--out", options->request.out_dir,
+                      "Output folder (created if missing; pccbf's outputs of an earlier run are removed)")
+      ->required();
+  command->add_option("--start", options->request.start_s, "Start of the window, s after the bag's first message")
+      ->check(NonNegativeNumber("seconds"));
+  command->add_option("--duration", options->request.duration_s, "Length of the window, s (0: to the end)")
+      ->check(NonNegativeNumber("seconds"));
   command->add_option("--timing", options->timing, "Planner ticks: nominal periods or the recorded /cmd_vel times")
-      ->check(CLI::IsMember({"nominal", "recorded"}));
-  command->add_option("--topic", options->request.topic_remaps, "Remap a role's topic, e.g. depth:=/cam/depth");
+      ->check(OneOf({"nominal", "recorded"}));
+  AddTopicOptions(*command, &options->request.topic_remaps, &options->request.camera_ns);
   command->add_flag("!--no-stages", options->request.run_stages,
                     "Only read, decode and schedule (timeline.csv); do not run the pipeline's stages");
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");

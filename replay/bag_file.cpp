@@ -7,6 +7,7 @@
 #include <set>
 #include <system_error>
 
+#include "common/error.hpp"
 #include "replay/internal/bag_records.hpp"
 
 namespace pccbf::replay {
@@ -282,6 +283,17 @@ Status OpenBagFile(const std::string& path, std::uint64_t* size_bytes, std::uniq
 }
 
 }  // namespace
+
+void RequireSoundBag(const std::string& path) {
+  BagFileCheck check;
+  const Status status = CheckBagFile(path, &check);
+  if (!status.ok()) ThrowInputError(status.message());
+}
+
+std::string RosbagFailureMessage(const std::string& path, const std::string& what) {
+  return path + ": corrupt: rosbag cannot read it (" + what + "); try `rosbag reindex " + path +
+         "` or copy the recording again";
+}
 
 Status ScanBagRecords(const std::string& path, BagRecordScan* scan) {
   *scan = BagRecordScan();

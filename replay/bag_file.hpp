@@ -75,6 +75,15 @@ struct BagFileCheck {
 /// reindex. Never throws on any file content; never reads past the end of the file.
 Status CheckBagFile(const std::string& path, BagFileCheck* check);
 
+/// Throws the message of CheckBagFile unless `path` is a complete, indexed bag, so that every
+/// command reports a broken file in the same words (`pccbf info` prints the same line).
+/// @throws pccbf::Error (kInput) "PATH: what is wrong; what to do".
+void RequireSoundBag(const std::string& path);
+
+/// The one line for a bag that passed CheckBagFile but that rosbag still cannot read (damage
+/// inside its records); `what` is rosbag's exception text.
+std::string RosbagFailureMessage(const std::string& path, const std::string& what);
+
 /// Walks the records of the bag at `path` from the end of its bag header, decompressing each
 /// chunk (lz4, bz2) and counting its connection and message records, until the end of the file
 /// or the first truncated or corrupt record. Returns Ok with `scan` filled when the file has a

@@ -166,8 +166,7 @@ Status ReadBagInfo(const std::string& path, BagInfo* info) {
   try {
     ReadIndexed(path, info);
   } catch (const std::exception& e) {
-    return {StatusCode::kCorrupt, path + ": corrupt: rosbag cannot read it (" + std::string(e.what()) +
-                                      "); try `rosbag reindex " + path + "` or copy the recording again"};
+    return {StatusCode::kCorrupt, RosbagFailureMessage(path, e.what())};
   }
   return Status::Ok();
 }

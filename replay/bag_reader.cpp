@@ -7,6 +7,7 @@
 #include <rosbag/view.h>
 
 #include "common/error.hpp"
+#include "replay/bag_file.hpp"
 
 namespace pccbf::replay {
 
@@ -78,6 +79,8 @@ class ViewSource final : public MessageSource {
 
 BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
+  // rosbag's own errors ("Error reading version line") say neither what is wrong nor what to do.
+  RequireSoundBag(path);
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
     rosbag::View all(impl_->bag);
@@ -91,7 +94,7 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
     }
     for (const auto& [name, datatype] : type_by_topic) impl_->topics.push_back({name, datatype});
   } catch (const rosbag::BagException& e) {
-    ThrowInputError(path + ": cannot read the bag: " + e.what());
+    ThrowInputError(RosbagFailureMessage(path, e.what()));
   }
 }
 

@@ -105,9 +105,9 @@ void ApplyYamlText(const std::string& text, const LayerOrigin& origin, ParamTabl
 void ApplyYamlFile(const std::string& path, ParamTable* table) {
   std::ifstream in(path, std::ios::binary);
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error) || !in) {
-    ThrowConfigError(path + ": cannot read the config file");
-  }
+  // A missing or unreadable file is unusable input (exit 1, as for a bag); what it says is config.
+  if (!std::filesystem::exists(path, error)) ThrowInputError(path + ": no such config file; check the path");
+  if (!std::filesystem::is_regular_file(path, error) || !in) ThrowInputError(path + ": cannot read the config file");
   std::ostringstream text;
   text << in.rdbuf();
   ApplyYamlText(text.str(), LayerOrigin{path, "file:" + path, true}, table);

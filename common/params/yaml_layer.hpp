@@ -32,8 +32,8 @@ struct LayerOrigin {
 void ApplyYamlText(const std::string& text, const LayerOrigin& origin, ParamTable* table);
 
 /// Reads `path` and applies it with ApplyYamlText (name = path, source = "file:PATH:LINE").
-/// @throws pccbf::Error (kConfig) "<path>: cannot read the config file" when it cannot be
-///   opened, and the errors of ApplyYamlText.
+/// @throws pccbf::Error (kInput) "<path>: no such config file; check the path" or "<path>:
+///   cannot read the config file" when it cannot be opened, and the errors of ApplyYamlText.
 void ApplyYamlFile(const std::string& path, ParamTable* table);
 
 /// Applies one `key=value` assignment (the text after `--set`); the value is taken verbatim

@@ -83,8 +83,19 @@ TEST(ConfigShow, FileMistakesNameFileLineAndKey) {
   const std::string range = WriteFile(dir, "range.yaml", "mpc:\n  horizon: 0\n");
   EXPECT_EQ(ShowError({"--config", range}),
             "pccbf: error: " + range + ":2: mpc.horizon = 0 is out of range [1, 200]\n");
+}
+
+// The README's exit codes: a missing file is unusable input (1), as a missing bag is.
+TEST(ConfigShow, AMissingConfigFileExitsOne) {
+  pccbf::testing::TempDir dir;
   const std::string missing = (dir / "missing.yaml").string();
-  EXPECT_EQ(ShowError({"--config", missing}), "pccbf: error: " + missing + ": cannot read the config file\n");
+  const pccbf::testing::ProcessResult result = RunPccbf({"config", "show", "--config", missing});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.err, "pccbf: error: " + missing + ": no such config file; check the path\n");
+  const pccbf::testing::ProcessResult replay =
+      RunPccbf({"replay", (dir / "missing.bag").string(), "--out", (dir / "out").string(), "--config", missing});
+  EXPECT_EQ(replay.exit_code, 1);
+  EXPECT_EQ(replay.err, "pccbf: error: " + missing + ": no such config file; check the path\n");
 }
 
 TEST(ConfigShow, FileBeatsProfileAndSetBeatsFile) {

@@ -121,14 +121,23 @@ TEST(ApplyYamlFile, ReadsARealFile) {
             path + ":2: plan.use_brake expects true or false, got 'maybe'");
 }
 
-TEST(ApplyYamlFile, MissingFileOrFolderIsAConfigError) {
+// Like a missing bag, a missing file is an input error (exit 1); its content is config (exit 2).
+TEST(ApplyYamlFile, MissingFileOrFolderIsAnInputError) {
   pccbf::testing::TempDir dir;
   TestTree tree;
   ParamTable table = ParamTable::Of(&tree);
+  const auto input_error_of = [&](const std::string& path) -> std::string {
+    try {
+      ApplyYamlFile(path, &table);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInput) << path;
+      return e.what();
+    }
+    return "<no error>";
+  };
   const std::string missing = (dir / "missing.yaml").string();
-  EXPECT_EQ(ConfigErrorOf([&] { ApplyYamlFile(missing, &table); }), missing + ": cannot read the config file");
-  EXPECT_EQ(ConfigErrorOf([&] { ApplyYamlFile(dir.path().string(), &table); }),
-            dir.path().string() + ": cannot read the config file");
+  EXPECT_EQ(input_error_of(missing), missing + ": no such config file; check the path");
+  EXPECT_EQ(input_error_of(dir.path().string()), dir.path().string() + ": cannot read the config file");
 }
 
 TEST(ApplySetAssignment, ParsesKeyEqualsValue) {
