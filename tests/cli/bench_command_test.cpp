@@ -66,6 +66,28 @@ TEST(BenchCommand, TableNamesEachGoalForTheChosenProfile) {
   EXPECT_EQ(run.out.find("profile upstream"), std::string::npos);
 }
 
+// --profile layers as in replay; each --compare P is a run of its own over those layers.
+TEST(BenchCommand, ProfilesLayerAndEachCompareIsARun) {
+  TempDir dir;
+  const std::string bag = SampleBag(dir);
+  const ProcessResult layered =
+      RunPccbf({"bench", "perception", bag, "--profile", "upstream", "--profile", "turtlebot4", "--json", "--quiet"});
+  ASSERT_EQ(layered.exit_code, 0) << layered.err;
+  const json one = json::parse(layered.out).at("runs");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].at("label"), "upstream+turtlebot4");
+  EXPECT_EQ(one[0].at("profiles"), json::array({"upstream", "turtlebot4"}));
+
+  const ProcessResult compared = RunPccbf(
+      {"bench", "perception", bag, "--profile", "turtlebot4", "--compare", "paper", "--compare", "upstream", "--json",
+       "--quiet"});
+  ASSERT_EQ(compared.exit_code, 0) << compared.err;
+  const json two = json::parse(compared.out).at("runs");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].at("profiles"), json::array({"turtlebot4", "paper"}));
+  EXPECT_EQ(two[1].at("profiles"), json::array({"turtlebot4", "upstream"}));
+}
+
 TEST(BenchCommand, MissingBagAndBadKeysAreErrors) {
   TempDir dir;
   const std::string bag = SampleBag(dir);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -83,6 +84,24 @@ TEST(ConfigShow, FileMistakesNameFileLineAndKey) {
   const std::string range = WriteFile(dir, "range.yaml", "mpc:\n  horizon: 0\n");
   EXPECT_EQ(ShowError({"--config", range}),
             "pccbf: error: " + range + ":2: mpc.horizon = 0 is out of range [1, 200]\n");
+}
+
+// A switch that nothing honours is not offered: the renderer adds its switches when it writes them.
+TEST(ConfigShow, TheReportOffersNoSwitchForOutputsNothingWrites) {
+  const nlohmann::json json = ShowJson({});
+  EXPECT_TRUE(json.contains("report.near_collision_distance_m"));
+  for (const char* key : {"report.write_video", "report.write_frames", "report.write_results_bag"}) {
+    EXPECT_FALSE(json.contains(key)) << key;
+    EXPECT_EQ(ShowError({"--set", std::string(key) + "=true"}).rfind(
+                  "pccbf: error: --set " + std::string(key) + "=true: unknown key '" + key + "'", 0),
+              0u)
+        << key;
+  }
+  pccbf::testing::TempDir dir;
+  const pccbf::testing::ProcessResult replay = RunPccbf(
+      {"replay", (dir / "any.bag").string(), "--out", (dir / "out").string(), "--set", "report.write_video=true"});
+  EXPECT_EQ(replay.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 // The README's exit codes: a missing file is unusable input (1), as a missing bag is.

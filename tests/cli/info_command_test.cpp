@@ -254,7 +254,13 @@ TEST(InfoCommand, TopicRemapsAreAppliedAndValidated) {
   EXPECT_TRUE(depth["present"].get<bool>());
   EXPECT_TRUE(depth["remapped"].get<bool>());
   EXPECT_EQ(depth["topic"], "/zed2i/zed_node/depth/depth_registered");
-  EXPECT_EQ(Role(info, "path")["note"], "remapped to /nowhere, which is not in the bag");
+  // info reports a remap the bag lacks (replay and bench refuse it), with what would fit.
+  EXPECT_EQ(Role(info, "path")["note"],
+            "remapped to /nowhere, which is not in the bag; the bag has no topic of type nav_msgs/Path");
+  const json near = InfoJson({bag, "--topic", "color:=/zed2i/zed_node/rgb/image_rect"});
+  EXPECT_EQ(Role(near, "color")["note"],
+            "remapped to /zed2i/zed_node/rgb/image_rect, which is not in the bag; did you mean --topic "
+            "color:=/zed2i/zed_node/rgb/image_rect_color?");
 
   const ProcessResult wrong_type = RunPccbf({"info", bag, "--topic", "pose:=/zed2i/zed_node/odom"});
   EXPECT_EQ(wrong_type.exit_code, 2);

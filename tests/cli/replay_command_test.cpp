@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/interrupt.hpp"
 #include "tests/replay/info_test_bags.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -163,6 +164,124 @@ TEST(ReplayCommand, OnlyARunWithStagesLoadsTheFastestDetModel) {
   const ProcessResult without = RunPccbf(args);
   EXPECT_EQ(without.exit_code, 0) << without.err;
   EXPECT_TRUE(fs::exists(dir / "b" / "timeline.csv"));
+}
+
+TEST(ReplayCommand, ARemapMustNameATopicOfTheBag) {
+  TempDir dir;
+  ZedBagOptions options;
+  options.num_frames = 4;
+  WriteZedBag(dir / "field.bag", options);
+  const std::string bag = (dir / "field.bag").string();
+  // The colour image used to vanish without a word.
+  ProcessResult result = RunPccbf({"replay", bag, "--out", (dir / "out").string(), "--topic", "color:=/nope"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err,
+            "pccbf: error: --topic color:=/nope: /nope is not in the bag; did you mean --topic "
+            "color:=/zed2i/zed_node/rgb/image_rect_color?\n");
+  result = RunPccbf({"replay", bag, "--out", (dir / "out").string(), "--topic", "depth:=/nope"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err,
+            "pccbf: error: --topic depth:=/nope: /nope is not in the bag; did you mean --topic "
+            "depth:=/zed2i/zed_node/depth/depth_registered?\n");
+  EXPECT_FALSE(fs::exists(dir / "out" / "timeline.csv"));
+}
+
+TEST(ReplayCommand, FindsACameraUnderANamespace) {
+  TempDir dir;
+  ZedBagOptions options;
+  options.camera = "robot1/zed2i";
+  options.num_frames = 4;
+  options.camera_info = false;  // The fallback's warning names the topic it looked for.
+  WriteZedBag(dir / "field.bag", options);
+  const std::string bag = (dir / "field.bag").string();
+  const std::vector<std::string> fit = {"--set", "camera.width_px=64", "--set", "camera.height_px=36", "--set",
+                                        "camera.cx_px=32", "--set", "camera.cy_px=18", "--no-stages"};
+  std::vector<std::string> args = {"replay", bag, "--out", (dir / "a").string()};
+  args.insert(args.end(), fit.begin(), fit.end());
+  ProcessResult result = RunPccbf(args);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("replay: zed2i camera topics (/robot1/zed2i/zed_node/)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("no camera_info on /robot1/zed2i/zed_node/depth/camera_info: "), std::string::npos)
+      << result.err;
+  EXPECT_TRUE(fs::exists(dir / "a" / "timeline.csv"));
+
+  args[3] = (dir / "b").string();
+  args.insert(args.end(), {"--camera-ns", "/robot1/zed2i/zed_node"});
+  result = RunPccbf(args);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(ReadBytes(dir / "a" / "timeline.csv"), ReadBytes(dir / "b" / "timeline.csv"));
+
+  args.back() = "/robot2/zed2i/zed_node";
+  result = RunPccbf(args);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err,
+            "pccbf: error: --camera-ns /robot2/zed2i/zed_node: the bag has no camera topics under "
+            "/robot2/zed2i/zed_node/; did you mean --camera-ns /robot1/zed2i/zed_node?\n");
+
+  const ProcessResult info = RunPccbf({"info", bag, "--camera-ns", "/robot1/zed2i/zed_node/"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("ZED2i inputs (camera zed2i, prefix /robot1/zed2i/zed_node/):\n"), std::string::npos)
+      << info.out;
+  EXPECT_NE(info.out.find("replay:      can run\n"), std::string::npos) << info.out;
+}
+
+// One classification and one wording for a broken bag: replay and bench say what info says.
+TEST(ReplayCommand, BrokenBagsAreReportedInInfosWordsByEveryCommand) {
+  TempDir dir;
+  const fs::path truncated = dir / "truncated.bag";
+  CopyPrefix(FixtureBag("example.bag"), truncated, fs::file_size(FixtureBag("example.bag")) / 2);
+  const fs::path unindexed = dir / "unindexed.bag";
+  WriteBytes(unindexed, WithoutIndexPos(ReadBytes(FixtureBag("example.bag"))));
+  const std::vector<std::string> files = {(dir / "missing.bag").string(), FixtureBag("empty-file.bag"),
+                                          FixtureBag("asci-file.txt"), truncated.string(), unindexed.string()};
+  for (const std::string& file : files) {
+    const ProcessResult info = RunPccbf({"info", file});
+    EXPECT_EQ(info.exit_code, 1) << file;
+    ASSERT_EQ(SplitLines(info.err).size(), 1u) << info.err;
+    EXPECT_EQ(info.err.rfind("pccbf: error: " + file + ": ", 0), 0u) << info.err;
+    const ProcessResult replay = RunPccbf({"replay", file, "--out", (dir / "out").string()});
+    EXPECT_EQ(replay.exit_code, 1) << file;
+    EXPECT_EQ(replay.err, info.err);
+    const ProcessResult bench = RunPccbf({"bench", "perception", file, "--quiet"});
+    EXPECT_EQ(bench.exit_code, 1) << file;
+    EXPECT_EQ(bench.err, info.err);
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(ReplayCommand, AReusedOutputFolderLosesOnlyPccbfsEarlierOutputs) {
+  TempDir dir;
+  ZedBagOptions options;
+  options.num_frames = 4;
+  WriteZedBag(dir / "field.bag", options);
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "frames");
+  WriteBytes(out / "frames" / "000001.png", "an earlier run's frame");
+  WriteBytes(out / "report.html", "an earlier run's report");
+  WriteBytes(out / ".timeline.csv.partial-4242", "a killed run's timeline");
+  WriteBytes(out / "notes.txt", "the user's own file");
+  const ProcessResult result = RunPccbf({"replay", (dir / "field.bag").string(), "--out", out.string(), "--quiet"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(out / "timeline.csv"));
+  EXPECT_FALSE(fs::exists(out / "frames"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));
+  EXPECT_FALSE(fs::exists(out / ".timeline.csv.partial-4242"));
+  EXPECT_EQ(ReadBytes(out / "notes.txt"), "the user's own file");
+}
+
+TEST(ReplayCommand, AnInterruptedReplayLeavesNoPartialTimeline) {
+  TempDir dir;
+  const std::string bag = (dir / "crossing.bag").string();
+  const ProcessResult sample = RunPccbf({"sample", "crossing", "--seconds", "4", "--out", bag, "--quiet"});
+  ASSERT_EQ(sample.exit_code, 0) << sample.err;
+  const fs::path out = dir / "out";
+  const Interrupted run = InterruptPccbfWhen(
+      {"replay", bag, "--out", out.string()},
+      [&](pid_t pid) { return out / (".timeline.csv.partial-" + std::to_string(pid)); }, SIGTERM);
+  ASSERT_TRUE(run.appeared);
+  ASSERT_TRUE(WIFSIGNALED(run.status)) << run.status;
+  EXPECT_EQ(WTERMSIG(run.status), SIGTERM);
+  EXPECT_TRUE(fs::is_empty(out));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/cli/interrupt.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace pccbf::cli {
@@ -93,6 +94,57 @@ TEST(SampleCommand, BadScenarioFileNamesFileAndLine) {
   EXPECT_EQ(result.err.rfind("pccbf: error: " + yaml + ":4:", 0), 0u) << result.err;
   EXPECT_NE(result.err.find("robot.goal_m"), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.bag"));
+}
+
+TEST(SampleCommand, OptionValuesAreCheckedAndTheLineSaysWhatIsExpected) {
+  TempDir dir;
+  const std::string bag = (dir / "x.bag").string();
+  testing::ProcessResult result = RunPccbf({"sample", "crossing", "--seconds", "abc", "--out", bag});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err,
+            "pccbf: error: pccbf sample: --seconds: expected a number of seconds >= 0, got 'abc' (see pccbf sample "
+            "--help)\n");
+  // A negative seed used to wrap around to 2^64 - 3.
+  result = RunPccbf({"sample", "crossing", "--seed", "-3", "--out", bag});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err,
+            "pccbf: error: pccbf sample: --seed: expected a whole number >= 0, got '-3' (see pccbf sample --help)\n");
+  result = RunPccbf({"sample", "crossing", "--driver", "joystick", "--out", bag});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err.rfind("pccbf: error: pccbf sample: --driver: expected one of ", 0), 0u) << result.err;
+  EXPECT_NE(result.err.find("got 'joystick'"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(bag));
+}
+
+// A 10-minute run that could never be written fails at once, naming the path the user gave.
+TEST(SampleCommand, AnUnwritableOutPathFailsBeforeTheRun) {
+  TempDir dir;
+  testing::ProcessResult result = RunPccbf({"sample", "comparison", "--seconds", "600", "--out", dir.path().string()}, 30.0);
+  EXPECT_FALSE(result.timed_out);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "pccbf: error: --out " + dir.path().string() + ": is a folder; give the path of the file to write\n");
+  const std::string nested = (dir / "runs" / "x.bag").string();
+  result = RunPccbf({"sample", "comparison", "--seconds", "600", "--out", nested}, 30.0);
+  EXPECT_FALSE(result.timed_out);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "pccbf: error: --out " + nested + ": the folder " + (dir / "runs").string() +
+                            " does not exist; create it first\n");
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+TEST(SampleCommand, AnInterruptedRunLeavesNoPartialBag) {
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    TempDir dir;
+    const std::filesystem::path partial = dir / ".x.bag.partial";
+    const testing::Interrupted run = testing::InterruptPccbfWhen(
+        {"sample", "comparison", "--seconds", "60", "--out", (dir / "x.bag").string()},
+        [&](pid_t) { return partial; }, signal_number);
+    ASSERT_TRUE(run.appeared);
+    ASSERT_TRUE(WIFSIGNALED(run.status)) << run.status;
+    EXPECT_EQ(WTERMSIG(run.status), signal_number);
+    EXPECT_FALSE(std::filesystem::exists(partial));
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+  }
 }
 
 }  // namespace

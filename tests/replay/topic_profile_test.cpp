@@ -145,7 +145,96 @@ TEST(ResolveTopicProfile, RemapsChooseTheirTopic) {
   const ResolvedRole& pose = profile.role(Role::kPose);
   EXPECT_FALSE(pose.present);
   EXPECT_TRUE(pose.remapped);
-  EXPECT_EQ(pose.note, "remapped to /robot/pose, which is not in the bag");
+  EXPECT_EQ(pose.note,
+            "remapped to /robot/pose, which is not in the bag; the bag has no topic of type geometry_msgs/PoseStamped");
+}
+
+// The config error `profile` raises in RequireRemappedTopics, or "" when every remap is found.
+std::string RequireError(const TopicProfile& profile) {
+  try {
+    RequireRemappedTopics(profile);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kConfig);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RequireRemappedTopics, ARemapNotInTheBagNamesItAndTheCloseMatches) {
+  const TopicProfile profile = ResolveTopicProfile(ZedTopics("zed2i"), ParseTopicRemaps({"color:=/nope"}));
+  const ResolvedRole& color = profile.role(Role::kColor);
+  EXPECT_FALSE(color.present);
+  // Image topics not used by another role, nearest in name first; depth's topic is taken.
+  EXPECT_EQ(color.close_matches, (std::vector<std::string>{"/zed2i/zed_node/rgb/image_rect_color",
+                                                           "/zed2i/zed_node/rgb/image_rect_color/compressed"}));
+  EXPECT_EQ(RequireError(profile),
+            "--topic color:=/nope: /nope is not in the bag; did you mean --topic "
+            "color:=/zed2i/zed_node/rgb/image_rect_color or --topic color:=/zed2i/zed_node/rgb/image_rect_color/"
+            "compressed?");
+  EXPECT_EQ(RequireError(ResolveTopicProfile(ZedTopics("zed2i"), ParseTopicRemaps({"odom:=/zed2i/zed_node/odom"}))),
+            "");
+}
+
+TEST(ResolveTopicProfile, AMissingDepthSuggestsARemap) {
+  const TopicProfile profile = ResolveTopicProfile(
+      {{"/cam/depth_image", "sensor_msgs/Image"}, {"/zed2i/zed_node/odom", "nav_msgs/Odometry"}}, {});
+  EXPECT_FALSE(profile.role(Role::kDepth).present);
+  EXPECT_EQ(profile.role(Role::kDepth).looked_for, "/zed2i/zed_node/depth/depth_registered");
+  EXPECT_EQ(ConsequenceTexts(profile).front(),
+            "no depth image: a replay cannot run, the pipeline needs depth frames (/zed2i/zed_node/depth/"
+            "depth_registered is not in the bag; did you mean --topic depth:=/cam/depth_image?)");
+  EXPECT_EQ(profile.role(Role::kDepthInfo).looked_for, "/zed2i/zed_node/depth/camera_info");
+}
+
+// ZedTopics under `ns`, e.g. "/robot1/zed2i/zed_node/depth/depth_registered" for ns "robot1".
+std::vector<BagTopicType> NamespacedZedTopics(const std::string& ns, std::size_t count) {
+  std::vector<BagTopicType> topics;
+  for (BagTopicType topic : ZedTopics("zed2i")) {
+    if (topic.name.rfind("/zed2i/", 0) != 0 || topics.size() == count) continue;
+    topic.name = "/" + ns + topic.name;
+    topics.push_back(topic);
+  }
+  return topics;
+}
+
+TEST(ResolveTopicProfile, FindsACameraUnderANamespaceAndNamesTheOthers) {
+  std::vector<BagTopicType> topics = NamespacedZedTopics("robot1", 6);
+  const std::vector<BagTopicType> second = NamespacedZedTopics("robot2", 2);
+  topics.insert(topics.end(), second.begin(), second.end());
+  const TopicProfile profile = ResolveTopicProfile(topics, {});
+  EXPECT_EQ(profile.camera, "zed2i");
+  EXPECT_EQ(profile.prefix, "/robot1/zed2i/zed_node/");
+  EXPECT_TRUE(profile.prefix_detected);
+  EXPECT_EQ(profile.other_prefixes, std::vector<std::string>{"/robot2/zed2i/zed_node/"});
+  EXPECT_EQ(profile.role(Role::kDepth).topic, "/robot1/zed2i/zed_node/depth/depth_registered");
+  EXPECT_EQ(profile.role(Role::kOdom).topic, "/robot1/zed2i/zed_node/odom");
+  EXPECT_TRUE(CanReplay(profile));
+
+  const TopicProfile chosen = ResolveTopicProfile(topics, {}, "/robot2/zed2i/zed_node/");
+  EXPECT_EQ(chosen.prefix, "/robot2/zed2i/zed_node/");
+  EXPECT_FALSE(chosen.prefix_detected);
+  EXPECT_EQ(chosen.other_prefixes, std::vector<std::string>{"/robot1/zed2i/zed_node/"});
+  EXPECT_EQ(chosen.role(Role::kDepth).topic, "/robot2/zed2i/zed_node/depth/depth_registered");
+  EXPECT_FALSE(chosen.role(Role::kOdom).present);
+}
+
+TEST(ResolveTopicProfile, ACameraNamespaceWithoutCameraTopicsIsAConfigError) {
+  const std::vector<BagTopicType> topics = NamespacedZedTopics("robot1", 6);
+  const auto error_of = [&](const std::string& camera_ns) -> std::string {
+    try {
+      (void)ResolveTopicProfile(topics, {}, camera_ns);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kConfig);
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of("/robot3/zed2i/zed_node"),
+            "--camera-ns /robot3/zed2i/zed_node: the bag has no camera topics under /robot3/zed2i/zed_node/; did "
+            "you mean --camera-ns /robot1/zed2i/zed_node?");
+  EXPECT_EQ(error_of("robot1/zed2i/zed_node"),
+            "--camera-ns robot1/zed2i/zed_node: expected an absolute namespace such as /robot1/zed2i/zed_node");
+  EXPECT_EQ(error_of("/robot1/zed2i/zed_node"), "");
 }
 
 TEST(ResolveTopicProfile, ARemapToATopicOfAnotherTypeIsAConfigError) {
