@@ -21,7 +21,8 @@ namespace pccbf::replay {
 class BagReader {
  public:
   /// Opens `path` for reading.
-  /// @throws pccbf::Error (kInput) naming the file when it cannot be opened as an indexed bag.
+  /// @throws pccbf::Error (kInput) naming the file when it cannot be opened as an indexed bag,
+  ///   in the words of RequireSoundBag (bag_file.hpp), as `pccbf info` reports it.
   explicit BagReader(const std::string& path);
   ~BagReader();
   BagReader(BagReader&&) noexcept;

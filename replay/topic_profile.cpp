@@ -148,7 +148,6 @@ void ChoosePrefix(const TopicTypes& topics, const std::string& camera_ns, TopicP
     profile->prefix = kDefaultPrefix;
   } else {
     profile->prefix = detected.front();
-    profile->prefix_detected = profile->prefix != kDefaultPrefix && profile->prefix != kZed2Prefix;
     detected.erase(detected.begin());
   }
   profile->camera = CameraName(profile->prefix);
@@ -344,7 +343,7 @@ std::vector<ReplayConsequence> ReplayConsequences(const TopicProfile& profile) {
   const auto add_if = [&](bool condition, const char* line, bool blocks = false) {
     if (condition) lines.push_back({line, blocks});
   };
-  // The lines of the image inputs carry the role's note: where it was looked for, what to remap.
+  // The lines of depth, colour and the pose carry the role's note: what was looked for, what to remap.
   const auto add_with_note = [&](Role role, const std::string& line, bool blocks) {
     if (!Missing(profile, role)) return;
     const std::string& note = profile.role(role).note;

@@ -107,7 +107,6 @@ struct ResolvedRole {
 struct TopicProfile {
   std::string camera;  ///< "zed2i" or "zed2": the camera name the prefix was taken from.
   std::string prefix;  ///< The camera topics' prefix, e.g. "/zed2i/zed_node/" or "/robot1/zed2i/zed_node/".
-  bool prefix_detected = false;  ///< The prefix was found under a namespace, not given or the default.
   /// Other prefixes under which the bag holds ZED camera topics (a second camera), best first.
   std::vector<std::string> other_prefixes;
   std::array<ResolvedRole, kNumRoles> roles;  ///< Indexed by Role.

@@ -99,6 +99,11 @@ TEST(BenchCommand, MissingBagAndBadKeysAreErrors) {
   EXPECT_EQ(run.out, "");
   run = RunPccbf({"bench"});
   EXPECT_EQ(run.exit_code, 2);
+  run = RunPccbf({"bench", "perception", bag, "--camera-ns", "/robot2/zed2i/zed_node", "--quiet"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "pccbf: error: --camera-ns /robot2/zed2i/zed_node: the bag has no camera topics under "
+            "/robot2/zed2i/zed_node/; did you mean --camera-ns /zed2i/zed_node?\n");
 }
 
 }  // namespace

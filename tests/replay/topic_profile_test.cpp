@@ -204,7 +204,6 @@ TEST(ResolveTopicProfile, FindsACameraUnderANamespaceAndNamesTheOthers) {
   const TopicProfile profile = ResolveTopicProfile(topics, {});
   EXPECT_EQ(profile.camera, "zed2i");
   EXPECT_EQ(profile.prefix, "/robot1/zed2i/zed_node/");
-  EXPECT_TRUE(profile.prefix_detected);
   EXPECT_EQ(profile.other_prefixes, std::vector<std::string>{"/robot2/zed2i/zed_node/"});
   EXPECT_EQ(profile.role(Role::kDepth).topic, "/robot1/zed2i/zed_node/depth/depth_registered");
   EXPECT_EQ(profile.role(Role::kOdom).topic, "/robot1/zed2i/zed_node/odom");
@@ -212,7 +211,6 @@ TEST(ResolveTopicProfile, FindsACameraUnderANamespaceAndNamesTheOthers) {
 
   const TopicProfile chosen = ResolveTopicProfile(topics, {}, "/robot2/zed2i/zed_node/");
   EXPECT_EQ(chosen.prefix, "/robot2/zed2i/zed_node/");
-  EXPECT_FALSE(chosen.prefix_detected);
   EXPECT_EQ(chosen.other_prefixes, std::vector<std::string>{"/robot1/zed2i/zed_node/"});
   EXPECT_EQ(chosen.role(Role::kDepth).topic, "/robot2/zed2i/zed_node/depth/depth_registered");
   EXPECT_FALSE(chosen.role(Role::kOdom).present);
