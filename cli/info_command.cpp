@@ -1,6 +1,6 @@
-// `pccbf info BAG... [--json] [--topic role:=/name]... [--camera-ns NS]`: what `rosbag info` shows about each
-// bag, then the ZED2i section: which inputs of a replay are present, with their encodings,
-// resolutions and measured rates, and what the missing ones mean for a replay.
+// `pccbf info BAG... [--json] [--topic role:=/name]... [--camera-ns NS]`: what `rosbag info`
+// shows about each bag, then the ZED2i section: which inputs of a replay are present, with their
+// encodings, resolutions and measured rates, and what the missing ones mean for a replay.
 //
 // Text output follows `rosbag info`'s layout (times in UTC, so output does not depend on the
 // machine); --json prints one JSON document, an array when several bags are given. A bag that
