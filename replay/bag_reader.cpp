@@ -131,11 +131,8 @@ class IndexSource final : public MessageSource {
 
 BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
-  BagFileCheck check;
-  const Status status = CheckBagFile(path, &check);
-  // A bag whose index is cut, missing or damaged was walked by the check, and is read the same
-  // way; a file that is no bag or has no readable bag header is final.
-  PCCBF_THROW_UNLESS(status.ok() || check.scanned, kInput, status.message());
+  // A bag whose index is cut, missing or damaged is read by walking its records.
+  RequireReadableBag(path);
   impl_->file = std::make_unique<internal::FileRecordSource>(path);
   PCCBF_THROW_UNLESS(impl_->file->is_open(), kInput, path + ": cannot open the file for reading");
   impl_->index = internal::BuildBagIndex(*impl_->file);

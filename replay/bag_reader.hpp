@@ -29,8 +29,8 @@ namespace pccbf::replay {
 class BagReader {
  public:
   /// Opens `path` for reading.
-  /// @throws pccbf::Error (kInput) with CheckBagFile's one line when the file is missing, empty,
-  ///   not a ROS bag 2.0, or has no readable bag header.
+  /// @throws pccbf::Error (kInput) with CheckBagFile's one line (the words of `pccbf info`) when
+  ///   the file is missing, empty, not a ROS bag 2.0, or has no readable bag header.
   explicit BagReader(const std::string& path);
   ~BagReader();
   BagReader(BagReader&&) noexcept;
