@@ -31,38 +31,36 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& X_0, const Eigen::Isometr
 
 }  // namespace
 
-DecodeResult<std::vector<FrameTransform>> DecodeTfMessage(const RawMessage& message) {
-  using Result = DecodeResult<std::vector<FrameTransform>>;
+DecodeResult<TfMessageContent> DecodeTfMessage(const RawMessage& message) {
+  using Result = DecodeResult<TfMessageContent>;
   // tf/tfMessage, written by ROS before tf2, has the same fields and MD5.
   auto ros = internal::DeserializeRos<tf2_msgs::TFMessage>(message, "tf/tfMessage");
   if (!ros.ok()) return Result::FailureOf(ros);
-  std::vector<FrameTransform> transforms;
-  transforms.reserve(ros.value().transforms.size());
+  TfMessageContent content;
+  content.transforms.reserve(ros.value().transforms.size());
   for (std::size_t i = 0; i < ros.value().transforms.size(); ++i) {
     const geometry_msgs::TransformStamped& stamped = ros.value().transforms[i];
     FrameTransform transform;
     transform.stamp_ns = internal::ToTimeNs(stamped.header.stamp);
     transform.parent_frame = StripSlash(stamped.header.frame_id);
     transform.child_frame = StripSlash(stamped.child_frame_id);
-    const std::string which = "transform " + std::to_string(i) + " (" + transform.parent_frame +
-                              " -> " + transform.child_frame + ")";
+    std::string error;
     if (transform.parent_frame.empty() || transform.child_frame.empty()) {
-      return internal::FailAt<std::vector<FrameTransform>>(
-          message, DecodeFailure::kInvalid, which + " has an empty frame name");
+      error = " has an empty frame name";
+    } else if (transform.parent_frame == transform.child_frame) {
+      error = " names the same frame as parent and child";
+    } else {
+      error = internal::ToIsometry(stamped.transform.translation, stamped.transform.rotation, &transform.X_PC);
+      if (!error.empty()) error = ": " + error;
     }
-    if (transform.parent_frame == transform.child_frame) {
-      return internal::FailAt<std::vector<FrameTransform>>(
-          message, DecodeFailure::kInvalid, which + " names the same frame as parent and child");
-    }
-    const std::string error = internal::ToIsometry(stamped.transform.translation,
-                                                   stamped.transform.rotation, &transform.X_PC);
     if (!error.empty()) {
-      return internal::FailAt<std::vector<FrameTransform>>(message, DecodeFailure::kInvalid,
-                                                           which + ": " + error);
+      content.dropped.push_back(DescribeMessage(message) + ": transform " + std::to_string(i) + " (" +
+                                transform.parent_frame + " -> " + transform.child_frame + ")" + error);
+      continue;
     }
-    transforms.push_back(std::move(transform));
+    content.transforms.push_back(std::move(transform));
   }
-  return Result::Success(std::move(transforms));
+  return Result::Success(std::move(content));
 }
 
 TfTree::TfTree(const TfTreeOptions& options) : options_(options) {
@@ -80,6 +78,9 @@ void TfTree::Add(const FrameTransform& transform, bool is_static) {
   sample.child_frame = StripSlash(sample.child_frame);
   PCCBF_DEMAND(!sample.parent_frame.empty() && !sample.child_frame.empty());
   Edge& edge = edges_[sample.child_frame];
+  // tf2 keeps an edge static once it was static: a republish on /tf only updates its value.
+  const bool keep_static = edge.is_static && edge.parent == sample.parent_frame;
+  is_static = is_static || keep_static;
   if (edge.parent != sample.parent_frame || edge.is_static != is_static) {
     edge.parent = sample.parent_frame;
     edge.is_static = is_static;
@@ -100,11 +101,14 @@ void TfTree::Add(const FrameTransform& transform, bool is_static) {
   edge.samples.erase(edge.samples.begin(), first_kept);
 }
 
-DecodeResult<int> TfTree::AddMessage(const RawMessage& message, bool is_static) {
+DecodeResult<int> TfTree::AddMessage(const RawMessage& message, bool is_static,
+                                     std::vector<std::string>* dropped) {
   auto decoded = DecodeTfMessage(message);
   if (!decoded.ok()) return DecodeResult<int>::FailureOf(decoded);
-  for (const FrameTransform& transform : decoded.value()) Add(transform, is_static);
-  return DecodeResult<int>::Success(static_cast<int>(decoded.value().size()));
+  const TfMessageContent& content = decoded.value();
+  for (const FrameTransform& transform : content.transforms) Add(transform, is_static);
+  if (dropped != nullptr) dropped->insert(dropped->end(), content.dropped.begin(), content.dropped.end());
+  return DecodeResult<int>::Success(static_cast<int>(content.transforms.size()));
 }
 
 std::vector<std::string> TfTree::Frames() const {

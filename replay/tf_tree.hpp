@@ -9,7 +9,9 @@
 /// tf2, every child has one parent; a later message naming a new parent for a child replaces
 /// the edge.
 /// - Static edges (`/tf_static`) hold for all times: tf_static is latched, so a replay that
-///   starts mid-bag still sees it when the bag reader hands over the latched messages.
+///   starts mid-bag still sees it when the bag reader hands over the latched messages. As in
+///   tf2, a static edge stays static when the same edge is republished on `/tf` (some drivers
+///   publish their mounts on both); the newer value replaces the old one.
 /// - Dynamic edges (`/tf`) keep a bounded history (the newest `history_s` seconds) and are
 ///   interpolated between the two samples around the query time (linear in translation,
 ///   slerp in rotation). A query outside the samples of an edge by more than
@@ -43,10 +45,19 @@ struct FrameTransform {
   Eigen::Isometry3d X_PC = Eigen::Isometry3d::Identity();
 };
 
+/// The usable transforms of one TFMessage and what was wrong with the others.
+struct TfMessageContent {
+  std::vector<FrameTransform> transforms;  ///< In message order, the invalid ones left out.
+  /// One line per transform left out: "<topic> at <receive time> s: transform i (P -> C): what".
+  std::vector<std::string> dropped;
+};
+
 /// Decodes a `tf2_msgs/TFMessage` (or the older `tf/tfMessage`, which has the same layout and
-/// MD5). Fails as a whole if a transform has an empty frame name, a frame that is its own
-/// parent, a non-finite translation or a quaternion far from unit norm.
-DecodeResult<std::vector<FrameTransform>> DecodeTfMessage(const RawMessage& message);
+/// MD5). A transform with an empty frame name, a frame that is its own parent, a non-finite
+/// translation or a quaternion far from unit norm is left out (and named in `dropped`); the
+/// message's other transforms are kept, as tf2 rejects one transform, not its neighbours. Fails
+/// only when the bytes are not a TFMessage.
+DecodeResult<TfMessageContent> DecodeTfMessage(const RawMessage& message);
 
 /// Settings of a TfTree.
 struct TfTreeOptions {
@@ -66,9 +77,11 @@ class TfTree {
   /// Adds one edge sample; `is_static` for /tf_static edges (valid at all times).
   void Add(const FrameTransform& transform, bool is_static);
 
-  /// Decodes a TFMessage and adds its transforms. Returns the number added, or the decode
-  /// failure (then nothing is added).
-  DecodeResult<int> AddMessage(const RawMessage& message, bool is_static);
+  /// Decodes a TFMessage and adds its valid transforms. Returns the number added, or the
+  /// decode failure (then nothing is added). Each invalid transform left out appends its line
+  /// to `dropped` when that is not null.
+  DecodeResult<int> AddMessage(const RawMessage& message, bool is_static,
+                               std::vector<std::string>* dropped = nullptr);
 
   /// X_AB, the pose of `child_frame` B in `parent_frame` A at `time_ns`, through the tree
   /// (B and A need not be adjacent, and A may be below B). Fails, naming the frames the tree

@@ -182,30 +182,48 @@ TEST(TfTree, ReparentingAFrameReplacesItsEdge) {
   ExpectNear(X.value(), Pose({0, 2, 3}, Yaw(0)));
 }
 
-TEST(TfTree, BadTfMessagesAreRejected) {
+TEST(TfTree, StaticEdgeRepublishedOnTfStaysStatic) {
+  TfTree tree;
+  tree.Add(FrameTransform{kSecond, "base_link", "camera", Pose({0.1, 0, 0.3}, Yaw(0))}, true);
+  // The same edge on /tf at 5 s: still valid at every time (tf2), with the newer value.
+  tree.Add(FrameTransform{5 * kSecond, "base_link", "camera", Pose({0.1, 0.06, 0.35}, Yaw(0))}, false);
+  for (TimeNs t : {TimeNs{0}, 5 * kSecond, 500 * kSecond}) {
+    const auto X = tree.Lookup("base_link", "camera", t);
+    ASSERT_TRUE(X.ok()) << X.message();
+    ExpectNear(X.value(), Pose({0.1, 0.06, 0.35}, Yaw(0)));
+  }
+}
+
+TEST(TfTree, InvalidTransformsAreDroppedOneByOne) {
   TempDir dir;
   testing::TestBag bag(dir / "bad.bag");
-  tf2_msgs::TFMessage zero_rotation;
-  zero_rotation.transforms.push_back(
-      Stamped("base_link", "camera", kSecond, {0, 0, 0}, Eigen::Quaterniond(0, 0, 0, 0)));
-  bag.Write("/tf", 3 * kSecond, zero_rotation);
-  tf2_msgs::TFMessage self;
-  self.transforms.push_back(Stamped("camera", "camera", kSecond, {0, 0, 0}, Yaw(0)));
-  bag.Write("/tf", 4 * kSecond, self);
+  // A zero quaternion and a self-parented frame between two good transforms.
+  tf2_msgs::TFMessage mixed;
+  mixed.transforms.push_back(Stamped("base_link", "mount", kSecond, {0, 0, 0.3}, Yaw(0)));
+  mixed.transforms.push_back(
+      Stamped("base_link", "imu", kSecond, {0, 0, 0}, Eigen::Quaterniond(0, 0, 0, 0)));
+  mixed.transforms.push_back(Stamped("camera", "camera", kSecond, {0, 0, 0}, Yaw(0)));
+  mixed.transforms.push_back(Stamped("mount", "camera", kSecond, {0.1, 0, 0}, Yaw(0)));
+  bag.Write("/tf", 3 * kSecond, mixed);
   // On a topic of its own: rosbag files a second type on one topic under the first connection.
   std_msgs::String text;
   bag.Write("/tf_text", 5 * kSecond, text);
   const std::vector<RawMessage> messages = bag.ReadAll();
   TfTree tree;
-  EXPECT_EQ(tree.AddMessage(messages[0], false).message(),
-            "/tf at 3.000000000 s: transform 0 (base_link -> camera): orientation quaternion "
-            "(x 0.000000, y 0.000000, z 0.000000, w 0.000000) has norm 0.000000, expected 1");
+  std::vector<std::string> dropped;
+  const auto added = tree.AddMessage(messages[0], false, &dropped);
+  ASSERT_TRUE(added.ok()) << added.message();
+  EXPECT_EQ(added.value(), 2);
+  EXPECT_EQ(dropped, (std::vector<std::string>{
+                         "/tf at 3.000000000 s: transform 1 (base_link -> imu): orientation quaternion "
+                         "(x 0.000000, y 0.000000, z 0.000000, w 0.000000) has norm 0.000000, expected 1",
+                         "/tf at 3.000000000 s: transform 2 (camera -> camera) names the same frame as "
+                         "parent and child"}));
+  const auto X = tree.Lookup("base_link", "camera", kSecond);
+  ASSERT_TRUE(X.ok()) << X.message();
+  ExpectNear(X.value(), Pose({0.1, 0, 0.3}, Yaw(0)));
   EXPECT_EQ(tree.AddMessage(messages[1], false).message(),
-            "/tf at 4.000000000 s: transform 0 (camera -> camera) names the same frame as "
-            "parent and child");
-  EXPECT_EQ(tree.AddMessage(messages[2], false).message(),
             "/tf_text at 5.000000000 s: type std_msgs/String, expected tf2_msgs/TFMessage");
-  EXPECT_TRUE(tree.Frames().empty());
 }
 
 }  // namespace
