@@ -50,7 +50,9 @@ struct CameraModel {
   bool extrinsic_from_tf = false;   ///< True if X_BC came from /tf_static or /tf, false if from the config.
 };
 
-/// One depth image in metres. A pixel without a return holds NaN.
+/// One depth image in metres. A pixel without a return holds NaN; +inf means "farther than
+/// the sensor's range" (free space up to it) and -inf "nearer than its minimum range" (an
+/// obstacle right in front), as the ZED wrapper publishes them.
 struct DepthFrame {
   TimeNs stamp_ns = 0;               ///< Header stamp (exposure time).
   int width_px = 0;

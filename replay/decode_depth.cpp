@@ -29,9 +29,9 @@ void LoadRow(const std::uint8_t* bytes, std::size_t count, bool swap, T* out) {
   }
 }
 
+// Keeps metres and the ZED's +-inf; NaN, zero and negative values become NaN (no return).
 float MetresOrNoReturn(float depth_m) {
-  return std::isfinite(depth_m) && depth_m > 0.0f ? depth_m
-                                                  : std::numeric_limits<float>::quiet_NaN();
+  return depth_m > 0.0f || std::isinf(depth_m) ? depth_m : std::numeric_limits<float>::quiet_NaN();
 }
 
 float MillimetresToMetres(std::uint16_t depth_mm) {

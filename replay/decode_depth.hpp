@@ -1,10 +1,13 @@
 #pragma once
 
 /// @file
-/// Depth images into DepthFrame (metres, NaN = no return).
+/// Depth images into DepthFrame (metres; NaN = no return, +inf = too far, -inf = too close).
 ///
 /// Accepted:
-/// - `sensor_msgs/Image` 32FC1 in metres: NaN, +-inf, 0 and negative values mean no return;
+/// - `sensor_msgs/Image` 32FC1 in metres: NaN, 0 and negative values mean no return; the ZED
+///   wrapper's +inf ("beyond the maximum range": nothing there up to it) and -inf ("nearer than
+///   the minimum range": something is right in front) are kept, since they say opposite things
+///   about the space along the ray (see pipeline/perception/depth_projection.hpp);
 /// - `sensor_msgs/Image` 16UC1 in millimetres (openni mode): d = value / 1000 m, 0 = no return;
 ///   big-endian data (is_bigendian = 1) is swapped;
 /// - `sensor_msgs/CompressedImage` in compressedDepth format (compressed_depth.hpp).

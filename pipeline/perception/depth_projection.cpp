@@ -1,6 +1,7 @@
 #include "pipeline/perception/depth_projection.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "common/error.hpp"
@@ -38,6 +39,9 @@ DepthSampling DetectorDepthSampling(const DetectorConfig& detector, const Camera
 
 namespace {
 
+constexpr double kTooFar = std::numeric_limits<double>::infinity();
+constexpr double kTooClose = -std::numeric_limits<double>::infinity();
+
 // Applies `rule` to a pixel whose depth is unusable; returns false to skip the pixel.
 bool ApplyRule(DepthPixelRule rule, double clamp_to_m, const DepthSampling& s, double* depth_m,
                bool* is_hit) {
@@ -57,6 +61,13 @@ bool ApplyRule(DepthPixelRule rule, double clamp_to_m, const DepthSampling& s, d
 }
 
 }  // namespace
+
+bool HasDistortion(const CameraIntrinsics& intrinsics) {
+  for (double d : intrinsics.distortion) {
+    if (d != 0.0) return true;
+  }
+  return false;
+}
 
 bool ImageView::Contains(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector3d p_C = X_CW * p_W;
@@ -81,6 +92,10 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
                      "depth frame '" + frame.frame_id + "': expected " +
                          std::to_string(frame.width_px * frame.height_px) + " pixels, got " +
                          std::to_string(frame.depth_m.size()));
+  PCCBF_THROW_UNLESS(!HasDistortion(intrinsics), kInput,
+                     "depth frame '" + frame.frame_id + "': the camera model has " +
+                         intrinsics.distortion_model +
+                         " distortion, and depth projection takes rectified (undistorted) images only");
   PCCBF_DEMAND(s.skip_px >= 1 && s.margin_px >= 0 && intrinsics.fx_px > 0 && intrinsics.fy_px > 0);
   DepthPoints out;
   out.camera_W = X_WC.translation();
@@ -112,7 +127,14 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
     for (int u = s.margin_px; u < frame.width_px - s.margin_px; u += s.skip_px) {
       double d = frame.at(u, v);
       bool hit = true;
-      if (!std::isfinite(d) || d <= 0.0) {
+      if (d == kTooFar) {
+        if (!ApplyRule(s.too_far, s.max_depth_m, s, &d, &hit)) continue;
+      } else if (d == kTooClose) {
+        // Something is nearer than the sensor can measure: a free ray would clear space
+        // through it, so only a clamped hit is drawn.
+        if (s.too_near != DepthPixelRule::kClamp) continue;
+        ApplyRule(s.too_near, s.min_depth_m, s, &d, &hit);
+      } else if (!std::isfinite(d) || d <= 0.0) {
         if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
       } else {
         if (s.depth_scale > 0.0) d = std::round(d * s.depth_scale) / s.depth_scale;

@@ -11,6 +11,15 @@
 /// Each output point is a ray end: a *hit* (a surface was seen there) or a *free* end (space
 /// up to it is empty, nothing is known beyond it: a no-return pixel, a too-far pixel).
 ///
+/// Per-pixel rules (DepthSampling): NaN, 0 or negative depth follows `no_return`; +inf (the
+/// ZED's "farther than its range") follows `too_far`, so the map's default free ray clears the
+/// ray up to map.raycast_max_m; -inf (the ZED's "nearer than its range") follows `too_near`
+/// except that it never casts a free ray, which would clear space through the near surface:
+/// it gives a hit at min_depth_m under `clamp` and is skipped otherwise.
+///
+/// Only rectified images are projected: intrinsics with a non-zero distortion vector D are
+/// refused (the replay refuses such a camera_info earlier, naming its topic).
+///
 /// Usage:
 ///   DepthSampling s = MapDepthSampling(depth_cfg, camera_cfg, map_cfg);
 ///   DepthPoints pts = ProjectDepth(frame, intrinsics, X_WC, s);
@@ -34,9 +43,9 @@ struct DepthSampling {
   int skip_px = 2;            ///< Row and column step, px, >= 1.
   double min_depth_m = 0.3;   ///< Nearer returns follow too_near.
   double max_depth_m = 5.0;   ///< Farther returns follow too_far.
-  DepthPixelRule no_return = DepthPixelRule::kFreeRay;  ///< NaN, 0, negative or infinite depth.
-  DepthPixelRule too_near = DepthPixelRule::kSkip;
-  DepthPixelRule too_far = DepthPixelRule::kFreeRay;
+  DepthPixelRule no_return = DepthPixelRule::kFreeRay;  ///< NaN, 0 or negative depth.
+  DepthPixelRule too_near = DepthPixelRule::kSkip;       ///< Nearer than min, and -inf (never a free ray).
+  DepthPixelRule too_far = DepthPixelRule::kFreeRay;     ///< Farther than max, and +inf.
   double free_ray_length_m = 5.0;  ///< Depth given to a free-ray pixel, m (> 0).
   /// Quantisation, counts per metre: d <- round(d * scale) / scale before the rules; 0 = none.
   double depth_scale = 0.0;
@@ -77,9 +86,12 @@ struct DepthPoints {
   std::size_t size() const { return points_W.size(); }
 };
 
+/// True when `intrinsics` has a non-zero distortion coefficient (whatever its model).
+bool HasDistortion(const CameraIntrinsics& intrinsics);
+
 /// Back-projects the sampled pixels of `frame` with `intrinsics` and the camera pose X_WC.
 /// @throws pccbf::Error (kInput) naming the frame id when the frame's size disagrees with the
-/// intrinsics or with its own pixel count.
+/// intrinsics or with its own pixel count, or when the intrinsics have distortion.
 DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrinsics,
                          const Eigen::Isometry3d& X_WC, const DepthSampling& sampling);
 

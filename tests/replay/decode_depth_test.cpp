@@ -63,7 +63,8 @@ sensor_msgs::Image FloatDepthImage(std::uint32_t padding_bytes) {
   return image;
 }
 
-bool IsNoReturnPixel(int u, int v) { return v == 0 && u <= 4; }
+// NaN, 0 and -2 m are no return; +inf (u 2) and -inf (u 3) keep their ZED meanings.
+bool IsNoReturnPixel(int u, int v) { return v == 0 && (u <= 1 || u == 4); }
 
 sensor_msgs::Image MillimetreDepthImage(bool big_endian) {
   sensor_msgs::Image image = BlankImage("16UC1", 12300000002, "camera_depth_optical_frame", kWidth * 2);
@@ -94,6 +95,8 @@ TEST(DecodeDepth, Float32MetresWithRowPaddingAndNoReturns) {
     for (int u = 0; u < kWidth; ++u) {
       if (IsNoReturnPixel(u, v)) {
         EXPECT_TRUE(std::isnan(frame.at(u, v))) << "u " << u << " v " << v;
+      } else if (v == 0 && (u == 2 || u == 3)) {
+        EXPECT_EQ(frame.at(u, v), u == 2 ? kInf : -kInf) << "u " << u;
       } else {
         EXPECT_EQ(frame.at(u, v), DepthAt(u, v)) << "u " << u << " v " << v;
       }
