@@ -445,7 +445,7 @@ PerceptionBenchResult RunPerceptionBench(const std::string& bag_path, const std:
   result.sets = request.sets;
   result.perception_ticks = summary.perception_ticks;
   result.replayed_s = 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
-  result.fastestdet = parameters.detector.person_source == pipeline::PersonSource::kFastestDet;
+  result.fastestdet = summary.person_source.source == pipeline::PersonSource::kFastestDet;
   return result;
 }
 

@@ -1,5 +1,6 @@
 #include "analysis/replay_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -38,7 +39,7 @@ struct Inputs {
   std::optional<replay::CameraInfoSample> depth_info;
   std::optional<replay::CameraInfoSample> color_info;
   replay::PoseBuffer poses;
-  replay::TfTree tf;
+  replay::TfTree tf;  // With camera.tf_tolerance_s; set by the sink.
   std::vector<VelocityCommand> field_commands;
   std::vector<PlannedPath> field_paths;
   std::optional<CameraModel> camera;
@@ -94,15 +95,20 @@ std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config
 // Feeds the scheduler's events to the inputs and the timeline.
 class ReplaySink final : public replay::EventSink {
  public:
-  ReplaySink(const Parameters& parameters, bool run_stages, const std::map<std::string, Role>& roles,
+  ReplaySink(const Parameters& parameters, const ReplayRequest& request, const std::map<std::string, Role>& roles,
              replay::TimelineWriter& timeline, ReplaySummary& summary, const ReplayHooks& hooks)
-      : parameters_(parameters), run_stages_(run_stages), roles_(roles), timeline_(timeline), summary_(summary),
-        hooks_(hooks),
+      : parameters_(parameters), run_stages_(request.run_stages), bag_path_(request.bag_path), roles_(roles),
+        timeline_(timeline), summary_(summary), hooks_(hooks),
         detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}) {
+    replay::TfTreeOptions tf_options;
+    tf_options.max_extrapolation_s = parameters.camera.tf_tolerance_s;
+    inputs_.tf = replay::TfTree(tf_options);
     // Only a run with stages builds them (and loads FastestDet).
     if (run_stages_) {
-      perception_.emplace(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map,
-                                                      parameters.detector, parameters.tracker, parameters.classifier});
+      pipeline::DetectorConfig detector = parameters.detector;
+      detector.person_source = summary_.person_source.source;
+      perception_.emplace(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map, detector,
+                                                      parameters.tracker, parameters.classifier});
     }
   }
 
@@ -116,9 +122,12 @@ class ReplaySink final : public replay::EventSink {
 
   const Inputs& inputs() const { return inputs_; }
 
+  // The first decode failure of the depth topic, or "".
+  const std::string& first_depth_failure() const { return first_depth_failure_; }
+
  private:
   void OnTimer(const ScheduledEvent& event) {
-    if (!inputs_.camera && inputs_.depth) SettleCameraModel(event.time_ns);
+    if (!inputs_.camera && inputs_.depth && CameraSourcesReady(event.time_ns)) SettleCameraModel(event.time_ns);
     timeline_.Write(event);
     if (!run_stages_) return;
     switch (event.timer_index) {
@@ -135,7 +144,8 @@ class ReplaySink final : public replay::EventSink {
     }
   }
 
-  // The pose at the current depth frame's stamp, or null (and counted) when none is known yet.
+  // The pose at the current depth frame's stamp, or null (and counted) when none is known yet
+  // or the nearest sample is more than scheduler.max_pose_gap_s from the stamp.
   const OdometrySample* PoseAtDepth() {
     const std::optional<replay::PoseAtStamp> pose =
         inputs_.poses.At(inputs_.depth->stamp_ns, parameters_.scheduler.pose_lookup);
@@ -143,13 +153,26 @@ class ReplaySink final : public replay::EventSink {
       ++summary_.ticks_without_pose;
       return nullptr;
     }
+    if (pose->nearest_gap_ns > replay::SecondsToNs(parameters_.scheduler.max_pose_gap_s)) {
+      ++summary_.ticks_pose_too_far;
+      summary_.largest_pose_gap_ns = std::max(summary_.largest_pose_gap_ns, pose->nearest_gap_ns);
+      return nullptr;
+    }
     depth_pose_ = pose->sample;
     return &depth_pose_;
   }
 
+  // True when a stage may use the depth frame of `sequence`: one arrived since `used` and the
+  // camera model is settled; a new frame waiting for the model is counted.
+  bool NewFrameReady(std::uint64_t used) {
+    if (depth_sequence_ == used) return false;
+    if (!inputs_.camera) ++summary_.ticks_waiting_for_camera;
+    return inputs_.camera.has_value();
+  }
+
   // Stage 1, as upstream: only when a depth frame arrived since the last update.
   void UpdateMap() {
-    if (!inputs_.camera || depth_sequence_ == mapped_sequence_) return;
+    if (!NewFrameReady(mapped_sequence_)) return;
     const OdometrySample* pose = PoseAtDepth();
     if (pose == nullptr) return;
     mapped_sequence_ = depth_sequence_;
@@ -161,7 +184,7 @@ class ReplaySink final : public replay::EventSink {
 
   // Stage 2 on each new depth frame, with the person boxes that arrived since the last tick.
   void DetectAndTrack(TimeNs time_ns) {
-    if (!inputs_.camera || depth_sequence_ == detected_sequence_) return;
+    if (!NewFrameReady(detected_sequence_)) return;
     const OdometrySample* pose = PoseAtDepth();
     if (pose == nullptr) return;
     detected_sequence_ = depth_sequence_;
@@ -199,23 +222,32 @@ class ReplaySink final : public replay::EventSink {
     std::string failure_message;
     Decode(role, message, &failure_reason, &failure_message);
     if (!failure_reason.empty()) {
+      if (role == Role::kDepth && first_depth_failure_.empty()) first_depth_failure_ = failure_message;
       Skip(event, counts, failure_reason, failure_message + "; skipped");
       return;
     }
+    for (const std::string& line : dropped_transforms_) Count(event, counts, "invalid transform", line + "; dropped");
+    dropped_transforms_.clear();
     ++counts.decoded;
-    if (role == Role::kDepth) ++depth_sequence_;
+    if (role == Role::kDepth && depth_sequence_++ == 0) first_depth_ns_ = event.time_ns;
     if (role == Role::kDetections) ++detections_sequence_;
     timeline_.Write(event);
   }
 
   void Skip(const ScheduledEvent& event, TopicDecodeCounts& counts, const std::string& reason,
             const std::string& line) {
+    Count(event, counts, reason, line);
+    timeline_.Write(event, "skipped: " + reason);
+  }
+
+  // Counts a skipped message or part of one (a transform) by reason; logs the first few.
+  void Count(const ScheduledEvent& event, TopicDecodeCounts& counts, const std::string& reason,
+             const std::string& line) {
     const std::uint64_t seen = ++counts.skipped[reason];
     if (seen <= kLogLinesPerReason) Log(line);
     if (seen == kLogLinesPerReason) {
       Log(event.message->topic + ": further '" + reason + "' messages are only counted");
     }
-    timeline_.Write(event, "skipped: " + reason);
   }
 
   // Stores the decoded value into `slot`, or reports the failure.
@@ -259,7 +291,7 @@ class ReplaySink final : public replay::EventSink {
       case Role::kTf:
       case Role::kTfStatic: {
         std::optional<int> added;
-        Store(inputs_.tf.AddMessage(message, role == Role::kTfStatic), &added, reason, text);
+        Store(inputs_.tf.AddMessage(message, role == Role::kTfStatic, &dropped_transforms_), &added, reason, text);
         return;
       }
       case Role::kDetections:
@@ -280,8 +312,21 @@ class ReplaySink final : public replay::EventSink {
     }
   }
 
-  // The camera model is settled at the first tick that has a depth frame, when the latched
-  // tf_static and the first camera_info have normally arrived.
+  bool InBag(Role role) const { return roles_.count(summary_.topics.role(role).topic) != 0; }
+
+  // True when the camera model can be settled at `time_ns`: the bag's camera_info and tf chain
+  // (as far as the bag has them and the config uses them) have arrived, or camera.model_wait_s
+  // has passed since the first depth frame.
+  bool CameraSourcesReady(TimeNs time_ns) const {
+    const pipeline::CameraConfig& config = parameters_.camera;
+    if (time_ns - first_depth_ns_ >= replay::SecondsToNs(config.model_wait_s)) return true;
+    const bool wants_info = config.use_bag_camera_info && InBag(Role::kDepthInfo);
+    if (wants_info && !inputs_.depth_info) return false;
+    const bool wants_tf = config.use_bag_tf && (InBag(Role::kTf) || InBag(Role::kTfStatic));
+    return !wants_tf || inputs_.tf.Lookup(config.base_frame, inputs_.depth->frame_id, inputs_.depth->stamp_ns).ok();
+  }
+
+  // Settles the camera model from what has arrived, with X_BC at the depth frame's stamp.
   void SettleCameraModel(TimeNs time_ns) {
     const pipeline::CameraConfig& config = parameters_.camera;
     const replay::CameraInfoSample* recorded =
@@ -289,8 +334,14 @@ class ReplaySink final : public replay::EventSink {
     replay::TfTree no_tf;
     const replay::TfTree& tf = config.use_bag_tf ? inputs_.tf : no_tf;
     replay::CameraModelChoice choice = replay::ChooseCameraModel(
-        recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id, time_ns,
-        pipeline::ExtrinsicToIsometry(config.extrinsic), summary_.topics.role(Role::kDepthInfo).topic);
+        recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id,
+        inputs_.depth->stamp_ns, pipeline::ExtrinsicToIsometry(config.extrinsic),
+        summary_.topics.role(Role::kDepthInfo).topic);
+    const std::string& info_topic = summary_.topics.role(Role::kDepthInfo).topic;
+    if (choice.intrinsics_from_camera_info) {
+      const std::string problem = replay::DistortionProblem(*recorded);
+      PCCBF_THROW_UNLESS(problem.empty(), kInput, bag_path_ + ": " + info_topic + ": " + problem);
+    }
     for (const std::string& warning : choice.warnings) {
       summary_.warnings.push_back(warning);
       Log("warning: " + warning);
@@ -306,6 +357,7 @@ class ReplaySink final : public replay::EventSink {
             " are for " + std::to_string(intrinsics.width_px) + "x" + std::to_string(intrinsics.height_px) +
             " px; record camera_info at the depth resolution or set camera.* to match");
     summary_.camera_model_settled = true;
+    summary_.camera_model_settled_ns = time_ns;
     summary_.intrinsics_from_camera_info = choice.intrinsics_from_camera_info;
     summary_.extrinsic_from_tf = choice.model.extrinsic_from_tf;
     inputs_.camera = choice.model;
@@ -317,6 +369,7 @@ class ReplaySink final : public replay::EventSink {
 
   const Parameters& parameters_;
   const bool run_stages_;
+  const std::string bag_path_;
   const std::map<std::string, Role>& roles_;
   replay::TimelineWriter& timeline_;
   ReplaySummary& summary_;
@@ -325,6 +378,9 @@ class ReplaySink final : public replay::EventSink {
   std::optional<pipeline::PerceptionStage> perception_;  // Only when stages run.
   Inputs inputs_;
   OdometrySample depth_pose_;
+  std::vector<std::string> dropped_transforms_;  // Of the TFMessage being decoded.
+  std::string first_depth_failure_;
+  TimeNs first_depth_ns_ = 0;  // Receive time of the first decoded depth frame.
   // Counters of decoded depth frames and detections, and the last ones each stage used.
   std::uint64_t depth_sequence_ = 0;
   std::uint64_t mapped_sequence_ = 0;
@@ -354,6 +410,25 @@ class ProgressSink final : public replay::EventSink {
   double total_s_;
   std::uint64_t events_ = 0;
 };
+
+// Throws when the run could use no depth frame at all, naming the bag and why.
+void RequireUsableDepth(const ReplayRequest& request, const Parameters& parameters, const ReplaySummary& summary,
+                        const std::string& first_failure) {
+  const std::string& topic = summary.topics.role(Role::kDepth).topic;
+  const auto counts = summary.decode.find(topic);
+  const std::uint64_t received = counts == summary.decode.end() ? 0 : counts->second.received;
+  const std::uint64_t decoded = counts == summary.decode.end() ? 0 : counts->second.decoded;
+  PCCBF_THROW_UNLESS(decoded > 0, kInput,
+                     request.bag_path + ": no usable depth frame on " + topic + " (" + std::to_string(received) +
+                         " received, none decoded" + (first_failure.empty() ? "" : "; first: " + first_failure) +
+                         "); expected sensor_msgs/Image 32FC1 or 16UC1, or compressedDepth");
+  if (!request.run_stages || summary.map_updates > 0 || summary.perception_ticks > 0) return;
+  ThrowInputError(request.bag_path + ": none of the " + std::to_string(decoded) + " depth frames on " + topic +
+                  " could be used: " + std::to_string(summary.ticks_without_pose) + " stage ticks had no pose yet, " +
+                  std::to_string(summary.ticks_pose_too_far) + " a pose more than scheduler.max_pose_gap_s = " +
+                  std::to_string(parameters.scheduler.max_pose_gap_s) + " s from the frame, " +
+                  std::to_string(summary.ticks_waiting_for_camera) + " waited for the camera model");
+}
 
 }  // namespace
 
@@ -394,7 +469,10 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   PCCBF_THROW_UNLESS(options.window_begin_ns <= bag.end_ns(), kConfig,
                      "--start " + std::to_string(request.start_s) + " s is past the end of " + request.bag_path +
                          " (" + std::to_string(1e-9 * static_cast<double>(bag.end_ns() - bag.begin_ns())) + " s long)");
-  options.window_end_ns = request.duration_s > 0.0 ? options.window_begin_ns + replay::SecondsToNs(request.duration_s) : 0;
+  // The window ends at the bag's end: timer ticks past it never happened.
+  options.window_end_ns = request.duration_s > 0.0
+                              ? std::min(options.window_begin_ns + replay::SecondsToNs(request.duration_s), bag.end_ns())
+                              : 0;
   if (summary.topics.role(Role::kTfStatic).present) {
     options.latched_topics.push_back(summary.topics.role(Role::kTfStatic).topic);
   }
@@ -410,8 +488,11 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   summary.timeline_path = (std::filesystem::path(request.out_dir) / "timeline.csv").string();
   replay::TimelineWriter timeline(summary.timeline_path, timers);
 
-  ReplaySink sink(parameters, request.run_stages, roles, timeline, summary, hooks);
-  const TimeNs end_ns = options.window_end_ns != 0 ? std::min(options.window_end_ns, bag.end_ns()) : bag.end_ns();
+  summary.person_source = pipeline::ResolvePersonSource(
+      parameters.detector.person_source, parameters.detector.model_path, summary.topics.role(Role::kDetections).present,
+      summary.topics.role(Role::kColor).present);
+  ReplaySink sink(parameters, request, roles, timeline, summary, hooks);
+  const TimeNs end_ns = options.window_end_ns != 0 ? options.window_end_ns : bag.end_ns();
   ProgressSink progress_sink(sink, hooks.progress, options.window_begin_ns, end_ns);
   // Latched topics are read from the start of the bag; the scheduler holds them back.
   auto source = bag.Messages(topics, 0, options.window_end_ns);
@@ -426,6 +507,15 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   }
   replay::RequirePoseSamples(sink.inputs().pose_samples, pose_topics);
   timeline.Close();
+  RequireUsableDepth(request, parameters, summary, sink.first_depth_failure());
+  if (summary.ticks_pose_too_far > 0) {
+    summary.warnings.push_back(std::to_string(summary.ticks_pose_too_far) +
+                               " stage ticks skipped: the nearest pose was up to " +
+                               replay::FormatTimeS(summary.largest_pose_gap_ns) +
+                               " s from the depth frame's stamp, more than scheduler.max_pose_gap_s = " +
+                               std::to_string(parameters.scheduler.max_pose_gap_s) + " s");
+    if (hooks.log) hooks.log("warning: " + summary.warnings.back());
+  }
   if (hooks.progress) hooks.progress(1e-9 * static_cast<double>(end_ns - options.window_begin_ns), 1e-9 * static_cast<double>(end_ns - options.window_begin_ns));
   return summary;
 }

@@ -6,8 +6,20 @@
 /// scheduler with the stage timers of the active profile, decodes each message into the
 /// pipeline's input types, keeps what every timer callback may see (the latest frames, the
 /// pose history, the tf tree, the camera model), and writes `timeline.csv` into the output
-/// folder. Bad messages are skipped and counted per topic and reason, never fatal; a bag
-/// that cannot be replayed at all (no depth, no pose) is an error.
+/// folder. Bad messages are skipped and counted per topic and reason, never fatal (an invalid
+/// transform drops only itself from its TFMessage); a bag that cannot be replayed at all (no
+/// depth, no pose, not one usable depth frame) is an error.
+///
+/// The camera model is settled once, at the first timer tick after a depth frame when the
+/// bag's depth camera_info and its tf chain from camera.base_frame to the frame's optical frame
+/// have arrived, or camera.model_wait_s after the first depth frame, whichever comes first;
+/// stage ticks wait meanwhile (ticks_waiting_for_camera). X_BC is looked up at the depth
+/// frame's stamp, a /tf edge's nearest sample serving up to camera.tf_tolerance_s outside its
+/// samples. A camera_info with a non-zero distortion vector is refused: the pipeline projects
+/// rectified depth only. The window ends at the bag's end whatever --duration says.
+///
+/// detector.person_source auto becomes the bag's boxes when it has a detections topic, else
+/// FastestDet (pipeline::ResolvePersonSource); the summary says which ran.
 ///
 /// Usage:
 /// @code
@@ -24,6 +36,7 @@
 #include <vector>
 
 #include "analysis/parameters.hpp"
+#include "pipeline/detector_config.hpp"
 #include "pipeline/perception/perception_stage.hpp"
 #include "replay/scheduler.hpp"
 #include "replay/topic_profile.hpp"
@@ -62,11 +75,19 @@ struct ReplaySummary {
   TimeNs window_begin_ns = 0;
   TimeNs window_end_ns = 0;                        ///< The last event's time when open-ended.
   bool camera_model_settled = false;               ///< A camera model was chosen (a depth frame came).
+  TimeNs camera_model_settled_ns = 0;              ///< The tick that settled it.
   bool intrinsics_from_camera_info = false;
   bool extrinsic_from_tf = false;
   std::uint64_t map_updates = 0;                   ///< Depth frames integrated into the map.
   std::uint64_t perception_ticks = 0;              ///< Depth frames run through detection and tracking.
   std::uint64_t ticks_without_pose = 0;            ///< Stage ticks skipped: no pose at the frame's stamp yet.
+  /// Stage ticks skipped: the nearest pose was more than scheduler.max_pose_gap_s from the
+  /// frame's stamp (a warning gives the largest gap).
+  std::uint64_t ticks_pose_too_far = 0;
+  TimeNs largest_pose_gap_ns = 0;                  ///< The largest such gap.
+  /// Stage ticks with a new depth frame skipped while waiting for the camera model.
+  std::uint64_t ticks_waiting_for_camera = 0;
+  pipeline::PersonSourceChoice person_source;      ///< The person source that ran, and why.
   std::string timeline_path;
 };
 
@@ -95,8 +116,10 @@ struct ReplayHooks {
 };
 
 /// Runs the replay.
-/// @throws pccbf::Error (kInput) if the bag cannot be read, has no depth topic, or holds no
-///   usable odometry or pose; (kConfig) for a bad remap or window.
+/// @throws pccbf::Error (kInput) if the bag cannot be read, has no depth topic, holds no
+///   usable odometry or pose or no usable depth frame, its depth camera_info has distortion or
+///   another size than the depth frames, or (with stages) no depth frame could be used; (kConfig)
+///   for a bad remap or window.
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
                         const ReplayHooks& hooks);
 

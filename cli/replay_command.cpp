@@ -50,10 +50,16 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
     ticks += (i == 0 ? "" : ", ") + summary.timer_names[i] + " " + std::to_string(summary.schedule.timer_ticks[i]);
   }
   std::fprintf(stderr, "  timer ticks: %s\n", ticks.c_str());
-  std::fprintf(stderr, "  perception: %llu map updates, %llu detection ticks, %llu ticks skipped without a pose\n",
+  std::fprintf(stderr,
+               "  perception: %llu map updates, %llu detection ticks, %llu ticks skipped without a pose, "
+               "%llu with the nearest pose too far from the frame's stamp, %llu waiting for the camera model\n",
                static_cast<unsigned long long>(summary.map_updates),
                static_cast<unsigned long long>(summary.perception_ticks),
-               static_cast<unsigned long long>(summary.ticks_without_pose));
+               static_cast<unsigned long long>(summary.ticks_without_pose),
+               static_cast<unsigned long long>(summary.ticks_pose_too_far),
+               static_cast<unsigned long long>(summary.ticks_waiting_for_camera));
+  std::fprintf(stderr, "  person boxes: %s (%s)\n", pipeline::PersonSourceName(summary.person_source.source),
+               summary.person_source.reason.c_str());
   std::fprintf(stderr, "  camera: intrinsics from %s, extrinsic from %s\n",
                summary.intrinsics_from_camera_info ? "camera_info" : "the config",
                summary.extrinsic_from_tf ? "tf" : "the config");

@@ -52,8 +52,17 @@ struct CameraConfig {
   /// Use X_BC from /tf_static or /tf when the bag has it; otherwise (or when false) `extrinsic`.
   bool use_bag_tf = true;
   /// The robot base frame in the bag's tf tree; X_BC is looked up from it to the depth
-  /// image's frame_id.
+  /// image's frame_id at the depth frame's stamp.
   std::string base_frame = "base_link";
+  /// How long after the first depth frame's receive time a replay waits for the bag's
+  /// camera_info and tf chain before it falls back to the values below, s, [0, 10]. Drivers
+  /// record camera_info and the latched /tf_static a few ms after the first frame; stage ticks
+  /// wait (and are counted) meanwhile. Only sources the bag has are waited for.
+  double model_wait_s = 1.0;
+  /// How far the depth stamp may lie before the first or after the last sample of a /tf edge
+  /// and still take that sample, s, [0, 1] (tf2 extrapolates no further than its message
+  /// filter's tolerance; /tf stamps precede their receive times).
+  double tf_tolerance_s = 0.1;
   CameraExtrinsicConfig extrinsic;
   double min_depth_m = 0.3;   ///< Nearest valid return, m (ZED2i / upstream 0.3).
   double max_depth_m = 5.0;   ///< Farthest valid return, m (upstream depth_max_value 5.0).
@@ -76,6 +85,10 @@ struct CameraConfig {
     a->Visit("cy_px", &cy_px, Unit::kPixels, Range(0, 1e5), "Principal point v (cy)");
     a->Visit("use_bag_tf", &use_bag_tf, "Use the camera extrinsic X_BC from the bag's tf when present");
     a->Visit("base_frame", &base_frame, "Robot base frame in the bag's tf tree (X_BC is looked up from it)");
+    a->Visit("model_wait_s", &model_wait_s, Unit::kSeconds, Range(0, 10),
+             "Wait this long after the first depth frame for the bag's camera_info and tf");
+    a->Visit("tf_tolerance_s", &tf_tolerance_s, Unit::kSeconds, Range(0, 1),
+             "A /tf edge's nearest sample serves a depth stamp up to this far outside its samples");
     a->Section("extrinsic", &extrinsic);
     a->Visit("min_depth_m", &min_depth_m, Unit::kMeters, Range(0, 100), "Nearest valid depth return");
     a->Visit("max_depth_m", &max_depth_m, Unit::kMeters, Range::AboveTo(0, 100), "Farthest valid depth return");

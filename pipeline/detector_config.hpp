@@ -32,10 +32,27 @@ enum class VoxelRepresentative {
 
 /// Where the 2-D person boxes come from.
 enum class PersonSource {
+  kAuto,        ///< The bag's boxes when it has them, else FastestDet (ResolvePersonSource).
   kBag,         ///< Boxes recorded in the bag (vision_msgs/Detection2DArray).
   kFastestDet,  ///< FastestDet through OpenCV DNN on the colour frames (model_path).
   kNone,        ///< No person boxes: YOLO-Fusion is off.
 };
+
+/// "auto", "bag", "fastestdet" or "none", as the key spells it.
+const char* PersonSourceName(PersonSource source);
+
+/// The person source a run uses, and why.
+struct PersonSourceChoice {
+  PersonSource source = PersonSource::kNone;  ///< Never kAuto.
+  std::string reason;  ///< e.g. "detector.person_source auto: the bag has recorded boxes".
+};
+
+/// Resolves detector.person_source for a bag: kAuto takes the bag's boxes when it has a
+/// detections topic, else FastestDet when it has colour images and model_path is set, else
+/// none. An explicit bag, fastestdet or none is kept as it is (bag on a bag without boxes, or
+/// fastestdet without colour, then finds nothing to use; the reason says so).
+PersonSourceChoice ResolvePersonSource(PersonSource configured, const std::string& model_path,
+                                       bool bag_has_detections, bool bag_has_color);
 
 /// Section `detector`.
 struct DetectorConfig {
@@ -83,7 +100,8 @@ struct DetectorConfig {
   int yolo_border_erase_px = 0;
   /// Upstream quirk (§3.5): an empty YOLO message keeps the previous boxes.
   bool keep_stale_yolo_boxes = false;
-  PersonSource person_source = PersonSource::kBag;
+  /// Where person boxes come from; auto: the bag's when it has them, else FastestDet.
+  PersonSource person_source = PersonSource::kAuto;
   /// Upstream quirk (§1.3): recorded Detection2D `bbox.center` holds the top-left corner.
   bool bag_center_is_top_left = false;
   std::string model_path;            ///< FastestDet ONNX file (person_source fastestdet).
@@ -144,8 +162,10 @@ struct DetectorConfig {
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
     a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old boxes");
-    a->Visit("person_source", &person_source, {{"bag", PersonSource::kBag}, {"fastestdet", PersonSource::kFastestDet}, {"none", PersonSource::kNone}},
-             "2-D person boxes: recorded in the bag, FastestDet, or none");
+    a->Visit("person_source", &person_source,
+             {{"auto", PersonSource::kAuto}, {"bag", PersonSource::kBag},
+              {"fastestdet", PersonSource::kFastestDet}, {"none", PersonSource::kNone}},
+             "2-D person boxes: auto (the bag's if any, else FastestDet), bag, fastestdet or none");
     a->Visit("bag_center_is_top_left", &bag_center_is_top_left, "Upstream quirk: recorded bbox.center is the top-left corner");
     a->Visit("model_path", &model_path, "FastestDet ONNX model file (person_source fastestdet)");
     a->Visit("model_input_px", &model_input_px, Unit::kPixels, Range(32, 4096), "FastestDet square input size");

@@ -1,6 +1,8 @@
 #include "replay/decode_camera_info.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <sensor_msgs/CameraInfo.h>
 
@@ -24,6 +26,13 @@ std::string CheckK(const boost::array<double, 9>& k) {
            " px, expected both > 0";
   }
   return "";
+}
+
+// A coefficient in the shortest form that keeps it ("0.1", "-0.05", "0").
+std::string ShortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
 }
 
 }  // namespace
@@ -55,6 +64,18 @@ DecodeResult<CameraInfoSample> DecodeCameraInfo(const RawMessage& message) {
   k.distortion_model = info.distortion_model;
   k.distortion.assign(info.D.begin(), info.D.end());
   return DecodeResult<CameraInfoSample>::Success(std::move(sample));
+}
+
+std::string DistortionProblem(const CameraInfoSample& info) {
+  const std::vector<double>& d = info.intrinsics.distortion;
+  if (std::all_of(d.begin(), d.end(), [](double k) { return k == 0.0; })) return "";
+  std::string values;
+  for (double k : d) values += (values.empty() ? "" : ", ") + ShortNumber(k);
+  return "camera_info has " + (info.intrinsics.distortion_model.empty() ? std::string("unnamed")
+                                                                         : info.intrinsics.distortion_model) +
+         " distortion D = [" + values +
+         "], but pccbf projects rectified depth only (expected D all zero: record the camera wrapper's "
+         "rectified depth and its camera_info)";
 }
 
 CameraModelChoice ChooseCameraModel(const CameraInfoSample* recorded,

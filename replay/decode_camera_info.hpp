@@ -40,6 +40,11 @@ struct CameraInfoSample {
 /// (an uncalibrated camera), fx or fy not positive, a non-finite K entry.
 DecodeResult<CameraInfoSample> DecodeCameraInfo(const RawMessage& message);
 
+/// Why `info` cannot serve a projection of rectified depth, or "" when it can: a non-zero
+/// distortion vector D (any model) means the image is not rectified, and pccbf does not
+/// undistort. The text names the model and D and says what is expected.
+std::string DistortionProblem(const CameraInfoSample& info);
+
 /// The camera model of a run and how it was found.
 struct CameraModelChoice {
   CameraModel model;                  ///< model.extrinsic_from_tf says where X_BC came from.
@@ -50,7 +55,8 @@ struct CameraModelChoice {
 /// Chooses the camera model.
 /// @param recorded the bag's camera_info, or nullptr when the bag has none.
 /// @param configured_intrinsics used (with a warning) when `recorded` is null.
-/// @param tf the run's tf tree; X_BC = tf.Lookup(base_frame, optical_frame, time_ns).
+/// @param tf the run's tf tree; X_BC = tf.Lookup(base_frame, optical_frame, time_ns), with
+///   time_ns the depth frame's stamp.
 /// @param optical_frame the depth image's frame_id; it becomes model.frame_id.
 /// @param configured_X_BC used (with a warning giving the lookup's failure) when tf has no
 ///   path from `base_frame` to `optical_frame` at `time_ns`.

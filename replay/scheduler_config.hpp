@@ -36,6 +36,10 @@ struct SchedulerConfig {
   double planner_period_s = 0.1;           ///< NMPC planner, s (paper: 10 Hz).
   PlannerTiming timing = PlannerTiming::kNominal;
   PoseLookup pose_lookup = PoseLookup::kLatestBefore;
+  /// A stage tick is skipped (and counted) when the odometry sample nearest to the depth
+  /// frame's stamp is farther from it than this, s, [0, 10]: a pose from another clock or
+  /// from before a gap in odometry would put the frame's points in the wrong place.
+  double max_pose_gap_s = 0.2;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -54,6 +58,8 @@ struct SchedulerConfig {
              "Planner ticks: nominal periods or the recorded /cmd_vel times");
     a->Visit("pose_lookup", &pose_lookup, {{"interpolate", PoseLookup::kInterpolate}, {"latest_before", PoseLookup::kLatestBefore}},
              "Pose of a tick: interpolated or the latest odometry before it");
+    a->Visit("max_pose_gap_s", &max_pose_gap_s, Unit::kSeconds, Range(0, 10),
+             "Skip a tick when the nearest pose is farther than this from the depth stamp");
   }
 
   /// No cross-field rule (every period is positive by its range).
