@@ -1,6 +1,9 @@
 // `pccbf info BAG... [--json] [--topic role:=/name]...`: what `rosbag info` shows about each
 // bag, then the ZED2i section: which inputs of a replay are present, with their encodings,
-// resolutions and measured rates, and what the missing ones mean for a replay.
+// resolutions and measured rates, and what the missing ones mean for a replay. "can run" means
+// the replay's own checks pass on the first depth and camera_info messages
+// (replay/replay_preflight.hpp), and the person boxes line says what the default
+// detector.person_source would use.
 //
 // Text output follows `rosbag info`'s layout (times in UTC, so output does not depend on the
 // machine); --json prints one JSON document, an array when several bags are given. A bag that
@@ -23,7 +26,9 @@
 
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "pipeline/detector_config.hpp"
 #include "replay/bag_info.hpp"
+#include "replay/replay_preflight.hpp"
 #include "replay/topic_profile.hpp"
 
 namespace pccbf::cli {
@@ -201,7 +206,25 @@ std::string RoleLine(const ResolvedRole& role, const BagInfo& info) {
   return line;
 }
 
-std::string InfoText(const BagInfo& info, const TopicProfile& profile) {
+// What the replay's checks and the default person source say about a bag.
+struct Readiness {
+  std::vector<std::string> problems;   // Checks the first messages fail.
+  pipeline::PersonSourceChoice person;
+  bool can_replay = false;
+};
+
+Readiness CheckReadiness(const std::string& path, const TopicProfile& profile) {
+  Readiness readiness;
+  readiness.problems = replay::PreflightProblems(path, profile);
+  const pipeline::DetectorConfig defaults;
+  readiness.person = pipeline::ResolvePersonSource(defaults.person_source, defaults.model_path,
+                                                   profile.role(Role::kDetections).present,
+                                                   profile.role(Role::kColor).present);
+  readiness.can_replay = replay::CanReplay(profile) && readiness.problems.empty();
+  return readiness;
+}
+
+std::string InfoText(const BagInfo& info, const TopicProfile& profile, const Readiness& readiness) {
   std::string text;
   const auto rows = BagRows(info);
   std::size_t width = 0;
@@ -217,8 +240,13 @@ std::string InfoText(const BagInfo& info, const TopicProfile& profile) {
             RoleLine(profile.role(role), info) + "\n";
   }
   text += std::string("replay:      ") +
-          (replay::CanReplay(profile) ? "can run" : "cannot run (it needs depth and odometry or pose)") + "\n";
+          (readiness.can_replay          ? "can run"
+           : replay::CanReplay(profile) ? "cannot run (its first messages fail the replay's checks)"
+                                        : "cannot run (it needs depth and odometry or pose)") +
+          "\n";
+  for (const std::string& problem : readiness.problems) text += "  - " + problem + "\n";
   for (const replay::ReplayConsequence& line : replay::ReplayConsequences(profile)) text += "  - " + line.text + "\n";
+  text += "person boxes: " + readiness.person.reason + "\n";
   return text;
 }
 
@@ -235,7 +263,7 @@ json TopicJson(const TopicInfo& topic) {
   return out;
 }
 
-json ProfileJson(const BagInfo& info, const TopicProfile& profile) {
+json ProfileJson(const BagInfo& info, const TopicProfile& profile, const Readiness& readiness) {
   json roles = json::array();
   json missing = json::array();
   for (Role r : replay::AllRoles()) {
@@ -262,13 +290,16 @@ json ProfileJson(const BagInfo& info, const TopicProfile& profile) {
   for (const replay::ReplayConsequence& c : replay::ReplayConsequences(profile)) consequences.push_back(c.text);
   return {{"camera", profile.camera},
           {"prefix", profile.prefix},
-          {"can_replay", replay::CanReplay(profile)},
+          {"can_replay", readiness.can_replay},
+          {"problems", readiness.problems},
+          {"person_source", {{"source", pipeline::PersonSourceName(readiness.person.source)},
+                             {"reason", readiness.person.reason}}},
           {"roles", roles},
           {"missing", missing},
           {"consequences", consequences}};
 }
 
-json InfoJson(const BagInfo& info, const TopicProfile& profile) {
+json InfoJson(const BagInfo& info, const TopicProfile& profile, const Readiness& readiness) {
   json compressions = json::array();
   for (const replay::CompressionInfo& kind : info.compressions) {
     compressions.push_back({{"name", kind.name},
@@ -295,7 +326,7 @@ json InfoJson(const BagInfo& info, const TopicProfile& profile) {
           {"compressed_bytes", info.compressed_bytes},
           {"types", types},
           {"topics", topics},
-          {"zed2i", ProfileJson(info, profile)}};
+          {"zed2i", ProfileJson(info, profile, readiness)}};
 }
 
 struct InfoOptions {
@@ -317,10 +348,11 @@ void RunInfo(const InfoOptions& options) {
       continue;
     }
     const TopicProfile profile = replay::ResolveTopicProfile(info.topic_types(), remaps);
+    const Readiness readiness = CheckReadiness(options.bags[i], profile);
     if (options.json) {
-      documents.push_back(InfoJson(info, profile));
+      documents.push_back(InfoJson(info, profile, readiness));
     } else {
-      std::cout << (i == 0 ? "" : "\n") << InfoText(info, profile);
+      std::cout << (i == 0 ? "" : "\n") << InfoText(info, profile, readiness);
     }
   }
   if (options.json && !(options.bags.size() == 1 && !failures.empty())) {

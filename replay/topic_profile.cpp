@@ -226,7 +226,7 @@ std::vector<ReplayConsequence> ReplayConsequences(const TopicProfile& profile) {
   add_if(Missing(profile, Role::kTf), "no /tf: transforms come from odometry and /tf_static only");
   add_if(Missing(profile, Role::kTfStatic), "no /tf_static: the configured camera extrinsics will be used");
   if (Missing(profile, Role::kDetections)) {
-    add_if(!no_color, "no recorded 2-D detections: FastestDet will detect people offline in the colour images");
+    add_if(!no_color, "no recorded 2-D detections: person boxes only from FastestDet, which needs detector.model_path");
     add_if(no_color,
            "no recorded 2-D detections and no colour image: the YOLO-Fusion detector has no input, "
            "only the depth detectors run");

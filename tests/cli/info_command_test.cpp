@@ -6,11 +6,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "replay/bag_file.hpp"
+#include "tests/analysis/python_bag.hpp"
 #include "tests/replay/info_test_bags.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -268,6 +270,84 @@ TEST(InfoCommand, TopicRemapsAreAppliedAndValidated) {
             std::vector<std::string>{"pccbf: error: --topic lidar:=/scan: unknown role 'lidar'; the roles are "
                                      "depth, color, depth_info, color_info, odom, pose, tf, tf_static, "
                                      "detections, cmd_vel, path"});
+}
+
+// A bag as python3-rosbag writes it: 8 depth frames of 20x10 px on the ZED2i topic (their
+// fields as `edit` leaves them), their camera_info and odometry.
+std::string WriteDepthBag(const TempDir& dir, const std::string& name,
+                          const std::function<void(json*)>& edit) {
+  testing::PythonBag bag;
+  for (int k = 0; k < 8; ++k) {
+    const TimeNs t = 50 * testing::kSecondNs + k * 66666667;
+    json image = testing::DepthImage32(t, "optical", 20, 10, std::vector<float>(200, 1.5f));
+    edit(&image);
+    bag.Add("/zed2i/zed_node/depth/depth_registered", "sensor_msgs/Image", t, image);
+    bag.Add("/zed2i/zed_node/depth/camera_info", "sensor_msgs/CameraInfo", t,
+            testing::CameraInfo(t, "optical", 20, 10, 8.0));
+    bag.Add("/zed2i/zed_node/odom", "nav_msgs/Odometry", t, testing::Odometry(t, 0.0));
+  }
+  const std::string path = (dir / name).string();
+  bag.Write(path);
+  return path;
+}
+
+TEST(InfoCommand, CanRunMeansTheReplaysOwnChecksPass) {
+  TempDir dir;
+  const std::string good = WriteDepthBag(dir, "good.bag", [](json*) {});
+  const std::string mono = WriteDepthBag(dir, "mono.bag", [](json* image) {
+    image->erase("data_f32");
+    (*image)["encoding"] = "mono8";
+    (*image)["step"] = 20;
+    (*image)["data_u8"] = std::vector<int>(200, 9);
+  });
+  // Twice the rows the data holds.
+  const std::string forged = WriteDepthBag(dir, "forged.bag", [](json* image) { (*image)["height"] = 20; });
+
+  EXPECT_TRUE(InfoJson({good})["zed2i"]["can_replay"].get<bool>());
+  const ProcessResult good_replay = RunPccbf({"replay", good, "--out", (dir / "good").string(), "--quiet"});
+  EXPECT_EQ(good_replay.exit_code, 0) << good_replay.err;
+
+  for (const std::string& bag : {mono, forged}) {
+    SCOPED_TRACE(bag);
+    const json info = InfoJson({bag});
+    EXPECT_FALSE(info["zed2i"]["can_replay"].get<bool>());
+    ASSERT_EQ(info["zed2i"]["problems"].size(), 1u);
+    const std::string problem = info["zed2i"]["problems"][0];
+    EXPECT_EQ(problem.rfind("/zed2i/zed_node/depth/depth_registered at 50.000000000 s: ", 0), 0u) << problem;
+    const ProcessResult text = RunPccbf({"info", bag});
+    EXPECT_NE(text.out.find("replay:      cannot run (its first messages fail the replay's checks)\n  - " + problem),
+              std::string::npos)
+        << text.out;
+    // The replay agrees: exit 1, one line naming the file and the topic.
+    const ProcessResult replay = RunPccbf({"replay", bag, "--out", (dir / "out").string()});
+    EXPECT_EQ(replay.exit_code, 1);
+    const std::vector<std::string> lines = SplitLines(replay.err);
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.back().rfind("pccbf: error: " + bag + ": no usable depth frame on "
+                                 "/zed2i/zed_node/depth/depth_registered (8 received, none decoded; first: " + problem,
+                                 0),
+              0u)
+        << replay.err;
+  }
+  EXPECT_NE(InfoJson({mono})["zed2i"]["problems"][0].get<std::string>().find("encoding mono8 is a colour encoding"),
+            std::string::npos);
+}
+
+TEST(InfoCommand, PersonBoxesLineSaysWhatTheDefaultPersonSourceWouldUse) {
+  TempDir dir;
+  pccbf::testing::WriteZedBag(dir / "zed.bag", ZedBagOptions());
+  const json info = InfoJson({(dir / "zed.bag").string()});
+  // Colour but no recorded boxes, and no FastestDet model configured by default.
+  EXPECT_EQ(info["zed2i"]["person_source"]["source"], "none");
+  EXPECT_EQ(info["zed2i"]["person_source"]["reason"],
+            "detector.person_source auto: no recorded boxes, and FastestDet has no detector.model_path, so no "
+            "person boxes");
+  const ProcessResult text = RunPccbf({"info", (dir / "zed.bag").string()});
+  EXPECT_EQ(text.out.find("FastestDet will detect people"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("person boxes: detector.person_source auto: no recorded boxes, and FastestDet has no "
+                          "detector.model_path, so no person boxes\n"),
+            std::string::npos)
+      << text.out;
 }
 
 }  // namespace

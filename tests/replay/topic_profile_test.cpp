@@ -86,7 +86,7 @@ TEST(ResolveTopicProfile, FindsTheZed2iDefaultsAndPrefersRaw) {
   EXPECT_TRUE(CanReplay(profile));
   EXPECT_EQ(ConsequenceTexts(profile),
             (std::vector<std::string>{
-                "no recorded 2-D detections: FastestDet will detect people offline in the colour images",
+                "no recorded 2-D detections: person boxes only from FastestDet, which needs detector.model_path",
                 "no /cmd_vel: no field record of the planner's commands to compare against, and --timing "
                 "recorded is not available",
                 "no /path_predict: no field record of predicted paths to compare against"}));
