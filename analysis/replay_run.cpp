@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "analysis/internal/replay_checks.hpp"
 #include "common/error.hpp"
 #include "pipeline/perception/depth_projection.hpp"
 #include "replay/bag_reader.hpp"
@@ -411,25 +412,6 @@ class ProgressSink final : public replay::EventSink {
   std::uint64_t events_ = 0;
 };
 
-// Throws when the run could use no depth frame at all, naming the bag and why.
-void RequireUsableDepth(const ReplayRequest& request, const Parameters& parameters, const ReplaySummary& summary,
-                        const std::string& first_failure) {
-  const std::string& topic = summary.topics.role(Role::kDepth).topic;
-  const auto counts = summary.decode.find(topic);
-  const std::uint64_t received = counts == summary.decode.end() ? 0 : counts->second.received;
-  const std::uint64_t decoded = counts == summary.decode.end() ? 0 : counts->second.decoded;
-  PCCBF_THROW_UNLESS(decoded > 0, kInput,
-                     request.bag_path + ": no usable depth frame on " + topic + " (" + std::to_string(received) +
-                         " received, none decoded" + (first_failure.empty() ? "" : "; first: " + first_failure) +
-                         "); expected sensor_msgs/Image 32FC1 or 16UC1, or compressedDepth");
-  if (!request.run_stages || summary.map_updates > 0 || summary.perception_ticks > 0) return;
-  ThrowInputError(request.bag_path + ": none of the " + std::to_string(decoded) + " depth frames on " + topic +
-                  " could be used: " + std::to_string(summary.ticks_without_pose) + " stage ticks had no pose yet, " +
-                  std::to_string(summary.ticks_pose_too_far) + " a pose more than scheduler.max_pose_gap_s = " +
-                  std::to_string(parameters.scheduler.max_pose_gap_s) + " s from the frame, " +
-                  std::to_string(summary.ticks_waiting_for_camera) + " waited for the camera model");
-}
-
 }  // namespace
 
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
@@ -507,14 +489,11 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   }
   replay::RequirePoseSamples(sink.inputs().pose_samples, pose_topics);
   timeline.Close();
-  RequireUsableDepth(request, parameters, summary, sink.first_depth_failure());
-  if (summary.ticks_pose_too_far > 0) {
-    summary.warnings.push_back(std::to_string(summary.ticks_pose_too_far) +
-                               " stage ticks skipped: the nearest pose was up to " +
-                               replay::FormatTimeS(summary.largest_pose_gap_ns) +
-                               " s from the depth frame's stamp, more than scheduler.max_pose_gap_s = " +
-                               std::to_string(parameters.scheduler.max_pose_gap_s) + " s");
-    if (hooks.log) hooks.log("warning: " + summary.warnings.back());
+  internal::RequireUsableDepth(request, parameters, summary, sink.first_depth_failure());
+  const std::string pose_warning = internal::PoseGapWarning(parameters, summary);
+  if (!pose_warning.empty()) {
+    summary.warnings.push_back(pose_warning);
+    if (hooks.log) hooks.log("warning: " + pose_warning);
   }
   if (hooks.progress) hooks.progress(1e-9 * static_cast<double>(end_ns - options.window_begin_ns), 1e-9 * static_cast<double>(end_ns - options.window_begin_ns));
   return summary;

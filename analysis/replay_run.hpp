@@ -60,7 +60,9 @@ struct TopicDecodeCounts {
   std::string role;                                ///< The role the topic feeds.
   std::uint64_t received = 0;                      ///< Messages delivered by the scheduler.
   std::uint64_t decoded = 0;                       ///< Decoded and handed to the inputs.
-  std::map<std::string, std::uint64_t> skipped;    ///< By reason ("duplicate stamp", "invalid", ...).
+  /// Messages skipped, by reason ("duplicate stamp", "invalid", ...); "invalid transform"
+  /// counts transforms dropped from TFMessages that were otherwise decoded.
+  std::map<std::string, std::uint64_t> skipped;
 };
 
 /// What a replay did. Deterministic: no wall-clock value is stored here.

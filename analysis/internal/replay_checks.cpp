@@ -1,0 +1,36 @@
+#include "analysis/internal/replay_checks.hpp"
+
+#include "common/error.hpp"
+#include "replay/decode_result.hpp"
+
+namespace pccbf::analysis::internal {
+
+using replay::Role;
+
+void RequireUsableDepth(const ReplayRequest& request, const Parameters& parameters, const ReplaySummary& summary,
+                        const std::string& first_failure) {
+  const std::string& topic = summary.topics.role(Role::kDepth).topic;
+  const auto counts = summary.decode.find(topic);
+  const std::uint64_t received = counts == summary.decode.end() ? 0 : counts->second.received;
+  const std::uint64_t decoded = counts == summary.decode.end() ? 0 : counts->second.decoded;
+  PCCBF_THROW_UNLESS(decoded > 0, kInput,
+                     request.bag_path + ": no usable depth frame on " + topic + " (" + std::to_string(received) +
+                         " received, none decoded" + (first_failure.empty() ? "" : "; first: " + first_failure) +
+                         "); expected sensor_msgs/Image 32FC1 or 16UC1, or compressedDepth");
+  if (!request.run_stages || summary.map_updates > 0 || summary.perception_ticks > 0) return;
+  ThrowInputError(request.bag_path + ": none of the " + std::to_string(decoded) + " depth frames on " + topic +
+                  " could be used: " + std::to_string(summary.ticks_without_pose) + " stage ticks had no pose yet, " +
+                  std::to_string(summary.ticks_pose_too_far) + " a pose more than scheduler.max_pose_gap_s = " +
+                  std::to_string(parameters.scheduler.max_pose_gap_s) + " s from the frame, " +
+                  std::to_string(summary.ticks_waiting_for_camera) + " waited for the camera model");
+}
+
+std::string PoseGapWarning(const Parameters& parameters, const ReplaySummary& summary) {
+  if (summary.ticks_pose_too_far == 0) return "";
+  return std::to_string(summary.ticks_pose_too_far) + " stage ticks skipped: the nearest pose was up to " +
+         replay::FormatTimeS(summary.largest_pose_gap_ns) +
+         " s from the depth frame's stamp, more than scheduler.max_pose_gap_s = " +
+         std::to_string(parameters.scheduler.max_pose_gap_s) + " s";
+}
+
+}  // namespace pccbf::analysis::internal
