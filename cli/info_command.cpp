@@ -26,6 +26,7 @@
 
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "pipeline/camera_config.hpp"
 #include "pipeline/detector_config.hpp"
 #include "replay/bag_info.hpp"
 #include "replay/replay_preflight.hpp"
@@ -206,7 +207,8 @@ std::string RoleLine(const ResolvedRole& role, const BagInfo& info) {
   return line;
 }
 
-// What the replay's checks and the default person source say about a bag.
+// What the replay's checks (with the default camera config) and the default person source say
+// about a bag.
 struct Readiness {
   std::vector<std::string> problems;   // Checks the first messages fail.
   pipeline::PersonSourceChoice person;
@@ -215,7 +217,11 @@ struct Readiness {
 
 Readiness CheckReadiness(const std::string& path, const TopicProfile& profile) {
   Readiness readiness;
-  readiness.problems = replay::PreflightProblems(path, profile);
+  const pipeline::CameraConfig camera;
+  CameraIntrinsics configured;
+  configured.width_px = camera.width_px;
+  configured.height_px = camera.height_px;
+  readiness.problems = replay::PreflightProblems(path, profile, configured);
   const pipeline::DetectorConfig defaults;
   readiness.person = pipeline::ResolvePersonSource(defaults.person_source, defaults.model_path,
                                                    profile.role(Role::kDetections).present,

@@ -18,9 +18,14 @@ std::optional<RawMessage> FirstMessage(BagReader& bag, const std::string& topic)
   return message;
 }
 
+std::string SizeText(int width_px, int height_px) {
+  return std::to_string(width_px) + "x" + std::to_string(height_px) + " px";
+}
+
 }  // namespace
 
-std::vector<std::string> PreflightProblems(const std::string& bag_path, const TopicProfile& profile) {
+std::vector<std::string> PreflightProblems(const std::string& bag_path, const TopicProfile& profile,
+                                           const CameraIntrinsics& configured) {
   std::vector<std::string> problems;
   const ResolvedRole& depth_role = profile.role(Role::kDepth);
   if (!depth_role.present) return problems;
@@ -31,7 +36,15 @@ std::vector<std::string> PreflightProblems(const std::string& bag_path, const To
   if (!depth.ok()) problems.push_back(depth.message());
 
   const ResolvedRole& info_role = profile.role(Role::kDepthInfo);
-  if (!info_role.present) return problems;
+  if (!info_role.present) {
+    if (depth.ok() && (configured.width_px != depth.value().width_px || configured.height_px != depth.value().height_px)) {
+      problems.push_back(depth_role.topic + ": depth frames are " +
+                         SizeText(depth.value().width_px, depth.value().height_px) +
+                         ", the bag has no depth camera_info, and the configured intrinsics (camera.width_px, "
+                         "camera.height_px) are for " + SizeText(configured.width_px, configured.height_px));
+    }
+    return problems;
+  }
   const std::optional<RawMessage> info_message = FirstMessage(bag, info_role.topic);
   if (!info_message) return problems;
   const DecodeResult<CameraInfoSample> info = DecodeCameraInfo(*info_message);
@@ -43,10 +56,9 @@ std::vector<std::string> PreflightProblems(const std::string& bag_path, const To
   if (!distortion.empty()) problems.push_back(info_role.topic + ": " + distortion);
   const CameraIntrinsics& k = info.value().intrinsics;
   if (depth.ok() && (k.width_px != depth.value().width_px || k.height_px != depth.value().height_px)) {
-    problems.push_back(info_role.topic + ": camera_info is for " + std::to_string(k.width_px) + "x" +
-                       std::to_string(k.height_px) + " px but the depth frames on " + depth_role.topic + " are " +
-                       std::to_string(depth.value().width_px) + "x" + std::to_string(depth.value().height_px) +
-                       " px, expected the same size");
+    problems.push_back(info_role.topic + ": camera_info is for " + SizeText(k.width_px, k.height_px) +
+                       " but the depth frames on " + depth_role.topic + " are " +
+                       SizeText(depth.value().width_px, depth.value().height_px) + ", expected the same size");
   }
   return problems;
 }

@@ -333,6 +333,19 @@ TEST(InfoCommand, CanRunMeansTheReplaysOwnChecksPass) {
             std::string::npos);
 }
 
+TEST(InfoCommand, WithoutCameraInfoTheConfiguredSizeMustMatchTheDepthFrames) {
+  TempDir dir;
+  ZedBagOptions options;  // 64x36 depth frames, no camera_info: the 640x360 defaults would apply.
+  options.camera_info = false;
+  pccbf::testing::WriteZedBag(dir / "zed.bag", options);
+  const json info = InfoJson({(dir / "zed.bag").string()});
+  EXPECT_FALSE(info["zed2i"]["can_replay"].get<bool>());
+  EXPECT_EQ(info["zed2i"]["problems"],
+            json::array({"/zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px, the bag has no depth "
+                         "camera_info, and the configured intrinsics (camera.width_px, camera.height_px) are for "
+                         "640x360 px"}));
+}
+
 TEST(InfoCommand, PersonBoxesLineSaysWhatTheDefaultPersonSourceWouldUse) {
   TempDir dir;
   pccbf::testing::WriteZedBag(dir / "zed.bag", ZedBagOptions());
