@@ -32,7 +32,9 @@ enum class VoxelRepresentative {
 
 /// Where the 2-D person boxes come from.
 enum class PersonSource {
-  kAuto,        ///< The bag's boxes when it has them, else FastestDet (ResolvePersonSource).
+  /// The bag's boxes when it has them, else FastestDet. The replay run resolves it with
+  /// ResolvePersonSource before building PerceptionStage, which takes a resolved source.
+  kAuto,
   kBag,         ///< Boxes recorded in the bag (vision_msgs/Detection2DArray).
   kFastestDet,  ///< FastestDet through OpenCV DNN on the colour frames (model_path).
   kNone,        ///< No person boxes: YOLO-Fusion is off.
