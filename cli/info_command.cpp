@@ -1,6 +1,9 @@
 // `pccbf info BAG... [--json] [--topic role:=/name]... [--camera-ns NS]`: what `rosbag info`
 // shows about each bag, then the ZED2i section: which inputs of a replay are present, with their
-// encodings, resolutions and measured rates, and what the missing ones mean for a replay.
+// encodings, resolutions and measured rates, and what the missing ones mean for a replay. "can
+// run" means the replay's own checks pass on the first depth and camera_info messages
+// (replay/replay_preflight.hpp), and the person boxes line says what the default
+// detector.person_source would use.
 //
 // Text output follows `rosbag info`'s layout (times in UTC, so output does not depend on the
 // machine); --json prints one JSON document, an array when several bags are given. A bag that
@@ -22,9 +25,13 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "analysis/parameters.hpp"
 #include "cli/topic_options.hpp"
 #include "common/error.hpp"
+#include "pipeline/camera_config.hpp"
+#include "pipeline/detector_config.hpp"
 #include "replay/bag_info.hpp"
+#include "replay/replay_preflight.hpp"
 #include "replay/topic_profile.hpp"
 
 namespace pccbf::cli {
@@ -202,7 +209,31 @@ std::string RoleLine(const ResolvedRole& role, const BagInfo& info) {
   return line;
 }
 
-std::string InfoText(const BagInfo& info, const TopicProfile& profile) {
+// What the replay's checks (with the default camera config) and the default person source say
+// about a bag.
+struct Readiness {
+  std::vector<std::string> problems;   // Checks the first messages fail.
+  pipeline::PersonSourceChoice person;
+  bool can_replay = false;
+};
+
+Readiness CheckReadiness(const std::string& path, const TopicProfile& profile) {
+  Readiness readiness;
+  const analysis::ResolvedParameters defaults = analysis::ResolveParameters({});
+  const pipeline::CameraConfig& camera = defaults.values().camera;
+  CameraIntrinsics configured;
+  configured.width_px = camera.width_px;
+  configured.height_px = camera.height_px;
+  readiness.problems = replay::PreflightProblems(path, profile, configured);
+  const pipeline::DetectorConfig& detector = defaults.values().detector;
+  readiness.person = pipeline::ResolvePersonSource(detector.person_source, detector.model_path,
+                                                   profile.role(Role::kDetections).present,
+                                                   profile.role(Role::kColor).present);
+  readiness.can_replay = replay::CanReplay(profile) && readiness.problems.empty();
+  return readiness;
+}
+
+std::string InfoText(const BagInfo& info, const TopicProfile& profile, const Readiness& readiness) {
   std::string text;
   const auto rows = BagRows(info);
   std::size_t width = 0;
@@ -221,8 +252,13 @@ std::string InfoText(const BagInfo& info, const TopicProfile& profile) {
             RoleLine(profile.role(role), info) + "\n";
   }
   text += std::string("replay:      ") +
-          (replay::CanReplay(profile) ? "can run" : "cannot run (it needs depth and odometry or pose)") + "\n";
+          (readiness.can_replay          ? "can run"
+           : replay::CanReplay(profile) ? "cannot run (its first messages fail the replay's checks)"
+                                        : "cannot run (it needs depth and odometry or pose)") +
+          "\n";
+  for (const std::string& problem : readiness.problems) text += "  - " + problem + "\n";
   for (const replay::ReplayConsequence& line : replay::ReplayConsequences(profile)) text += "  - " + line.text + "\n";
+  text += "person boxes: " + readiness.person.reason + "\n";
   return text;
 }
 
@@ -239,7 +275,7 @@ json TopicJson(const TopicInfo& topic) {
   return out;
 }
 
-json ProfileJson(const BagInfo& info, const TopicProfile& profile) {
+json ProfileJson(const BagInfo& info, const TopicProfile& profile, const Readiness& readiness) {
   json roles = json::array();
   json missing = json::array();
   for (Role r : replay::AllRoles()) {
@@ -267,13 +303,16 @@ json ProfileJson(const BagInfo& info, const TopicProfile& profile) {
   return {{"camera", profile.camera},
           {"prefix", profile.prefix},
           {"other_prefixes", profile.other_prefixes},
-          {"can_replay", replay::CanReplay(profile)},
+          {"can_replay", readiness.can_replay},
+          {"problems", readiness.problems},
+          {"person_source", {{"source", pipeline::PersonSourceName(readiness.person.source)},
+                             {"reason", readiness.person.reason}}},
           {"roles", roles},
           {"missing", missing},
           {"consequences", consequences}};
 }
 
-json InfoJson(const BagInfo& info, const TopicProfile& profile) {
+json InfoJson(const BagInfo& info, const TopicProfile& profile, const Readiness& readiness) {
   json compressions = json::array();
   for (const replay::CompressionInfo& kind : info.compressions) {
     compressions.push_back({{"name", kind.name},
@@ -300,7 +339,7 @@ json InfoJson(const BagInfo& info, const TopicProfile& profile) {
           {"compressed_bytes", info.compressed_bytes},
           {"types", types},
           {"topics", topics},
-          {"zed2i", ProfileJson(info, profile)}};
+          {"zed2i", ProfileJson(info, profile, readiness)}};
 }
 
 struct InfoOptions {
@@ -323,10 +362,11 @@ void RunInfo(const InfoOptions& options) {
       continue;
     }
     const TopicProfile profile = replay::ResolveTopicProfile(info.topic_types(), remaps, options.camera_ns);
+    const Readiness readiness = CheckReadiness(options.bags[i], profile);
     if (options.json) {
-      documents.push_back(InfoJson(info, profile));
+      documents.push_back(InfoJson(info, profile, readiness));
     } else {
-      std::cout << (i == 0 ? "" : "\n") << InfoText(info, profile);
+      std::cout << (i == 0 ? "" : "\n") << InfoText(info, profile, readiness);
     }
   }
   if (options.json && !(options.bags.size() == 1 && !failures.empty())) {

@@ -222,7 +222,10 @@ TEST(ReplayCommand, FindsACameraUnderANamespace) {
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("ZED2i inputs (camera zed2i, prefix /robot1/zed2i/zed_node/):\n"), std::string::npos)
       << info.out;
-  EXPECT_NE(info.out.find("replay:      can run\n"), std::string::npos) << info.out;
+  // Its depth topic is the one under the namespace (64x36 frames without camera_info do not fit
+  // the default intrinsics, which info checks as replay does).
+  EXPECT_NE(info.out.find("  - /robot1/zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px"),
+            std::string::npos) << info.out;
 }
 
 // One classification and one wording for a broken bag: replay and bench say what info says.
