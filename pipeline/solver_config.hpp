@@ -27,6 +27,9 @@ struct SolverConfig {
   LinearSolver linear_solver = LinearSolver::kMumps;
   /// Start from the shifted previous solution (DESIGN §3); upstream starts from zeros.
   bool use_warm_start = true;
+  /// With the warm start, also start from the shifted multipliers (Ipopt
+  /// warm_start_init_point); off: the shifted primal point only.
+  bool warm_start_multipliers = true;
   /// Emulated wall-time budget per solve, s; 0 = off (results then depend on the machine).
   double time_budget_s = 0.0;
 
@@ -43,6 +46,7 @@ struct SolverConfig {
     a->Visit("print_level", &print_level, Unit::kCount, Range(0, 12), "Ipopt print_level");
     a->Visit("linear_solver", &linear_solver, {{"mumps", LinearSolver::kMumps}}, "Ipopt linear_solver (Debian: mumps only)");
     a->Visit("use_warm_start", &use_warm_start, "Warm start from the shifted previous solution (upstream: cold)");
+    a->Visit("warm_start_multipliers", &warm_start_multipliers, "Warm start also the multipliers (Ipopt warm_start_init_point)");
     a->Visit("time_budget_s", &time_budget_s, Unit::kSeconds, Range(0, 60), "Emulated time budget per solve; 0 = off");
   }
 
