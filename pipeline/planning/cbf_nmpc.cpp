@@ -19,8 +19,10 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 
 // An application with the options every solve shares. Initialised from an empty stream so
-// that an ipopt.opt in the working folder cannot change a replay.
-Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const SolverConfig& solver) {
+// that an ipopt.opt in the working folder cannot change a replay. A non-empty `log_path` gets
+// Ipopt's log (it is opened by Initialize).
+Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const SolverConfig& solver,
+                                                         const std::string& log_path) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   o.SetStringValue("sb", "yes");
@@ -33,6 +35,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const SolverConfig& sol
   o.SetStringValue("linear_solver", "mumps");
   o.SetStringValue("hessian_approximation", "exact");
   if (solver.time_budget_s > 0.0) o.SetNumericValue("max_cpu_time", solver.time_budget_s);
+  if (!log_path.empty()) {
+    o.SetStringValue("output_file", log_path);
+    o.SetIntegerValue("file_print_level", 5);
+  }
   std::istringstream no_options_file;
   const Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
   PCCBF_DEMAND(status == Ipopt::Solve_Succeeded);
@@ -171,7 +177,7 @@ NmpcSolver::NmpcSolver(const MpcConfig& mpc, const CbfConfig& cbf, const SolverC
   impl_->cbf = cbf;
   impl_->solver = solver;
   impl_->robot = robot;
-  impl_->app = MakeApplication(solver);
+  impl_->app = MakeApplication(solver, "");
 }
 
 NmpcSolver::~NmpcSolver() = default;
@@ -207,15 +213,13 @@ NmpcSolution NmpcSolver::Solve(const NmpcProblem& problem, const NmpcWarmStart* 
 std::string NmpcSolver::CheckDerivatives(const NmpcProblem& problem, const NmpcWarmStart& at,
                                          double perturbation_radius, const std::string& log_path) {
   const Impl& s = *impl_;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.solver);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.solver, log_path);
   Ipopt::OptionsList& o = *app->Options();
   o.SetStringValue("derivative_test", "second-order");
   o.SetNumericValue("derivative_test_perturbation", 1e-6);
   o.SetNumericValue("derivative_test_tol", 1e-4);
   o.SetNumericValue("point_perturbation_radius", perturbation_radius);
   o.SetIntegerValue("max_iter", 0);
-  o.SetStringValue("output_file", log_path);
-  o.SetIntegerValue("file_print_level", 5);
   NmpcSolution ignored;
   NmpcWarmStart primal = at;
   primal.lambda.clear();

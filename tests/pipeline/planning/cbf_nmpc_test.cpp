@@ -1,0 +1,206 @@
+#include "pipeline/planning/cbf_nmpc.hpp"
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.hpp"
+
+namespace pccbf::pipeline {
+namespace {
+
+struct Configs {
+  MpcConfig mpc;
+  CbfConfig cbf;
+  SolverConfig solver;
+  RobotConfig robot;
+};
+
+// Static rows for every step, as the planning stage makes them.
+void AddStaticPoint(const Eigen::Vector2d& o, double delta_m, std::int64_t key, int N,
+                    NmpcProblem* problem) {
+  for (int k = 0; k < N; ++k) {
+    CbfRow row;
+    row.step = k;
+    row.point_m = o;
+    row.next_point_m = o;
+    row.delta_m = delta_m;
+    row.key = key;
+    problem->rows.push_back(row);
+  }
+}
+
+// A random instance near the obstacles: 3 static points at every step, 5 dynamic rows.
+NmpcProblem RandomProblem(std::mt19937* rng, int N, double delta_m, NmpcWarmStart* at) {
+  std::uniform_real_distribution<double> pos(-1.0, 3.0);
+  std::uniform_real_distribution<double> small(-0.3, 0.3);
+  std::uniform_int_distribution<int> step(0, N - 1);
+  NmpcProblem p;
+  p.initial = {small(*rng), small(*rng), 4.0 * small(*rng)};
+  p.goal = {4.0 + pos(*rng), pos(*rng), 3.0 * small(*rng)};
+  for (int k = 0; k < N; ++k) p.reference_m.emplace_back(pos(*rng), pos(*rng));
+  for (int i = 0; i < 3; ++i) AddStaticPoint({pos(*rng), pos(*rng)}, delta_m, i, N, &p);
+  for (int i = 0; i < 5; ++i) {
+    CbfRow row;
+    row.step = step(*rng);
+    row.point_m = {pos(*rng), pos(*rng)};
+    row.next_point_m = row.point_m + Eigen::Vector2d(small(*rng), small(*rng));
+    row.delta_m = delta_m + 0.2;
+    row.key = 100 + i;
+    p.rows.push_back(row);
+  }
+  at->states.resize(N + 1);
+  at->inputs.resize(N);
+  for (auto& s : at->states) s = {pos(*rng), pos(*rng), 4.0 * small(*rng)};
+  at->states[0] = p.initial;
+  for (auto& u : at->inputs) u = {0.6 + small(*rng), 2.0 * small(*rng)};
+  return p;
+}
+
+TEST(PlanningCbfNmpc, DerivativeCheckerFindsNoErrorOnRandomProblems) {
+  // Ipopt's second-order derivative test (perturbation 1e-6, tolerance 1e-4, the settings of
+  // nmpc-anchor.md §4) on both barrier forms, with and without the terminal set.
+  testing::TempDir dir;
+  std::mt19937 rng(20261215);
+  int checks = 0;
+  for (const BarrierForm barrier : {BarrierForm::kSquared, BarrierForm::kLinear}) {
+    for (const bool terminal : {false, true}) {
+      for (int trial = 0; trial < 2; ++trial) {
+        Configs c;
+        c.mpc.horizon = 13;
+        c.mpc.use_terminal_set = terminal;
+        c.cbf.barrier = barrier;
+        c.cbf.gamma = barrier == BarrierForm::kLinear ? 0.7 : 0.9;
+        NmpcWarmStart at;
+        const NmpcProblem problem = RandomProblem(&rng, c.mpc.horizon, 0.333, &at);
+        NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+        const std::string log = solver.CheckDerivatives(
+            problem, at, trial == 0 ? 0.0 : 0.1, (dir / ("check" + std::to_string(checks++))).string());
+        SCOPED_TRACE(std::string(barrier == BarrierForm::kLinear ? "linear" : "squared") +
+                     (terminal ? " terminal" : "") + " trial " + std::to_string(trial));
+        // The checker ran on the Hessian too, and found nothing.
+        EXPECT_NE(log.find("Starting derivative checker for second derivatives"), std::string::npos) << log;
+        EXPECT_NE(log.find("No errors detected by derivative checker"), std::string::npos) << log;
+        EXPECT_EQ(log.find("Derivative checker detected"), std::string::npos) << log;
+      }
+    }
+  }
+}
+
+// Straight to a goal 15 m ahead past one risk point 1.5 m ahead, 2 cm off the line (a point
+// exactly on it makes the problem symmetric and its y gradient zero).
+NmpcProblem PointOnTheLine(const Configs& c) {
+  NmpcProblem p;
+  p.goal = {15.0, 0.0, 0.0};
+  AddStaticPoint({1.5, 0.02}, c.cbf.delta_s_m, 1, c.mpc.horizon, &p);
+  return p;
+}
+
+void ExpectBendsAround(const Configs& c) {
+  NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+  const NmpcProblem problem = PointOnTheLine(c);
+  NmpcWarmStart still;
+  still.states.assign(c.mpc.horizon + 1, problem.initial);
+  still.inputs.assign(c.mpc.horizon, UnicycleInput{});
+  const NmpcSolution s = solver.Solve(problem, &still);
+  ASSERT_TRUE(s.success) << SolveStatusName(s.status);
+  const Eigen::Vector2d o = problem.rows.front().point_m;
+  double max_abs_y = 0.0;
+  for (const UnicycleState& x : s.states) {
+    // Every predicted state keeps h >= 0 (Ipopt's tolerance aside).
+    EXPECT_GE(BarrierValue(c.cbf, x.position_m(), o, c.cbf.delta_s_m), -1e-6);
+    max_abs_y = std::max(max_abs_y, std::abs(x.y_m));
+  }
+  EXPECT_GT(max_abs_y, 0.5 * c.cbf.delta_s_m);     // it bends
+  EXPECT_GT(s.states.back().x_m, 2.0);              // and passes the point
+  for (const UnicycleInput& u : s.inputs) {
+    EXPECT_LE(u.v_mps, c.robot.max_linear_mps + 1e-6);
+    EXPECT_GE(u.v_mps, c.robot.min_linear_mps - 1e-6);
+    EXPECT_LE(std::abs(u.omega_radps), c.robot.max_angular_radps + 1e-6);
+  }
+}
+
+TEST(PlanningCbfNmpc, PlanBendsAroundARiskPointOnTheLineSquaredBarrier) {
+  Configs c;  // paper: squared, gamma 0.9, delta 0.271
+  ExpectBendsAround(c);
+}
+
+TEST(PlanningCbfNmpc, PlanBendsAroundARiskPointOnTheLineLinearBarrier) {
+  Configs c;  // upstream: linear, gamma 0.7, delta_s 0.333
+  c.cbf.barrier = BarrierForm::kLinear;
+  c.cbf.gamma = 0.7;
+  c.cbf.delta_s_m = 0.333;
+  c.cbf.delta_d_m = 0.533;
+  ExpectBendsAround(c);
+}
+
+TEST(PlanningCbfNmpc, WarmStartIsSameOrBetterWithFewerIterations) {
+  // Solve, move the robot along its plan by one step, then solve the shifted problem cold
+  // (upstream's zeros) and warm (the shifted solution and multipliers).
+  Configs c;
+  NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+  NmpcProblem first = PointOnTheLine(c);
+  first.rows.clear();
+  AddStaticPoint({2.0, 0.1}, c.cbf.delta_s_m, 1, c.mpc.horizon, &first);
+  AddStaticPoint({2.6, -0.4}, c.cbf.delta_s_m, 2, c.mpc.horizon, &first);
+  const NmpcSolution s0 = solver.Solve(first, nullptr);
+  ASSERT_TRUE(s0.success);
+
+  NmpcProblem next = first;
+  next.initial = s0.states[1];
+  next.reference_m.clear();
+  for (int k = 0; k < c.mpc.horizon; ++k) next.reference_m.push_back(s0.states[std::min(k + 1, c.mpc.horizon)].position_m());
+  const NmpcSolution cold = solver.Solve(next, nullptr);
+  const NmpcWarmStart warm_start = ShiftSolution(s0, 1, next, c.mpc.dt_s);
+  const NmpcSolution warm = solver.Solve(next, &warm_start);
+  ASSERT_TRUE(cold.success);
+  ASSERT_TRUE(warm.success);
+  EXPECT_TRUE(warm.warm_started);
+  EXPECT_FALSE(cold.warm_started);
+  EXPECT_LE(warm.objective, cold.objective * (1.0 + 1e-6));
+  EXPECT_LT(warm.iterations, cold.iterations);
+}
+
+TEST(PlanningCbfNmpc, WarmStartIgnoredWhenSwitchedOff) {
+  Configs c;
+  c.solver.use_warm_start = false;  // upstream
+  NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+  const NmpcProblem p = PointOnTheLine(c);
+  NmpcWarmStart still;
+  still.states.assign(c.mpc.horizon + 1, p.initial);
+  still.inputs.assign(c.mpc.horizon, UnicycleInput{});
+  const NmpcSolution a = solver.Solve(p, &still);
+  const NmpcSolution b = solver.Solve(p, nullptr);
+  EXPECT_FALSE(a.warm_started);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.objective, b.objective);
+}
+
+TEST(PlanningCbfNmpc, HeadingErrorIsWrapped) {
+  // Facing 3.1 rad with a goal heading of -3.1 rad (0.083 rad away across pi) and the goal
+  // straight ahead: the plan barely turns instead of spinning 6.2 rad back.
+  Configs c;
+  c.mpc.q_theta = 5.0;
+  c.mpc.qn_theta = 10.0;
+  NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+  NmpcProblem p;
+  p.initial = {0.0, 0.0, 3.1};
+  p.goal = {-5.0, 0.2, -3.1};
+  const NmpcSolution s = solver.Solve(p, nullptr);
+  ASSERT_TRUE(s.success);
+  for (const UnicycleState& x : s.states) EXPECT_NEAR(x.theta_rad, 3.1, 0.3);
+}
+
+TEST(PlanningCbfNmpc, SolvePrintsNothing) {
+  Configs c;
+  ::testing::internal::CaptureStdout();
+  NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+  const NmpcSolution s = solver.Solve(PointOnTheLine(c), nullptr);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+  EXPECT_TRUE(s.success);
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline
