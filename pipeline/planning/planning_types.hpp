@@ -124,7 +124,9 @@ struct PlanResult {
   SolveStatus status = SolveStatus::kNotRun;
   int iterations = 0;                 ///< Ipopt iterations.
   double objective = 0.0;             ///< Cost (8a) at the solution.
-  bool warm_started = false;          ///< Started from the shifted previous solution.
+  /// Ipopt started from a given point: the last success shifted, or on the first tick the robot
+  /// held still (solver.use_warm_start); false for upstream's cold start from zeros.
+  bool warm_started = false;
   /// Wall time of the solve, s: measured for reports only; no result depends on it.
   double solve_wall_s = 0.0;
   bool fallback_used = false;         ///< command_source is kFallback or kNoSolution.

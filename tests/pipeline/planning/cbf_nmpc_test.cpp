@@ -106,6 +106,7 @@ void ExpectBendsAround(const Configs& c) {
   still.inputs.assign(c.mpc.horizon, UnicycleInput{});
   const NmpcSolution s = solver.Solve(problem, &still);
   ASSERT_TRUE(s.success) << SolveStatusName(s.status);
+  EXPECT_NEAR(s.objective, PlanCost(c.mpc, problem, s.states, s.inputs), 1e-9 * s.objective);
   const Eigen::Vector2d o = problem.rows.front().point_m;
   double max_abs_y = 0.0;
   for (const UnicycleState& x : s.states) {
