@@ -44,10 +44,14 @@ NmpcProblem MakeProblem(const MpcConfig& mpc, const CbfConfig& cbf, const Unicyc
     for (int k = 0; k <= N; ++k) aligned[k] = previous->states[std::min(k + 1, N)].position_m();
     p.reference_m.assign(aligned.begin(), aligned.end() - 1);
   }
+  // As the planning stage: no row where the point is out of reach (MinBindingDistance).
+  const double step_m = RobotConfig{}.max_linear_mps * mpc.dt_s;
+  const double binding_m = MinBindingDistance(cbf, cbf.delta_s_m, step_m) + 1e-3;
   for (std::size_t i = 0; i < StaticPoints().size(); ++i) {
     const Eigen::Vector2d& o = StaticPoints()[i];
     if (o.x() < x0.x_m - 0.3) continue;  // passed
     for (int k = 0; k < N; ++k) {
+      if ((o - x0.position_m()).norm() - k * step_m >= binding_m) continue;
       p.rows.push_back({k, o, o, cbf.delta_s_m, static_cast<int>(i), static_cast<std::int64_t>(i)});
     }
   }

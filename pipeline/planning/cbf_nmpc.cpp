@@ -78,6 +78,13 @@ double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen:
   return std::sqrt(d2 + kLinearBarrierEpsilonM2) - delta_m;
 }
 
+double MinBindingDistance(const CbfConfig& cbf, double delta_m, double step_m) {
+  const double beta = 1.0 - cbf.gamma;
+  const double keep = 1.0 - beta;  // gamma > 0
+  if (cbf.barrier == BarrierForm::kLinear) return delta_m + step_m / keep;
+  return (step_m + std::sqrt(beta * step_m * step_m + keep * keep * delta_m * delta_m)) / keep;
+}
+
 double PlanCost(const MpcConfig& mpc, const NmpcProblem& problem,
                 const std::vector<UnicycleState>& states, const std::vector<UnicycleInput>& inputs) {
   const CbfConfig cbf;

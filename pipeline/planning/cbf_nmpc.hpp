@@ -82,6 +82,14 @@ struct NmpcSolution {
 double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen::Vector2d& o,
                     double delta_m);
 
+/// The distance D* from a fixed point o beyond which the row h(x_{k+1}; o) >= (1 - gamma) h(x_k; o)
+/// holds for every move |x_{k+1} - x_k| <= step_m, so it cannot bind: with beta = 1 - gamma,
+/// squared: D* = (s + sqrt(beta s^2 + (1 - beta)^2 delta^2)) / (1 - beta), the larger root of
+/// (D - s)^2 - delta^2 = beta (D^2 - delta^2); linear: D* = delta + s / (1 - beta). Rows of a
+/// static point at step k with |o - x_0| - k s >= D* (s the longest step, v_max dt) leave the
+/// feasible set unchanged, so the planner leaves them out.
+double MinBindingDistance(const CbfConfig& cbf, double delta_m, double step_m);
+
 /// The cost (8a) of a plan, as the solver defines it.
 double PlanCost(const MpcConfig& mpc, const NmpcProblem& problem,
                 const std::vector<UnicycleState>& states, const std::vector<UnicycleInput>& inputs);

@@ -20,7 +20,16 @@ std::vector<UnicycleState> ShiftedStates(const std::vector<UnicycleState>& state
   return out;
 }
 
-std::vector<CbfRow> MakeRows(const std::vector<RiskPoint>& points, int N, const CbfConfig& cbf) {
+// One row per dynamic point, and one per static point and step unless it cannot bind
+// (MinBindingDistance: the robot, at most k steps from x_0, is still too far away).
+std::vector<CbfRow> MakeRows(const std::vector<RiskPoint>& points, const UnicycleState& x0,
+                             const PlanningConfigs& c) {
+  const int N = c.mpc.horizon;
+  const CbfConfig& cbf = c.cbf;
+  const double step_m =
+      std::max(std::abs(c.robot.min_linear_mps), std::abs(c.robot.max_linear_mps)) * c.mpc.dt_s;
+  // A millimetre of margin covers the linear barrier's eps.
+  const double binding_m = MinBindingDistance(cbf, cbf.delta_s_m, step_m) + 1e-3;
   std::vector<CbfRow> rows;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const RiskPoint& p = points[i];
@@ -36,7 +45,9 @@ std::vector<CbfRow> MakeRows(const std::vector<RiskPoint>& points, int N, const 
       continue;
     }
     row.delta_m = cbf.delta_s_m;
+    const double distance_m = (p.position_m - x0.position_m()).norm();
     for (int k = 0; k < N; ++k) {
+      if (distance_m - k * step_m >= binding_m) continue;
       row.step = k;
       rows.push_back(row);
     }
@@ -124,7 +135,7 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   if (s.last_success) {
     problem.reference_m.assign(previous.begin(), previous.end() - 1);
   }
-  problem.rows = MakeRows(result.risk_points, N, c.cbf);
+  problem.rows = MakeRows(result.risk_points, x0, c);
 
   NmpcWarmStart start;
   if (s.last_success) {

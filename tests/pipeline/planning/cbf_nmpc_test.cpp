@@ -89,6 +89,35 @@ TEST(PlanningCbfNmpc, DerivativeCheckerFindsNoErrorOnRandomProblems) {
   }
 }
 
+TEST(PlanningCbfNmpc, RowsBeyondTheBindingDistanceCannotBind) {
+  // From any x_k at D* or more from o, no move of at most s violates the row; from just inside
+  // D*, the move straight at o does.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double s = 0.12;  // 1.2 m/s over 0.1 s
+  for (const BarrierForm barrier : {BarrierForm::kSquared, BarrierForm::kLinear}) {
+    CbfConfig cbf;
+    cbf.barrier = barrier;
+    cbf.gamma = barrier == BarrierForm::kLinear ? 0.7 : 0.9;
+    const double delta = 0.333;
+    const double d_star = MinBindingDistance(cbf, delta, s);
+    const Eigen::Vector2d o(1.0, -2.0);
+    auto row = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& x1) {
+      return BarrierValue(cbf, x1, o, delta) - (1.0 - cbf.gamma) * BarrierValue(cbf, x, o, delta);
+    };
+    for (int i = 0; i < 2000; ++i) {
+      const double a = angle(rng);
+      const Eigen::Vector2d x = o + (d_star + 1e-3 + 2.0 * unit(rng)) * Eigen::Vector2d(std::cos(a), std::sin(a));
+      const double b = angle(rng);
+      const Eigen::Vector2d x1 = x + s * unit(rng) * Eigen::Vector2d(std::cos(b), std::sin(b));
+      EXPECT_GE(row(x, x1), -1e-6);
+    }
+    const Eigen::Vector2d inside = o + Eigen::Vector2d(d_star - 0.01, 0.0);
+    EXPECT_LT(row(inside, inside - Eigen::Vector2d(s, 0.0)), 0.0);
+  }
+}
+
 // Straight to a goal 15 m ahead past one risk point 1.5 m ahead, 2 cm off the line (a point
 // exactly on it makes the problem symmetric and its y gradient zero).
 NmpcProblem PointOnTheLine(const Configs& c) {

@@ -80,9 +80,21 @@ TEST(PlanningStage, ClosedLoopAvoidsThePillarAndIsBitIdentical) {
       saw_static |= r.kind == RiskKind::kStatic;
       saw_dynamic |= r.kind == RiskKind::kDynamic;
     }
-    std::size_t rows = 0;  // a static point constrains every step, a dynamic one its own
-    for (const RiskPoint& r : a[i].risk_points) rows += r.kind == RiskKind::kStatic ? configs.mpc.horizon : 1;
-    EXPECT_EQ(a[i].cbf_values.size(), rows);
+    // A dynamic point constrains its own step; a static one every step it can bind at, so the
+    // steps of one static point run up to N - 1.
+    std::vector<int> last_step(a[i].risk_points.size(), -1);
+    for (const CbfValue& v : a[i].cbf_values) {
+      const RiskPoint& r = a[i].risk_points[v.risk_index];
+      if (r.kind == RiskKind::kDynamic) {
+        EXPECT_EQ(v.step, r.step);
+      }
+      last_step[v.risk_index] = std::max(last_step[v.risk_index], v.step);
+    }
+    for (std::size_t r = 0; r < last_step.size(); ++r) {
+      if (a[i].risk_points[r].kind == RiskKind::kStatic) {
+        EXPECT_EQ(last_step[r], configs.mpc.horizon - 1);
+      }
+    }
     for (const CbfValue& v : a[i].cbf_values) EXPECT_GE(v.margin, -1e-6);
     // The robot itself (state 0) keeps delta_s from every pillar voxel.
     for (const Eigen::Vector3d& p : World(0).static_occupied_W) {
