@@ -10,9 +10,11 @@
 ///   2. the last successful prediction is aligned to t: shifted by m = round((t - t_s) / dt)
 ///      steps, t_s the time of that solve (before any success: the robot held at x_0);
 ///   3. static risk points are detected on it and enter the historical set, which is pruned
-///      around x_0; dynamic risk points are detected per step;
-///   4. the NMPC is solved with one CBF row per static point and step, one per dynamic point,
-///      warm-started from the last success shifted by m (solver.use_warm_start);
+///      around x_0; upstream's nearest-to-step-1 point constrains this tick only, while the
+///      removal rule keeps it; dynamic risk points are detected per step;
+///   4. the NMPC is solved with one CBF row per static point and step (except the steps where
+///      it cannot bind, MinBindingDistance), one per dynamic point, warm-started from the last
+///      success shifted by m (solver.use_warm_start);
 ///   5. success: the command is u_0. Failure (§III-D): input m of the last success (the plan
 ///      shifted by m is returned), or zero before any success.
 /// Within mpc.goal_tolerance_m of the goal (x and y) the command is zero; the solve still runs.

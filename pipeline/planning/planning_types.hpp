@@ -106,7 +106,7 @@ struct CbfValue {
 /// Which command a tick gives.
 enum class CommandSource {
   kSolution,       ///< The first input of this tick's solution.
-  kFallback,       ///< §III-D: input ceil(dT / dt) of the last successful solution.
+  kFallback,       ///< §III-D: input round(dT / dt) of the last successful solution.
   kNoSolution,     ///< Failure before any success: zero command.
   kGoalReached,    ///< Within mpc.goal_tolerance_m of the goal: zero command.
 };
@@ -120,7 +120,8 @@ struct PlanResult {
   UnicycleInput command;              ///< (v, omega) to apply now.
   CommandSource command_source = CommandSource::kNoSolution;
   std::vector<RiskPoint> risk_points; ///< Every risk point constrained this tick.
-  std::vector<CbfValue> cbf_values;   ///< One per CBF row, at `states` of this tick's solve.
+  /// One per CBF row, at this tick's solve (Ipopt's last iterate, also when it failed).
+  std::vector<CbfValue> cbf_values;
   SolveStatus status = SolveStatus::kNotRun;
   int iterations = 0;                 ///< Ipopt iterations.
   double objective = 0.0;             ///< Cost (8a) at the solution.
