@@ -163,9 +163,8 @@ void RiskHistory::Add(const std::vector<RiskPoint>& detected) {
 }
 
 void RiskHistory::Prune(const UnicycleState& robot) {
-  points_.erase(std::remove_if(points_.begin(), points_.end(),
-                               [&](const RiskPoint& p) { return !IsHistoryPointValid(p.position_m, robot, risk_); }),
-                points_.end());
+  const auto gone = [&](const RiskPoint& p) { return !IsHistoryPointValid(p.position_m, robot, risk_); };
+  points_.erase(std::remove_if(points_.begin(), points_.end(), gone), points_.end());
 }
 
 }  // namespace pccbf::pipeline
