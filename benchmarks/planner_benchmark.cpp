@@ -97,7 +97,9 @@ double Percentile(std::vector<double> values, double q) {
   return values[i];
 }
 
-// range(0): 0 cold, 1 warm primal only, 2 warm with multipliers.
+// range(0): 0 cold, 1 warm primal only, 2 warm with multipliers. range(1): 1 drops every CBF
+// row, nmpc-anchor.md's scenario (a) (TNLP there: cold 7.8 ms at 12 iterations, warm 3.6 ms at
+// 3), to compare this machine's load with the anchor's.
 void BM_NmpcSolve(benchmark::State& state) {
   const MpcConfig mpc;
   const CbfConfig cbf;
@@ -114,12 +116,14 @@ void BM_NmpcSolve(benchmark::State& state) {
   for (auto _ : state) {
     // Cycle 0 has nothing to shift; it is the cold-ish first solve of every run.
     const Instance& inst = instances[1 + i++ % (instances.size() - 1)];
-    NmpcWarmStart warm = ShiftSolution(inst.previous, 1, inst.problem, mpc.dt_s);
-    const NmpcSolution s = solver.Solve(inst.problem, &warm);
+    NmpcProblem problem = inst.problem;
+    if (state.range(1) == 1) problem.rows.clear();
+    NmpcWarmStart warm = ShiftSolution(inst.previous, 1, problem, mpc.dt_s);
+    const NmpcSolution s = solver.Solve(problem, &warm);
     ms.push_back(1e3 * s.wall_s);
     iterations.push_back(s.iterations);
     failures += !s.success;
-    rows += inst.problem.rows.size();
+    rows += problem.rows.size();
   }
   state.counters["median_ms"] = Percentile(ms, 0.5);
   state.counters["p95_ms"] = Percentile(ms, 0.95);
@@ -129,7 +133,14 @@ void BM_NmpcSolve(benchmark::State& state) {
   state.counters["cbf_rows_mean"] = static_cast<double>(rows) / ms.size();
   state.counters["failures"] = failures;
 }
-BENCHMARK(BM_NmpcSolve)->Arg(0)->Arg(1)->Arg(2)->Iterations(3 * (kCycles - 1))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NmpcSolve)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({0, 1})
+    ->Args({2, 1})
+    ->Iterations(3 * (kCycles - 1))
+    ->Unit(benchmark::kMillisecond);
 
 // A whole tick (FTD map, risk points, NMPC) in closed loop past a pillar of voxels and a walker.
 void BM_PlanningStep(benchmark::State& state) {
