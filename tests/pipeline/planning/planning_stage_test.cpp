@@ -96,9 +96,15 @@ TEST(PlanningStage, ClosedLoopAvoidsThePillarAndIsBitIdentical) {
       }
     }
     for (const CbfValue& v : a[i].cbf_values) EXPECT_GE(v.margin, -1e-6);
-    // The robot itself (state 0) keeps delta_s from every pillar voxel.
-    for (const Eigen::Vector3d& p : World(0).static_occupied_W) {
+    // The robot itself (state 0) keeps delta_s from every pillar voxel and delta_d from the
+    // walker's points, within 1 cm: eq. (11) constrains one point of P_dyn,k per step, the one
+    // nearest the previous prediction, and another corner of the walker can come 5 mm nearer.
+    const PerceptionOutput world = World(static_cast<TimeNs>(i) * kTick);
+    for (const Eigen::Vector3d& p : world.static_occupied_W) {
       EXPECT_GE((a[i].states[0].position_m() - p.head<2>()).norm(), configs.cbf.delta_s_m - 1e-3);
+    }
+    for (const Eigen::Vector3d& p : world.dynamic_points_W) {
+      EXPECT_GE((a[i].states[0].position_m() - p.head<2>()).norm(), configs.cbf.delta_d_m - 1e-2);
     }
   }
   EXPECT_TRUE(saw_static);
