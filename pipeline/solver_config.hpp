@@ -28,7 +28,8 @@ struct SolverConfig {
   /// Start from the shifted previous solution (DESIGN §3); upstream starts from zeros.
   bool use_warm_start = true;
   /// With the warm start, also start from the shifted multipliers (Ipopt
-  /// warm_start_init_point); off: the shifted primal point only.
+  /// warm_start_init_point); off: the shifted primal point only, which took a median of 9
+  /// Ipopt iterations instead of 3 in the planner benchmark.
   bool warm_start_multipliers = true;
   /// Emulated wall-time budget per solve, s; 0 = off (results then depend on the machine).
   double time_budget_s = 0.0;
