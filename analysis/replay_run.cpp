@@ -482,6 +482,16 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   summary.schedule = replay::Scheduler(timers, options).Run(*source, progress_sink);
   summary.window_begin_ns = options.window_begin_ns;
   summary.window_end_ns = options.window_end_ns != 0 ? options.window_end_ns : summary.schedule.last_ns;
+  summary.damage = bag.damage();
+  for (const replay::BagDamage& damage : summary.damage) {
+    const std::string span = damage.start_ns < 0 ? std::string()
+                                                 : " (" + replay::FormatTimeS(damage.start_ns) + " to " +
+                                                       replay::FormatTimeS(damage.end_ns) + " s)";
+    if (hooks.log) {
+      hooks.log("warning: " + request.bag_path + ": unreadable from byte " + std::to_string(damage.offset_bytes) +
+                span + ": " + damage.what + "; its messages are missing from the replay");
+    }
+  }
 
   std::string pose_topics;
   for (Role role : {Role::kOdom, Role::kPose}) {

@@ -38,6 +38,7 @@
 #include "analysis/parameters.hpp"
 #include "pipeline/detector_config.hpp"
 #include "pipeline/perception/perception_stage.hpp"
+#include "replay/bag_damage.hpp"
 #include "replay/scheduler.hpp"
 #include "replay/topic_profile.hpp"
 
@@ -91,6 +92,9 @@ struct ReplaySummary {
   /// Stage ticks with a new depth frame skipped while waiting for the camera model.
   std::uint64_t ticks_waiting_for_camera = 0;
   pipeline::PersonSourceChoice person_source;      ///< The person source that ran, and why.
+  /// Parts of the bag that could not be read (a cut end, damaged chunks); the run is complete
+  /// only when this is empty.
+  std::vector<replay::BagDamage> damage;
   std::string timeline_path;
 };
 

@@ -74,6 +74,10 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
   std::fprintf(stderr, "  camera: intrinsics from %s, extrinsic from %s\n",
                summary.intrinsics_from_camera_info ? "camera_info" : "the config",
                summary.extrinsic_from_tf ? "tf" : "the config");
+  if (!summary.damage.empty()) {
+    std::fprintf(stderr, "  incomplete: %zu unreadable part(s) of the bag; their messages are missing\n",
+                 summary.damage.size());
+  }
   std::fprintf(stderr, "  wrote %s\n", summary.timeline_path.c_str());
 }
 
