@@ -19,12 +19,11 @@ include(cmake/PccbfLibrary.cmake)
 # One static library per top-level folder. The link lines encode DESIGN.md's one-way arrows:
 # cli -> analysis -> render -> pipeline, cli -> samples -> replay, render, pipeline,
 # analysis -> replay, replay -> the pipeline's input types (header-only) and common.
-pccbf_library(common DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen ${OpenCV_LIBS} ${PCL_LIBRARIES}
+pccbf_library(common DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PNG::PNG PkgConfig::TURBOJPEG)
+pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen opencv_core opencv_imgproc opencv_dnn ${PCL_LIBRARIES}
   nanoflann::nanoflann PkgConfig::IPOPT)
-pccbf_library(replay DEPS pccbf_common rosbag_storage_plain PkgConfig::LZ4 BZip2::BZip2 Eigen3::Eigen
-  ${OpenCV_LIBS})
-pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS})
+pccbf_library(replay DEPS pccbf_common rosbag_storage_plain PkgConfig::LZ4 PkgConfig::XXHASH BZip2::BZip2 Eigen3::Eigen)
+pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL opencv_core opencv_imgproc)
 pccbf_library(samples DEPS pccbf_replay pccbf_render pccbf_pipeline)
 pccbf_library(analysis DEPS pccbf_replay pccbf_render pccbf_pipeline nlohmann_json::nlohmann_json)
 

@@ -17,16 +17,16 @@
 #include <sensor_msgs/Image.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string>
 
+#include <opencv2/core.hpp>
+
 #include "analysis/replay_run.hpp"
 #include "common/allocation.hpp"
+#include "common/image_codec.hpp"
 #include "replay/compressed_depth.hpp"
 
 namespace {
@@ -96,7 +96,11 @@ std::string WriteBag(bool compressed_depth) {
     odom.pose.pose.orientation.w = 1.0;
     bag.write(prefix + "odom", At(t + 5'000'000), odom);
   };
-  cv::Mat color(kHeight, kWidth, CV_8UC3);
+  pccbf::Image color;
+  color.width_px = kWidth;
+  color.height_px = kHeight;
+  color.channels = 3;
+  color.pixels.resize(static_cast<std::size_t>(kWidth) * kHeight * 3);
   for (int frame = 0; frame < frames; ++frame) {
     const TimeNs stamp_ns = start_ns + frame * period_ns;
     write_odometry(stamp_ns);
@@ -126,15 +130,17 @@ std::string WriteBag(bool compressed_depth) {
     }
     for (int v = 0; v < kHeight; ++v) {
       for (int u = 0; u < kWidth; ++u) {
-        color.at<cv::Vec3b>(v, u) = cv::Vec3b(static_cast<uchar>(u / 3 + frame), static_cast<uchar>(v / 2),
-                                             static_cast<uchar>((u * v / 64) % 256));
+        std::uint8_t* pixel = color.pixels.data() + 3 * (static_cast<std::size_t>(v) * kWidth + u);
+        pixel[0] = static_cast<std::uint8_t>(u / 3 + frame);
+        pixel[1] = static_cast<std::uint8_t>(v / 2);
+        pixel[2] = static_cast<std::uint8_t>((u * v / 64) % 256);
       }
     }
     sensor_msgs::CompressedImage jpeg;
     jpeg.header.stamp = At(stamp_ns);
     jpeg.header.frame_id = camera.child_frame_id;
     jpeg.format = "bgr8; jpeg compressed bgr8";
-    cv::imencode(".jpg", color, jpeg.data);
+    jpeg.data = pccbf::EncodeJpeg(color, 95);  // OpenCV's default quality.
     bag.write(prefix + "rgb/image_rect_color/compressed", receive, jpeg);
 
     sensor_msgs::CameraInfo info;

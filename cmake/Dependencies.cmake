@@ -20,7 +20,11 @@ add_library(rosbag_storage_plain INTERFACE)
 target_include_directories(rosbag_storage_plain SYSTEM INTERFACE ${ROSBAG_EXTRA_INCLUDES})
 target_link_libraries(rosbag_storage_plain INTERFACE ${ROSBAG_LIBS} PkgConfig::ROSMSGS)
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio dnn)
+# imgcodecs only for the tests (a reference codec): on Debian it pulls in GDAL and ~120 shared
+# libraries, 0.12 s of start-up for every command; pccbf decodes with libpng and libjpeg-turbo.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+find_package(PNG REQUIRED)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search)
 find_package(nanoflann REQUIRED)
@@ -36,4 +40,5 @@ find_package(benchmark QUIET)
 
 # Our bag reader decompresses chunks itself (replay/internal/bag_records.cpp).
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(BZip2 REQUIRED)

@@ -107,7 +107,7 @@ Status ReadPreamble(const RecordSource& file, const std::string& path, std::stri
 
 // Counts the connection and message records inside one decompressed chunk; false with `why`
 // when a record inside it is cut or malformed.
-bool CountChunkRecords(const std::string& bytes, std::set<std::uint32_t>* connections,
+bool CountChunkRecords(std::string_view bytes, std::set<std::uint32_t>* connections,
                        std::uint64_t* num_messages, std::string* why) {
   const MemoryRecordSource chunk(bytes);
   std::uint64_t offset = 0;
@@ -124,15 +124,15 @@ bool CountChunkRecords(const std::string& bytes, std::set<std::uint32_t>* connec
 }
 
 // Reads a chunk record's data and decompresses it into `bytes`.
-bool ReadChunk(const RecordSource& file, const BagRecordHeader& chunk, std::string* bytes,
+bool ReadChunk(const RecordSource& file, const BagRecordHeader& chunk, internal::ChunkBytes* bytes,
                std::string* why) {
   std::uint32_t size = 0;
   if (!chunk.GetU32("size", &size) || !chunk.has("compression") || size > kMaxChunkBytes) {
     *why = "a chunk header without a valid size or compression at byte " + std::to_string(chunk.offset);
     return false;
   }
-  std::string stored;
-  if (!file.Read(chunk.data_offset, chunk.data_len, &stored)) {
+  std::string_view stored;
+  if (!file.View(chunk.data_offset, chunk.data_len, &stored)) {
     *why = "the file ends inside the chunk at byte " + std::to_string(chunk.offset);
     return false;
   }
@@ -143,7 +143,7 @@ BagRecordScan WalkRecords(const RecordSource& file, std::uint64_t offset) {
   BagRecordScan scan;
   std::set<std::uint32_t> connections;
   BagRecordHeader record;
-  std::string bytes;
+  internal::ChunkBytes bytes;
   while (true) {
     scan.end_offset_bytes = offset;
     const RecordRead read = ReadBagRecordHeader(file, offset, &record, &scan.stop_reason);
@@ -161,7 +161,7 @@ BagRecordScan WalkRecords(const RecordSource& file, std::uint64_t offset) {
       }
       std::uint64_t num_messages = 0;
       if (!ReadChunk(file, record, &bytes, &scan.stop_reason) ||
-          !CountChunkRecords(bytes, &connections, &num_messages, &scan.stop_reason)) {
+          !CountChunkRecords(bytes.view(), &connections, &num_messages, &scan.stop_reason)) {
         break;
       }
       scan.num_messages += num_messages;

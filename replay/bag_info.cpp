@@ -6,13 +6,13 @@
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <exception>
 #include <map>
 #include <tuple>
 
+#include "common/image_codec.hpp"
 #include "replay/bag_file.hpp"
 
 namespace pccbf::replay {
@@ -27,12 +27,11 @@ void DescribeCompressed(const sensor_msgs::CompressedImage& image, TopicInfo* to
   const std::size_t skip =
       image.format.find("compressedDepth") != std::string::npos ? kCompressedDepthHeaderBytes : 0;
   if (image.data.size() <= skip) return;
-  const cv::Mat bytes(1, static_cast<int>(image.data.size() - skip), CV_8UC1,
-                      const_cast<std::uint8_t*>(image.data.data() + skip));
-  const cv::Mat decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  if (decoded.empty()) return;
-  topic->width_px = decoded.cols;
-  topic->height_px = decoded.rows;
+  Image decoded;
+  std::string why;
+  if (!DecodeImage(image.data.data() + skip, image.data.size() - skip, ImageLayout::kAsStored, &decoded, &why)) return;
+  topic->width_px = decoded.width_px;
+  topic->height_px = decoded.height_px;
 }
 
 // Reads the first message of an image or camera_info topic for its encoding and size.

@@ -47,10 +47,11 @@ class BagReader {
   const std::vector<BagDamage>& damage() const;
 
   /// A source of the messages on `topics` (all topics if empty) with receive times in
-  /// [begin_ns, end_ns] (end_ns == 0: to the end). The source borrows this reader, which must
-  /// outlive it.
+  /// [begin_ns, end_ns] (end_ns == 0: to the end). With `read_ahead` a second thread
+  /// decompresses the next chunks while the caller works; the messages are the same either way.
+  /// The source borrows this reader, which must outlive it; one source at a time.
   std::unique_ptr<MessageSource> Messages(const std::vector<std::string>& topics, TimeNs begin_ns = 0,
-                                          TimeNs end_ns = 0) const;
+                                          TimeNs end_ns = 0, bool read_ahead = true) const;
 
  private:
   struct Impl;

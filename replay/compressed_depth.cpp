@@ -5,10 +5,8 @@
 #include <cstring>
 #include <limits>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include "common/error.hpp"
+#include "common/image_codec.hpp"
 #include "replay/internal/image_checks.hpp"
 
 namespace pccbf::replay {
@@ -95,7 +93,13 @@ CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
                          std::to_string(frame.width_px) + " x " +
                          std::to_string(frame.height_px) + " = " + std::to_string(count));
 
-  cv::Mat stored(frame.height_px, frame.width_px, CV_16UC1);
+  Image stored;
+  stored.width_px = frame.width_px;
+  stored.height_px = frame.height_px;
+  stored.channels = 1;
+  stored.bit_depth = 16;
+  stored.pixels.resize(count * 2);
+  auto* samples = reinterpret_cast<std::uint16_t*>(stored.pixels.data());
   InverseDepthQuantization q{};
   const bool inverse = options.encoding == CompressedDepthEncoding::kInverseDepth32F;
   if (inverse) {
@@ -104,16 +108,14 @@ CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
   const float depth_max_m = static_cast<float>(options.depth_max_m);
   const auto max_mm = static_cast<std::uint16_t>(std::min(options.depth_max_m * 1000.0, 65535.0));
   for (int v = 0; v < frame.height_px; ++v) {
-    auto* row = stored.ptr<std::uint16_t>(v);
+    std::uint16_t* row = samples + static_cast<std::size_t>(v) * frame.width_px;
     for (int u = 0; u < frame.width_px; ++u) {
       const float depth = frame.at(u, v);
       row[u] = inverse ? QuantizeInverseDepth(depth, q, depth_max_m)
                        : QuantizeMillimetres(depth, max_mm);
     }
   }
-  std::vector<std::uint8_t> png;
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, options.png_level};
-  PCCBF_DEMAND(cv::imencode(".png", stored, png, params));
+  const std::vector<std::uint8_t> png = EncodePng(stored, options.png_level);
 
   CompressedDepthImage result;
   result.format = std::string(EncodingName(options.encoding)) +
@@ -154,32 +156,33 @@ DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
                                 ", expected finite values with A > 0");
   }
   const std::size_t png_size = data.size() - kConfigHeaderBytes;
-  const cv::Mat stored = internal::DecodeImagePayload(data.data() + kConfigHeaderBytes, png_size,
-                                                      cv::IMREAD_UNCHANGED);
-  if (stored.empty()) {
+  Image stored;
+  std::string why;
+  if (!DecodeImage(data.data() + kConfigHeaderBytes, png_size, ImageLayout::kAsStored, &stored, &why)) {
     return Fail<DepthFrame>(DecodeFailure::kCorruptPayload,
                             "compressedDepth PNG of " + std::to_string(png_size) +
                                 " bytes cannot be decoded");
   }
-  if (stored.type() != CV_16UC1) {
+  if (stored.channels != 1 || stored.bit_depth != 16) {
     return Fail<DepthFrame>(DecodeFailure::kInvalid,
-                            "compressedDepth PNG holds " + std::to_string(stored.channels()) +
-                                " channel(s) of " + std::to_string(8 * stored.elemSize1()) +
+                            "compressedDepth PNG holds " + std::to_string(stored.channels) +
+                                " channel(s) of " + std::to_string(stored.bit_depth) +
                                 " bits, expected 1 channel of 16 bits");
   }
-  const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(stored.cols),
-                                                          static_cast<std::uint64_t>(stored.rows));
+  const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(stored.width_px),
+                                                          static_cast<std::uint64_t>(stored.height_px));
   if (!size_error.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, size_error);
 
   DepthFrame frame;
-  frame.width_px = stored.cols;
-  frame.height_px = stored.rows;
-  frame.depth_m.resize(static_cast<std::size_t>(stored.cols) * stored.rows);
+  frame.width_px = stored.width_px;
+  frame.height_px = stored.height_px;
+  frame.depth_m.resize(static_cast<std::size_t>(stored.width_px) * stored.height_px);
   const float no_return = std::numeric_limits<float>::quiet_NaN();
-  for (int v = 0; v < stored.rows; ++v) {
-    const auto* row = stored.ptr<std::uint16_t>(v);
-    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * stored.cols;
-    for (int u = 0; u < stored.cols; ++u) {
+  const auto* samples = reinterpret_cast<const std::uint16_t*>(stored.pixels.data());
+  for (int v = 0; v < stored.height_px; ++v) {
+    const std::uint16_t* row = samples + static_cast<std::size_t>(v) * stored.width_px;
+    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * stored.width_px;
+    for (int u = 0; u < stored.width_px; ++u) {
       if (row[u] == 0) {
         out[u] = no_return;
       } else if (inverse) {

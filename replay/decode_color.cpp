@@ -1,12 +1,9 @@
 #include "replay/decode_color.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 
+#include "common/image_codec.hpp"
 #include "replay/internal/image_checks.hpp"
 #include "replay/internal/ros_decode.hpp"
 
@@ -32,19 +29,6 @@ const PixelLayout* FindLayout(const std::string& encoding) {
     if (encoding == layout.encoding) return &layout;
   }
   return nullptr;
-}
-
-ColorFrame FrameFromBgr(const cv::Mat& bgr) {
-  ColorFrame frame;
-  frame.width_px = bgr.cols;
-  frame.height_px = bgr.rows;
-  frame.bgr.resize(static_cast<std::size_t>(bgr.cols) * bgr.rows * 3);
-  const std::size_t row_bytes = static_cast<std::size_t>(bgr.cols) * 3;
-  for (int v = 0; v < bgr.rows; ++v) {
-    const std::uint8_t* row = bgr.ptr<std::uint8_t>(v);
-    std::copy(row, row + row_bytes, frame.bgr.begin() + static_cast<std::ptrdiff_t>(v * row_bytes));
-  }
-  return frame;
 }
 
 // "jpeg" or "png" from a CompressedImage format, or empty if it names neither.
@@ -111,15 +95,18 @@ DecodeResult<ColorFrame> DecodeCompressedColorImage(const RawMessage& message) {
     return FailAt<ColorFrame>(message, DecodeFailure::kCorruptPayload,
                               payload + " is truncated (no end-of-image marker)");
   }
-  const cv::Mat bgr = internal::DecodeImagePayload(compressed.data.data(), compressed.data.size(),
-                                                   cv::IMREAD_COLOR);
-  if (bgr.empty()) {
+  Image bgr;
+  std::string why;
+  if (!DecodeImage(compressed.data.data(), compressed.data.size(), ImageLayout::kBgr8, &bgr, &why)) {
     return FailAt<ColorFrame>(message, DecodeFailure::kCorruptPayload, payload + " cannot be decoded");
   }
-  const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(bgr.cols),
-                                                          static_cast<std::uint64_t>(bgr.rows));
+  const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(bgr.width_px),
+                                                          static_cast<std::uint64_t>(bgr.height_px));
   if (!size_error.empty()) return FailAt<ColorFrame>(message, DecodeFailure::kInvalid, size_error);
-  ColorFrame frame = FrameFromBgr(bgr);
+  ColorFrame frame;
+  frame.width_px = bgr.width_px;
+  frame.height_px = bgr.height_px;
+  frame.bgr = std::move(bgr.pixels);
   frame.stamp_ns = internal::ToTimeNs(compressed.header.stamp);
   frame.frame_id = compressed.header.frame_id;
   return DecodeResult<ColorFrame>::Success(std::move(frame));

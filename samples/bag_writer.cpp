@@ -12,12 +12,12 @@
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <cstring>
 #include <exception>
 
 #include "common/error.hpp"
+#include "common/image_codec.hpp"
 #include "samples/internal/detection_array_message.hpp"
 
 namespace pccbf::samples {
@@ -131,15 +131,16 @@ void BagWriter::WriteDepth(const DepthFrame& frame, TimeNs receive_ns) {
 
 void BagWriter::WriteColor(const ColorFrame& frame, TimeNs receive_ns) {
   const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->seq++);
-  // The frame's bytes, viewed as an OpenCV image without copying.
-  const cv::Mat bgr(frame.height_px, frame.width_px, CV_8UC3,
-                    const_cast<std::uint8_t*>(frame.bgr.data()));
   if (impl_->options.compressed) {
     sensor_msgs::CompressedImage& msg = impl_->compressed;
     msg.header = header;
     msg.format = "bgr8; jpeg compressed bgr8";
-    PCCBF_DEMAND(cv::imencode(".jpg", bgr, msg.data,
-                              {cv::IMWRITE_JPEG_QUALITY, impl_->options.jpeg_quality}));
+    Image bgr;
+    bgr.width_px = frame.width_px;
+    bgr.height_px = frame.height_px;
+    bgr.channels = 3;
+    bgr.pixels = frame.bgr;
+    msg.data = EncodeJpeg(bgr, impl_->options.jpeg_quality);
     impl_->Write(BagTopics::kColorCompressed, receive_ns, msg);
     return;
   }

@@ -17,7 +17,7 @@ foreach(folder common replay pipeline render samples analysis cli)
   endif()
   set(target pccbf_${folder}_tests)
   add_executable(${target} ${test_sources})
-  target_link_libraries(${target} PRIVATE pccbf_test_support pccbf_analysis pccbf_samples)
+  target_link_libraries(${target} PRIVATE pccbf_test_support pccbf_analysis pccbf_samples opencv_imgcodecs)
   pccbf_warnings(${target})
   add_dependencies(${target} pccbf)
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60

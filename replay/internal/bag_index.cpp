@@ -19,9 +19,9 @@ TimeNs LoadTimeNs(const char* bytes) {
 // Adds the connection record `header` (its data read from `source`); false when malformed.
 bool AddConnection(const RecordSource& source, const BagRecordHeader& header, BagIndex* index) {
   std::uint32_t id = 0;
-  std::string data;
+  std::string_view data;
   std::map<std::string, std::string> fields;
-  if (!header.GetU32("conn", &id) || !source.Read(header.data_offset, header.data_len, &data) ||
+  if (!header.GetU32("conn", &id) || !source.View(header.data_offset, header.data_len, &data) ||
       !ParseHeaderFields(data, &fields)) {
     return false;
   }
@@ -40,7 +40,7 @@ bool AddConnection(const RecordSource& source, const BagRecordHeader& header, Ba
 bool ReadChunkIndexRecords(const RecordSource& file, std::uint64_t offset, std::size_t num_records,
                            std::uint32_t chunk, BagIndex* index) {
   std::string why;
-  std::string data;
+  std::string_view data;
   for (std::size_t i = 0; i < num_records; ++i) {
     BagRecordHeader header;
     if (ReadBagRecordHeader(file, offset, &header, &why) != RecordRead::kOk ||
@@ -51,7 +51,7 @@ bool ReadChunkIndexRecords(const RecordSource& file, std::uint64_t offset, std::
     std::uint32_t count = 0;
     if (!header.GetU32("conn", &connection) || !header.GetU32("count", &count) ||
         header.data_len != static_cast<std::uint64_t>(count) * 12 ||
-        !file.Read(header.data_offset, header.data_len, &data)) {
+        !file.View(header.data_offset, header.data_len, &data)) {
       return false;
     }
     std::vector<BagIndexEntry>& entries = index->entries[connection];
@@ -99,7 +99,6 @@ bool ReadIndexSection(const RecordSource& file, const BagRecordHeader& bag_heade
     }
     offset = header.end();
   }
-  std::string data;
   for (std::uint32_t i = 0; i < num_chunks; ++i) {
     BagRecordHeader info;
     std::uint64_t chunk_pos = 0;
@@ -126,7 +125,7 @@ bool ReadIndexSection(const RecordSource& file, const BagRecordHeader& bag_heade
 }
 
 // Walks the records of one decompressed chunk, adding its connections and messages.
-void WalkChunk(const std::string& records, std::uint32_t chunk_number, BagIndex* index) {
+void WalkChunk(std::string_view records, std::uint32_t chunk_number, BagIndex* index) {
   const MemoryRecordSource source(records);
   BagChunk& chunk = index->chunks[chunk_number];
   chunk.start_ns = -1;
@@ -156,8 +155,8 @@ void WalkChunk(const std::string& records, std::uint32_t chunk_number, BagIndex*
 // walk ends at the first record that is cut or cannot be parsed.
 void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index) {
   std::string why;
-  std::string data;
-  std::string records;
+  std::string_view data;
+  ChunkBytes records;
   while (true) {
     BagRecordHeader header;
     const RecordRead read = ReadBagRecordHeader(file, offset, &header, &why);
@@ -175,9 +174,9 @@ void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index
       if (chunk.uncompressed_size == 0 && chunk.data_len == 0) return;
       const std::uint32_t number = static_cast<std::uint32_t>(index->chunks.size());
       index->chunks.push_back(chunk);
-      if (file.Read(chunk.data_offset, chunk.data_len, &data) &&
+      if (file.View(chunk.data_offset, chunk.data_len, &data) &&
           DecompressChunk(chunk.compression, data, chunk.uncompressed_size, &records, &why)) {
-        WalkChunk(records, number, index);
+        WalkChunk(records.view(), number, index);
       } else {
         index->damage.push_back({offset, -1, -1, why});
       }

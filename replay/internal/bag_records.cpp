@@ -1,7 +1,14 @@
 #include "replay/internal/bag_records.hpp"
 
+#include <algorithm>
+
 #include <bzlib.h>
+#include <fcntl.h>
 #include <lz4frame.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <xxhash.h>
 
 namespace pccbf::replay::internal {
 namespace {
@@ -21,21 +28,24 @@ std::uint64_t LoadU64(const char* bytes) {
          (static_cast<std::uint64_t>(LoadU32(bytes + 4)) << 32);
 }
 
-// Decompresses one LZ4 frame (what roslz4 writes) into `out`, which has exactly the expected
-// size; liblz4 checks the frame's content checksum (XXH32) on the way, which is cheap there.
-bool DecompressLz4Frame(const std::string& data, std::string* out, std::string* why) {
+// Decompresses one LZ4 frame (what roslz4 writes) into exactly `size` bytes at `out`, and
+// checks the frame's content checksum with libxxhash: liblz4's own check ran at a twentieth of
+// libxxhash's speed here and was 45 % of a replay.
+bool DecompressLz4Frame(std::string_view data, char* out, std::size_t size, std::string* why) {
   LZ4F_dctx* context = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&context, LZ4F_VERSION))) {
     *why = "an lz4 chunk: no decompression context";
     return false;
   }
+  LZ4F_decompressOptions_t options{};
+  options.skipChecksums = 1;
   std::size_t written = 0;
   std::size_t consumed = 0;
   std::size_t hint = 1;
   while (hint != 0 && consumed < data.size()) {
-    std::size_t out_size = out->size() - written;
+    std::size_t out_size = size - written;
     std::size_t in_size = data.size() - consumed;
-    hint = LZ4F_decompress(context, out->data() + written, &out_size, data.data() + consumed, &in_size, nullptr);
+    hint = LZ4F_decompress(context, out + written, &out_size, data.data() + consumed, &in_size, &options);
     if (LZ4F_isError(hint)) {
       *why = std::string("an lz4 chunk that does not decompress (") + LZ4F_getErrorName(hint) + ")";
       LZ4F_freeDecompressionContext(context);
@@ -46,9 +56,15 @@ bool DecompressLz4Frame(const std::string& data, std::string* out, std::string* 
     if (out_size == 0 && in_size == 0) break;
   }
   LZ4F_freeDecompressionContext(context);
-  if (hint != 0 || written != out->size()) {
-    *why = "an lz4 chunk that ends early (" + std::to_string(written) + " of " + std::to_string(out->size()) +
-           " bytes)";
+  if (hint != 0 || written != size) {
+    *why = "an lz4 chunk that ends early (" + std::to_string(written) + " of " + std::to_string(size) + " bytes)";
+    return false;
+  }
+  // The frame's content checksum, when its flags say it has one: the last 4 bytes.
+  constexpr unsigned char kContentChecksumFlag = 0x04;
+  if (data.size() >= 11 && (static_cast<unsigned char>(data[4]) & kContentChecksumFlag) != 0 &&
+      XXH32(out, size, 0) != LoadU32(data.data() + data.size() - 4)) {
+    *why = "an lz4 chunk whose content checksum does not match its data (the chunk is damaged)";
     return false;
   }
   return true;
@@ -57,32 +73,48 @@ bool DecompressLz4Frame(const std::string& data, std::string* out, std::string* 
 }  // namespace
 
 FileRecordSource::FileRecordSource(const std::string& path) {
-  file_ = std::fopen(path.c_str(), "rb");
-  if (file_ == nullptr) return;
-  if (fseeko(file_, 0, SEEK_END) != 0) {
-    std::fclose(file_);
-    file_ = nullptr;
-    return;
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  struct stat status {};
+  if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode)) {
+    const auto size = static_cast<std::size_t>(status.st_size);
+    open_ = true;
+    if (size > 0) {
+      void* mapping = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (mapping == MAP_FAILED) {
+        open_ = false;
+      } else {
+        madvise(mapping, size, MADV_SEQUENTIAL);
+        mapping_ = mapping;
+        bytes_ = std::string_view(static_cast<const char*>(mapping), size);
+      }
+    }
   }
-  size_ = static_cast<std::uint64_t>(ftello(file_));
+  close(fd);
 }
 
 FileRecordSource::~FileRecordSource() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (mapping_ != nullptr) munmap(mapping_, bytes_.size());
 }
 
-bool FileRecordSource::Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const {
-  if (offset > size_ || length > size_ - offset) return false;
-  bytes->resize(length);
-  if (length == 0) return true;
-  if (fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0) return false;
-  return std::fread(bytes->data(), 1, length, file_) == length;
+void FileRecordSource::Forget(std::uint64_t offset, std::uint64_t length) const {
+  if (mapping_ == nullptr || offset >= bytes_.size()) return;
+  const auto page = static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  const std::uint64_t first = (offset + page - 1) / page * page;
+  const std::uint64_t end = std::min<std::uint64_t>(offset + length, bytes_.size()) / page * page;
+  if (end > first) madvise(static_cast<char*>(mapping_) + first, end - first, MADV_DONTNEED);
 }
 
-bool MemoryRecordSource::Read(std::uint64_t offset, std::uint64_t length,
-                              std::string* bytes) const {
+bool RecordSource::View(std::uint64_t offset, std::uint64_t length, std::string_view* view) const {
   if (offset > bytes_.size() || length > bytes_.size() - offset) return false;
-  bytes->assign(bytes_, offset, length);
+  *view = bytes_.substr(offset, length);
+  return true;
+}
+
+bool RecordSource::Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const {
+  std::string_view view;
+  if (!View(offset, length, &view)) return false;
+  bytes->assign(view);
   return true;
 }
 
@@ -114,7 +146,7 @@ std::string BagRecordHeader::GetString(const std::string& name) const {
   return it == fields.end() ? std::string() : it->second;
 }
 
-bool ParseHeaderFields(const std::string& block, std::map<std::string, std::string>* fields) {
+bool ParseHeaderFields(std::string_view block, std::map<std::string, std::string>* fields) {
   fields->clear();
   std::size_t pos = 0;
   while (pos < block.size()) {
@@ -122,9 +154,9 @@ bool ParseHeaderFields(const std::string& block, std::map<std::string, std::stri
     const std::uint32_t length = LoadU32(block.data() + pos);
     pos += 4;
     if (length > block.size() - pos) return false;
-    const std::size_t equals = block.find('=', pos);
-    if (equals == std::string::npos || equals >= pos + length) return false;
-    (*fields)[block.substr(pos, equals - pos)] = block.substr(equals + 1, pos + length - equals - 1);
+    const std::size_t equals = block.substr(pos, length).find('=');
+    if (equals == std::string_view::npos) return false;
+    (*fields)[std::string(block.substr(pos, equals))] = std::string(block.substr(pos + equals + 1, length - equals - 1));
     pos += length;
   }
   return true;
@@ -135,8 +167,8 @@ RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
   *header = BagRecordHeader();
   header->offset = offset;
   if (offset == source.size()) return RecordRead::kEnd;
-  std::string word;
-  if (!source.Read(offset, 4, &word)) {
+  std::string_view word;
+  if (!source.View(offset, 4, &word)) {
     *why = "the file ends inside the record at byte " + std::to_string(offset);
     return RecordRead::kTruncated;
   }
@@ -146,9 +178,9 @@ RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
            std::to_string(offset);
     return RecordRead::kCorrupt;
   }
-  std::string block;
-  if (!source.Read(offset + 4, header_len, &block) ||
-      !source.Read(offset + 4 + header_len, 4, &word)) {
+  std::string_view block;
+  if (!source.View(offset + 4, header_len, &block) ||
+      !source.View(offset + 4 + header_len, 4, &word)) {
     *why = "the file ends inside the record header at byte " + std::to_string(offset);
     return RecordRead::kTruncated;
   }
@@ -169,22 +201,22 @@ RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
   return RecordRead::kOk;
 }
 
-bool DecompressChunk(const std::string& compression, const std::string& data,
-                     std::uint32_t uncompressed_size, std::string* out, std::string* why) {
+bool DecompressChunk(const std::string& compression, std::string_view data, std::uint32_t uncompressed_size,
+                     ChunkBytes* out, std::string* why) {
   if (compression == "none") {
     if (data.size() != uncompressed_size) {
       *why = "an uncompressed chunk of " + std::to_string(data.size()) + " bytes that says " +
              std::to_string(uncompressed_size);
       return false;
     }
-    *out = data;
+    out->Borrow(data);
     return true;
   }
-  out->resize(uncompressed_size);
-  if (compression == "lz4") return DecompressLz4Frame(data, out, why);
+  if (compression == "lz4") return DecompressLz4Frame(data, out->Allocate(uncompressed_size), uncompressed_size, why);
   if (compression == "bz2") {
     unsigned int size = uncompressed_size;
-    const int result = BZ2_bzBuffToBuffDecompress(out->data(), &size, const_cast<char*>(data.data()),
+    const int result = BZ2_bzBuffToBuffDecompress(out->Allocate(uncompressed_size), &size,
+                                                  const_cast<char*>(data.data()),
                                                   static_cast<unsigned int>(data.size()), 0, 0);
     if (result == BZ_OK && size == uncompressed_size) return true;
     *why = "a bz2 chunk that does not decompress (" +

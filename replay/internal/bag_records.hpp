@@ -12,9 +12,10 @@
 // a result instead of a crash or a hang; each record advances the walk by at least 8 bytes.
 
 #include <cstdint>
-#include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
+#include <string_view>
 
 namespace pccbf::replay::internal {
 
@@ -32,16 +33,23 @@ enum class BagOp : int {
   kConnection = 0x07,
 };
 
-// Random-access bytes: a file, or a decompressed chunk in memory.
+// Random-access bytes in memory: a mapped file, or a decompressed chunk.
 class RecordSource {
  public:
+  explicit RecordSource(std::string_view bytes = {}) : bytes_(bytes) {}
   virtual ~RecordSource() = default;
-  virtual std::uint64_t size() const = 0;
-  // Reads exactly `length` bytes at `offset` into `bytes`; false when they are not all there.
-  virtual bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const = 0;
+  std::uint64_t size() const { return bytes_.size(); }
+  // The `length` bytes at `offset`, without a copy; false when they are not all there.
+  bool View(std::uint64_t offset, std::uint64_t length, std::string_view* view) const;
+  // The same bytes copied into `bytes`.
+  bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const;
+
+ protected:
+  std::string_view bytes_;
 };
 
-// A file opened for reading; is_open() is false when it cannot be opened.
+// A file mapped read-only; is_open() is false when it cannot be opened or mapped. The views it
+// gives stay valid until it is destroyed.
 class FileRecordSource final : public RecordSource {
  public:
   explicit FileRecordSource(const std::string& path);
@@ -49,24 +57,38 @@ class FileRecordSource final : public RecordSource {
   FileRecordSource(const FileRecordSource&) = delete;
   FileRecordSource& operator=(const FileRecordSource&) = delete;
 
-  bool is_open() const { return file_ != nullptr; }
-  std::uint64_t size() const override { return size_; }
-  bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const override;
+  bool is_open() const { return open_; }
+  // Lets the kernel drop the resident pages wholly inside [offset, offset + length), so that a
+  // long replay's memory does not grow with the file; later views re-read them.
+  void Forget(std::uint64_t offset, std::uint64_t length) const;
 
  private:
-  std::FILE* file_ = nullptr;
-  std::uint64_t size_ = 0;
+  bool open_ = false;
+  void* mapping_ = nullptr;
 };
 
-// Bytes held in memory (a decompressed chunk). Borrows `bytes`, which must outlive it.
-class MemoryRecordSource final : public RecordSource {
+// Bytes held elsewhere in memory (a decompressed chunk), which must outlive it.
+using MemoryRecordSource = RecordSource;
+
+// The records of one chunk after decompression: bytes of its own, or for an uncompressed
+// chunk a view of the mapped file (which must outlive it).
+class ChunkBytes {
  public:
-  explicit MemoryRecordSource(const std::string& bytes) : bytes_(bytes) {}
-  std::uint64_t size() const override { return bytes_.size(); }
-  bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const override;
+  std::string_view view() const { return view_; }
+  void Borrow(std::string_view bytes) {
+    owned_.reset();
+    view_ = bytes;
+  }
+  // `size` bytes of its own, not initialised (the decompressor fills them).
+  char* Allocate(std::size_t size) {
+    owned_.reset(new char[size]);
+    view_ = std::string_view(owned_.get(), size);
+    return owned_.get();
+  }
 
  private:
-  const std::string& bytes_;
+  std::unique_ptr<char[]> owned_;
+  std::string_view view_;
 };
 
 // One record's header fields and where its data lies.
@@ -104,12 +126,12 @@ RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
 
 // Parses a block in header format (a connection record's data is one) into fields; false when
 // it is malformed.
-bool ParseHeaderFields(const std::string& block, std::map<std::string, std::string>* fields);
+bool ParseHeaderFields(std::string_view block, std::map<std::string, std::string>* fields);
 
 // Decompresses one chunk's data ("none", "lz4" or "bz2") into `out` of exactly
-// `uncompressed_size` bytes. False with `why` when the compression is unknown or the data is
-// corrupt.
-bool DecompressChunk(const std::string& compression, const std::string& data,
-                     std::uint32_t uncompressed_size, std::string* out, std::string* why);
+// `uncompressed_size` bytes ("none" borrows `data`). False with `why` when the compression is
+// unknown or the data is corrupt, an lz4 frame's content checksum included.
+bool DecompressChunk(const std::string& compression, std::string_view data, std::uint32_t uncompressed_size,
+                     ChunkBytes* out, std::string* why);
 
 }  // namespace pccbf::replay::internal

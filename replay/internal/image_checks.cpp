@@ -1,8 +1,5 @@
 #include "replay/internal/image_checks.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 namespace pccbf::replay::internal {
 
 std::string CheckImageSize(std::uint64_t width_px, std::uint64_t height_px) {
@@ -30,17 +27,6 @@ std::string CheckRawImageLayout(std::uint64_t width_px, std::uint64_t height_px,
            std::to_string(step * height_px);
   }
   return "";
-}
-
-cv::Mat DecodeImagePayload(const std::uint8_t* data, std::size_t size, int flags) {
-  if (size == 0) return cv::Mat();
-  const cv::Mat wrapped(1, static_cast<int>(size), CV_8UC1, const_cast<std::uint8_t*>(data));
-  try {
-    return cv::imdecode(wrapped, flags);
-  } catch (const cv::Exception&) {
-    // A corrupt payload is bad input, reported by the caller as an empty image.
-    return cv::Mat();
-  }
 }
 
 std::string TrimBlanks(const std::string& text) {

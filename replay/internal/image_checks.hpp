@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core/mat.hpp>
-
 namespace pccbf::replay::internal {
 
 /// The largest image side accepted, in pixels; anything larger is taken as corrupt.
@@ -23,9 +21,6 @@ std::string CheckImageSize(std::uint64_t width_px, std::uint64_t height_px);
 std::string CheckRawImageLayout(std::uint64_t width_px, std::uint64_t height_px, std::uint64_t step,
                                 std::size_t bytes_per_pixel, std::size_t data_size);
 
-/// cv::imdecode of `size` bytes with `flags`; an empty Mat when they do not decode (OpenCV's
-/// exceptions for corrupt payloads are turned into an empty result here).
-cv::Mat DecodeImagePayload(const std::uint8_t* data, std::size_t size, int flags);
 
 /// `text` without leading and trailing spaces, tabs and carriage returns.
 std::string TrimBlanks(const std::string& text);

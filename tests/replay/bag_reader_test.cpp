@@ -125,6 +125,32 @@ TEST(BagReader, GivesRosbagsMessagesOnRawAndCompressedSampleBags) {
   }
 }
 
+TEST(BagReader, ReadingAheadOnASecondThreadGivesTheSameMessages) {
+  TempDir dir;
+  const std::string path = (dir / "run.bag").string();
+  const testing::ProcessResult sampled =
+      RunPccbf({"sample", "comparison", "--seconds", "2", "--out", path, "--compressed", "--quiet"}, 300);
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const BagReader reader(path);
+  std::vector<Seen> alone;
+  auto source = reader.Messages({}, 0, 0, /*read_ahead=*/false);
+  for (RawMessage message; source->Next(&message);) {
+    alone.push_back({message.topic + " " + std::to_string(message.receive_ns),
+                     std::string(message.bytes.begin(), message.bytes.end())});
+  }
+  // Several runs, since a race would show only now and then.
+  for (int run = 0; run < 3; ++run) {
+    std::vector<Seen> ahead;
+    auto threaded = reader.Messages({}, 0, 0, /*read_ahead=*/true);
+    for (RawMessage message; threaded->Next(&message);) {
+      ahead.push_back({message.topic + " " + std::to_string(message.receive_ns),
+                       std::string(message.bytes.begin(), message.bytes.end())});
+    }
+    EXPECT_EQ(ahead, alone);
+  }
+  EXPECT_GT(alone.size(), 100u);
+}
+
 TEST(BagReader, ReadsAnUnindexedBagByWalkingItsRecords) {
   TempDir dir;
   const fs::path unindexed = dir / "crashed.bag";
