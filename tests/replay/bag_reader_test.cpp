@@ -83,6 +83,15 @@ void ExpectSameAsRosbag(const std::string& path) {
   for (std::size_t i = 0; i < ours.size(); ++i) ASSERT_EQ(ours[i], expected[i]) << "message " << i;
 }
 
+// `pccbf sample comparison` for `seconds` with compressed images into dir/name; "" on failure.
+std::string SampleComparisonBag(const TempDir& dir, const std::string& name, const std::string& seconds) {
+  const std::string path = (dir / name).string();
+  const testing::ProcessResult sampled =
+      RunPccbf({"sample", "comparison", "--seconds", seconds, "--out", path, "--compressed", "--quiet"}, 300);
+  EXPECT_EQ(sampled.exit_code, 0) << sampled.err;
+  return sampled.exit_code == 0 ? path : "";
+}
+
 TEST(BagReader, GivesRosbagsMessagesInRosbagsOrderOnEveryFixtureBag) {
   for (const char* name : {"example.bag", "example-lz4.bag", "example-bz2.bag", "example-unsorted-chunks.bag",
                            "no-messages.bag"}) {
@@ -127,10 +136,8 @@ TEST(BagReader, GivesRosbagsMessagesOnRawAndCompressedSampleBags) {
 
 TEST(BagReader, ReadingAheadOnASecondThreadGivesTheSameMessages) {
   TempDir dir;
-  const std::string path = (dir / "run.bag").string();
-  const testing::ProcessResult sampled =
-      RunPccbf({"sample", "comparison", "--seconds", "2", "--out", path, "--compressed", "--quiet"}, 300);
-  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const std::string path = SampleComparisonBag(dir, "run.bag", "2");
+  ASSERT_FALSE(path.empty());
   const BagReader reader(path);
   std::vector<Seen> alone;
   auto source = reader.Messages({}, 0, 0, /*read_ahead=*/false);
@@ -175,10 +182,8 @@ std::vector<Seen> Before(const std::vector<Seen>& messages, TimeNs time_ns) {
 // the first chunk the cut lost is read, identical to the intact bag's, and the cut is named.
 TEST(BagReader, ACutBagGivesTheIntactBagsMessagesUpToTheCut) {
   TempDir dir;
-  const std::string intact = (dir / "intact.bag").string();
-  const testing::ProcessResult sampled =
-      RunPccbf({"sample", "comparison", "--seconds", "3", "--out", intact, "--compressed", "--quiet"}, 300);
-  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const std::string intact = SampleComparisonBag(dir, "intact.bag", "3");
+  ASSERT_FALSE(intact.empty());
   const std::vector<Seen> whole = ReadWithOurs(BagReader(intact));
   const internal::FileRecordSource file(intact);
   const internal::BagIndex index = internal::BuildBagIndex(file);
@@ -212,10 +217,8 @@ TEST(BagReader, ACutBagGivesTheIntactBagsMessagesUpToTheCut) {
 
 TEST(BagReader, SkipsADamagedChunkAndNamesItsOffsetAndTimeSpan) {
   TempDir dir;
-  const std::string intact = (dir / "intact.bag").string();
-  const testing::ProcessResult sampled =
-      RunPccbf({"sample", "comparison", "--seconds", "2", "--out", intact, "--compressed", "--quiet"}, 300);
-  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const std::string intact = SampleComparisonBag(dir, "intact.bag", "2");
+  ASSERT_FALSE(intact.empty());
   const internal::FileRecordSource file(intact);
   const internal::BagIndex index = internal::BuildBagIndex(file);
   ASSERT_GT(index.chunks.size(), 4u);
