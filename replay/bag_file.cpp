@@ -32,7 +32,7 @@ std::string Plural(std::uint64_t count, const std::string& noun) {
 }
 
 std::string ReindexAdvice(const std::string& path) {
-  return "run `rosbag reindex " + path + "` to rebuild its index";
+  return "`pccbf replay` reads them as they are; run `rosbag reindex " + path + "` for other tools";
 }
 
 // The checks that need no bag parsing: the path exists, is a regular file, is not empty.

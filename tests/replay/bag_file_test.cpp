@@ -106,8 +106,8 @@ TEST(CheckBagFile, CutsAfterTheHeaderCountWhatIsStillReadable) {
   EXPECT_EQ(status.code(), StatusCode::kTruncated);
   EXPECT_EQ(check.scan.num_messages, kExampleMessages);
   EXPECT_EQ(check.scan.num_chunks, 1u);
-  EXPECT_NE(status.message().find("8647 messages (in 1 complete chunk) are still readable; run `rosbag reindex " +
-                                  (dir / "short.bag").string() + "`"),
+  EXPECT_NE(status.message().find("8647 messages (in 1 complete chunk) are still readable; `pccbf replay` reads "
+                                  "them as they are; run `rosbag reindex " + (dir / "short.bag").string() + "`"),
             std::string::npos)
       << status.message();
 }
@@ -124,8 +124,9 @@ TEST(CheckBagFile, ACrashedRecordingIsUnindexedAndFullyCounted) {
   EXPECT_EQ(status.code(), StatusCode::kUnindexed);
   EXPECT_EQ(status.message(), (dir / "crashed.bag").string() +
                                   ": unindexed bag (its index was never written: the recording did not "
-                                  "close); 8647 messages (in 1 complete chunk) are still readable; run "
-                                  "`rosbag reindex " + (dir / "crashed.bag").string() + "` to rebuild its index");
+                                  "close); 8647 messages (in 1 complete chunk) are still readable; `pccbf "
+                                  "replay` reads them as they are; run `rosbag reindex " +
+                                  (dir / "crashed.bag").string() + "` for other tools");
   EXPECT_TRUE(check.scan.reached_end);
   EXPECT_EQ(check.scan.num_connections, 12u);
 }
