@@ -239,6 +239,8 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
   impl_->file = std::make_unique<internal::FileRecordSource>(path);
   PCCBF_THROW_UNLESS(impl_->file->is_open(), kInput, path + ": cannot open the file for reading");
   impl_->index = internal::BuildBagIndex(*impl_->file);
+  // Building the index touched a page or two per chunk across the whole file.
+  impl_->file->Forget(0, impl_->file->size());
   impl_->damage = impl_->index.damage;
 
   std::map<std::string, std::string> type_by_topic;
