@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "common/error.hpp"
+#include "common/params/nearest_key.hpp"
 
 namespace pccbf::replay {
 namespace {
@@ -154,21 +155,6 @@ void ChoosePrefix(const TopicTypes& topics, const std::string& camera_ns, TopicP
   profile->other_prefixes = detected;
 }
 
-// Levenshtein distance, for ranking close topic names.
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 // Uses `topic` for the role when the bag has it with a usable type. Returns false (and sets a
 // note when the bag has it with another type) otherwise.
@@ -248,7 +234,7 @@ void SuggestCloseMatches(const TopicTypes& topics, TopicProfile* profile) {
     std::vector<std::pair<std::size_t, std::string>> ranked;
     for (const auto& [name, type] : topics) {
       if (used.count(name) == 0 && (IsRawType(spec, type) || IsCompressedType(spec, type))) {
-        ranked.emplace_back(EditDistance(name, role.looked_for), name);
+        ranked.emplace_back(params::EditDistance(name, role.looked_for), name);
       }
     }
     std::sort(ranked.begin(), ranked.end());
