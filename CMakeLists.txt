@@ -24,7 +24,7 @@ pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen ${OpenCV_LIBS} ${PCL_LIBR
   nanoflann::nanoflann PkgConfig::IPOPT)
 pccbf_library(replay DEPS pccbf_common rosbag_storage_plain PkgConfig::LZ4 BZip2::BZip2 Eigen3::Eigen
   ${OpenCV_LIBS})
-pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS})
+pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS} opencv_freetype)
 pccbf_library(samples DEPS pccbf_replay pccbf_render pccbf_pipeline)
 pccbf_library(analysis DEPS pccbf_replay pccbf_render pccbf_pipeline nlohmann_json::nlohmann_json)
 

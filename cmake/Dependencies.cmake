@@ -21,6 +21,10 @@ target_include_directories(rosbag_storage_plain SYSTEM INTERFACE ${ROSBAG_EXTRA_
 target_link_libraries(rosbag_storage_plain INTERFACE ${ROSBAG_LIBS} PkgConfig::ROSMSGS)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio dnn)
+# render/ draws text with FreeType through OpenCV's contrib module `freetype`.
+if(NOT TARGET opencv_freetype)
+  message(FATAL_ERROR "OpenCV's freetype module is missing: install the Debian package libopencv-contrib-dev")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search)
 find_package(nanoflann REQUIRED)
