@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -38,18 +39,29 @@ struct PanelRenderer::Impl {
   }
 
   // Draws one 3-D view into its rectangle of the framebuffer (GL rows count from the bottom)
-  // and collects its track labels.
+  // and collects its track labels. The top view's grid lines are one pixel wide, so that all
+  // look alike; the chase view's reach kChaseGridReach_m, beyond which they would alias.
   void DrawWorldView(const PanelScene& scene, const PixelRect& rect, bool top_view) {
+    constexpr double kChaseGridReach_m = 12.0;
     const Eigen::Matrix4d view_projection =
         top_view ? internal::TopViewProjection(scene, config, rect)
                  : internal::ChaseViewProjection(scene, config,
                                                  static_cast<double>(rect.width) / rect.height);
+    if (top_view) {
+      const double m_per_px = config.top_view_width_m / rect.width;
+      const double reach = 0.5 * m_per_px * std::max(rect.width, rect.height) + config.grid_step_m;
+      internal::BuildGrid(scene, config, reach, m_per_px, &geometry.grid);
+    } else {
+      internal::BuildGrid(scene, config, kChaseGridReach_m, 0.4 * config.line_width_m,
+                          &geometry.grid);
+    }
     drawer->Draw(geometry, view_projection, rect.x, config.height_px - rect.y - rect.height,
                  rect.width, rect.height, internal::ParseHexColor(config.background_color),
                  top_view);
     for (const internal::WorldLabel& label : geometry.labels) {
-      const auto at = internal::ProjectToPanel(view_projection, rect, label.p_W);
-      if (at) labels.push_back({cv::Point2d(at->x(), at->y()), label.text});
+      const auto at = internal::ProjectToPanel(view_projection, rect,
+                                               top_view ? label.corner_W : label.above_W);
+      if (at) labels.push_back({cv::Point2d(at->x(), at->y()), label.text, rect, !top_view});
     }
   }
 };
@@ -86,10 +98,7 @@ void PanelRenderer::Render(const PanelScene& scene, ColorFrame* panel) {
   const int height = config.height_px;
   impl.context->BindFramebuffer(width, height);
 
-  // The grid reaches past the farthest corner either view can show.
-  const double reach = 2.0 * (config.chase_distance_m + config.chase_look_ahead_m) +
-                       config.top_view_width_m;
-  internal::BuildWorldGeometry(scene, config, reach, &impl.geometry);
+  internal::BuildWorldGeometry(scene, config, &impl.geometry);
   impl.labels.clear();
   impl.DrawWorldView(scene, impl.layout.chase, false);
   impl.DrawWorldView(scene, impl.layout.top, true);

@@ -35,8 +35,8 @@ struct RenderConfig {
   double left_column_ratio = 0.5;    ///< Share of the width for the chase and camera views, [0.2, 0.8].
   double chase_height_ratio = 0.5;   ///< Share of the left column's height for the chase view, [0.2, 0.8].
 
-  double chase_distance_m = 4.0;     ///< Chase camera: distance behind the robot, m, (0, 50].
-  double chase_height_m = 3.0;       ///< Chase camera: height above the floor, m, (0, 50].
+  double chase_distance_m = 2.5;     ///< Chase camera: distance behind the robot, m, (0, 50].
+  double chase_height_m = 2.2;       ///< Chase camera: height above the floor, m, (0, 50].
   double chase_look_ahead_m = 2.0;   ///< Chase camera looks at this point ahead of the robot on the floor, m, [0, 50].
   double chase_fov_rad = 1.0;        ///< Chase camera's vertical field of view, rad, (0.1, 2.5].
   double top_view_width_m = 12.0;    ///< Width of floor the top view spans, m, (0.5, 500].

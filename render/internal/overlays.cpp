@@ -182,11 +182,13 @@ void DrawViewDecorations(const RenderConfig& config, const PanelLayout& layout,
                          cv::Mat* panel) {
   const cv::Scalar label_box(255, 255, 255);
   for (const PanelLabel& label : labels) {
-    const int width = text.Measure(label.text).width;
-    text.PutBoxed(panel, label.text,
-                  {static_cast<int>(std::lround(label.at.x)) - width / 2,
-                   static_cast<int>(std::lround(label.at.y))},
-                  Bgr(ParseHexColor(config.box_color)), label_box);
+    const cv::Size size = text.Measure(label.text);
+    const PixelRect& r = label.within;
+    int x = static_cast<int>(std::lround(label.at.x)) - (label.centred ? size.width / 2 : -4);
+    int y = static_cast<int>(std::lround(label.at.y)) - (label.centred ? 0 : 4);
+    x = std::clamp(x, r.x + 4, std::max(r.x + 4, r.x + r.width - size.width - 4));
+    y = std::clamp(y, r.y + size.height + 4, std::max(r.y + size.height + 4, r.y + r.height - 8));
+    text.PutBoxed(panel, label.text, {x, y}, Bgr(ParseHexColor(config.box_color)), label_box);
   }
   const cv::Scalar title_box(235, 235, 235);
   text.PutBoxed(panel, "chase", {layout.chase.x + 8, layout.chase.y + 8 + text.height_px()}, kBlack, title_box);

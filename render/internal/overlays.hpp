@@ -16,10 +16,13 @@
 
 namespace pccbf::render::internal {
 
-// A label placed at a panel position (continuous pixel coordinates).
+// A label at a panel position (continuous pixel coordinates), kept inside `within`:
+// centred on the position, or with its left end there.
 struct PanelLabel {
   cv::Point2d at;
   std::string text;
+  PixelRect within;
+  bool centred = true;
 };
 
 cv::Scalar Bgr(const Rgb& rgb);

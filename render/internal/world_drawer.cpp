@@ -16,7 +16,8 @@ namespace {
 
 // A unit cube corner is scaled by the half size, yawed and moved to the centre. Faces are
 // shaded by a fixed rule, not a light: tops keep their exact colour (so pixel tests can look
-// for it), sides are darker by their direction and bottoms darker still.
+// for it), sides are darker by their direction and bottoms darker still; flat cuboids (the
+// grid, ribbons) are unshaded so that their edges seen at grazing angles do not draw dark lines.
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 corner;
 layout(location = 1) in vec3 normal;
@@ -31,6 +32,7 @@ void main() {
   vec3 p_W = center + vec3(cos_sin.x * p.x - cos_sin.y * p.y, cos_sin.y * p.x + cos_sin.x * p.y, p.z);
   vec2 n = vec2(cos_sin.x * normal.x - cos_sin.y * normal.y, cos_sin.y * normal.x + cos_sin.x * normal.y);
   float shade = normal.z > 0.5 ? 1.0 : (normal.z < -0.5 ? 0.5 : 0.75 + 0.1 * n.x + 0.06 * n.y);
+  if (half_size.z < 0.005) shade = 1.0;
   frag_color = color * shade;
   gl_Position = view_projection * vec4(p_W, 1.0);
 }
@@ -175,16 +177,21 @@ void WorldDrawer::Draw(const WorldGeometry& geometry, const Eigen::Matrix4d& vie
   glUniformMatrix4fv(view_projection_location_, 1, GL_FALSE, m.data());
   glBindVertexArray(vertex_array_);
   glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
-  const std::size_t map_bytes = geometry.map.size() * sizeof(Cuboid);
-  const std::size_t overlay_bytes = geometry.overlay.size() * sizeof(Cuboid);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(map_bytes + overlay_bytes), nullptr,
+  const std::vector<Cuboid>* parts[] = {&geometry.grid, &geometry.map, &geometry.overlay};
+  std::size_t total = 0;
+  for (const auto* part : parts) total += part->size();
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(total * sizeof(Cuboid)), nullptr,
                GL_STREAM_DRAW);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(map_bytes), geometry.map.data());
-  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(map_bytes),
-                  static_cast<GLsizeiptr>(overlay_bytes), geometry.overlay.data());
-  DrawRange(0, geometry.map.size(), top_view);
+  std::size_t first = 0;
+  for (const auto* part : parts) {
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(first * sizeof(Cuboid)),
+                    static_cast<GLsizeiptr>(part->size() * sizeof(Cuboid)), part->data());
+    first += part->size();
+  }
+  const std::size_t num_depth_tested = geometry.grid.size() + geometry.map.size();
+  DrawRange(0, num_depth_tested, top_view);
   if (top_view) glDisable(GL_DEPTH_TEST);
-  DrawRange(geometry.map.size(), geometry.overlay.size(), top_view);
+  DrawRange(num_depth_tested, geometry.overlay.size(), top_view);
   glBindVertexArray(0);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);

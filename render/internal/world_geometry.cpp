@@ -90,12 +90,14 @@ class Builder {
   float color_[3] = {0.0f, 0.0f, 0.0f};
 };
 
-void AddGrid(const PanelScene& scene, const RenderConfig& config, double half_extent_m,
-             std::vector<Cuboid>* out) {
+}  // namespace
+
+void BuildGrid(const PanelScene& scene, const RenderConfig& config, double half_extent_m,
+               double width, std::vector<Cuboid>* out) {
+  out->clear();
   Builder grid(out, ParseHexColor(config.grid_color));
   const Eigen::Vector2d p_B = scene.X_WB.translation().head<2>();
   const double step = config.grid_step_m;
-  const double width = 0.4 * config.line_width_m;
   const int max_lines = 400;
   const double extent = std::min(half_extent_m, 0.5 * max_lines * step);
   const double x_lo = std::ceil((p_B.x() - extent) / step) * step;
@@ -107,6 +109,8 @@ void AddGrid(const PanelScene& scene, const RenderConfig& config, double half_ex
     grid.Box({p_B.x(), y, kGridZ_m}, {2.0 * extent, width, kFlatThickness_m});
   }
 }
+
+namespace {
 
 void AddMap(const PanelScene& scene, const RenderConfig& config, std::vector<Cuboid>* out) {
   Builder map(out, {0, 0, 0});
@@ -136,7 +140,7 @@ void AddTrack(const TrackedObstacle& track, const RenderConfig& config, Builder*
   if (track.velocity_mps.norm() >= 0.05) {
     b->Arrow(c, c + track.velocity_mps, track.box.center_m.z(), config.line_width_m);
   }
-  labels->push_back({Eigen::Vector3d(c.x(), c.y(), hi.z() + 0.15),
+  labels->push_back({Eigen::Vector3d(c.x(), c.y(), hi.z() + 0.15), hi,
                      "#" + std::to_string(track.track_id) + (track.is_human ? " person" : "")});
 }
 
@@ -171,11 +175,10 @@ Rgb Fade(const Rgb& color, const Rgb& background, double share) {
 }
 
 void BuildWorldGeometry(const PanelScene& scene, const RenderConfig& config,
-                        double grid_half_extent_m, WorldGeometry* geometry) {
+                        WorldGeometry* geometry) {
   geometry->map.clear();
   geometry->overlay.clear();
   geometry->labels.clear();
-  AddGrid(scene, config, grid_half_extent_m, &geometry->map);
   AddMap(scene, config, &geometry->map);
 
   const Rgb background = ParseHexColor(config.background_color);

@@ -37,23 +37,31 @@ struct Cuboid {
   float color[3];
 };
 
-// A text label anchored at a point of W (a track id above its box).
+// A text label of a track: centred above the box in the chase view (`above_W`), at the box's
+// corner of largest x and y in the top view (`corner_W`).
 struct WorldLabel {
-  Eigen::Vector3d p_W;
+  Eigen::Vector3d above_W;
+  Eigen::Vector3d corner_W;
   std::string text;
 };
 
-// What a 3-D view draws: `map` with the depth test, then `overlay` (with the depth test in
-// the chase view, painted in order on top in the top view), then the labels.
+// What a 3-D view draws: `grid` and `map` with the depth test, then `overlay` (with the depth
+// test in the chase view, painted in order on top in the top view), then the labels. Flat
+// cuboids (half height under 5 mm: the grid, ribbons) are drawn unshaded on every face.
 struct WorldGeometry {
+  std::vector<Cuboid> grid;
   std::vector<Cuboid> map;
   std::vector<Cuboid> overlay;
   std::vector<WorldLabel> labels;
 };
 
-// Fills `geometry` (cleared first) with the scene. `grid_half_extent_m` is how far from the
-// robot the floor grid reaches.
+// Fills the map, overlay and labels of `geometry` (cleared first) with the scene.
 void BuildWorldGeometry(const PanelScene& scene, const RenderConfig& config,
-                        double grid_half_extent_m, WorldGeometry* geometry);
+                        WorldGeometry* geometry);
+
+// Fills `grid` (cleared first) with the floor grid lines of spacing grid_step_m that lie
+// within `half_extent_m` of the robot along x and y, each `width_m` wide.
+void BuildGrid(const PanelScene& scene, const RenderConfig& config, double half_extent_m,
+               double width_m, std::vector<Cuboid>* grid);
 
 }  // namespace pccbf::render::internal
