@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -55,9 +56,11 @@ struct PanelRenderer::Impl {
       internal::BuildGrid(scene, config, kChaseGridReach_m, 0.4 * config.line_width_m,
                           &geometry.grid);
     }
-    drawer->Draw(geometry, view_projection, rect.x, config.height_px - rect.y - rect.height,
-                 rect.width, rect.height, internal::ParseHexColor(config.background_color),
-                 top_view);
+    const std::optional<Eigen::Vector3d> eye_W =
+        top_view ? std::nullopt : std::optional<Eigen::Vector3d>(internal::ChaseEye(scene, config));
+    drawer->Draw(geometry, view_projection, eye_W, rect.x,
+                 config.height_px - rect.y - rect.height, rect.width, rect.height,
+                 internal::ParseHexColor(config.background_color));
     for (const internal::WorldLabel& label : geometry.labels) {
       const auto at = internal::ProjectToPanel(view_projection, rect,
                                                top_view ? label.corner_W : label.above_W);

@@ -21,19 +21,29 @@ Eigen::Matrix4d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target
   return m;
 }
 
+// The robot's heading in the floor plane (x of W if B's x axis points straight up or down).
+Eigen::Vector3d Forward(const PanelScene& scene) {
+  const Eigen::Vector3d x_B = scene.X_WB.linear().col(0);
+  const Eigen::Vector3d forward(x_B.x(), x_B.y(), 0.0);
+  return forward.norm() < 1e-9 ? Eigen::Vector3d::UnitX() : forward.normalized();
+}
+
+Eigen::Vector3d FloorBelowRobot(const PanelScene& scene) {
+  const Eigen::Vector3d p_B = scene.X_WB.translation();
+  return {p_B.x(), p_B.y(), 0.0};
+}
+
 }  // namespace
+
+Eigen::Vector3d ChaseEye(const PanelScene& scene, const RenderConfig& config) {
+  return FloorBelowRobot(scene) - config.chase_distance_m * Forward(scene) +
+         Eigen::Vector3d(0, 0, config.chase_height_m);
+}
 
 Eigen::Matrix4d ChaseViewProjection(const PanelScene& scene, const RenderConfig& config,
                                     double aspect) {
-  const Eigen::Vector3d p_B = scene.X_WB.translation();
-  const Eigen::Vector3d x_B = scene.X_WB.linear().col(0);
-  Eigen::Vector3d forward(x_B.x(), x_B.y(), 0.0);
-  if (forward.norm() < 1e-9) forward = Eigen::Vector3d::UnitX();
-  forward.normalize();
-  const Eigen::Vector3d floor_B(p_B.x(), p_B.y(), 0.0);
-  const Eigen::Vector3d eye =
-      floor_B - config.chase_distance_m * forward + Eigen::Vector3d(0, 0, config.chase_height_m);
-  const Eigen::Vector3d target = floor_B + config.chase_look_ahead_m * forward;
+  const Eigen::Vector3d eye = ChaseEye(scene, config);
+  const Eigen::Vector3d target = FloorBelowRobot(scene) + config.chase_look_ahead_m * Forward(scene);
   const double near_m = 0.1;
   const double far_m = 200.0;
   const double t = 1.0 / std::tan(0.5 * config.chase_fov_rad);

@@ -18,6 +18,9 @@ namespace pccbf::render::internal {
 Eigen::Matrix4d ChaseViewProjection(const PanelScene& scene, const RenderConfig& config,
                                     double aspect);
 
+// Where the chase camera is, in W.
+Eigen::Vector3d ChaseEye(const PanelScene& scene, const RenderConfig& config);
+
 // Orthographic camera looking down on the robot (panel_layout.hpp, TopViewPixel).
 Eigen::Matrix4d TopViewProjection(const PanelScene& scene, const RenderConfig& config,
                                   const PixelRect& rect);

@@ -10,6 +10,7 @@ namespace {
 // Heights of the flat things on the floor, so that they neither fight for depth with the
 // floor grid nor with each other in the chase view.
 constexpr double kGridZ_m = 0.002;
+constexpr double kCloudZ_m = 0.006;
 constexpr double kPreviousZ_m = 0.010;
 constexpr double kCircleZ_m = 0.014;
 constexpr double kTrajectoryZ_m = 0.020;
@@ -25,8 +26,10 @@ class Builder {
   }
 
   // An axis-aligned box, yawed by `yaw_rad` about its centre.
-  void Box(const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw_rad = 0.0) {
+  void Box(const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw_rad = 0.0,
+           std::uint8_t hidden_faces = 0) {
     Cuboid c;
+    c.hidden_faces = hidden_faces;
     for (int i = 0; i < 3; ++i) {
       c.center[i] = static_cast<float>(center[i]);
       c.half_size[i] = static_cast<float>(0.5 * size[i]);
@@ -112,13 +115,45 @@ void BuildGrid(const PanelScene& scene, const RenderConfig& config, double half_
 
 namespace {
 
+// A voxel's cell on the lattice of the map's resolution, packed into one key (21 bits per
+// axis, so +-100 km at 0.1 m).
+std::int64_t CellKey(std::int64_t i, std::int64_t j, std::int64_t k) {
+  constexpr std::int64_t kMask = (1 << 21) - 1;
+  return ((i & kMask) << 42) | ((j & kMask) << 21) | (k & kMask);
+}
+
 void AddMap(const PanelScene& scene, const RenderConfig& config, std::vector<Cuboid>* out) {
   Builder map(out, {0, 0, 0});
-  const double edge = 0.9 * config.voxel_size_m;
+  const double v = config.voxel_size_m;
+  const double edge = v;
   const Eigen::Vector3d size(edge, edge, edge);
+  // A face against an occupied neighbour is never seen, so it is not drawn.
+  std::vector<std::int64_t> occupied;
+  occupied.reserve(scene.static_voxels_W.size());
+  std::vector<Eigen::Matrix<std::int64_t, 3, 1>> cells;
+  cells.reserve(scene.static_voxels_W.size());
   for (const Eigen::Vector3d& p : scene.static_voxels_W) {
+    const Eigen::Matrix<std::int64_t, 3, 1> c(std::llround(p.x() / v), std::llround(p.y() / v),
+                                              std::llround(p.z() / v));
+    cells.push_back(c);
+    occupied.push_back(CellKey(c.x(), c.y(), c.z()));
+  }
+  std::sort(occupied.begin(), occupied.end());
+  constexpr int kOffsets[6][3] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  for (std::size_t n = 0; n < cells.size(); ++n) {
+    const auto& c = cells[n];
+    std::uint8_t hidden = 0;
+    for (int face = 0; face < 6; ++face) {
+      if (std::binary_search(occupied.begin(), occupied.end(),
+                             CellKey(c.x() + kOffsets[face][0], c.y() + kOffsets[face][1],
+                                     c.z() + kOffsets[face][2]))) {
+        hidden |= static_cast<std::uint8_t>(1 << face);
+      }
+    }
+    if (hidden == 0x3f) continue;
+    const Eigen::Vector3d& p = scene.static_voxels_W[n];
     map.SetColor(HeightColor(p.z(), config.map_min_z_m, config.map_max_z_m));
-    map.Box(p, size);
+    map.Box(p, size, 0.0, hidden);
   }
 }
 
@@ -192,7 +227,7 @@ void BuildWorldGeometry(const PanelScene& scene, const RenderConfig& config,
         num_clouds > 1 ? 1.0 - (1.0 - config.faintest_cloud) * k / (num_clouds - 1) : 1.0;
     b.SetColor(Fade(dynamic_color, background, share));
     for (const Eigen::Vector3d& p : scene.predicted_clouds_W[k]) {
-      b.Box({p.x(), p.y(), p.z() + 0.5 * point}, point_size);
+      b.Box({p.x(), p.y(), p.z() + kCloudZ_m}, {point, point, kFlatThickness_m});
     }
   }
   b.SetColor(dynamic_color);

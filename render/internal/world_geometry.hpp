@@ -28,14 +28,29 @@ Rgb HeightColor(double z_m, double min_z_m, double max_z_m);
 // `color` moved towards `background`: share 1 keeps the colour, 0 gives the background.
 Rgb Fade(const Rgb& color, const Rgb& background, double share);
 
-// One cuboid, laid out as the GPU reads it: centre in W, half edge lengths in its own frame,
-// (cos, sin) of its yaw about z, colour in [0, 1].
+// The faces of a cuboid in its own frame, in the order of these bits.
+enum CuboidFace : std::uint8_t {
+  kFaceTop = 1 << 0,     // +z
+  kFaceBottom = 1 << 1,  // -z
+  kFacePlusX = 1 << 2,
+  kFaceMinusX = 1 << 3,
+  kFacePlusY = 1 << 4,
+  kFaceMinusY = 1 << 5,
+};
+
+// One cuboid: centre in W, half edge lengths in its own frame, (cos, sin) of its yaw about z,
+// colour in [0, 1], and the faces that are never seen (a map voxel's faces against occupied
+// neighbours). A flat cuboid (half height under kFlatHalfHeight_m: grid lines, ribbons,
+// predicted cloud points on the floor) shows its top face only.
 struct Cuboid {
   float center[3];
   float half_size[3];
   float cos_sin[2];
   float color[3];
+  std::uint8_t hidden_faces = 0;
 };
+
+inline constexpr float kFlatHalfHeight_m = 0.005f;
 
 // A text label of a track: centred above the box in the chase view (`above_W`), at the box's
 // corner of largest x and y in the top view (`corner_W`).
@@ -47,7 +62,7 @@ struct WorldLabel {
 
 // What a 3-D view draws: `grid` and `map` with the depth test, then `overlay` (with the depth
 // test in the chase view, painted in order on top in the top view), then the labels. Flat
-// cuboids (half height under 5 mm: the grid, ribbons) are drawn unshaded on every face.
+// cuboids are drawn by their top face only.
 struct WorldGeometry {
   std::vector<Cuboid> grid;
   std::vector<Cuboid> map;
