@@ -12,7 +12,6 @@
 #include <opencv2/core.hpp>
 
 #include "common/error.hpp"
-#include "common/params/check.hpp"
 #include "common/params/param_table.hpp"
 #include "render/egl_context.hpp"
 #include "render/internal/overlays.hpp"
