@@ -23,7 +23,8 @@ pccbf_library(common DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PNG::PN
 pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen opencv_core opencv_imgproc opencv_dnn ${PCL_LIBRARIES}
   nanoflann::nanoflann PkgConfig::IPOPT)
 pccbf_library(replay DEPS pccbf_common rosbag_storage_plain PkgConfig::LZ4 PkgConfig::XXHASH BZip2::BZip2 Eigen3::Eigen)
-pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL opencv_core opencv_imgproc)
+pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL opencv_core opencv_imgproc
+  opencv_freetype)
 pccbf_library(samples DEPS pccbf_replay pccbf_render pccbf_pipeline)
 pccbf_library(analysis DEPS pccbf_replay pccbf_render pccbf_pipeline nlohmann_json::nlohmann_json)
 
