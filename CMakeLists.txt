@@ -25,8 +25,9 @@ pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen ${OpenCV_LIBS} ${PCL_LIBR
 pccbf_library(replay DEPS pccbf_common rosbag_storage_plain PkgConfig::LZ4 BZip2::BZip2 Eigen3::Eigen
   ${OpenCV_LIBS})
 pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL ${OpenCV_LIBS})
-pccbf_library(samples DEPS pccbf_replay pccbf_render pccbf_pipeline)
 pccbf_library(analysis DEPS pccbf_replay pccbf_render pccbf_pipeline nlohmann_json::nlohmann_json)
+# The closed loop drives the replay run's session (DESIGN.md §1: cli -> samples -> analysis).
+pccbf_library(samples DEPS pccbf_analysis pccbf_replay pccbf_render pccbf_pipeline)
 
 file(GLOB PCCBF_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 add_executable(pccbf ${PCCBF_CLI_SOURCES})

@@ -5,8 +5,9 @@
 /// (DESIGN.md §1). It resolves the bag's topics (replay/topic_profile.hpp), runs the bag-time
 /// scheduler with the stage timers of the active profile, decodes each message into the
 /// pipeline's input types, keeps what every timer callback may see (the latest frames, the
-/// pose history, the tf tree, the camera model), and writes `timeline.csv` into the output
-/// folder. Bad messages are skipped and counted per topic and reason, never fatal (an invalid
+/// pose history, the tf tree, the camera model), runs the planner on its timer
+/// (planner_tick.hpp), and writes `timeline.csv` and `ticks.csv` (ticks_csv.hpp) into the
+/// output folder. Bad messages are skipped and counted per topic and reason, never fatal (an invalid
 /// transform drops only itself from its TFMessage); a bag that cannot be replayed at all (no
 /// depth, no pose, not one usable depth frame) is an error.
 ///
@@ -36,6 +37,7 @@
 #include <vector>
 
 #include "analysis/parameters.hpp"
+#include "analysis/planner_tick.hpp"
 #include "pipeline/detector_config.hpp"
 #include "pipeline/perception/perception_stage.hpp"
 #include "replay/bag_damage.hpp"
@@ -47,7 +49,7 @@ namespace pccbf::analysis {
 /// What to replay and where to write.
 struct ReplayRequest {
   std::string bag_path;
-  std::string out_dir;                     ///< Created if missing.
+  std::string out_dir;                     ///< Created if missing; "" = write no files (the closed loop).
   std::vector<std::string> topic_remaps;   ///< `role:=/topic`, e.g. `depth:=/cam/depth`.
   std::string camera_ns;                   ///< The camera's namespace; "" = detected (topic_profile.hpp).
   double start_s = 0.0;      ///< Offset of the window from the bag's first message, s, >= 0.
@@ -95,7 +97,16 @@ struct ReplaySummary {
   /// Parts of the bag that could not be read (a cut end, damaged chunks); the run is complete
   /// only when this is empty.
   std::vector<replay::BagDamage> damage;
-  std::string timeline_path;
+  std::uint64_t planner_ticks = 0;                 ///< Planner timer ticks (with stages).
+  std::uint64_t planner_ticks_skipped = 0;         ///< Of those, ticks that could not plan.
+  std::uint64_t planner_fallbacks = 0;             ///< Ticks that planned but fell back (§III-D).
+  /// Ticks with a recorded /cmd_vel to compare with, and the largest |replayed -
+  /// recorded| command difference over them (0 = every compared command bit-identical).
+  std::uint64_t commands_compared = 0;
+  double max_command_diff_v_mps = 0.0;
+  double max_command_diff_omega_radps = 0.0;
+  std::string timeline_path;                       ///< "" when no files are written.
+  std::string ticks_path;                          ///< ticks.csv; "" when no files are written.
 };
 
 /// One perception tick (the detection timer with a new depth frame), as the bench and the
@@ -120,6 +131,8 @@ struct ReplayHooks {
   std::function<void(const std::string& line)> log;
   /// Called after each perception tick.
   std::function<void(const PerceptionTick& tick)> perception;
+  /// Called at each planner tick (runs with stages only), after the tick is recorded.
+  std::function<void(const PlannerTick& tick)> planner;
 };
 
 /// Runs the replay.

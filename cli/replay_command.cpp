@@ -1,5 +1,6 @@
 // `pccbf replay BAG --out DIR`: runs the bag through the bag-time scheduler and the pipeline's
-// stage timers, writes DIR/timeline.csv and prints a summary on stderr.
+// stage timers, writes DIR/timeline.csv, DIR/ticks.csv and DIR/solve_times.csv and prints a
+// summary on stderr (with the largest difference from the bag's /cmd_vel when it has one).
 //
 // Before the run, DIR is emptied of pccbf's own outputs of an earlier run (DESIGN.md §5), so
 // that a reused folder never mixes two runs; other files in it are left alone.
@@ -25,8 +26,8 @@ namespace pccbf::cli {
 namespace {
 
 // Every file and folder a replay writes now or DESIGN.md §5 lists, removed before a new run.
-const std::vector<std::string> kReplayOutputs = {"timeline.csv", "ticks.csv", "report.html", "report.json",
-                                                 "frames",       "video.mp4", "results.bag"};
+const std::vector<std::string> kReplayOutputs = {"timeline.csv", "ticks.csv", "solve_times.csv", "report.html",
+                                                 "report.json",  "frames",    "video.mp4",       "results.bag"};
 
 struct ReplayOptions {
   analysis::ReplayRequest request;
@@ -78,7 +79,24 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
     std::fprintf(stderr, "  incomplete: %zu unreadable part(s) of the bag; their messages are missing\n",
                  summary.damage.size());
   }
+  if (summary.planner_ticks > 0) {
+    std::fprintf(stderr, "  planner: %llu ticks, %llu could not plan, %llu fell back\n",
+                 static_cast<unsigned long long>(summary.planner_ticks),
+                 static_cast<unsigned long long>(summary.planner_ticks_skipped),
+                 static_cast<unsigned long long>(summary.planner_fallbacks));
+  }
+  if (summary.commands_compared > 0) {
+    // %.17g: a difference of exactly 0 means bit-identical commands.
+    std::fprintf(stderr,
+                 "  field record: %llu ticks compared with the recorded /cmd_vel, max difference v %.17g m/s, "
+                 "omega %.17g rad/s\n",
+                 static_cast<unsigned long long>(summary.commands_compared), summary.max_command_diff_v_mps,
+                 summary.max_command_diff_omega_radps);
+  }
   std::fprintf(stderr, "  wrote %s\n", summary.timeline_path.c_str());
+  if (!summary.ticks_path.empty() && summary.planner_ticks > 0) {
+    std::fprintf(stderr, "  wrote %s\n", summary.ticks_path.c_str());
+  }
 }
 
 void Run(ReplayOptions& options) {

@@ -1,0 +1,78 @@
+#include "analysis/ticks_csv.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/atomic_file.hpp"
+
+namespace pccbf::analysis {
+namespace {
+
+// 17 significant digits: a double prints back to the same bits.
+std::string Number(double value) { return std::isfinite(value) ? fmt::format("{:.17g}", value) : std::string(); }
+
+const char* CommandSourceName(pipeline::CommandSource source) {
+  switch (source) {
+    case pipeline::CommandSource::kSolution:
+      return "solution";
+    case pipeline::CommandSource::kFallback:
+      return "fallback";
+    case pipeline::CommandSource::kNoSolution:
+      return "no_solution";
+    case pipeline::CommandSource::kGoalReached:
+      return "goal_reached";
+  }
+  return "";
+}
+
+}  // namespace
+
+struct TicksCsvWriter::Impl {
+  Impl(const std::string& ticks_path, const std::string& solve_times_path)
+      : ticks(ticks_path), solve_times(solve_times_path) {}
+  AtomicFile ticks;
+  AtomicFile solve_times;
+};
+
+TicksCsvWriter::TicksCsvWriter(const std::string& ticks_path, const std::string& solve_times_path)
+    : impl_(std::make_unique<Impl>(ticks_path, solve_times_path)) {
+  impl_->ticks.stream()
+      << "bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,"
+         "command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,"
+         "min_cbf_margin,static_distance_m,dynamic_distance_m,field_time_ns,field_v_mps,"
+         "field_omega_radps,diff_v_mps,diff_omega_radps\n";
+  impl_->solve_times.stream() << "bag_time_ns,tick,solve_ms\n";
+}
+
+TicksCsvWriter::~TicksCsvWriter() = default;
+
+void TicksCsvWriter::Write(const PlannerTick& tick) {
+  const pipeline::PlanResult& plan = tick.plan;
+  const PlanFigures& f = tick.figures;
+  std::string field = ",,,,";
+  if (tick.field_command != nullptr) {
+    const VelocityCommand& c = *tick.field_command;
+    field = fmt::format("{},{},{},{},{}", c.stamp_ns, Number(c.linear_mps), Number(c.angular_radps),
+                        Number(tick.command.linear_mps - c.linear_mps),
+                        Number(tick.command.angular_radps - c.angular_radps));
+  }
+  impl_->ticks.stream() << fmt::format(
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index,
+      tick.planned ? std::string("1") : tick.skip_reason, pipeline::SolveStatusName(plan.status),
+      plan.iterations, tick.planned ? Number(plan.objective) : std::string(), Number(tick.command.linear_mps),
+      Number(tick.command.angular_radps), tick.planned ? CommandSourceName(plan.command_source) : "",
+      plan.fallback_used ? 1 : 0, plan.warm_started ? 1 : 0, f.num_static_risk_points,
+      f.num_dynamic_risk_points, f.num_cbf_rows, Number(f.min_cbf_margin), Number(f.static_distance_m),
+      Number(f.dynamic_distance_m), field);
+  if (tick.planned) {
+    impl_->solve_times.stream() << fmt::format("{},{},{:.4f}\n", tick.time_ns, tick.index, 1e3 * plan.solve_wall_s);
+  }
+}
+
+void TicksCsvWriter::Close() {
+  impl_->ticks.Commit();
+  impl_->solve_times.Commit();
+}
+
+}  // namespace pccbf::analysis
