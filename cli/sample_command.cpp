@@ -1,6 +1,9 @@
 // `pccbf sample NAME|FILE.yaml --out FILE.bag [--seconds S] [--seed N] [--compressed]
-// [--driver scripted] [--quiet]`: a synthetic field run written as a ZED2i robot's bag
-// (samples/field_run.hpp). `pccbf sample --list` names the built-in scenarios.
+// [--driver scripted|pccbf] [--profile P]... [--config F]... [--set k=v]... [--quiet]`: a
+// synthetic field run written as a ZED2i robot's bag (samples/field_run.hpp). With
+// `--driver pccbf` the planner drives (samples/closed_loop.hpp) with the parameter layers
+// given, over the scenario's robot profile and goal; the summary prints the replay command
+// that repeats it. `pccbf sample --list` names the built-in scenarios.
 //
 // The output path is checked before the run. The bag is written under a hidden temporary name
 // beside the target, registered for removal on SIGINT and SIGTERM (common/temporary_files.hpp),
@@ -17,11 +20,13 @@
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
 #include "common/error.hpp"
 #include "common/output_paths.hpp"
 #include "common/temporary_files.hpp"
 #include "samples/builtin_scenarios.hpp"
+#include "samples/closed_loop.hpp"
 #include "samples/driver.hpp"
 #include "samples/field_run.hpp"
 
@@ -35,6 +40,7 @@ struct SampleOptions {
   std::uint64_t seed = 1;
   bool compressed = false;
   std::string driver = "scripted";
+  analysis::ParameterRequest planner;
   bool list = false;
   bool quiet = false;
 };
@@ -94,8 +100,17 @@ void Run(const SampleOptions& options) {
   config.seed = options.seed;
   config.driver = options.driver;
   config.bag.compressed = options.compressed;
+  config.planner = options.planner;
   config.Validate();
-  samples::MakeDriver(options.driver, scenario);  // Checks the name before any work.
+  // Checks the driver and the parameters before any work.
+  if (options.driver == samples::kPlannerDriver) {
+    analysis::ResolveParameters(samples::ClosedLoopParameters(scenario, options.planner));
+  } else {
+    PCCBF_THROW_UNLESS(options.planner.profiles.empty() && options.planner.config_files.empty() &&
+                           options.planner.sets.empty(),
+                       kConfig, "sample: --profile, --config and --set are for --driver pccbf");
+    samples::MakeDriver(options.driver, scenario);
+  }
   CheckOutputFile("--out", options.out);
 
   const std::filesystem::path target = std::filesystem::absolute(options.out);
@@ -120,6 +135,20 @@ void Run(const SampleOptions& options) {
     std::fprintf(stderr, "pccbf: collision at t = %.3f s, (%.2f, %.2f): %s\n", collision.t_s,
                  collision.pose.x_m, collision.pose.y_m, collision.what.c_str());
   }
+  std::fprintf(stderr, "pccbf: minimum clearance %.2f m at t = %.2f s; %s\n", summary.min_clearance_m,
+               summary.min_clearance_t_s,
+               summary.goal_time_s >= 0.0 ? ("goal within 0.2 m at t = " + std::to_string(summary.goal_time_s) + " s").c_str()
+                                          : "goal not reached");
+  if (options.driver != samples::kPlannerDriver) return;
+  std::fprintf(stderr, "pccbf: planner: %lld ticks, %lld could not plan, %lld fell back\n",
+               static_cast<long long>(summary.planner_ticks), static_cast<long long>(summary.planner_ticks_skipped),
+               static_cast<long long>(summary.planner_fallbacks));
+  std::string layers;
+  for (const std::string& profile : summary.planner_parameters.profiles) layers += " --profile " + profile;
+  for (const std::string& file : summary.planner_parameters.config_files) layers += " --config " + file;
+  for (const std::string& set : summary.planner_parameters.sets) layers += " --set " + set;
+  std::fprintf(stderr, "pccbf: replay it with: pccbf replay %s --out DIR --timing recorded%s\n",
+               target.string().c_str(), layers.c_str());
 }
 
 }  // namespace
@@ -137,6 +166,7 @@ void AddSampleCommand(CLI::App& app) {
                     "compressedDepth depth and jpeg colour instead of raw images");
   command->add_option("--driver", options->driver, "Who drives the robot")->check(OneOf(samples::DriverNames()));
   command->add_flag("--list", options->list, "List the built-in scenarios and exit");
+  AddParameterOptions(*command, &options->planner);
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
   command->callback([options]() { Run(*options); });
 }

@@ -9,13 +9,16 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
+#include <map>
 
 #include "common/error.hpp"
 #include "samples/internal/detection_array_message.hpp"
@@ -84,10 +87,33 @@ struct BagWriter::Impl {
   sensor_msgs::Image image;
   sensor_msgs::CompressedImage compressed;
 
+  std::function<void(replay::RawMessage)> tap;
+  std::map<std::string, std::shared_ptr<const replay::ConnectionType>> types;  // By datatype.
+
   template <typename M>
   void Write(const char* topic, TimeNs receive_ns, const M& message) {
     bag.write(topic, RosTime(receive_ns), message);
     ++num_messages;
+    if (tap) tap(Serialize(topic, receive_ns, message));
+  }
+
+  // The message as a bag reader returns it: rosbag stores these traits in the connection record.
+  template <typename M>
+  replay::RawMessage Serialize(const char* topic, TimeNs receive_ns, const M& message) {
+    replay::RawMessage raw;
+    raw.topic = topic;
+    raw.receive_ns = receive_ns;
+    const std::string datatype = ros::message_traits::datatype<M>();
+    std::shared_ptr<const replay::ConnectionType>& type = types[datatype];
+    if (!type) {
+      type = std::make_shared<const replay::ConnectionType>(replay::ConnectionType{
+          datatype, ros::message_traits::md5sum<M>(), ros::message_traits::definition<M>()});
+    }
+    raw.type = type;
+    raw.bytes.resize(ros::serialization::serializationLength(message));
+    ros::serialization::OStream stream(raw.bytes.data(), static_cast<std::uint32_t>(raw.bytes.size()));
+    ros::serialization::serialize(stream, message);
+    return raw;
   }
 };
 
@@ -222,6 +248,42 @@ void BagWriter::WritePath(const PlannedPath& path, TimeNs receive_ns) {
   impl_->Write(BagTopics::kPath, receive_ns, msg);
 }
 
+void BagWriter::WriteRiskPoints(const std::vector<pipeline::RiskPoint>& points, TimeNs stamp_ns,
+                                TimeNs receive_ns) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
+  const auto field = [](const char* name, std::uint32_t offset, std::uint8_t datatype) {
+    sensor_msgs::PointField f;
+    f.name = name;
+    f.offset = offset;
+    f.datatype = datatype;
+    f.count = 1;
+    return f;
+  };
+  using sensor_msgs::PointField;
+  msg.fields = {field("x", 0, PointField::FLOAT32),  field("y", 4, PointField::FLOAT32),
+                field("z", 8, PointField::FLOAT32),  field("step", 12, PointField::INT32),
+                field("kind", 16, PointField::UINT8), field("source", 17, PointField::UINT8)};
+  msg.height = 1;
+  msg.width = static_cast<std::uint32_t>(points.size());
+  msg.is_bigendian = false;
+  msg.point_step = 18;
+  msg.row_step = msg.point_step * msg.width;
+  msg.is_dense = true;
+  msg.data.resize(msg.row_step);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::uint8_t* out = &msg.data[i * msg.point_step];
+    const float xyz[3] = {static_cast<float>(points[i].position_m.x()), static_cast<float>(points[i].position_m.y()),
+                          0.0f};
+    const std::int32_t step = points[i].step;
+    std::memcpy(out, xyz, sizeof(xyz));
+    std::memcpy(out + 12, &step, sizeof(step));
+    out[16] = points[i].kind == pipeline::RiskKind::kStatic ? 0 : 1;
+    out[17] = static_cast<std::uint8_t>(points[i].source);
+  }
+  impl_->Write(BagTopics::kRiskPoints, receive_ns, msg);
+}
+
 void BagWriter::WriteDetections(const Detections2D& detections, const std::string& frame_id,
                                 TimeNs receive_ns) {
   impl_->Write(BagTopics::kDetections, receive_ns,
@@ -281,6 +343,34 @@ void BagWriter::WriteCollision(const Eigen::Vector3d& position_m, const std::str
   msg.markers.push_back(marker);
   impl_->Write(BagTopics::kSimCollisions, receive_ns, msg);
 }
+
+std::vector<replay::BagTopicType> BagWriter::TopicsWritten(const BagWriterOptions& options) {
+  using ros::message_traits::datatype;
+  const char* image = datatype<sensor_msgs::Image>();
+  const char* compressed = datatype<sensor_msgs::CompressedImage>();
+  std::vector<replay::BagTopicType> topics = {
+      {options.compressed ? BagTopics::kDepthCompressed : BagTopics::kDepth, options.compressed ? compressed : image},
+      {options.compressed ? BagTopics::kColorCompressed : BagTopics::kColor, options.compressed ? compressed : image},
+      {BagTopics::kDepthInfo, datatype<sensor_msgs::CameraInfo>()},
+      {BagTopics::kColorInfo, datatype<sensor_msgs::CameraInfo>()},
+      {BagTopics::kOdom, datatype<nav_msgs::Odometry>()},
+      {BagTopics::kPose, datatype<geometry_msgs::PoseStamped>()},
+      {BagTopics::kTf, datatype<tf2_msgs::TFMessage>()},
+      {BagTopics::kTfStatic, datatype<tf2_msgs::TFMessage>()},
+      {BagTopics::kCmdVel, datatype<geometry_msgs::Twist>()},
+      {BagTopics::kPath, datatype<nav_msgs::Path>()},
+      {BagTopics::kRiskPoints, datatype<sensor_msgs::PointCloud2>()},
+      {BagTopics::kDetections, internal::kDetection2DArrayType},
+      {BagTopics::kSimPedestrians, datatype<nav_msgs::Odometry>()},
+      {BagTopics::kSimObjects, datatype<visualization_msgs::MarkerArray>()},
+      {BagTopics::kSimCollisions, datatype<visualization_msgs::MarkerArray>()},
+  };
+  std::sort(topics.begin(), topics.end(),
+            [](const replay::BagTopicType& a, const replay::BagTopicType& b) { return a.name < b.name; });
+  return topics;
+}
+
+void BagWriter::SetTap(std::function<void(replay::RawMessage message)> tap) { impl_->tap = std::move(tap); }
 
 std::int64_t BagWriter::num_messages() const { return impl_->num_messages; }
 

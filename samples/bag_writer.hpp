@@ -20,15 +20,19 @@
 /// | `/tf_static` | tf2_msgs/TFMessage | base_link → zed2i_camera_center → zed2i_left_camera_frame → zed2i_left_camera_optical_frame |
 /// | `/cmd_vel` | geometry_msgs/Twist | the driver's commands |
 /// | `/path_predict` | nav_msgs/Path | the driver's predicted path (frame `odom`) |
+/// | `/risk_points` | sensor_msgs/PointCloud2 | the planner's risk points (closed loop; frame `odom`): x, y, z float32 (z = 0), step int32 (-1 for historical points), kind uint8 (0 static, 1 dynamic), source uint8 (pipeline::RiskSource) |
 /// | `/yolo_detector/detected_bounding_boxes` | vision_msgs/Detection2DArray (Noetic) | person boxes, bbox.center = box centre |
 /// | `/sim/pedestrians` | nav_msgs/Odometry | ground truth: one per pedestrian per colour frame; frame `odom`, child_frame_id = the pedestrian's name, pose = body centre (z = half its height) and heading, twist in the pedestrian's frame (linear.x = walking speed) |
 /// | `/sim/objects` | visualization_msgs/MarkerArray | ground truth: every obstacle part and pedestrian body as CUBE or CYLINDER markers, frame `odom`, ns = the type ("box", "table", "pedestrian", ...), text = "<type> <index>" or the pedestrian's name, scale = size in metres |
 /// | `/sim/collisions` | visualization_msgs/MarkerArray | one message per collision start: a SPHERE at the robot's position, ns "collision", text = what was hit ("cylinder 1", "pedestrian actor2") |
 ///
 /// Every method takes the message's header stamp (bag time, ns) inside its argument and the
-/// receive time (the bag's record time) separately. Not thread-safe; move-only.
+/// receive time (the bag's record time) separately. A tap, if set, receives every message as
+/// the bag stores it (the closed loop feeds them to its replay session). Not thread-safe;
+/// move-only.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,7 +40,10 @@
 #include <Eigen/Geometry>
 
 #include "pipeline/inputs.hpp"
+#include "pipeline/planning/planning_types.hpp"
 #include "replay/compressed_depth.hpp"
+#include "replay/raw_message.hpp"
+#include "replay/topic_profile.hpp"
 
 namespace pccbf::samples {
 
@@ -56,6 +63,7 @@ struct BagTopics {
   static constexpr const char* kTfStatic = "/tf_static";
   static constexpr const char* kCmdVel = "/cmd_vel";
   static constexpr const char* kPath = "/path_predict";
+  static constexpr const char* kRiskPoints = "/risk_points";
   static constexpr const char* kDetections = "/yolo_detector/detected_bounding_boxes";
   static constexpr const char* kSimPedestrians = "/sim/pedestrians";
   static constexpr const char* kSimObjects = "/sim/objects";
@@ -134,6 +142,8 @@ class BagWriter {
   void WriteCmdVel(const VelocityCommand& command, TimeNs receive_ns);
   /// A Path on /path_predict in frame odom.
   void WritePath(const PlannedPath& path, TimeNs receive_ns);
+  /// A PointCloud2 on /risk_points in frame odom, one point per risk point.
+  void WriteRiskPoints(const std::vector<pipeline::RiskPoint>& points, TimeNs stamp_ns, TimeNs receive_ns);
   /// A Detection2DArray on /yolo_detector/detected_bounding_boxes.
   void WriteDetections(const Detections2D& detections, const std::string& frame_id,
                        TimeNs receive_ns);
@@ -145,6 +155,14 @@ class BagWriter {
   /// A MarkerArray with one sphere on /sim/collisions.
   void WriteCollision(const Eigen::Vector3d& position_m, const std::string& what, TimeNs stamp_ns,
                       TimeNs receive_ns);
+
+  /// Every topic a field run writes with `options` (risk points and collisions included), with
+  /// its type, sorted by name: what a bag reader will list once the run is written.
+  static std::vector<replay::BagTopicType> TopicsWritten(const BagWriterOptions& options);
+
+  /// Hands every message written from now on to `tap` too: the topic, the receive time, the
+  /// type (datatype, MD5, definition) and the serialized bytes, exactly as the bag stores them.
+  void SetTap(std::function<void(replay::RawMessage message)> tap);
 
   /// Number of messages written so far.
   std::int64_t num_messages() const;

@@ -109,11 +109,13 @@ ScriptedDriverConfig DefaultScript(const Scenario& scenario) {
   return config;
 }
 
-std::vector<std::string> DriverNames() { return {"scripted"}; }
+std::vector<std::string> DriverNames() { return {"scripted", std::string(kPlannerDriver)}; }
 
 std::unique_ptr<Driver> MakeDriver(const std::string& name, const Scenario& scenario) {
   if (name == "scripted") return std::make_unique<ScriptedDriver>(DefaultScript(scenario));
-  ThrowConfigError("driver '" + name + "' is unknown (expected one of: scripted)");
+  PCCBF_THROW_UNLESS(name != kPlannerDriver, kConfig,
+                     "driver 'pccbf' is the closed loop of samples/closed_loop.hpp, not a Driver");
+  ThrowConfigError("driver '" + name + "' is unknown (expected one of: scripted, pccbf)");
 }
 
 }  // namespace pccbf::samples

@@ -111,11 +111,16 @@ class ScriptedDriver final : public Driver {
 /// speeds, then straight to the goal at the profile's top speed, with the profile's limits.
 ScriptedDriverConfig DefaultScript(const Scenario& scenario);
 
-/// The names MakeDriver accepts ("scripted").
+/// The driver name of the closed loop: the planner of the replay run drives the robot
+/// (samples/closed_loop.hpp). It is no Driver: its commands come from the bag being written.
+inline constexpr const char* kPlannerDriver = "pccbf";
+
+/// The names a field run accepts: "scripted" (MakeDriver) and kPlannerDriver.
 std::vector<std::string> DriverNames();
 
 /// The driver called `name` for `scenario`.
-/// @throws pccbf::Error (kConfig) for an unknown name, listing the known ones.
+/// @throws pccbf::Error (kConfig) for an unknown name, listing the known ones, and for
+///   kPlannerDriver, which is not a Driver.
 std::unique_ptr<Driver> MakeDriver(const std::string& name, const Scenario& scenario);
 
 }  // namespace pccbf::samples

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <random>
 
 #include "common/error.hpp"
+#include "samples/closed_loop.hpp"
 #include "samples/driver.hpp"
 #include "samples/scene.hpp"
 
@@ -20,6 +22,7 @@ constexpr double kGoalToleranceM = 0.2;
 constexpr double kPathStepS = 0.1;
 constexpr int kPathSteps = 30;
 constexpr double kNearestDetectionM = 0.3;
+constexpr double kMaxClearanceM = 2.0;
 
 // Purposes of the random streams (DeriveSeed's second argument).
 enum Purpose : std::uint64_t { kDepthNoise = 1, kDetectionNoise = 2, kTransportDelay = 100 };
@@ -189,6 +192,26 @@ PlannedPath PredictPath(const Pose2D& pose, const VelocityCommand& command, Time
   return path;
 }
 
+// The clearance of the footprint at `pose`: the largest inflation, to 1 cm, at which it still
+// touches nothing (0 in contact, kMaxClearanceM at most).
+double Clearance(const Scene& scene, const Pose2D& pose, const RobotFootprint& footprint, double t_s) {
+  const auto touches = [&](double inflation_m) {
+    RobotFootprint inflated = footprint;
+    inflated.radius_m += inflation_m;
+    inflated.size_m += Eigen::Vector2d::Constant(2.0 * inflation_m);
+    return scene.FootprintCollides(pose, inflated, t_s);
+  };
+  if (!touches(kMaxClearanceM)) return kMaxClearanceM;
+  if (touches(0.0)) return 0.0;
+  double free_m = 0.0;
+  double touching_m = kMaxClearanceM;
+  while (touching_m - free_m > 0.01) {
+    const double mid_m = 0.5 * (free_m + touching_m);
+    (touches(mid_m) ? touching_m : free_m) = mid_m;
+  }
+  return free_m;
+}
+
 // base_link -> zed2i_camera_center -> zed2i_left_camera_frame -> optical frame, as the ZED
 // wrapper names them; the chain composes to the camera's X_BC exactly.
 std::vector<NamedTransform> CameraChain(const CameraSetup& camera, const CameraModel& model) {
@@ -241,7 +264,8 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
                             const std::string& bag_path,
                             const std::function<void(double t_s)>& progress) {
   config.Validate();
-  std::unique_ptr<Driver> driver = MakeDriver(config.driver, scenario);
+  const bool closed_loop = config.driver == kPlannerDriver;
+  std::unique_ptr<Driver> driver = closed_loop ? nullptr : MakeDriver(config.driver, scenario);
   const Scene scene(scenario);
   const std::vector<SceneItem> items = SplitScene(scenario);
   const std::vector<GroundTruthSolid> static_solids = StaticSolids(items);
@@ -252,6 +276,13 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
   const RobotFootprint footprint = DefaultFootprint(scenario.robot.profile);
   BagWriter writer(bag_path, config.bag);
   TransportDelays delays(config.seed);
+  FieldRunSummary summary;
+  std::optional<ClosedLoop> loop;
+  if (closed_loop) {
+    summary.planner_parameters = ClosedLoopParameters(scenario, config.planner);
+    loop.emplace(bag_path, BagWriter::TopicsWritten(config.bag), config.epoch_ns, summary.planner_parameters);
+    writer.SetTap([&loop](replay::RawMessage message) { loop->Take(std::move(message)); });
+  }
 
   const double duration_s = config.seconds > 0.0 ? config.seconds : scenario.duration_s;
   const TimeNs end_ns = ToNs(duration_s);
@@ -262,7 +293,6 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
   Stream depth_stream{scenario.camera.depth_rate_hz};
   Stream color_stream{scenario.camera.color_rate_hz};
 
-  FieldRunSummary summary;
   Pose2D pose = scenario.robot.start;
   VelocityCommand command;
   bool colliding = false;
@@ -275,13 +305,10 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
                          delays.Receive(kDelayTfStatic, epoch));
   writer.WriteObjects(static_solids, epoch, delays.Receive(kDelayObjects, epoch));
 
-  while (true) {
-    const TimeNs next_ns = std::min({cmd_stream.next_ns(), odom_stream.next_ns(),
-                                     depth_stream.next_ns(), color_stream.next_ns()});
-    if (next_ns >= end_ns) break;
-    // Advance the robot to the event time, checking for collisions after each step.
-    while (t_ns < next_ns) {
-      const TimeNs step_ns = std::min(physics_step_ns, next_ns - t_ns);
+  // Advances the robot to run time `to_ns`, checking for collisions after each step.
+  const auto advance_robot = [&](TimeNs to_ns) {
+    while (t_ns < to_ns) {
+      const TimeNs step_ns = std::min(physics_step_ns, to_ns - t_ns);
       if (!stopped) pose = IntegrateUnicycle(pose, command, static_cast<double>(step_ns) / kNsPerS);
       t_ns += step_ns;
       const double t_s = static_cast<double>(t_ns) / kNsPerS;
@@ -295,9 +322,34 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
       }
       colliding = collides;
     }
+  };
+  // A planner tick: its command drives the robot from its time on (when `drive`), and the bag
+  // records it as received then, so that --timing recorded ticks at the same times.
+  const auto apply_tick = [&](const ClosedLoopTick& tick, bool drive) {
+    if (drive) {
+      advance_robot(tick.time_ns - epoch);
+      command = tick.command;
+    }
+    writer.WriteCmdVel(tick.command, tick.time_ns);
+    if (tick.planned) {
+      writer.WritePath(tick.path, tick.time_ns);
+      writer.WriteRiskPoints(tick.risk_points, tick.time_ns, tick.time_ns);
+    }
+    ++summary.planner_ticks;
+  };
+  const TimeNs kNoCommands = std::numeric_limits<TimeNs>::max();
+
+  while (true) {
+    const TimeNs next_ns = std::min({closed_loop ? kNoCommands : cmd_stream.next_ns(), odom_stream.next_ns(),
+                                     depth_stream.next_ns(), color_stream.next_ns()});
+    if (next_ns >= end_ns) break;
+    if (loop) {
+      for (const ClosedLoopTick& tick : loop->AdvanceTo(epoch + next_ns)) apply_tick(tick, true);
+    }
+    advance_robot(next_ns);
     const double t_s = static_cast<double>(t_ns) / kNsPerS;
     const TimeNs stamp_ns = epoch + t_ns;
-    if (cmd_stream.next_ns() == t_ns) {
+    if (!closed_loop && cmd_stream.next_ns() == t_ns) {
       command = stopped ? VelocityCommand{} : driver->Command(t_s, pose);
       writer.WriteCmdVel(command, delays.Receive(kDelayCmdVel, stamp_ns));
       writer.WritePath(PredictPath(pose, command, stamp_ns), delays.Receive(kDelayPath, stamp_ns));
@@ -305,6 +357,14 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     }
     const Eigen::Isometry3d X_WB = PoseInWorld(pose);
     if (odom_stream.next_ns() == t_ns) {
+      const double clearance_m = Clearance(scene, pose, footprint, t_s);
+      if (clearance_m < summary.min_clearance_m) {
+        summary.min_clearance_m = clearance_m;
+        summary.min_clearance_t_s = t_s;
+      }
+      const bool at_goal =
+          (Eigen::Vector2d(pose.x_m, pose.y_m) - scenario.robot.goal_m).norm() <= kGoalToleranceM;
+      if (at_goal && summary.goal_time_s < 0.0) summary.goal_time_s = t_s;
       OdometrySample odometry;
       odometry.stamp_ns = stamp_ns;
       odometry.X_WB = X_WB;
@@ -368,6 +428,12 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     ++color_stream.index;
     ++summary.num_color_frames;
     if (progress) progress(t_s);
+  }
+  if (loop) {
+    // The last ticks fall after the last event: recorded, but the run is over.
+    for (const ClosedLoopTick& tick : loop->Finish()) apply_tick(tick, false);
+    summary.planner_ticks_skipped = static_cast<std::int64_t>(loop->summary().planner_ticks_skipped);
+    summary.planner_fallbacks = static_cast<std::int64_t>(loop->summary().planner_fallbacks);
   }
   writer.Close();
   summary.seconds = duration_s;

@@ -6,9 +6,15 @@
 /// robot records it (bag_writer.hpp lists the topics).
 ///
 /// Timing, in run time t (seconds from 0) and bag time (epoch_ns + t):
-/// - the driver is asked for a command at cmd_vel_rate_hz (10 Hz); a command holds until the
-///   next (zero-order hold) and is published on /cmd_vel with a predicted path on
+/// - the scripted driver is asked for a command at cmd_vel_rate_hz (10 Hz); a command holds
+///   until the next (zero-order hold) and is published on /cmd_vel with a predicted path on
 ///   /path_predict (the command held for 3 s, 31 poses at 0.1 s);
+/// - with the `pccbf` driver (closed_loop.hpp) the planner of a replay session fed with the bag
+///   being written commands at its ticks (scheduler.planner_period_s from the first depth
+///   frame's receive time); each tick's command holds from the tick on and is published on
+///   /cmd_vel, its plan's states on /path_predict and its risk points on /risk_points, all
+///   received at the tick's time. Before making any message stamped t the run advances the
+///   session to t, so the robot's state at t includes every command of a tick before t;
 /// - the unicycle state advances in steps of at most physics_step_s (1 ms), and exactly to
 ///   every event time; after each step the robot's footprint (scene.hpp DefaultFootprint) is
 ///   checked against the scene. A collision start is recorded on /sim/collisions, and with
@@ -35,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/parameters.hpp"
 #include "pipeline/inputs.hpp"
 #include "samples/bag_writer.hpp"
 #include "samples/scenario.hpp"
@@ -54,6 +61,9 @@ struct FieldRunConfig {
   double seconds = 0.0;               ///< Length of the run, s; 0 = the scenario's duration_s.
   std::uint64_t seed = 1;             ///< Seeds every random draw.
   std::string driver = "scripted";    ///< A name of DriverNames().
+  /// The user's parameter layers for the `pccbf` driver (ClosedLoopParameters adds the
+  /// scenario's robot profile and goal).
+  analysis::ParameterRequest planner;
   BagWriterOptions bag;               ///< Raw or compressed images.
   DetectionNoiseConfig detections;
   double physics_step_s = 0.001;      ///< Largest integration step, s, (0, 0.1].
@@ -85,6 +95,19 @@ struct FieldRunSummary {
   std::vector<CollisionRecord> collisions;
   Pose2D final_pose;
   bool reached_goal = false;              ///< Within 0.2 m of the goal at the end.
+  /// Run time the robot first came within 0.2 m of the goal, s; -1 if it never did.
+  double goal_time_s = -1.0;
+  /// The smallest ground-truth clearance between the robot's footprint and any obstacle or
+  /// pedestrian part, over the odometry times, m (to 1 cm; 0 in contact; capped at 2 m), and
+  /// the run time it happened.
+  double min_clearance_m = 2.0;
+  double min_clearance_t_s = 0.0;
+  /// The `pccbf` driver's parameter layers (a replay with them repeats the run's planner),
+  /// and its planner ticks: all, those that could not plan and those that fell back.
+  analysis::ParameterRequest planner_parameters;
+  std::int64_t planner_ticks = 0;
+  std::int64_t planner_ticks_skipped = 0;
+  std::int64_t planner_fallbacks = 0;
 };
 
 /// Runs `scenario` and writes the bag at `bag_path` (created or overwritten; the caller picks

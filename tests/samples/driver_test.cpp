@@ -149,7 +149,7 @@ TEST(MakeDriver, UnknownNameListsTheKnownOnes) {
     FAIL() << "unknown driver accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kConfig);
-    EXPECT_STREQ(e.what(), "driver 'planner9' is unknown (expected one of: scripted)");
+    EXPECT_STREQ(e.what(), "driver 'planner9' is unknown (expected one of: scripted, pccbf)");
   }
 }
 
