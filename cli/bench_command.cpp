@@ -23,6 +23,7 @@
 #include "cli/commands.hpp"
 #include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
+#include "cli/scratch_dir.hpp"
 #include "cli/topic_options.hpp"
 #include "common/error.hpp"
 #include "replay/decode_ground_truth.hpp"
@@ -39,28 +40,6 @@ struct BenchOptions {
   std::string camera_ns;
   bool json = false;
   bool quiet = false;
-};
-
-// A scratch folder for the replays' timeline.csv, removed on destruction.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "pccbf-bench-XXXXXX").string();
-    PCCBF_THROW_UNLESS(mkdtemp(pattern.data()) != nullptr, kInput,
-                       "bench: cannot create a temporary folder under " +
-                           std::filesystem::temp_directory_path().string());
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
 };
 
 json DistributionJson(const analysis::Distribution& d, double scale) {
@@ -243,6 +222,7 @@ void AddBenchCommand(CLI::App& app) {
       "--profile layers as in every command. Each --compare P is a separate run with P over the --profile "
       "layers; with no --compare, --profile makes one run, and with neither, paper and upstream are compared.");
   perception->callback([options]() { Run(*options); });
+  AddBenchPlannerCommand(*bench);
 }
 
 }  // namespace pccbf::cli

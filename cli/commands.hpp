@@ -21,11 +21,17 @@ void AddReplayCommand(CLI::App& app);
 /// effective parameter tree and each value's source (cli/config_command.cpp).
 void AddConfigCommand(CLI::App& app);
 /// `pccbf sample NAME|FILE.yaml --out FILE.bag [--seconds S] [--seed N] [--compressed]
-/// [--driver scripted] [--quiet]`, `pccbf sample --list`: a synthetic field run (cli/sample_command.cpp).
+/// [--driver scripted|pccbf] [--profile P]... [--config F]... [--set k=v]... [--quiet]`,
+/// `pccbf sample --list`: a synthetic field run, scripted or closed loop (cli/sample_command.cpp).
 void AddSampleCommand(CLI::App& app);
 /// `pccbf bench perception BAG [--compare P]... [--profile P]... [--set k=v]... [--camera-ns NS]
 /// [--json] [--quiet]`: perception figures against a synthetic bag's /sim/ ground truth, one
-/// run per --compare (cli/bench_command.cpp).
+/// run per --compare (cli/bench_command.cpp); and `pccbf bench planner BAG ...`
+/// (AddBenchPlannerCommand).
 void AddBenchCommand(CLI::App& app);
+/// `pccbf bench planner BAG [--profile P]... [--config F]... [--set k=v]... [--json] [--quiet]`:
+/// the planner's solve times, iterations, constraint counts and fallbacks over a replay, with
+/// the warm start on and off (cli/bench_planner_command.cpp). `bench` is the parent command.
+void AddBenchPlannerCommand(CLI::App& bench);
 
 }  // namespace pccbf::cli
