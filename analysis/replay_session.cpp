@@ -123,16 +123,16 @@ struct ReplaySession::Impl {
         parameters.detector.person_source, parameters.detector.model_path,
         summary.topics.role(Role::kDetections).present, summary.topics.role(Role::kColor).present);
     sink = internal::MakeReplaySink(parameters, request, roles, timeline ? &*timeline : nullptr,
-                                    ticks ? &*ticks : nullptr, summary, hooks);
+                                    ticks ? &*ticks : nullptr, summary, this->hooks);
     const TimeNs progress_end_ns = window_end_ns != 0 ? window_end_ns : bag.end_ns;
-    progress_sink = std::make_unique<ProgressSink>(*sink, hooks.progress, window_begin_ns, progress_end_ns);
+    progress_sink = std::make_unique<ProgressSink>(*sink, this->hooks.progress, window_begin_ns, progress_end_ns);
     scheduler.emplace(timers, options);
     run = std::make_unique<replay::ScheduleRun>(*scheduler, *progress_sink);
   }
 
   ReplayRequest request;
   const Parameters& parameters;
-  const ReplayHooks& hooks;
+  const ReplayHooks hooks;  // A copy: the sinks borrow it for the session's life.
   ReplaySummary summary;
   std::map<std::string, Role> roles;
   std::vector<std::string> topics;

@@ -43,7 +43,7 @@ struct SessionBag {
 class ReplaySession {
  public:
   /// Resolves the topics, creates request.out_dir (unless "") and the timeline and ticks files,
-  /// and builds the stages. Borrows `parameters` and `hooks`, which must outlive the session.
+  /// and builds the stages. Borrows `parameters`, which must outlive the session; copies `hooks`.
   /// @throws pccbf::Error as RunReplay does for the topics, the window and the output folder.
   ReplaySession(const ReplayRequest& request, const SessionBag& bag, const Parameters& parameters,
                 const ReplayHooks& hooks);
