@@ -106,5 +106,34 @@ TEST(BenchCommand, MissingBagAndBadKeysAreErrors) {
             "/robot2/zed2i/zed_node/; did you mean --camera-ns /zed2i/zed_node?\n");
 }
 
+TEST(BenchPlanner, JsonHasAWarmAndAColdRunWithEveryFigure) {
+  TempDir dir;
+  const std::string bag = SampleBag(dir);
+  const ProcessResult run = RunPccbf({"bench", "planner", bag, "--profile", "turtlebot4", "--set", "mpc.goal_x_m=6",
+                                      "--json", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  const json document = json::parse(run.out);
+  const json& runs = document.at("runs");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(runs[0].at("warm_start").get<bool>());
+  EXPECT_FALSE(runs[1].at("warm_start").get<bool>());
+  for (const json& r : runs) {
+    EXPECT_EQ(r.at("horizon"), 30);
+    // 2 s at 0.1 s from the first depth frame.
+    EXPECT_GE(r.at("ticks").get<int>(), 19);
+    EXPECT_EQ(r.at("solve_ms").at("count"), r.at("planned"));
+    const json& solve = r.at("solve_ms");
+    EXPECT_GT(solve.at("median").get<double>(), 0.0);
+    EXPECT_LE(solve.at("median").get<double>(), solve.at("p95").get<double>());
+    EXPECT_LE(solve.at("p95").get<double>(), solve.at("p99").get<double>());
+    EXPECT_LE(solve.at("p99").get<double>(), solve.at("max").get<double>());
+    EXPECT_GE(r.at("iterations").at("median").get<double>(), 1.0);
+    EXPECT_EQ(r.at("goals")[0].at("name"), "solve median");
+  }
+  // Iterations are deterministic; a cold start from zeros needs more of them than the warm start.
+  EXPECT_GT(runs[1].at("iterations").at("median").get<double>(), runs[0].at("iterations").at("median").get<double>());
+}
+
 }  // namespace
 }  // namespace pccbf::cli

@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/cli/interrupt.hpp"
 #include "tests/support/test_support.hpp"
@@ -145,6 +148,46 @@ TEST(SampleCommand, AnInterruptedRunLeavesNoPartialBag) {
     EXPECT_FALSE(std::filesystem::exists(partial));
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
   }
+}
+
+// The closed loop through the binary: the summary names the replay that repeats it, and that
+// replay with --timing recorded reproduces every /cmd_vel exactly.
+TEST(SampleCommand, PccbfDriverWritesABagWhoseRecordedReplayRepeatsEveryCommand) {
+  TempDir dir;
+  const std::string bag = (dir / "loop.bag").string();
+  const testing::ProcessResult run =
+      RunPccbf({"sample", "blackboard", "--driver", "pccbf", "--seconds", "2", "--seed", "3", "--out", bag});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string prefix = "pccbf: replay it with: pccbf replay " + bag + " --out DIR --timing recorded";
+  const std::size_t at = run.err.find(prefix);
+  ASSERT_NE(at, std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("pccbf: planner: 20 ticks, 0 could not plan"), std::string::npos) << run.err;
+  // The printed layers, word by word.
+  std::vector<std::string> args = {"replay", bag, "--out", (dir / "out").string(), "--timing", "recorded"};
+  std::istringstream layers(run.err.substr(at + prefix.size(), run.err.find('\n', at) - at - prefix.size()));
+  for (std::string word; layers >> word;) args.push_back(word);
+  EXPECT_EQ(args.size(), 16u) << "two profiles and three goal --set";
+  const testing::ProcessResult replay = RunPccbf(args);
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_NE(replay.err.find("field record: 20 ticks compared with the recorded /cmd_vel, max difference v 0 m/s, "
+                            "omega 0 rad/s"),
+            std::string::npos)
+      << replay.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "ticks.csv"));
+}
+
+TEST(SampleCommand, ParameterLayersAreForThePccbfDriverOnly) {
+  TempDir dir;
+  const testing::ProcessResult run = RunPccbf(
+      {"sample", "blackboard", "--out", (dir / "x.bag").string(), "--set", "mpc.horizon=20", "--quiet"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("sample: --profile, --config and --set are for --driver pccbf"), std::string::npos)
+      << run.err;
+  const testing::ProcessResult bad = RunPccbf({"sample", "blackboard", "--driver", "pccbf", "--out",
+                                               (dir / "x.bag").string(), "--set", "mpc.horizon=0", "--quiet"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("mpc.horizon"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.bag"));
 }
 
 }  // namespace
