@@ -27,8 +27,8 @@ TEST(ParseErrors, AnUnknownCommandListsTheCommands) {
             "pccbf: error: unknown command 'play' for pccbf; the commands are info, replay, config, sample, bench "
             "(see pccbf --help)\n");
   EXPECT_EQ(UsageError({"bench", "tracking", "x.bag"}),
-            "pccbf: error: unknown command 'tracking' for pccbf bench; the commands are perception (see pccbf "
-            "bench --help)\n");
+            "pccbf: error: unknown command 'tracking' for pccbf bench; the commands are perception, planner (see "
+            "pccbf bench --help)\n");
   EXPECT_EQ(UsageError({}), "pccbf: error: pccbf: give a command: info, replay, config, sample, bench (see pccbf --help)\n");
   EXPECT_EQ(UsageError({"config"}), "pccbf: error: pccbf config: give a command: show (see pccbf config --help)\n");
 }

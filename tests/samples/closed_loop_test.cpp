@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "analysis/replay_run.hpp"
 #include "replay/decode_field_record.hpp"
+#include "replay/decode_pose.hpp"
 #include "samples/bag_writer.hpp"
 #include "samples/builtin_scenarios.hpp"
 #include "samples/driver.hpp"
@@ -102,6 +104,37 @@ TEST(ClosedLoop, ReplayWithRecordedTimingRepeatsEveryCommandOnRawImages) { Check
 TEST(ClosedLoop, ReplayWithRecordedTimingRepeatsEveryCommandOnCompressedImages) {
   // The loop saw the quantised compressedDepth frames a replay decodes, not the rendered ones.
   CheckReplayRepeatsTheLoop(true);
+}
+
+// The paper's hollow obstacle (Fig. 7): a board 0.6 m above the floor on two legs 1.6 m apart,
+// across the TurtleBot4's path. The board is above the height band, so only the legs are risk
+// points, and the planner drives between them to the goal without touching anything.
+TEST(ClosedLoop, BlackboardRobotPassesBetweenTheLegsToTheGoal) {
+  const TempDir dir;
+  const std::string bag = (dir / "blackboard.bag").string();
+  FieldRunConfig config;
+  config.seed = 1;
+  config.driver = kPlannerDriver;
+  const FieldRunSummary run = RunFieldRun(LoadBuiltinScenario("blackboard"), config, bag);
+  EXPECT_TRUE(run.collisions.empty());
+  EXPECT_TRUE(run.reached_goal);
+  // 5 m at 0.3 m/s takes 16.7 s; the scenario lasts 20 s.
+  EXPECT_GT(run.goal_time_s, 16.0);
+  EXPECT_LT(run.goal_time_s, 20.0);
+  EXPECT_EQ(run.planner_fallbacks, 0);
+  // The legs (radius 3 cm) stand at y = +-0.8 m; the robot (radius 0.171 m) between them.
+  EXPECT_GT(run.min_clearance_m, 0.3);
+  double y_at_board_m = 1e9;
+  double best_dx_m = 1e9;
+  for (const replay::RawMessage& message : ReadTopic(bag, BagTopics::kOdom)) {
+    const Eigen::Vector3d p = replay::DecodePose(message).value().X_WB.translation();
+    if (std::abs(p.x() - 2.5) < best_dx_m) {
+      best_dx_m = std::abs(p.x() - 2.5);
+      y_at_board_m = p.y();
+    }
+  }
+  EXPECT_LT(best_dx_m, 0.02);
+  EXPECT_LT(std::abs(y_at_board_m), 0.8 - 0.03 - 0.171);
 }
 
 TEST(ClosedLoopParameters, AddTheScenarioRobotAndGoalOverTheUserProfiles) {
