@@ -116,7 +116,7 @@ struct ReplaySession::Impl {
       summary.timeline_path = (out / "timeline.csv").string();
       summary.ticks_path = (out / "ticks.csv").string();
       timeline.emplace(summary.timeline_path, timers);
-      ticks.emplace(summary.ticks_path, (out / "solve_times.csv").string());
+      ticks.emplace(request.out_dir);
     }
 
     summary.person_source = pipeline::ResolvePersonSource(

@@ -1,6 +1,7 @@
 #include "analysis/ticks_csv.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -29,14 +30,18 @@ const char* CommandSourceName(pipeline::CommandSource source) {
 }  // namespace
 
 struct TicksCsvWriter::Impl {
-  Impl(const std::string& ticks_path, const std::string& solve_times_path)
-      : ticks(ticks_path), solve_times(solve_times_path) {}
+  explicit Impl(const std::filesystem::path& dir)
+      : ticks((dir / "ticks.csv").string()), risk_points((dir / "risk_points.csv").string()),
+        cbf_rows((dir / "cbf_rows.csv").string()), solve_times((dir / "solve_times.csv").string()) {}
   AtomicFile ticks;
+  AtomicFile risk_points;
+  AtomicFile cbf_rows;
   AtomicFile solve_times;
 };
 
-TicksCsvWriter::TicksCsvWriter(const std::string& ticks_path, const std::string& solve_times_path)
-    : impl_(std::make_unique<Impl>(ticks_path, solve_times_path)) {
+TicksCsvWriter::TicksCsvWriter(const std::string& out_dir) : impl_(std::make_unique<Impl>(out_dir)) {
+  impl_->risk_points.stream() << "bag_time_ns,tick,index,kind,source,step,x_m,y_m,next_x_m,next_y_m\n";
+  impl_->cbf_rows.stream() << "bag_time_ns,tick,risk_index,step,h,h_next,margin\n";
   impl_->ticks.stream()
       << "bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,"
          "command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,"
@@ -65,13 +70,26 @@ void TicksCsvWriter::Write(const PlannerTick& tick) {
       plan.fallback_used ? 1 : 0, plan.warm_started ? 1 : 0, f.num_static_risk_points,
       f.num_dynamic_risk_points, f.num_cbf_rows, Number(f.min_cbf_margin), Number(f.static_distance_m),
       Number(f.dynamic_distance_m), field);
-  if (tick.planned) {
-    impl_->solve_times.stream() << fmt::format("{},{},{:.4f}\n", tick.time_ns, tick.index, 1e3 * plan.solve_wall_s);
+  if (!tick.planned) return;
+  for (std::size_t i = 0; i < plan.risk_points.size(); ++i) {
+    const pipeline::RiskPoint& p = plan.risk_points[i];
+    impl_->risk_points.stream() << fmt::format(
+        "{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, i,
+        p.kind == pipeline::RiskKind::kStatic ? "static" : "dynamic", pipeline::RiskSourceName(p.source), p.step,
+        Number(p.position_m.x()), Number(p.position_m.y()), Number(p.next_position_m.x()),
+        Number(p.next_position_m.y()));
   }
+  for (const pipeline::CbfValue& v : plan.cbf_values) {
+    impl_->cbf_rows.stream() << fmt::format("{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, v.risk_index,
+                                            v.step, Number(v.h), Number(v.h_next), Number(v.margin));
+  }
+  impl_->solve_times.stream() << fmt::format("{},{},{:.4f}\n", tick.time_ns, tick.index, 1e3 * plan.solve_wall_s);
 }
 
 void TicksCsvWriter::Close() {
   impl_->ticks.Commit();
+  impl_->risk_points.Commit();
+  impl_->cbf_rows.Commit();
   impl_->solve_times.Commit();
 }
 

@@ -19,8 +19,15 @@
 /// Numbers are printed with 17 significant digits, so equal bits print equal and a difference
 /// of 0 means bit-identical commands.
 ///
+/// Beside them, per planned tick, deterministic like ticks.csv:
+/// - `risk_points.csv`: `bag_time_ns,tick,index,kind,source,step,x_m,y_m,next_x_m,next_y_m`,
+///   one row per risk point (kind static or dynamic, source RiskSourceName, step -1 for
+///   historical points);
+/// - `cbf_rows.csv`: `bag_time_ns,tick,risk_index,step,h,h_next,margin`, one row per CBF row at
+///   the solution (risk_index: the `index` of risk_points.csv).
+///
 /// solve_times.csv columns: `bag_time_ns,tick,solve_ms` (wall time of the Ipopt solve).
-/// Both files are written through AtomicFile: they appear whole when Close() succeeds.
+/// Every file is written through AtomicFile: it appears whole when Close() succeeds.
 
 #include <memory>
 #include <string>
@@ -31,15 +38,16 @@ namespace pccbf::analysis {
 
 class TicksCsvWriter {
  public:
-  /// @throws pccbf::Error (kInput) if either file cannot be created.
-  TicksCsvWriter(const std::string& ticks_path, const std::string& solve_times_path);
+  /// The files go into `out_dir` (which must exist).
+  /// @throws pccbf::Error (kInput) if a file cannot be created.
+  explicit TicksCsvWriter(const std::string& out_dir);
   ~TicksCsvWriter();
   TicksCsvWriter(const TicksCsvWriter&) = delete;
   TicksCsvWriter& operator=(const TicksCsvWriter&) = delete;
 
   /// Appends the tick's rows.
   void Write(const PlannerTick& tick);
-  /// Finishes both files and moves them into place.
+  /// Finishes the files and moves them into place.
   /// @throws pccbf::Error (kInput) if writing failed.
   void Close();
 

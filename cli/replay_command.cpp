@@ -1,5 +1,6 @@
 // `pccbf replay BAG --out DIR`: runs the bag through the bag-time scheduler and the pipeline's
-// stage timers, writes DIR/timeline.csv, DIR/ticks.csv and DIR/solve_times.csv and prints a
+// stage timers, writes DIR/timeline.csv and the planner's DIR/ticks.csv, risk_points.csv,
+// cbf_rows.csv and solve_times.csv (analysis/ticks_csv.hpp), and prints a
 // summary on stderr (with the largest difference from the bag's /cmd_vel when it has one).
 //
 // Before the run, DIR is emptied of pccbf's own outputs of an earlier run (DESIGN.md §5), so
@@ -26,8 +27,9 @@ namespace pccbf::cli {
 namespace {
 
 // Every file and folder a replay writes now or DESIGN.md §5 lists, removed before a new run.
-const std::vector<std::string> kReplayOutputs = {"timeline.csv", "ticks.csv", "solve_times.csv", "report.html",
-                                                 "report.json",  "frames",    "video.mp4",       "results.bag"};
+const std::vector<std::string> kReplayOutputs = {"timeline.csv", "ticks.csv",   "risk_points.csv", "cbf_rows.csv",
+                                                 "solve_times.csv", "report.html", "report.json", "frames",
+                                                 "video.mp4",       "results.bag"};
 
 struct ReplayOptions {
   analysis::ReplayRequest request;

@@ -28,20 +28,20 @@ std::string FileBytes(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// A 3 s scripted run of `blackboard` (a TurtleBot4 toward the board on its legs).
+// A 3 s scripted run of `dense` (a TurtleBot4 toward a chair 1.5 m ahead on its way to (10, 0)).
 std::string WriteBag(const TempDir& dir) {
   samples::FieldRunConfig config;
   config.seconds = 3.0;
   config.seed = 5;
   const std::string bag = (dir / "run.bag").string();
-  samples::RunFieldRun(samples::LoadBuiltinScenario("blackboard"), config, bag);
+  samples::RunFieldRun(samples::LoadBuiltinScenario("dense"), config, bag);
   return bag;
 }
 
 ResolvedParameters TurtleBot() {
   ParameterRequest request;
   request.profiles = {"paper", "turtlebot4"};
-  request.sets = {"mpc.goal_x_m=5"};
+  request.sets = {"mpc.goal_x_m=10"};
   return ResolveParameters(request);
 }
 
@@ -54,8 +54,12 @@ TEST(ReplaySession, PlannerTicksOnItsTimerIntoTicksCsv) {
   request.out_dir = (dir / "out").string();
   std::vector<PlannerTick> seen;
   std::vector<pipeline::PlanResult> plans;
+  std::size_t num_risk_points = 0;
+  std::size_t num_cbf_rows = 0;
   ReplayHooks hooks;
   hooks.planner = [&](const PlannerTick& tick) {
+    num_risk_points += tick.plan.risk_points.size();
+    num_cbf_rows += tick.plan.cbf_values.size();
     EXPECT_EQ(tick.index, seen.size());
     EXPECT_EQ(tick.command.stamp_ns, tick.time_ns);
     if (tick.planned) {
@@ -83,7 +87,7 @@ TEST(ReplaySession, PlannerTicksOnItsTimerIntoTicksCsv) {
   EXPECT_EQ(seen.front().skip_reason, "");
   EXPECT_EQ(summary.planner_ticks_skipped, 0u);
   EXPECT_TRUE(seen.back().planned);
-  EXPECT_GT(plans.back().command.v_mps, 0.0) << "the goal is 5 m ahead";
+  EXPECT_GT(plans.front().command.v_mps, 0.0) << "the goal is 10 m ahead";
 
   // The scripted driver's /cmd_vel is the field record: compared at every tick.
   EXPECT_EQ(summary.commands_compared, summary.planner_ticks);
@@ -93,6 +97,13 @@ TEST(ReplaySession, PlannerTicksOnItsTimerIntoTicksCsv) {
   EXPECT_EQ(lines[1].rfind(std::to_string(seen.front().time_ns) + ",0,1,succeeded,", 0), 0u) << lines[1];
   EXPECT_EQ(testing::SplitLines(FileBytes(dir / "out" / "solve_times.csv")).size(),
             summary.planner_ticks - summary.planner_ticks_skipped + 1);
+  // The chair in the way gives static risk points within these 3 s.
+  EXPECT_GT(num_risk_points, 0u);
+  EXPECT_GT(num_cbf_rows, num_risk_points);
+  const std::vector<std::string> points = testing::SplitLines(FileBytes(dir / "out" / "risk_points.csv"));
+  ASSERT_EQ(points.size(), num_risk_points + 1);
+  EXPECT_NE(points[1].find(",static,"), std::string::npos) << points[1];
+  EXPECT_EQ(testing::SplitLines(FileBytes(dir / "out" / "cbf_rows.csv")).size(), num_cbf_rows + 1);
 }
 
 TEST(ReplaySession, SameBagGivesByteIdenticalTicksCsv) {
@@ -105,9 +116,11 @@ TEST(ReplaySession, SameBagGivesByteIdenticalTicksCsv) {
     request.out_dir = (dir / out).string();
     RunReplay(request, parameters.values(), ReplayHooks{});
   }
-  const std::string a = FileBytes(dir / "a" / "ticks.csv");
-  EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, FileBytes(dir / "b" / "ticks.csv"));
+  for (const char* file : {"ticks.csv", "risk_points.csv", "cbf_rows.csv"}) {
+    const std::string a = FileBytes(dir / "a" / file);
+    EXPECT_GT(a.size(), 100u) << file;
+    EXPECT_EQ(a, FileBytes(dir / "b" / file)) << file;
+  }
 }
 
 TEST(ReplaySession, FedMessageByMessageWithAdvancesItTicksAsRunReplay) {
