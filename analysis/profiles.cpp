@@ -124,6 +124,7 @@ cbf:
   delta_s_m: 0.333
   delta_d_m: 0.533
   barrier: linear              # §6.1: |p - o| - delta
+  use_inside_recovery: false   # eq. (4) at every step, x_0 inside or not
 solver:
   use_warm_start: false        # §6.4: Opti starts from zeros
 )yaml";

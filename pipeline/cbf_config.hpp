@@ -23,6 +23,12 @@ struct CbfConfig {
   double delta_s_m = 0.271;  ///< delta_s, static safe distance, m (paper §IV-A: 0.271).
   double delta_d_m = 0.271;  ///< delta_d, dynamic safe distance, m, >= delta_s (eq. 12).
   BarrierForm barrier = BarrierForm::kSquared;
+  /// Eq. (4) assumes x_0 is safe. When a point newly seen nearer than delta puts x_0 inside
+  /// (h0 = h(x_0) < 0), its rows can be infeasible: the unicycle's first moves are along its
+  /// current heading. With this on, that point's rows use the shifted barrier h - h0, which
+  /// x_0 satisfies: the robot may turn away, and never gets closer than it is. Upstream: off
+  /// (its solves fail there and the fallback stops the robot).
+  bool use_inside_recovery = true;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -33,6 +39,8 @@ struct CbfConfig {
     a->Visit("delta_d_m", &delta_d_m, Unit::kMeters, Range::AboveTo(0, 10), "Dynamic safe distance delta_d, eqs. (11)-(12)");
     a->Visit("barrier", &barrier, {{"squared", BarrierForm::kSquared}, {"linear", BarrierForm::kLinear}},
              "Barrier form: squared distance (paper) or linear distance (upstream)");
+    a->Visit("use_inside_recovery", &use_inside_recovery,
+             "With x_0 inside a point's barrier, its rows use h - h(x_0): turn away, never closer");
   }
 
   /// Rule: delta_d_m >= delta_s_m (paper, after eq. 12).

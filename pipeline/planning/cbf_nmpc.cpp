@@ -78,6 +78,11 @@ double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen:
   return std::sqrt(d2 + kLinearBarrierEpsilonM2) - delta_m;
 }
 
+double CbfRowLowerBound(const CbfConfig& cbf, const CbfRow& row, const Eigen::Vector2d& p0) {
+  if (!cbf.use_inside_recovery) return 0.0;
+  return std::min(0.0, cbf.gamma * BarrierValue(cbf, p0, row.point_m, row.delta_m));
+}
+
 double MinBindingDistance(const CbfConfig& cbf, double delta_m, double step_m) {
   const double beta = 1.0 - cbf.gamma;
   const double keep = 1.0 - beta;  // gamma > 0

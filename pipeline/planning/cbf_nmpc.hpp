@@ -82,6 +82,12 @@ struct NmpcSolution {
 double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen::Vector2d& o,
                     double delta_m);
 
+/// The lower bound of a row's g = h(x_{k+1}) - (1 - gamma) h(x_k), with x_0 at `p0`: 0 (eq. 4),
+/// or, with cbf.use_inside_recovery and x_0 already inside the row point's barrier
+/// (h0 = h(x_0) < 0), gamma h0: eq. (4) for the shifted barrier h - h0, which x_0 satisfies,
+/// so the robot may turn away but never get closer than it is.
+double CbfRowLowerBound(const CbfConfig& cbf, const CbfRow& row, const Eigen::Vector2d& p0);
+
 /// The distance D* from a fixed point o beyond which the row h(x_{k+1}; o) >= (1 - gamma) h(x_k; o)
 /// holds for every move |x_{k+1} - x_k| <= step_m, so it cannot bind: with beta = 1 - gamma,
 /// squared: D* = (s + sqrt(beta s^2 + (1 - beta)^2 delta^2)) / (1 - beta), the larger root of

@@ -91,9 +91,9 @@ bool NmpcTnlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number
   PCCBF_DEMAND(n == NumVariables() && m == NumConstraints());
   for (int i = 0; i < 3 * N_; ++i) g_l[i] = g_u[i] = 0.0;
   int row = 3 * N_;
-  for (std::size_t r = 0; r < problem_.rows.size(); ++r, ++row) {
-    g_l[row] = 0.0;
-    g_u[row] = kInfinity;
+  for (const CbfRow& r : problem_.rows) {
+    g_l[row] = CbfRowLowerBound(cbf_, r, problem_.initial.position_m());
+    g_u[row++] = kInfinity;
   }
   if (mpc_.use_terminal_set) {
     g_l[row] = -kInfinity;

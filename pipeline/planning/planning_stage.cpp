@@ -159,7 +159,7 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
       v.h = BarrierValue(c.cbf, solution.states[row.step].position_m(), row.point_m, row.delta_m);
       v.h_next = BarrierValue(c.cbf, solution.states[row.step + 1].position_m(), row.next_point_m,
                               row.delta_m);
-      v.margin = v.h_next - (1.0 - c.cbf.gamma) * v.h;
+      v.margin = v.h_next - (1.0 - c.cbf.gamma) * v.h - CbfRowLowerBound(c.cbf, row, problem.initial.position_m());
     }
     result.cbf_values.push_back(v);
   }

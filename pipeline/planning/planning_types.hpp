@@ -100,7 +100,7 @@ struct CbfValue {
   int step = 0;            ///< k.
   double h = 0.0;          ///< h(x_k; o) (m^2 squared, m linear).
   double h_next = 0.0;     ///< h(x_{k+1}; o_next).
-  double margin = 0.0;     ///< g = h_next - (1 - gamma) h, >= 0 when the row holds.
+  double margin = 0.0;     ///< g - its lower bound (CbfRowLowerBound), >= 0 when the row holds.
 };
 
 /// Which command a tick gives.

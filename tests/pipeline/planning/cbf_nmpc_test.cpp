@@ -166,6 +166,37 @@ TEST(PlanningCbfNmpc, PlanBendsAroundARiskPointOnTheLineLinearBarrier) {
   ExpectBendsAround(c);
 }
 
+// The robot heads straight at a point it has just seen 0.2 m away, inside delta_s = 0.271 m
+// (the dense world's deadlock, deeper than Ipopt's acceptable violation): eq. (4) would need h
+// to recover by 90 % a step while the first moves are along the heading, so the solve fails;
+// with the shifted barrier it succeeds and never comes closer.
+TEST(PlanningCbfNmpc, StartingInsideABarrierTheRobotTurnsAwayInsteadOfFailing) {
+  Configs c;
+  c.robot.min_linear_mps = 0.0;
+  NmpcProblem problem;
+  problem.goal = {15.0, 0.0, 0.0};
+  const Eigen::Vector2d o(0.2, 0.02);
+  AddStaticPoint(o, c.cbf.delta_s_m, 1, c.mpc.horizon, &problem);
+  const double h0 = BarrierValue(c.cbf, problem.initial.position_m(), o, c.cbf.delta_s_m);
+  ASSERT_LT(h0, 0.0);
+
+  c.cbf.use_inside_recovery = false;
+  const NmpcSolution strict = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
+  EXPECT_FALSE(strict.success) << SolveStatusName(strict.status);
+
+  c.cbf.use_inside_recovery = true;
+  const NmpcSolution recovered = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
+  ASSERT_TRUE(recovered.success) << SolveStatusName(recovered.status);
+  EXPECT_DOUBLE_EQ(CbfRowLowerBound(c.cbf, problem.rows.front(), problem.initial.position_m()), c.cbf.gamma * h0);
+  for (int k = 0; k < c.mpc.horizon; ++k) {
+    const double now = BarrierValue(c.cbf, recovered.states[k].position_m(), o, c.cbf.delta_s_m);
+    const double next = BarrierValue(c.cbf, recovered.states[k + 1].position_m(), o, c.cbf.delta_s_m);
+    // Eq. (4) for h - h0, so never closer than at the start.
+    EXPECT_GE((next - h0) - (1.0 - c.cbf.gamma) * (now - h0), -1e-6) << "step " << k;
+    EXPECT_GE(next, h0 - 1e-6) << "step " << k;
+  }
+}
+
 TEST(PlanningCbfNmpc, WarmStartIsSameOrBetterWithFewerIterations) {
   // Solve, move the robot along its plan by one step, then solve the shifted problem cold
   // (upstream's zeros) and warm (the shifted solution and multipliers).
