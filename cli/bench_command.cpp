@@ -179,16 +179,10 @@ void Run(const BenchOptions& options) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::string label;
     for (const std::string& profile : runs[i].profiles) label += (label.empty() ? "" : "+") + profile;
-    ProgressReporter progress("bench " + label, 0.0, "s of bag", options.quiet);
-    double done_s = 0.0;
-    results.push_back(analysis::RunPerceptionBench(
-        options.bag, (scratch.path() / ("run" + std::to_string(i))).string(), runs[i], truth, bench_options,
-        [&](double done, double total) {
-          progress.SetTotal(total);
-          progress.Update(done);
-          done_s = done;
-        }));
-    progress.Finish(done_s);
+    results.push_back(WithBagProgress("bench " + label, options.quiet, [&](auto progress) {
+      return analysis::RunPerceptionBench(options.bag, (scratch.path() / ("run" + std::to_string(i))).string(),
+                                          runs[i], truth, bench_options, progress);
+    }));
   }
   if (options.json) {
     json runs = json::array();

@@ -88,17 +88,11 @@ void Run(const BenchPlannerOptions& options) {
   const ScratchDir scratch;
   std::vector<analysis::PlannerBenchResult> results;
   for (const bool warm_start : {true, false}) {
-    ProgressReporter progress(std::string("bench planner, warm start ") + (warm_start ? "on" : "off"), 0.0,
-                              "s of bag", options.quiet);
-    double done_s = 0.0;
-    results.push_back(analysis::RunPlannerBench(
-        options.bag, (scratch.path() / (warm_start ? "warm" : "cold")).string(), options.request, warm_start,
-        [&](double done, double total) {
-          progress.SetTotal(total);
-          progress.Update(done);
-          done_s = done;
-        }));
-    progress.Finish(done_s);
+    const std::string label = std::string("bench planner, warm start ") + (warm_start ? "on" : "off");
+    results.push_back(WithBagProgress(label, options.quiet, [&](auto progress) {
+      return analysis::RunPlannerBench(options.bag, (scratch.path() / (warm_start ? "warm" : "cold")).string(),
+                                       options.request, warm_start, progress);
+    }));
   }
   if (options.json) {
     json runs = json::array();

@@ -40,4 +40,19 @@ class ProgressReporter {
   std::chrono::steady_clock::time_point last_print_;
 };
 
+/// Runs `work(callback)`, where callback(done_s, total_s) reports seconds of bag replayed, with
+/// a reporter labelled `what`, prints the final line, and returns what `work` returns.
+template <typename Work>
+auto WithBagProgress(const std::string& what, bool quiet, Work&& work) {
+  ProgressReporter progress(what, 0.0, "s of bag", quiet);
+  double done_s = 0.0;
+  auto result = work([&](double done, double total) {
+    progress.SetTotal(total);
+    progress.Update(done);
+    done_s = done;
+  });
+  progress.Finish(done_s);
+  return result;
+}
+
 }  // namespace pccbf::cli

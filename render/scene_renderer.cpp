@@ -5,7 +5,6 @@
 #include <GL/glext.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -14,6 +13,7 @@
 #include "common/params/check.hpp"
 #include "common/params/param_table.hpp"
 #include "render/egl_context.hpp"
+#include "render/internal/gl_program.hpp"
 
 namespace pccbf::render {
 namespace {
@@ -47,36 +47,6 @@ void main() {
   out_color = vec4(frag_color * (ambient + (1.0 - ambient) * lambert), 1.0);
 }
 )";
-
-GLuint CompileShader(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    std::fprintf(stderr, "pccbf: shader compile log: %s\n", log);
-  }
-  PCCBF_DEMAND(ok == GL_TRUE);
-  return shader;
-}
-
-GLuint LinkProgram() {
-  const GLuint vertex = CompileShader(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fragment = CompileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vertex);
-  glAttachShader(program, fragment);
-  glLinkProgram(program);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  PCCBF_DEMAND(ok == GL_TRUE);
-  return program;
-}
 
 void CheckIntrinsics(const CameraIntrinsics& k) {
   PCCBF_THROW_UNLESS(k.width_px >= 1 && k.height_px >= 1 && k.fx_px > 0.0 && k.fy_px > 0.0,
@@ -185,7 +155,7 @@ SceneRenderer::SceneRenderer(EglContext* context, SceneRendererConfig config)
   config.Validate();
   impl_->config = config;
   context->MakeCurrent();
-  impl_->program = LinkProgram();
+  impl_->program = internal::BuildGlProgram(kVertexShader, kFragmentShader);
   impl_->context = context;
   glGenVertexArrays(1, &impl_->vertex_array);
   glGenBuffers(1, &impl_->vertex_buffer);

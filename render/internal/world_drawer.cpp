@@ -5,9 +5,8 @@
 #include <GL/glext.h>
 
 #include <cstddef>
-#include <cstdio>
 
-#include "common/error.hpp"
+#include "render/internal/gl_program.hpp"
 
 namespace pccbf::render::internal {
 namespace {
@@ -51,21 +50,6 @@ out vec4 out_color;
 void main() { out_color = vec4(frag_color, 1.0); }
 )";
 
-GLuint Compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    std::fprintf(stderr, "pccbf: shader compile log: %s\n", log);
-  }
-  PCCBF_DEMAND(ok == GL_TRUE);
-  return shader;
-}
-
 // Outward normals of the faces in the cuboid's frame, in CuboidFace order.
 constexpr double kNormals[6][3] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
 
@@ -108,17 +92,7 @@ void AppendVisibleFaces(const std::vector<Cuboid>& cuboids,
 }  // namespace
 
 WorldDrawer::WorldDrawer() {
-  const GLuint vertex = Compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fragment = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  program_ = glCreateProgram();
-  glAttachShader(program_, vertex);
-  glAttachShader(program_, fragment);
-  glLinkProgram(program_);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  PCCBF_DEMAND(ok == GL_TRUE);
+  program_ = BuildGlProgram(kVertexShader, kFragmentShader);
   view_projection_location_ = glGetUniformLocation(program_, "view_projection");
 
   glGenVertexArrays(1, &vertex_array_);
