@@ -15,6 +15,7 @@
 #include <string>
 
 #include "pipeline/inputs.hpp"
+#include "pipeline/perception/perception_stage.hpp"
 #include "pipeline/planning/planning_stage.hpp"
 #include "pipeline/planning/planning_types.hpp"
 
@@ -55,6 +56,11 @@ struct PlannerTick {
   /// The bag's /cmd_vel received last at or before the tick (with --timing recorded: the one at
   /// the tick), or null when the bag has none yet.
   const VelocityCommand* field_command = nullptr;
+  /// What else the tick's picture shows (analysis/tick_scene.hpp); each null until known.
+  const pipeline::PerceptionOutput* perception = nullptr;       ///< The latest detection tick's output.
+  const pipeline::PerceptionStage* perception_stage = nullptr;  ///< Its map and its person boxes.
+  const ColorFrame* color = nullptr;                            ///< The latest colour frame.
+  const CameraModel* camera = nullptr;                          ///< The settled camera model.
 };
 
 }  // namespace pccbf::analysis

@@ -1,22 +1,43 @@
 #include "analysis/replay_run.hpp"
 
+#include <memory>
 #include <utility>
 
 #include "analysis/replay_session.hpp"
+#include "common/error.hpp"
 #include "replay/bag_reader.hpp"
 
 namespace pccbf::analysis {
 
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
                         const ReplayHooks& hooks) {
+  const bool pictures = request.write_frames || request.write_video;
+  PCCBF_THROW_UNLESS(!pictures || (request.run_stages && !request.out_dir.empty()), kConfig,
+                     "frames and video need the pipeline's stages and an output folder (not --no-stages)");
   replay::BagReader bag(request.bag_path);
+  // The recorder draws each tick before the caller's hook sees it; it is made once the
+  // session has created the output folder.
+  std::unique_ptr<PanelRecorder> recorder;
+  ReplayHooks run_hooks = hooks;
+  if (pictures) {
+    run_hooks.planner = [&recorder, &hooks](const PlannerTick& tick) {
+      recorder->Record(tick);
+      if (hooks.planner) hooks.planner(tick);
+    };
+  }
   ReplaySession session(request, SessionBag{request.bag_path, bag.topics(), bag.begin_ns(), bag.end_ns()},
-                        parameters, hooks);
+                        parameters, run_hooks);
+  if (pictures) {
+    recorder = std::make_unique<PanelRecorder>(
+        parameters, PanelRecording{request.out_dir, request.write_frames, request.write_video, request.video_speed});
+  }
   // Latched topics are read from the start of the bag; the scheduler holds them back.
   auto source = bag.Messages(session.topics(), 0, session.read_end_ns());
   replay::RawMessage message;
   while (source->Next(&message)) session.Push(std::move(message));
-  return session.Finish(bag.damage());
+  ReplaySummary summary = session.Finish(bag.damage());
+  if (recorder) summary.pictures = recorder->Finish();
+  return summary;
 }
 
 }  // namespace pccbf::analysis

@@ -7,9 +7,10 @@
 /// pipeline's input types, keeps what every timer callback may see (the latest frames, the
 /// pose history, the tf tree, the camera model), runs the planner on its timer
 /// (planner_tick.hpp), and writes `timeline.csv` and `ticks.csv` (ticks_csv.hpp) into the
-/// output folder. Bad messages are skipped and counted per topic and reason, never fatal (an invalid
-/// transform drops only itself from its TFMessage); a bag that cannot be replayed at all (no
-/// depth, no pose, not one usable depth frame) is an error.
+/// output folder, with `frames/` and `video.mp4` when asked for (panel_recorder.hpp). Bad
+/// messages are skipped and counted per topic and reason, never fatal (an invalid transform
+/// drops only itself from its TFMessage); a bag that cannot be replayed at all (no depth, no
+/// pose, not one usable depth frame) is an error.
 ///
 /// The camera model is settled once, at the first timer tick after a depth frame when the
 /// bag's depth camera_info and its tf chain from camera.base_frame to the frame's optical frame
@@ -36,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/panel_recorder.hpp"
 #include "analysis/parameters.hpp"
 #include "analysis/planner_tick.hpp"
 #include "pipeline/detector_config.hpp"
@@ -57,6 +59,11 @@ struct ReplayRequest {
   /// False: only the replay layer runs (reading, decoding, scheduling, the timeline); the
   /// pipeline's stages are not called. For timeline-only runs and the replay benchmark.
   bool run_stages = true;
+  /// Pictures (panel_recorder.hpp), with stages and an out_dir only: out_dir/frames/NNNNNN.png
+  /// per planner tick, out_dir/video.mp4 played at video_speed times real speed.
+  bool write_frames = false;
+  bool write_video = false;
+  double video_speed = 1.0;
 };
 
 /// Decode outcome of one topic.
@@ -107,6 +114,7 @@ struct ReplaySummary {
   double max_command_diff_omega_radps = 0.0;
   std::string timeline_path;                       ///< "" when no files are written.
   std::string ticks_path;                          ///< ticks.csv; "" when no files are written.
+  PanelRecordingSummary pictures;                  ///< Frames and video; empty when not asked for.
 };
 
 /// One perception tick (the detection timer with a new depth frame), as the bench and the

@@ -15,8 +15,13 @@ namespace pccbf::cli {
 void AddInfoCommand(CLI::App& app);
 /// `pccbf replay BAG --out DIR [--start S] [--duration S] [--timing nominal|recorded]
 /// [--topic role:=/name]... [--camera-ns NS] [--no-stages] [--profile P]... [--config F]...
-/// [--set k=v]... [--quiet]`: the bag-time replay (cli/replay_command.cpp).
+/// [--set k=v]... [--frames] [--video [--video-speed X]] [--quiet]`: the bag-time replay
+/// (cli/replay_command.cpp).
 void AddReplayCommand(CLI::App& app);
+/// `pccbf render BAG --at T --out PIC.png [--view panel|chase|top|camera] [--start S]
+/// [--timing nominal|recorded] [--topic role:=/name]... [--profile P]... [--set k=v]...
+/// [--quiet]`: one planner tick's picture (cli/render_command.cpp).
+void AddRenderCommand(CLI::App& app);
 /// `pccbf config show [--profile P]... [--config F]... [--set k=v]... [--json|--yaml]`: the
 /// effective parameter tree and each value's source (cli/config_command.cpp).
 void AddConfigCommand(CLI::App& app);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "pccbf 0.1.0");
   pccbf::cli::AddInfoCommand(app);
   pccbf::cli::AddReplayCommand(app);
+  pccbf::cli::AddRenderCommand(app);
   pccbf::cli::AddConfigCommand(app);
   pccbf::cli::AddSampleCommand(app);
   pccbf::cli::AddBenchCommand(app);

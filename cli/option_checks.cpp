@@ -23,21 +23,27 @@ std::vector<std::string> SubcommandNames(const CLI::App& app) {
   return names;
 }
 
-}  // namespace
-
-CLI::Validator NonNegativeNumber(const std::string& unit) {
+// A finite number above zero, or at or above it with `zero_allowed`.
+CLI::Validator NumberFromZero(const std::string& unit, bool zero_allowed) {
   return CLI::Validator(
-      [unit](std::string& text) -> std::string {
+      [unit, zero_allowed](std::string& text) -> std::string {
         char* end = nullptr;
         errno = 0;
         const double value = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || value < 0.0) {
-          return "expected a number of " + unit + " >= 0, got '" + text + "'";
+        if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || value < 0.0 ||
+            (!zero_allowed && value == 0.0)) {
+          return "expected a number of " + unit + (zero_allowed ? " >= 0" : " > 0") + ", got '" + text + "'";
         }
         return "";
       },
-      "NUMBER>=0");
+      zero_allowed ? "NUMBER>=0" : "NUMBER>0");
 }
+
+}  // namespace
+
+CLI::Validator NonNegativeNumber(const std::string& unit) { return NumberFromZero(unit, true); }
+
+CLI::Validator PositiveNumber(const std::string& unit) { return NumberFromZero(unit, false); }
 
 CLI::Validator NonNegativeInteger() {
   return CLI::Validator(

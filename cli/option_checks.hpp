@@ -21,6 +21,9 @@ namespace pccbf::cli {
 /// A number >= 0 with a unit, e.g. NonNegativeNumber("s"): "expected a number of s >= 0, got 'abc'".
 CLI::Validator NonNegativeNumber(const std::string& unit);
 
+/// A number > 0 with a unit: "expected a number of s > 0, got '0'".
+CLI::Validator PositiveNumber(const std::string& unit);
+
 /// A whole number in [0, 2^64 - 1]: "expected a whole number >= 0, got '-3'".
 CLI::Validator NonNegativeInteger();
 

@@ -1,7 +1,8 @@
 // `pccbf replay BAG --out DIR`: runs the bag through the bag-time scheduler and the pipeline's
 // stage timers, writes DIR/timeline.csv and the planner's DIR/ticks.csv, risk_points.csv,
-// cbf_rows.csv and solve_times.csv (analysis/ticks_csv.hpp), and prints a
-// summary on stderr (with the largest difference from the bag's /cmd_vel when it has one).
+// cbf_rows.csv and solve_times.csv (analysis/ticks_csv.hpp), with --frames DIR/frames/NNNNNN.png
+// and with --video DIR/video.mp4 (analysis/panel_recorder.hpp), and prints a summary on stderr
+// (with the largest difference from the bag's /cmd_vel when it has one).
 //
 // Before the run, DIR is emptied of pccbf's own outputs of an earlier run (DESIGN.md §5), so
 // that a reused folder never mixes two runs; other files in it are left alone.
@@ -99,6 +100,15 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
   if (!summary.ticks_path.empty() && summary.planner_ticks > 0) {
     std::fprintf(stderr, "  wrote %s\n", summary.ticks_path.c_str());
   }
+  const analysis::PanelRecordingSummary& pictures = summary.pictures;
+  if (!pictures.frames_dir.empty()) {
+    std::fprintf(stderr, "  wrote %s (%llu PNG frames, one per planner tick)\n", pictures.frames_dir.c_str(),
+                 static_cast<unsigned long long>(pictures.panels));
+  }
+  if (!pictures.video_path.empty()) {
+    std::fprintf(stderr, "  wrote %s (%llu frames at %g frames/s)\n", pictures.video_path.c_str(),
+                 static_cast<unsigned long long>(pictures.panels), pictures.video_rate_hz);
+  }
 }
 
 void Run(ReplayOptions& options) {
@@ -139,6 +149,11 @@ void AddReplayCommand(CLI::App& app) {
   AddTopicOptions(*command, &options->request.topic_remaps, &options->request.camera_ns);
   command->add_flag("!--no-stages", options->request.run_stages,
                     "Only read, decode and schedule (timeline.csv); do not run the pipeline's stages");
+  command->add_flag("--frames", options->request.write_frames, "Write DIR/frames/NNNNNN.png, one panel per planner tick");
+  command->add_flag("--video", options->request.write_video, "Write DIR/video.mp4 (H.264), one panel per planner tick");
+  command->add_option("--video-speed", options->request.video_speed,
+                      "Playback speed of video.mp4: 1 real time, 0.5 slow motion")
+      ->check(PositiveNumber("times real speed"));
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
   AddParameterOptions(*command, &options->parameters);
   command->callback([options]() { Run(*options); });

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
+
+#include "common/error.hpp"
 
 namespace pccbf::render {
 
@@ -38,6 +42,51 @@ Eigen::Vector2d CameraViewPixel(const PanelLayout& layout, int image_width_px,
   const int offset_y = (rect.height - scaled_height) / 2;
   return {rect.x + offset_x + (uv_px.x() + 0.5) * scaled_width / image_width_px,
           rect.y + offset_y + (uv_px.y() + 0.5) * scaled_height / image_height_px};
+}
+
+const char* PanelViewName(PanelView view) {
+  switch (view) {
+    case PanelView::kPanel: return "panel";
+    case PanelView::kChase: return "chase";
+    case PanelView::kTop: return "top";
+    case PanelView::kCamera: return "camera";
+  }
+  return "panel";
+}
+
+PanelView ParsePanelView(const std::string& name) {
+  for (PanelView view : {PanelView::kPanel, PanelView::kChase, PanelView::kTop, PanelView::kCamera}) {
+    if (name == PanelViewName(view)) return view;
+  }
+  ThrowConfigError("view '" + name + "' is not one of chase, top, camera, panel");
+}
+
+ColorFrame CutView(const ColorFrame& panel, const PanelLayout& layout, PanelView view) {
+  const int panel_width = layout.top.x + layout.top.width;
+  const int panel_height = layout.text.y + layout.text.height;
+  PCCBF_THROW_UNLESS(panel.width_px == panel_width && panel.height_px == panel_height &&
+                         panel.bgr.size() == static_cast<std::size_t>(panel_width) * panel_height * 3,
+                     kInput,
+                     "a " + std::to_string(panel.width_px) + "x" + std::to_string(panel.height_px) +
+                         " panel does not match its " + std::to_string(panel_width) + "x" +
+                         std::to_string(panel_height) + " layout");
+  const PixelRect rect = view == PanelView::kChase ? layout.chase
+                         : view == PanelView::kTop  ? layout.top
+                         : view == PanelView::kCamera
+                             ? layout.camera
+                             : PixelRect{0, 0, panel_width, panel_height};
+  ColorFrame cut;
+  cut.stamp_ns = panel.stamp_ns;
+  cut.frame_id = panel.frame_id;
+  cut.width_px = rect.width;
+  cut.height_px = rect.height;
+  cut.bgr.resize(static_cast<std::size_t>(rect.width) * rect.height * 3);
+  const std::size_t row_bytes = static_cast<std::size_t>(rect.width) * 3;
+  for (int row = 0; row < rect.height; ++row) {
+    const std::size_t from = (static_cast<std::size_t>(rect.y + row) * panel_width + rect.x) * 3;
+    std::memcpy(cut.bgr.data() + row * row_bytes, panel.bgr.data() + from, row_bytes);
+  }
+  return cut;
 }
 
 }  // namespace pccbf::render

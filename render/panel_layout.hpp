@@ -10,6 +10,9 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
+#include "pipeline/inputs.hpp"
 #include "render/render_config.hpp"
 
 namespace pccbf::render {
@@ -33,6 +36,20 @@ struct PanelLayout {
   PixelRect top;     ///< Top-down view: the right column.
   PixelRect text;    ///< Text strip: the full width at the bottom.
 };
+
+/// One view of a panel, or the whole panel (`pccbf render --view`).
+enum class PanelView { kPanel, kChase, kTop, kCamera };
+
+/// "panel", "chase", "top" or "camera".
+const char* PanelViewName(PanelView view);
+
+/// The view named `name` (PanelViewName's words).
+/// @throws pccbf::Error (kConfig) naming `name` and the four words.
+PanelView ParsePanelView(const std::string& name);
+
+/// The pixels of `view` cut out of a rendered `panel` of `layout` (a copy; kPanel copies all).
+/// @throws pccbf::Error (kInput) when the panel is not of the layout's size.
+ColorFrame CutView(const ColorFrame& panel, const PanelLayout& layout, PanelView view);
 
 /// The layout of a panel for `config` (which must have passed Validate()):
 /// the views take height_px - text_strip_height_px rows; the left column is

@@ -45,6 +45,9 @@ struct RenderConfig {
 
   std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";  ///< TrueType font (Debian fonts-dejavu-core).
   int font_height_px = 15;           ///< Text height, px, [8, 96].
+  /// Print each solve's wall time in the text strip. Off by default: wall time differs from run
+  /// to run, and with it off the same bag gives the same frame bytes.
+  bool show_solve_time = false;
 
   std::string background_color = "#ffffff";    ///< Background of the 3-D views and the strip.
   std::string grid_color = "#dcdcdc";          ///< Floor grid.
@@ -64,7 +67,6 @@ struct RenderConfig {
   double line_width_m = 0.05;        ///< Width of trajectories, circles, arrows and box edges, m, (0, 1].
   double faintest_cloud = 0.15;      ///< Colour share of the last predicted cloud (k = N-1; k = 0 has 1), (0, 1].
 
-  double video_rate_hz = 10.0;       ///< Video frame rate, Hz (one frame per planner tick at 10 Hz), (0, 240].
   int video_crf = 20;                ///< H.264 constant rate factor: 0 lossless ... 51 worst, [0, 51].
   int png_compression = 3;           ///< zlib level of PNG frames, [0, 9].
 
@@ -86,6 +88,7 @@ struct RenderConfig {
     a->Visit("scale_bar_m", &scale_bar_m, Unit::kMeters, Range::AboveTo(0.05, 100), "Length of the top view's scale bar");
     a->Visit("font_path", &font_path, "TrueType font of the text (Debian fonts-dejavu-core)");
     a->Visit("font_height_px", &font_height_px, Unit::kPixels, Range(8, 96), "Text height");
+    a->Visit("show_solve_time", &show_solve_time, "Print solve wall time in the text strip (frames then differ between runs)");
     a->Visit("background_color", &background_color, "Background colour #rrggbb");
     a->Visit("grid_color", &grid_color, "Floor grid colour");
     a->Visit("static_risk_color", &static_risk_color, "Static risk point colour (paper: blue)");
@@ -103,7 +106,6 @@ struct RenderConfig {
     a->Visit("risk_point_size_m", &risk_point_size_m, Unit::kMeters, Range::AboveTo(0, 2), "Edge of a drawn risk point");
     a->Visit("line_width_m", &line_width_m, Unit::kMeters, Range::AboveTo(0, 1), "Width of drawn lines");
     a->Visit("faintest_cloud", &faintest_cloud, Unit::kRatio, Range::AboveTo(0, 1), "Colour share of the last predicted cloud");
-    a->Visit("video_rate_hz", &video_rate_hz, Unit::kHz, Range::AboveTo(0, 240), "Video frame rate");
     a->Visit("video_crf", &video_crf, Unit::kNone, Range(0, 51), "H.264 constant rate factor (lower is better)");
     a->Visit("png_compression", &png_compression, Unit::kNone, Range(0, 9), "zlib level of PNG frames");
   }

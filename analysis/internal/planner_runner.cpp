@@ -21,12 +21,17 @@ PlannerRunner::PlannerRunner(const Parameters& parameters, TicksCsvWriter* ticks
 
 void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* latest,
                          const pipeline::PerceptionStage& perception, const replay::PoseBuffer& poses,
-                         const std::vector<VelocityCommand>& field_commands) {
+                         const std::vector<VelocityCommand>& field_commands, const ColorFrame* color,
+                         const CameraModel* camera) {
   const std::optional<replay::PoseAtStamp> pose =
       latest != nullptr ? poses.At(time_ns, parameters_.scheduler.pose_lookup) : std::nullopt;
   pipeline::PlanResult plan;
   plan.stamp_ns = time_ns;
   PlannerTick tick{time_ns, summary_.planner_ticks++, false, "", nullptr, plan, nullptr, {}, {}, nullptr};
+  tick.perception = latest;
+  tick.perception_stage = &perception;
+  tick.color = color;
+  tick.camera = camera;
   if (latest == nullptr) {
     tick.skip_reason = "no perception output yet";
   } else if (!pose) {

@@ -23,9 +23,11 @@ class PlannerRunner {
 
   // One tick at `time_ns`. `latest` is the latest detection tick's output (null before the
   // first), `perception` the stage whose map gives P_static; `field_commands` the bag's
-  // /cmd_vel received so far, in receive order.
+  // /cmd_vel received so far, in receive order; `color` and `camera` the latest colour frame
+  // and the settled camera model, or null (for the tick's picture only).
   void Tick(TimeNs time_ns, const pipeline::PerceptionOutput* latest, const pipeline::PerceptionStage& perception,
-            const replay::PoseBuffer& poses, const std::vector<VelocityCommand>& field_commands);
+            const replay::PoseBuffer& poses, const std::vector<VelocityCommand>& field_commands,
+            const ColorFrame* color, const CameraModel* camera);
 
  private:
   const Parameters& parameters_;

@@ -13,6 +13,14 @@ void RequireUsableDepth(const ReplayRequest& request, const Parameters& paramete
   const auto counts = summary.decode.find(topic);
   const std::uint64_t received = counts == summary.decode.end() ? 0 : counts->second.received;
   const std::uint64_t decoded = counts == summary.decode.end() ? 0 : counts->second.decoded;
+  // None in a window that holds only part of the bag: say so, not that the topic is wrong.
+  const bool part_of_bag = summary.window_begin_ns > summary.bag_begin_ns ||
+                           (summary.window_end_ns != 0 && summary.window_end_ns < summary.bag_end_ns);
+  PCCBF_THROW_UNLESS(received > 0 || !part_of_bag, kInput,
+                     request.bag_path + ": no depth frame on " + topic + " between " +
+                         replay::FormatTimeS(summary.window_begin_ns - summary.bag_begin_ns) + " and " +
+                         replay::FormatTimeS(summary.window_end_ns - summary.bag_begin_ns) +
+                         " s after the bag's first message; choose a later or longer window");
   PCCBF_THROW_UNLESS(decoded > 0, kInput,
                      request.bag_path + ": no usable depth frame on " + topic + " (" + std::to_string(received) +
                          " received, none decoded" + (first_failure.empty() ? "" : "; first: " + first_failure) +

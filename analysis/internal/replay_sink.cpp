@@ -141,7 +141,8 @@ class Sink final : public ReplaySink {
       case kPlannerTimer:
         // Static risk points run inside the planner's Step, at the planner's ticks.
         planner_->Tick(event.time_ns, last_perception_ ? &*last_perception_ : nullptr, *perception_, inputs_.poses,
-                       inputs_.field_commands);
+                       inputs_.field_commands, inputs_.color ? &*inputs_.color : nullptr,
+                       inputs_.camera ? &*inputs_.camera : nullptr);
         return;
       default:
         // Tracking and classification run inside DetectAndTrack, once per new depth frame.

@@ -217,4 +217,6 @@ const ObstacleTracker& PerceptionStage::tracker() const { return impl_->tracker;
 const DetectionSummary& PerceptionStage::last_detection() const { return impl_->summary; }
 const std::vector<DetectedBox>& PerceptionStage::last_fused_boxes() const { return impl_->fused; }
 
+const Detections2D& PerceptionStage::last_people() const { return impl_->last_people; }
+
 }  // namespace pccbf::pipeline

@@ -95,6 +95,9 @@ class PerceptionStage {
   const DetectionSummary& last_detection() const;
   /// The detector's fused boxes of the last DetectAndTrack(), in W.
   const std::vector<DetectedBox>& last_fused_boxes() const;
+  /// The 2-D person boxes the last DetectAndTrack() used, in the colour frame's pixels (the
+  /// bag's or FastestDet's, per detector.person_source).
+  const Detections2D& last_people() const;
 
  private:
   struct Impl;

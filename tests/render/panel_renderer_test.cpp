@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,6 +28,26 @@ constexpr std::uint8_t kBox[3] = {0xe0, 0x00, 0x00};
 
 bool HasNear(const ColorFrame& image, const Eigen::Vector2d& at, const std::uint8_t (&rgb)[3]) {
   return HasColorNear(image, at, 2, rgb[0], rgb[1], rgb[2]);
+}
+
+// True if a pixel within 2 px of `at` is `rgb` shaded: each channel the same share in
+// [0.4, 1] of rgb's, +-2 (the chase view darkens the sides of boxes, render/internal/world_drawer).
+bool HasShadeNear(const ColorFrame& image, const Eigen::Vector2d& at, const std::uint8_t (&rgb)[3]) {
+  const int col = static_cast<int>(std::floor(at.x()));
+  const int row = static_cast<int>(std::floor(at.y()));
+  for (int j = row - 2; j <= row + 2; ++j) {
+    for (int i = col - 2; i <= col + 2; ++i) {
+      if (i < 0 || j < 0 || i >= image.width_px || j >= image.height_px) continue;
+      const std::uint8_t* bgr = &image.bgr[(static_cast<std::size_t>(j) * image.width_px + i) * 3];
+      const int brightest = std::max({rgb[0], rgb[1], rgb[2]});
+      const int channel = rgb[0] == brightest ? 2 : rgb[1] == brightest ? 1 : 0;
+      const double share = bgr[channel] / static_cast<double>(brightest);
+      bool shaded = share >= 0.4 && share <= 1.0;
+      for (int c = 0; c < 3; ++c) shaded = shaded && std::abs(bgr[2 - c] - share * rgb[c]) <= 2.0;
+      if (shaded) return true;
+    }
+  }
+  return false;
 }
 
 // A scene with one of each: a straight trajectory 0..3 m ahead and 0.3 m right of the robot,
@@ -84,6 +105,25 @@ class PanelRendererTest : public ::testing::Test {
             camera.y + (uv.y() + 0.5) * 332.0 / 216.0};
   }
 
+  // The chase view position of p_W by hand: a pinhole eye chase_distance_m behind and
+  // chase_height_m above the robot, looking at the floor chase_look_ahead_m ahead of it, with
+  // chase_fov_rad across the chase rectangle's height.
+  Eigen::Vector2d ChasePixel(const PanelScene& scene, const Eigen::Vector3d& p_W) const {
+    const PixelRect& chase = renderer_.layout().chase;
+    const Eigen::Vector3d x_B = scene.X_WB.linear().col(0);
+    const Eigen::Vector3d forward = Eigen::Vector3d(x_B.x(), x_B.y(), 0.0).normalized();
+    const Eigen::Vector3d below_robot(scene.X_WB.translation().x(), scene.X_WB.translation().y(), 0.0);
+    const Eigen::Vector3d eye =
+        below_robot - config_.chase_distance_m * forward + Eigen::Vector3d(0.0, 0.0, config_.chase_height_m);
+    const Eigen::Vector3d ahead = (below_robot + config_.chase_look_ahead_m * forward - eye).normalized();
+    const Eigen::Vector3d right = ahead.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d up = right.cross(ahead);
+    const Eigen::Vector3d d = p_W - eye;
+    const double focal_px = 0.5 * chase.height / std::tan(0.5 * config_.chase_fov_rad);
+    return {chase.x + 0.5 * chase.width + focal_px * right.dot(d) / ahead.dot(d),
+            chase.y + 0.5 * chase.height - focal_px * up.dot(d) / ahead.dot(d)};
+  }
+
   RenderConfig config_;
   EglContext context_;
   PanelRenderer renderer_;
@@ -134,6 +174,36 @@ TEST_F(PanelRendererTest, RiskPointsTrajectoryAndPersonBoxAppearWhereTheyProject
   EXPECT_TRUE(HasNear(panel, CameraPixel({249.5, 99.5}), kBox));
   // The grey frame itself elsewhere.
   EXPECT_TRUE(HasColorNear(panel, CameraPixel({30.0, 200.0}), 0, 90, 90, 90));
+}
+
+TEST_F(PanelRendererTest, RiskPointsTrajectoryAndBoxAppearWhereTheyProjectInTheChaseView) {
+  PanelScene scene = OneOfEach();
+  // The track ahead and to the right, where the chase camera sees it.
+  const Eigen::Vector2d c = AheadOfRobot(scene, 3.0, -1.3);
+  scene.tracks[0].box.center_m = Eigen::Vector3d(c.x(), c.y(), 0.85);
+  scene.tracks[0].velocity_mps = Eigen::Vector2d::Zero();
+  ColorFrame panel;
+  renderer_.Render(scene, &panel);
+  const PixelRect& chase = renderer_.layout().chase;
+  // Risk points are cubes on the floor; their tops keep the exact colour.
+  const double top_m = config_.risk_point_size_m;
+  for (const pipeline::RiskPoint& point : scene.risk_points) {
+    const Eigen::Vector3d top_centre(point.position_m.x(), point.position_m.y(), top_m);
+    const Eigen::Vector2d at = ChasePixel(scene, top_centre);
+    ASSERT_TRUE(chase.Contains(at.x(), at.y()));
+    EXPECT_TRUE(HasNear(panel, at, point.kind == pipeline::RiskKind::kStatic ? kStaticRisk : kDynamicRisk))
+        << "risk point at " << at.transpose();
+  }
+  const Eigen::Vector2d on_path = AheadOfRobot(scene, 1.25, -0.3);
+  EXPECT_TRUE(HasNear(panel, ChasePixel(scene, {on_path.x(), on_path.y(), 0.0}), kTrajectory));
+  // The middle of the box's top edge at its smallest x, the side facing the camera (the box is
+  // axis-aligned in W; the robot heads 0.35 rad off x).
+  const pipeline::Box3& box = scene.tracks[0].box;
+  const Eigen::Vector2d edge_at = ChasePixel(scene, {box.min_m().x(), box.center_m.y(), box.max_m().z()});
+  EXPECT_TRUE(HasShadeNear(panel, edge_at, kBox)) << "box edge at " << edge_at.transpose();
+  EXPECT_FALSE(HasShadeNear(panel, ChasePixel(scene, box.center_m), kBox)) << "only the outline is drawn";
+  // No risk colour where the trajectory is.
+  EXPECT_FALSE(HasNear(panel, ChasePixel(scene, {on_path.x(), on_path.y(), 0.0}), kStaticRisk));
 }
 
 TEST_F(PanelRendererTest, AnEmptySceneIsTheBackground) {

@@ -75,3 +75,62 @@ TEST(PanelLayout, AnAtypicalLayoutStillTilesThePanel) {
 
 }  // namespace
 }  // namespace pccbf::render
+
+namespace pccbf::render {
+namespace {
+
+// A panel whose every pixel holds its own column and row: (col % 256, row % 256, 7).
+ColorFrame NumberedPanel(const PanelLayout& layout) {
+  ColorFrame panel;
+  panel.width_px = layout.top.x + layout.top.width;
+  panel.height_px = layout.text.y + layout.text.height;
+  panel.bgr.resize(static_cast<std::size_t>(panel.width_px) * panel.height_px * 3);
+  for (int row = 0; row < panel.height_px; ++row) {
+    for (int col = 0; col < panel.width_px; ++col) {
+      std::uint8_t* p = &panel.bgr[(static_cast<std::size_t>(row) * panel.width_px + col) * 3];
+      p[0] = static_cast<std::uint8_t>(col % 256);
+      p[1] = static_cast<std::uint8_t>(row % 256);
+      p[2] = 7;
+    }
+  }
+  return panel;
+}
+
+TEST(PanelView, CutViewCopiesExactlyTheViewsRectangle) {
+  const PanelLayout layout = ComputePanelLayout(RenderConfig{});
+  const ColorFrame panel = NumberedPanel(layout);
+  for (PanelView view : {PanelView::kChase, PanelView::kTop, PanelView::kCamera}) {
+    const PixelRect rect = view == PanelView::kChase ? layout.chase : view == PanelView::kTop ? layout.top : layout.camera;
+    const ColorFrame cut = CutView(panel, layout, view);
+    ASSERT_EQ(cut.width_px, rect.width) << PanelViewName(view);
+    ASSERT_EQ(cut.height_px, rect.height) << PanelViewName(view);
+    // The last pixel of the cut is the rectangle's bottom-right pixel of the panel.
+    const std::size_t last = cut.bgr.size() - 3;
+    EXPECT_EQ(cut.bgr[last], (rect.x + rect.width - 1) % 256);
+    EXPECT_EQ(cut.bgr[last + 1], (rect.y + rect.height - 1) % 256);
+    EXPECT_EQ(cut.bgr[0], rect.x % 256);
+    EXPECT_EQ(cut.bgr[1], rect.y % 256);
+  }
+  EXPECT_EQ(CutView(panel, layout, PanelView::kPanel).bgr, panel.bgr);
+}
+
+TEST(PanelView, NamesRoundTripAndAnUnknownNameOrAWrongSizeIsAnError) {
+  for (PanelView view : {PanelView::kPanel, PanelView::kChase, PanelView::kTop, PanelView::kCamera}) {
+    EXPECT_EQ(ParsePanelView(PanelViewName(view)), view);
+  }
+  try {
+    ParsePanelView("side");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::kConfig);
+    EXPECT_NE(std::string(error.what()).find("'side' is not one of chase, top, camera, panel"), std::string::npos);
+  }
+  ColorFrame small;
+  small.width_px = 2;
+  small.height_px = 2;
+  small.bgr.assign(12, 0);
+  EXPECT_THROW(CutView(small, ComputePanelLayout(RenderConfig{}), PanelView::kTop), Error);
+}
+
+}  // namespace
+}  // namespace pccbf::render
