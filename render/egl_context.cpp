@@ -7,6 +7,7 @@
 #include <GL/glext.h>
 
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -25,7 +26,18 @@ std::string EglErrorText() {
   ThrowInputError("headless OpenGL: " + step + " failed (" + EglErrorText() + ")");
 }
 
-// The first display that initialises, from the surfaceless platform, then the device one.
+// True when EGL lists `device` as a software renderer (Mesa's llvmpipe device).
+bool IsSoftwareDevice(EGLDeviceEXT device) {
+  const auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+      eglGetProcAddress("eglQueryDeviceStringEXT"));
+  if (query_string == nullptr) return false;
+  const char* extensions = query_string(device, EGL_EXTENSIONS);
+  return extensions != nullptr && std::strstr(extensions, "EGL_MESA_device_software") != nullptr;
+}
+
+// The first display that initialises, in this order: a hardware EGL device (a GPU, e.g.
+// NVIDIA's EGL device, with no display server and no environment variable), Mesa's
+// surfaceless platform (llvmpipe on a machine without a GPU), then any other EGL device.
 EGLDisplay OpenDisplay(std::string* platform) {
   const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -36,21 +48,31 @@ EGLDisplay OpenDisplay(std::string* platform) {
   }
   EGLint major = 0;
   EGLint minor = 0;
-  EGLDisplay display =
-      get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor) == EGL_TRUE) {
+  const auto open = [&](EGLenum kind, void* native) {
+    EGLDisplay display = get_platform_display(kind, native, nullptr);
+    return display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor) == EGL_TRUE ? display
+                                                                                           : EGL_NO_DISPLAY;
+  };
+  constexpr EGLint kMaxDevices = 16;
+  EGLDeviceEXT devices[kMaxDevices] = {};
+  EGLint num_devices = 0;
+  const auto query_devices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  if (query_devices == nullptr || query_devices(kMaxDevices, devices, &num_devices) != EGL_TRUE) num_devices = 0;
+  for (EGLint i = 0; i < num_devices; ++i) {
+    if (IsSoftwareDevice(devices[i])) continue;
+    if (EGLDisplay display = open(EGL_PLATFORM_DEVICE_EXT, devices[i]); display != EGL_NO_DISPLAY) {
+      *platform = "device";
+      return display;
+    }
+  }
+  if (EGLDisplay display = open(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY); display != EGL_NO_DISPLAY) {
     *platform = "surfaceless";
     return display;
   }
   const std::string surfaceless_error = EglErrorText();
-  const auto query_devices =
-      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  EGLDeviceEXT device = nullptr;
-  EGLint num_devices = 0;
-  if (query_devices != nullptr && query_devices(1, &device, &num_devices) == EGL_TRUE &&
-      num_devices > 0) {
-    display = get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
-    if (display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor) == EGL_TRUE) {
+  for (EGLint i = 0; i < num_devices; ++i) {
+    if (EGLDisplay display = open(EGL_PLATFORM_DEVICE_EXT, devices[i]); display != EGL_NO_DISPLAY) {
       *platform = "device";
       return display;
     }

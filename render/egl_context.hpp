@@ -4,11 +4,13 @@
 /// A headless OpenGL context with its own offscreen framebuffer, for machines with no display
 /// and often no GPU (Mesa's llvmpipe renders in software there).
 ///
-/// The context comes from EGL with no window system: the Mesa surfaceless platform first
-/// (`EGL_PLATFORM_SURFACELESS_MESA`), then the device platform (`EGL_EXT_platform_device`, the
-/// first device EGL lists). It is an OpenGL 3.3 core-profile context that draws into a
-/// framebuffer object of its own (RGBA8 colour plus 32-bit float depth renderbuffers), never
-/// into a window surface.
+/// The context comes from EGL with no window system and no environment variable: a hardware
+/// EGL device first (`EGL_EXT_platform_device`; a GPU such as NVIDIA's EGL device), else the
+/// Mesa surfaceless platform (`EGL_PLATFORM_SURFACELESS_MESA`, llvmpipe without a GPU), else
+/// any other EGL device. Pixels are byte-identical run to run on one renderer; another
+/// renderer (a GPU) draws the same scene with small differences. It is an OpenGL 3.3
+/// core-profile context that draws into a framebuffer object of its own (RGBA8 colour plus
+/// 32-bit float depth renderbuffers), never into a window surface.
 ///
 /// Usage:
 /// @code
