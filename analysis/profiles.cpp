@@ -83,6 +83,7 @@ detector:
   voxel_representative: filling_point  # §3.2: the point that reaches 15, camera-centred grid
   voxel_range_fraction: 0.0    # §3.2: a fixed 15 points per voxel
   person_box_from_yolo: false  # §3.6: the union of the YOLO and the depth box
+  yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
   yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
   yolo_box_shrink_ratio: 0.0
   dbscan_epsilon: 0.1

@@ -97,6 +97,13 @@ struct DetectorConfig {
   /// the precise person box); upstream unites both boxes, which takes in whatever the depth
   /// clusters merged with the person (a table leg beside them).
   bool person_box_from_yolo = true;
+  /// A YOLO box nearer than yolo_overwrite_distance_m that overlaps no U-depth/DBSCAN pair is
+  /// still a person when it mutually matches (IoU > iou_threshold) a U-depth or a DBSCAN box
+  /// left unpaired: a person the two depth detectors see differently, as one cut off by the
+  /// edge of the view at arm's length. Upstream drops it (§3.6: "within 3 m a person is dynamic
+  /// only if UV and DBSCAN also found it"), and the robot goes blind to a person it is about to
+  /// touch.
+  bool yolo_confirms_single_depth_box = true;
   /// Upstream quirk (§3.1): YOLO rectangles are drawn into the depth image as zero depth with
   /// this thickness before detection, px; 0 = off (paper).
   int yolo_border_erase_px = 0;
@@ -162,6 +169,8 @@ struct DetectorConfig {
     a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");
     a->Visit("yolo_box_shrink_ratio", &yolo_box_shrink_ratio, Unit::kRatio, Range(0, 0.45), "... or by this share of its width and height, if more");
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");
+    a->Visit("yolo_confirms_single_depth_box", &yolo_confirms_single_depth_box,
+             "A near YOLO box matching one unpaired U-depth or DBSCAN box is a person (upstream: dropped)");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
     a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old boxes");
     a->Visit("person_source", &person_source,

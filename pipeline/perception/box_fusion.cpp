@@ -49,14 +49,35 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
                                         const Eigen::Vector3d& camera_W,
                                         const DetectorConfig& config) {
   std::vector<DetectedBox> fused;
+  std::vector<bool> dbscan_paired(dbscan_boxes.size(), false);
+  std::vector<DetectedBox> unpaired_u_depth;
   for (int i = 0; i < static_cast<int>(u_depth_boxes.size()); ++i) {
     const int j = MutualMatch(u_depth_boxes, i, dbscan_boxes, config.iou_threshold);
-    if (j < 0) continue;
+    if (j < 0) {
+      unpaired_u_depth.push_back(u_depth_boxes[i]);
+      continue;
+    }
+    dbscan_paired[j] = true;
     DetectedBox pair = dbscan_boxes[j];
     pair.box = UnionBox(u_depth_boxes[i].box, dbscan_boxes[j].box);
     pair.detectors = u_depth_boxes[i].detectors | dbscan_boxes[j].detectors;
     fused.push_back(std::move(pair));
   }
+  // Single depth boxes a near YOLO box may confirm: DBSCAN's first (they carry points).
+  std::vector<DetectedBox> unpaired;
+  for (std::size_t j = 0; j < dbscan_boxes.size(); ++j) {
+    if (!dbscan_paired[j]) unpaired.push_back(dbscan_boxes[j]);
+  }
+  unpaired.insert(unpaired.end(), unpaired_u_depth.begin(), unpaired_u_depth.end());
+
+  // The person that `yolo` and the depth box `depth` both found.
+  const auto person = [&config](const DetectedBox& yolo, const DetectedBox& depth) {
+    DetectedBox merged = config.person_box_from_yolo ? yolo : depth;
+    if (!config.person_box_from_yolo) merged.box = UnionBox(depth.box, yolo.box);
+    merged.detectors = depth.detectors | yolo.detectors;
+    merged.is_human = true;
+    return merged;
+  };
   const std::vector<DetectedBox> depth_fused = fused;
   for (int i = 0; i < static_cast<int>(yolo_boxes.size()); ++i) {
     const DetectedBox& yolo = yolo_boxes[i];
@@ -65,23 +86,17 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
     const int j = BestIouMatch(yolo.box, depth_fused);
     if (j < 0) {
       if (distance >= config.yolo_overwrite_distance_m) {
-        DetectedBox person = yolo;
-        person.is_human = true;
-        fused.push_back(std::move(person));
+        DetectedBox far_person = yolo;
+        far_person.is_human = true;
+        fused.push_back(std::move(far_person));
+      } else if (config.yolo_confirms_single_depth_box) {
+        const int k = MutualMatch(yolo_boxes, i, unpaired, config.iou_threshold);
+        if (k >= 0) fused.push_back(person(yolo, unpaired[k]));
       }
       continue;
     }
     if (MutualMatch(yolo_boxes, i, depth_fused, config.iou_threshold) != j) continue;
-    DetectedBox& target = fused[j];
-    if (config.person_box_from_yolo) {
-      const std::uint8_t detectors = target.detectors | yolo.detectors;
-      target = yolo;
-      target.detectors = detectors;
-    } else {
-      target.box = UnionBox(target.box, yolo.box);
-      target.detectors |= yolo.detectors;
-    }
-    target.is_human = true;
+    fused[j] = person(yolo, fused[j]);
   }
   return fused;
 }

@@ -11,7 +11,9 @@
 ///    matched the same way against the fused boxes. A mutual match replaces the fused box by
 ///    the union, flagged human. A YOLO box overlapping nothing is added as a new human box if
 ///    at least detector.yolo_overwrite_distance_m away (farther than the depth detectors see),
-///    and dropped as a likely false positive if nearer.
+///    and dropped as a likely false positive if nearer, unless
+///    detector.yolo_confirms_single_depth_box and it mutually matches a U-depth or DBSCAN box
+///    left unpaired in step 1 (DBSCAN's first): then that person is added (upstream: dropped).
 
 #include <vector>
 

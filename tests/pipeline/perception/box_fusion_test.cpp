@@ -83,3 +83,37 @@ TEST(BoxFusion, AMatchedPersonTakesYoloFusionsBoxOrTheUnion) {
 
 }  // namespace
 }  // namespace pccbf::pipeline
+
+namespace pccbf::pipeline {
+namespace {
+
+// A person at arm's length, cut off by the top of the view: the U-depth box holds the legs
+// and the floor-level clutter beside them, DBSCAN only the legs, so the two do not pair; YOLO
+// sees the person on the DBSCAN box.
+TEST(BoxFusion, ANearPersonConfirmedByOneDepthDetectorIsKeptUnlessUpstream) {
+  const Eigen::Vector3d cam(0, 0, 0.3);
+  const std::vector<DetectedBox> uv = {Detected({0.6, -0.9, 0}, {1.6, 0.9, 0.4}, kDetectorUDepth)};
+  const std::vector<DetectedBox> db = {Detected({0.6, -0.15, 0.1}, {0.9, 0.15, 0.7}, kDetectorDbscan, 25)};
+  const std::vector<DetectedBox> yolo = {Detected({0.62, -0.14, 0.1}, {0.9, 0.14, 0.7}, kDetectorYolo, 18),
+                                         Detected({1.0, 2.0, 0.1}, {1.3, 2.4, 1.7}, kDetectorYolo, 20)};
+  DetectorConfig config;
+  ASSERT_TRUE(config.yolo_confirms_single_depth_box);  // paper
+  ASSERT_EQ(FuseDetections(uv, db, {}, cam, config).size(), 0u) << "the depth boxes must not pair";
+  auto fused = FuseDetections(uv, db, yolo, cam, config);
+  // The person on the DBSCAN box; the YOLO box on nothing near the camera is still dropped.
+  ASSERT_EQ(fused.size(), 1u);
+  EXPECT_TRUE(fused[0].is_human);
+  EXPECT_EQ(fused[0].detectors, kDetectorDbscan | kDetectorYolo);
+  EXPECT_NEAR(fused[0].box.max_m().x(), 0.9, 1e-12);
+  EXPECT_EQ(fused[0].points_W.size(), 18u);
+  config.person_box_from_yolo = false;
+  fused = FuseDetections(uv, db, yolo, cam, config);
+  ASSERT_EQ(fused.size(), 1u);
+  EXPECT_EQ(fused[0].points_W.size(), 25u);
+  EXPECT_NEAR(fused[0].box.min_m().x(), 0.6, 1e-12);
+  config.yolo_confirms_single_depth_box = false;  // upstream
+  EXPECT_TRUE(FuseDetections(uv, db, yolo, cam, config).empty());
+}
+
+}  // namespace
+}  // namespace pccbf::pipeline
