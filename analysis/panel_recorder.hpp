@@ -30,46 +30,45 @@ namespace pccbf::analysis {
 
 /// What to draw and where.
 struct PanelRecording {
-  std::string out_dir; ///< Must exist.
-  bool frames = false; ///< Write out_dir/frames/NNNNNN.png.
-  bool video = false;  ///< Write out_dir/video.mp4.
-  double video_speed =
-      1.0; ///< Playback speed: 1 real time, 0.5 half speed, (0, 100].
+  std::string out_dir;       ///< Must exist.
+  bool frames = false;       ///< Write out_dir/frames/NNNNNN.png.
+  bool video = false;        ///< Write out_dir/video.mp4.
+  double video_speed = 1.0;  ///< Playback speed: 1 real time, 0.5 half speed, (0, 100].
 };
 
 /// What was written.
 struct PanelRecordingSummary {
-  std::uint64_t panels = 0;   ///< Panels rendered (one per planner tick).
-  std::string frames_dir;     ///< "" unless frames were asked for.
-  std::string video_path;     ///< "" unless a video was asked for.
-  double video_rate_hz = 0.0; ///< Frames per second of the video.
+  std::uint64_t panels = 0;    ///< Panels rendered (one per planner tick).
+  std::string frames_dir;      ///< "" unless frames were asked for.
+  std::string video_path;      ///< "" unless a video was asked for.
+  double video_rate_hz = 0.0;  ///< Frames per second of the video.
 };
 
 class PanelRecorder {
-public:
+ public:
   /// Opens an EGL context and the panel renderer, and starts the video.
   /// @throws pccbf::Error (kConfig) for a video speed outside (0, 100] or a
   /// rate over 240 frames
   ///   per second, or as render::PanelRenderer and render::Mp4Writer do (no
   ///   EGL, no font, no ffmpeg); (kInput) when the frames folder cannot be
   ///   made.
-  PanelRecorder(const Parameters &parameters, const PanelRecording &recording);
+  PanelRecorder(const Parameters& parameters, const PanelRecording& recording);
   ~PanelRecorder();
-  PanelRecorder(const PanelRecorder &) = delete;
-  PanelRecorder &operator=(const PanelRecorder &) = delete;
+  PanelRecorder(const PanelRecorder&) = delete;
+  PanelRecorder& operator=(const PanelRecorder&) = delete;
 
   /// Draws the tick and writes its frame and/or video frame. Ticks come in
   /// order.
-  void Record(const PlannerTick &tick);
+  void Record(const PlannerTick& tick);
 
   /// Moves the frames folder into place and finishes the video.
   /// @throws pccbf::Error (kInput) when no tick was drawn or a file cannot be
   /// moved into place.
   PanelRecordingSummary Finish();
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-} // namespace pccbf::analysis
+}  // namespace pccbf::analysis

@@ -37,6 +37,8 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
   std::vector<double> rows;
   std::vector<double> static_points;
   std::vector<double> dynamic_points;
+  double solve_total_s = 0.0;
+  double linear_solver_s = 0.0;
   ReplayHooks hooks;
   hooks.progress = progress;
   hooks.planner = [&](const PlannerTick& tick) {
@@ -46,6 +48,8 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
     if (tick.plan.fallback_used) ++result.fallbacks;
     ++result.statuses[pipeline::SolveStatusName(tick.plan.status)];
     solve_ms.push_back(1e3 * tick.plan.solve_wall_s);
+    solve_total_s += tick.plan.solve_wall_s;
+    linear_solver_s += tick.plan.solve_linear_solver_wall_s;
     iterations.push_back(tick.plan.iterations);
     rows.push_back(tick.figures.num_cbf_rows);
     static_points.push_back(tick.figures.num_static_risk_points);
@@ -57,6 +61,7 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
   const ReplaySummary summary = RunReplay(replay, parameters.values(), hooks);
   result.replayed_s = 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
   result.solve_ms = NearestRankQuantiles(solve_ms);
+  result.linear_solver_share = solve_total_s > 0.0 ? linear_solver_s / solve_total_s : 0.0;
   result.iterations = NearestRankQuantiles(iterations);
   result.cbf_rows = NearestRankQuantiles(rows);
   result.static_risk_points = NearestRankQuantiles(static_points);

@@ -11,12 +11,10 @@
 
 namespace pccbf::analysis {
 
-RenderTickResult RenderTickAt(const RenderTickRequest &request,
-                              const Parameters &parameters,
-                              const ReplayHooks &hooks) {
+RenderTickResult RenderTickAt(const RenderTickRequest& request, const Parameters& parameters,
+                              const ReplayHooks& hooks) {
   PCCBF_THROW_UNLESS(request.at_s > request.replay.start_s, kConfig,
-                     "--at " + std::to_string(request.at_s) +
-                         " s must be after --start " +
+                     "--at " + std::to_string(request.at_s) + " s must be after --start " +
                          std::to_string(request.replay.start_s) + " s");
   ReplayRequest replay = request.replay;
   replay.out_dir.clear();
@@ -28,16 +26,14 @@ RenderTickResult RenderTickAt(const RenderTickRequest &request,
   TickSceneBuilder scenes(parameters);
   std::optional<render::PanelScene> last;
   ReplayHooks run_hooks = hooks;
-  run_hooks.planner = [&](const PlannerTick &tick) {
+  run_hooks.planner = [&](const PlannerTick& tick) {
     last = scenes.Build(tick);
-    if (hooks.planner)
-      hooks.planner(tick);
+    if (hooks.planner) hooks.planner(tick);
   };
   RenderTickResult result;
   result.replay = RunReplay(replay, parameters, run_hooks);
   PCCBF_THROW_UNLESS(last.has_value(), kInput,
-                     request.replay.bag_path + ": no planner tick by --at " +
-                         std::to_string(request.at_s) +
+                     request.replay.bag_path + ": no planner tick by --at " + std::to_string(request.at_s) +
                          " s; the planner starts with the first depth frame "
                          "once the camera model is known");
 
@@ -45,10 +41,8 @@ RenderTickResult RenderTickAt(const RenderTickRequest &request,
   render::PanelRenderer renderer(&context, parameters.render);
   ColorFrame panel;
   renderer.Render(*last, &panel);
-  const ColorFrame picture =
-      render::CutView(panel, renderer.layout(), request.view);
-  render::WritePng(request.out_path, picture,
-                   parameters.render.png_compression);
+  const ColorFrame picture = render::CutView(panel, renderer.layout(), request.view);
+  render::WritePng(request.out_path, picture, parameters.render.png_compression);
   result.tick_time_ns = last->bag_time_ns;
   result.tick = static_cast<std::uint64_t>(last->tick);
   result.width_px = picture.width_px;
@@ -56,4 +50,4 @@ RenderTickResult RenderTickAt(const RenderTickRequest &request,
   return result;
 }
 
-} // namespace pccbf::analysis
+}  // namespace pccbf::analysis

@@ -18,29 +18,25 @@
 namespace pccbf::analysis {
 
 struct RenderTickRequest {
-  ReplayRequest replay; ///< The bag, topics and window start; out_dir and
-                        ///< duration are ignored.
-  double at_s =
-      0.0; ///< T: seconds after the bag's first message, > replay.start_s.
+  ReplayRequest replay;  ///< The bag, topics and window start; out_dir and
+                         ///< duration are ignored.
+  double at_s = 0.0;     ///< T: seconds after the bag's first message, > replay.start_s.
   render::PanelView view = render::PanelView::kPanel;
-  std::string out_path; ///< The PNG to write (atomically).
+  std::string out_path;  ///< The PNG to write (atomically).
 };
 
 struct RenderTickResult {
-  TimeNs tick_time_ns = 0; ///< Bag time of the drawn tick.
-  std::uint64_t tick =
-      0; ///< Its index (its frame is frames/NNNNNN.png of a replay).
+  TimeNs tick_time_ns = 0;  ///< Bag time of the drawn tick.
+  std::uint64_t tick = 0;   ///< Its index (its frame is frames/NNNNNN.png of a replay).
   int width_px = 0;
   int height_px = 0;
-  ReplaySummary replay; ///< The replay up to T.
+  ReplaySummary replay;  ///< The replay up to T.
 };
 
 /// @throws pccbf::Error (kConfig) when T is not after the window's start;
 /// (kInput) as RunReplay
 ///   does, when no planner tick came by T (naming T), or the PNG cannot be
 ///   written.
-RenderTickResult RenderTickAt(const RenderTickRequest &request,
-                              const Parameters &parameters,
-                              const ReplayHooks &hooks);
+RenderTickResult RenderTickAt(const RenderTickRequest& request, const Parameters& parameters, const ReplayHooks& hooks);
 
-} // namespace pccbf::analysis
+}  // namespace pccbf::analysis

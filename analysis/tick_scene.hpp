@@ -33,16 +33,16 @@ namespace pccbf::analysis {
 /// Builds one scene per tick, in tick order; remembers the previous plan and
 /// the last pose.
 class TickSceneBuilder {
-public:
+ public:
   /// Borrows `parameters`, which must outlive the builder.
-  explicit TickSceneBuilder(const Parameters &parameters);
+  explicit TickSceneBuilder(const Parameters& parameters);
 
-  render::PanelScene Build(const PlannerTick &tick);
+  render::PanelScene Build(const PlannerTick& tick);
 
-private:
-  const Parameters &parameters_;
+ private:
+  const Parameters& parameters_;
   std::vector<pipeline::UnicycleState> previous_states_;
   Eigen::Isometry3d last_X_WB_ = Eigen::Isometry3d::Identity();
 };
 
-} // namespace pccbf::analysis
+}  // namespace pccbf::analysis

@@ -50,6 +50,7 @@ json ResultJson(const analysis::PlannerBenchResult& r) {
           {"fallbacks", r.fallbacks},
           {"statuses", r.statuses},
           {"solve_ms", QuantilesJson(r.solve_ms)},
+          {"linear_solver_share", r.linear_solver_share},
           {"iterations", QuantilesJson(r.iterations)},
           {"cbf_rows", QuantilesJson(r.cbf_rows)},
           {"static_risk_points", QuantilesJson(r.static_risk_points)},
@@ -73,6 +74,7 @@ void PrintTable(const analysis::PlannerBenchResult& r) {
   for (const auto& [status, count] : r.statuses) statuses += " " + status + " " + std::to_string(count);
   std::printf("  outcomes:%s\n", statuses.c_str());
   PrintQuantiles("solve (wall)", r.solve_ms, "ms");
+  std::printf("  %-22s %.1f %% of the solve time\n", "in MUMPS", 100.0 * r.linear_solver_share);
   PrintQuantiles("iterations", r.iterations, "");
   PrintQuantiles("CBF rows", r.cbf_rows, "");
   PrintQuantiles("static risk points", r.static_risk_points, "");

@@ -8,7 +8,9 @@
 #include <utility>
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
+#include <IpTimingStatistics.hpp>
 
 #include "common/error.hpp"
 #include "pipeline/planning/nmpc_tnlp.hpp"
@@ -211,6 +213,13 @@ NmpcSolution NmpcSolver::Solve(const NmpcProblem& problem, const NmpcWarmStart* 
   const auto begin = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = s.app->OptimizeTNLP(tnlp);
   solution.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (Ipopt::IsValid(s.app->IpoptDataObject())) {
+    Ipopt::TimingStatistics& timing = s.app->IpoptDataObject()->TimingStats();
+    solution.linear_solver_wall_s = timing.LinearSystemScaling().TotalWallclockTime() +
+                                    timing.LinearSystemSymbolicFactorization().TotalWallclockTime() +
+                                    timing.LinearSystemFactorization().TotalWallclockTime() +
+                                    timing.LinearSystemBackSolve().TotalWallclockTime();
+  }
 
   solution.status = internal::ToSolveStatus(status);
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = s.app->Statistics();

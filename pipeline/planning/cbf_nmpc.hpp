@@ -70,6 +70,9 @@ struct NmpcSolution {
   int iterations = 0;
   bool warm_started = false;
   double wall_s = 0.0;                ///< Measured wall time of the solve, for reports only.
+  /// Of that, Ipopt's own wall time in the linear solver (MUMPS: scaling, symbolic and numeric
+  /// factorisation, back solves), s, for reports only.
+  double linear_solver_wall_s = 0.0;
   /// Constraint multipliers: 3N dynamics rows (k-major, then x, y, theta), then one per CbfRow
   /// in the problem's order, then the terminal row if any.
   std::vector<double> lambda;

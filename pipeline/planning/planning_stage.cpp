@@ -151,6 +151,7 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   result.objective = solution.objective;
   result.warm_started = solution.warm_started;
   result.solve_wall_s = solution.wall_s;
+  result.solve_linear_solver_wall_s = solution.linear_solver_wall_s;
   for (const CbfRow& row : problem.rows) {
     CbfValue v;
     v.risk_index = row.risk_index;

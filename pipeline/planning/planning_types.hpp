@@ -130,6 +130,8 @@ struct PlanResult {
   bool warm_started = false;
   /// Wall time of the solve, s: measured for reports only; no result depends on it.
   double solve_wall_s = 0.0;
+  /// Of that, the wall time in Ipopt's linear solver (MUMPS), s; reports only.
+  double solve_linear_solver_wall_s = 0.0;
   bool fallback_used = false;         ///< command_source is kFallback or kNoSolution.
 };
 

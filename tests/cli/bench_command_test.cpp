@@ -129,6 +129,9 @@ TEST(BenchPlanner, JsonHasAWarmAndAColdRunWithEveryFigure) {
     EXPECT_LE(solve.at("p95").get<double>(), solve.at("p99").get<double>());
     EXPECT_LE(solve.at("p99").get<double>(), solve.at("max").get<double>());
     EXPECT_GE(r.at("iterations").at("median").get<double>(), 1.0);
+    // MUMPS factorises and solves in every iteration: a real share of the time, never all of it.
+    EXPECT_GT(r.at("linear_solver_share").get<double>(), 0.0);
+    EXPECT_LT(r.at("linear_solver_share").get<double>(), 1.0);
     EXPECT_EQ(r.at("goals")[0].at("name"), "solve median");
   }
   // Iterations are deterministic; a cold start from zeros needs more of them than the warm start.

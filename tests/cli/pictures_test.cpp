@@ -6,11 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <filesystem>
 #include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <string>
 #include <vector>
@@ -26,45 +25,41 @@ namespace fs = std::filesystem;
 constexpr double kBagSeconds = 3.0;
 constexpr double kPlannerPeriodS = 0.1;
 
-std::vector<std::string> SortedFiles(const fs::path &folder) {
+std::vector<std::string> SortedFiles(const fs::path& folder) {
   std::vector<std::string> names;
-  for (const auto &entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
 
 // ffprobe's value of `entry` (e.g. "stream=codec_name") of the video stream.
-std::string Probe(const fs::path &video, const std::string &entry) {
+std::string Probe(const fs::path& video, const std::string& entry) {
   const ProcessResult result =
-      RunProcess({"/usr/bin/ffprobe", "-v", "error", "-count_frames",
-                  "-select_streams", "v:0", "-show_entries", entry, "-of",
-                  "default=nokey=1:noprint_wrappers=1", video.string()});
+      RunProcess({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries", entry,
+                  "-of", "default=nokey=1:noprint_wrappers=1", video.string()});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   return result.out.substr(0, result.out.find('\n'));
 }
 
 class Pictures : public ::testing::Test {
-protected:
+ protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
-    const ProcessResult sample =
-        RunPccbf({"sample", "comparison", "--driver", "pccbf", "--seconds",
-                  std::to_string(kBagSeconds), "--out", Bag(), "--quiet"});
+    const ProcessResult sample = RunPccbf({"sample", "comparison", "--driver", "pccbf", "--seconds",
+                                           std::to_string(kBagSeconds), "--out", Bag(), "--quiet"});
     ASSERT_EQ(sample.exit_code, 0) << sample.err;
   }
   static void TearDownTestSuite() { dir_.reset(); }
 
   static std::string Bag() { return (*dir_ / "loop.bag").string(); }
-  static fs::path Out(const std::string &name) { return *dir_ / name; }
+  static fs::path Out(const std::string& name) { return *dir_ / name; }
 
   static inline std::unique_ptr<TempDir> dir_;
 };
 
 TEST_F(Pictures, ReplayWritesOnePngPerTickAndAVideoOfTheSpanAtRealSpeed) {
   const fs::path out = Out("pictures");
-  const ProcessResult run =
-      RunPccbf({"replay", Bag(), "--out", out.string(), "--frames", "--video"});
+  const ProcessResult run = RunPccbf({"replay", Bag(), "--out", out.string(), "--frames", "--video"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::size_t ticks = SplitLines(ReadBytes(out / "ticks.csv")).size() - 1;
   ASSERT_GT(ticks, 20u);
@@ -95,8 +90,7 @@ TEST_F(Pictures, ReplayWritesOnePngPerTickAndAVideoOfTheSpanAtRealSpeed) {
   const fs::path middle = out / "middle.png";
   const ProcessResult decode =
       RunProcess({"/usr/bin/ffmpeg", "-v", "error", "-i", video.string(), "-vf",
-                  "select=eq(n\\," + std::to_string(ticks / 2) + ")",
-                  "-frames:v", "1", middle.string()});
+                  "select=eq(n\\," + std::to_string(ticks / 2) + ")", "-frames:v", "1", middle.string()});
   ASSERT_EQ(decode.exit_code, 0) << decode.err;
   const cv::Mat picture = cv::imread(middle.string());
   ASSERT_FALSE(picture.empty());
@@ -106,51 +100,34 @@ TEST_F(Pictures, ReplayWritesOnePngPerTickAndAVideoOfTheSpanAtRealSpeed) {
 }
 
 TEST_F(Pictures, TwoReplaysGiveIdenticalPngFiles) {
-  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", Out("a").string(), "--frames",
-                      "--quiet"})
-                .exit_code,
-            0);
-  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", Out("b").string(), "--frames",
-                      "--quiet"})
-                .exit_code,
-            0);
+  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", Out("a").string(), "--frames", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", Out("b").string(), "--frames", "--quiet"}).exit_code, 0);
   const std::vector<std::string> frames = SortedFiles(Out("a") / "frames");
   ASSERT_EQ(frames, SortedFiles(Out("b") / "frames"));
   ASSERT_FALSE(frames.empty());
-  for (const std::string &frame : frames) {
-    ASSERT_EQ(ReadBytes(Out("a") / "frames" / frame),
-              ReadBytes(Out("b") / "frames" / frame))
-        << frame;
+  for (const std::string& frame : frames) {
+    ASSERT_EQ(ReadBytes(Out("a") / "frames" / frame), ReadBytes(Out("b") / "frames" / frame)) << frame;
   }
 }
 
 TEST_F(Pictures, HalfSpeedVideoLastsTwiceAsLong) {
   const fs::path out = Out("slow");
-  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", out.string(), "--video",
-                      "--video-speed", "0.5", "--quiet"})
-                .exit_code,
+  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", out.string(), "--video", "--video-speed", "0.5", "--quiet"}).exit_code,
             0);
   const std::size_t ticks = SplitLines(ReadBytes(out / "ticks.csv")).size() - 1;
   EXPECT_FALSE(fs::exists(out / "frames"));
   EXPECT_EQ(Probe(out / "video.mp4", "stream=r_frame_rate"), "5/1");
-  EXPECT_NEAR(std::stod(Probe(out / "video.mp4", "format=duration")),
-              2.0 * ticks * kPlannerPeriodS, 1e-6);
+  EXPECT_NEAR(std::stod(Probe(out / "video.mp4", "format=duration")), 2.0 * ticks * kPlannerPeriodS, 1e-6);
 }
 
 TEST_F(Pictures, RenderAtTIsTheReplaysFrameOfTheLastTickBeforeT) {
   const fs::path replay = Out("frames-for-render");
-  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", replay.string(), "--frames",
-                      "--quiet"})
-                .exit_code,
-            0);
+  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", replay.string(), "--frames", "--quiet"}).exit_code, 0);
   const fs::path picture = Out("at.png");
-  const ProcessResult render =
-      RunPccbf({"render", Bag(), "--at", "2.05", "--out", picture.string()});
+  const ProcessResult render = RunPccbf({"render", Bag(), "--at", "2.05", "--out", picture.string()});
   ASSERT_EQ(render.exit_code, 0) << render.err;
   std::smatch match;
-  ASSERT_TRUE(std::regex_search(
-      render.err, match,
-      std::regex("planner tick ([0-9]+) at bag time ([0-9.]+) s")))
+  ASSERT_TRUE(std::regex_search(render.err, match, std::regex("planner tick ([0-9]+) at bag time ([0-9.]+) s")))
       << render.err;
   const int tick = std::stoi(match[1]);
   // Ticks every 0.1 s from the first depth frame near the bag's start: 2.05 s
@@ -161,40 +138,32 @@ TEST_F(Pictures, RenderAtTIsTheReplaysFrameOfTheLastTickBeforeT) {
   EXPECT_EQ(ReadBytes(picture), ReadBytes(replay / "frames" / name));
 
   const fs::path top = Out("top.png");
-  ASSERT_EQ(RunPccbf({"render", Bag(), "--at", "2.05", "--view", "top", "--out",
-                      top.string(), "--quiet"})
-                .exit_code,
+  ASSERT_EQ(RunPccbf({"render", Bag(), "--at", "2.05", "--view", "top", "--out", top.string(), "--quiet"}).exit_code,
             0);
   const cv::Mat view = cv::imread(top.string());
   EXPECT_EQ(view.cols, 640);
   EXPECT_EQ(view.rows, 720 - 56);
   const cv::Mat full = cv::imread((replay / "frames" / name).string());
-  EXPECT_EQ(cv::norm(view, full(cv::Rect(640, 0, 640, 664)), cv::NORM_INF),
-            0.0);
+  EXPECT_EQ(cv::norm(view, full(cv::Rect(640, 0, 640, 664)), cv::NORM_INF), 0.0);
 }
 
 TEST_F(Pictures, RenderBeforeTheFirstTickAndFramesWithoutStagesAreClearErrors) {
-  const ProcessResult early = RunPccbf(
-      {"render", Bag(), "--at", "0.001", "--out", Out("early.png").string()});
+  const ProcessResult early = RunPccbf({"render", Bag(), "--at", "0.001", "--out", Out("early.png").string()});
   EXPECT_EQ(early.exit_code, 1);
-  EXPECT_NE(
-      early.err.find("no depth frame on /zed2i/zed_node/depth/depth_registered "
-                     "between 0.000000000 and 0.001"),
-      std::string::npos)
+  EXPECT_NE(early.err.find("no depth frame on /zed2i/zed_node/depth/depth_registered "
+                           "between 0.000000000 and 0.001"),
+            std::string::npos)
       << early.err;
   EXPECT_FALSE(fs::exists(Out("early.png")));
 
-  const ProcessResult view = RunPccbf({"render", Bag(), "--at", "1", "--view",
-                                       "side", "--out", Out("x.png").string()});
+  const ProcessResult view = RunPccbf({"render", Bag(), "--at", "1", "--view", "side", "--out", Out("x.png").string()});
   EXPECT_EQ(view.exit_code, 2);
   EXPECT_NE(view.err.find("--view"), std::string::npos) << view.err;
 
-  const ProcessResult stages = RunPccbf(
-      {"replay", Bag(), "--out", Out("c").string(), "--no-stages", "--frames"});
+  const ProcessResult stages = RunPccbf({"replay", Bag(), "--out", Out("c").string(), "--no-stages", "--frames"});
   EXPECT_NE(stages.exit_code, 0);
-  EXPECT_NE(stages.err.find("not --no-stages"), std::string::npos)
-      << stages.err;
+  EXPECT_NE(stages.err.find("not --no-stages"), std::string::npos) << stages.err;
 }
 
-} // namespace
-} // namespace pccbf::testing
+}  // namespace
+}  // namespace pccbf::testing
