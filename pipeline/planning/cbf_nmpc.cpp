@@ -13,6 +13,7 @@
 #include <IpTimingStatistics.hpp>
 
 #include "common/error.hpp"
+#include "pipeline/planning/internal/ipopt_cpu_clock.hpp"
 #include "pipeline/planning/nmpc_tnlp.hpp"
 
 namespace pccbf::pipeline {
@@ -177,11 +178,17 @@ NmpcWarmStart ShiftSolution(const NmpcSolution& previous, int shift_steps, const
 }
 
 struct NmpcSolver::Impl {
+  ~Impl() {
+    if (uses_cpu_clock) internal::UseIpoptCpuClock(false);
+  }
+
   MpcConfig mpc;
   CbfConfig cbf;
   SolverConfig solver;
   RobotConfig robot;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  // max_cpu_time needs Ipopt's CPU clock (internal/ipopt_cpu_clock.hpp).
+  bool uses_cpu_clock = false;
 };
 
 NmpcSolver::NmpcSolver(const MpcConfig& mpc, const CbfConfig& cbf, const SolverConfig& solver,
@@ -192,6 +199,8 @@ NmpcSolver::NmpcSolver(const MpcConfig& mpc, const CbfConfig& cbf, const SolverC
   impl_->solver = solver;
   impl_->robot = robot;
   impl_->app = MakeApplication(solver, "");
+  impl_->uses_cpu_clock = solver.time_budget_s > 0.0;
+  if (impl_->uses_cpu_clock) internal::UseIpoptCpuClock(true);
 }
 
 NmpcSolver::~NmpcSolver() = default;
