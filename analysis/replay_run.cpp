@@ -1,8 +1,10 @@
 #include "analysis/replay_run.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <utility>
 
+#include "analysis/report_json.hpp"
 #include "analysis/replay_session.hpp"
 #include "common/error.hpp"
 #include "replay/bag_reader.hpp"
@@ -12,19 +14,20 @@ namespace pccbf::analysis {
 ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
                         const ReplayHooks& hooks) {
   const bool pictures = request.write_frames || request.write_video;
+  const bool report = request.run_stages && !request.out_dir.empty();
   PCCBF_THROW_UNLESS(!pictures || (request.run_stages && !request.out_dir.empty()), kConfig,
                      "frames and video need the pipeline's stages and an output folder (not --no-stages)");
   replay::BagReader bag(request.bag_path);
-  // The recorder draws each tick before the caller's hook sees it; it is made once the
-  // session has created the output folder.
+  // Each tick is recorded for the report and drawn before the caller's hook sees it; the
+  // panel recorder is made once the session has created the output folder.
   std::unique_ptr<PanelRecorder> recorder;
+  TickRecorder records(parameters);
   ReplayHooks run_hooks = hooks;
-  if (pictures) {
-    run_hooks.planner = [&recorder, &hooks](const PlannerTick& tick) {
-      recorder->Record(tick);
-      if (hooks.planner) hooks.planner(tick);
-    };
-  }
+  run_hooks.planner = [&recorder, &records, &hooks](const PlannerTick& tick) {
+    records.Record(tick);
+    if (recorder) recorder->Record(tick);
+    if (hooks.planner) hooks.planner(tick);
+  };
   ReplaySession session(request, SessionBag{request.bag_path, bag.topics(), bag.begin_ns(), bag.end_ns()},
                         parameters, run_hooks);
   if (pictures) {
@@ -37,6 +40,11 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   while (source->Next(&message)) session.Push(std::move(message));
   ReplaySummary summary = session.Finish(bag.damage());
   if (recorder) summary.pictures = recorder->Finish();
+  summary.events = FindNearCollisions(records.records(), parameters.report);
+  if (report) {
+    summary.report_path = (std::filesystem::path(request.out_dir) / "report.json").string();
+    WriteReportJson(summary.report_path, request.bag_path, summary, records.records(), summary.events);
+  }
   return summary;
 }
 

@@ -7,7 +7,8 @@
 /// pipeline's input types, keeps what every timer callback may see (the latest frames, the
 /// pose history, the tf tree, the camera model), runs the planner on its timer
 /// (planner_tick.hpp), and writes `timeline.csv` and `ticks.csv` (ticks_csv.hpp) into the
-/// output folder, with `frames/` and `video.mp4` when asked for (panel_recorder.hpp). Bad
+/// output folder, with `report.json` (report_json.hpp: near-collision events and their likely
+/// causes) and, when asked for, `frames/` and `video.mp4` (panel_recorder.hpp). Bad
 /// messages are skipped and counted per topic and reason, never fatal (an invalid transform
 /// drops only itself from its TFMessage); a bag that cannot be replayed at all (no depth, no
 /// pose, not one usable depth frame) is an error.
@@ -37,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/near_collision.hpp"
 #include "analysis/panel_recorder.hpp"
 #include "analysis/parameters.hpp"
 #include "analysis/planner_tick.hpp"
@@ -115,6 +117,10 @@ struct ReplaySummary {
   std::string timeline_path;                       ///< "" when no files are written.
   std::string ticks_path;                          ///< ticks.csv; "" when no files are written.
   PanelRecordingSummary pictures;                  ///< Frames and video; empty when not asked for.
+  /// Near-collision events (near_collision.hpp), with stages; report.json (report_json.hpp) is
+  /// written when files are.
+  std::vector<NearCollisionEvent> events;
+  std::string report_path;                         ///< report.json; "" when no files are written.
 };
 
 /// One perception tick (the detection timer with a new depth frame), as the bench and the

@@ -100,6 +100,16 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
   if (!summary.ticks_path.empty() && summary.planner_ticks > 0) {
     std::fprintf(stderr, "  wrote %s\n", summary.ticks_path.c_str());
   }
+  if (!summary.report_path.empty()) {
+    std::fprintf(stderr, "  wrote %s (%zu near-collision event(s))\n", summary.report_path.c_str(),
+                 summary.events.size());
+  }
+  for (const analysis::NearCollisionEvent& event : summary.events) {
+    const double worst_s = 1e-9 * static_cast<double>(event.worst_ns - summary.bag_begin_ns);
+    std::fprintf(stderr, "    near-collision at %.2f s: clearance %.3f m to %s%s%s\n", worst_s, event.min_clearance_m,
+                 event.obstacle.c_str(), event.track_id >= 0 ? (" track #" + std::to_string(event.track_id)).c_str() : "",
+                 event.causes.empty() ? "" : ("; likely cause: " + event.causes.front().evidence).c_str());
+  }
   const analysis::PanelRecordingSummary& pictures = summary.pictures;
   if (!pictures.frames_dir.empty()) {
     std::fprintf(stderr, "  wrote %s (%llu PNG frames, one per planner tick)\n", pictures.frames_dir.c_str(),

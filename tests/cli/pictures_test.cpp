@@ -108,6 +108,14 @@ TEST_F(Pictures, TwoReplaysGiveIdenticalPngFiles) {
   for (const std::string& frame : frames) {
     ASSERT_EQ(ReadBytes(Out("a") / "frames" / frame), ReadBytes(Out("b") / "frames" / frame)) << frame;
   }
+  // The report too, and each event's frame is one of the frames.
+  const std::string report = ReadBytes(Out("a") / "report.json");
+  EXPECT_EQ(report, ReadBytes(Out("b") / "report.json"));
+  std::smatch frame;
+  for (auto at = report.cbegin(); std::regex_search(at, report.cend(), frame, std::regex("\"(frames/[0-9]+\\.png)\""));
+       at = frame.suffix().first) {
+    EXPECT_TRUE(fs::exists(Out("a") / frame[1].str())) << frame[1];
+  }
 }
 
 TEST_F(Pictures, HalfSpeedVideoLastsTwiceAsLong) {

@@ -1,0 +1,87 @@
+#pragma once
+
+/// @file
+/// Near-collision events of a replay (DESIGN.md §5, issue 13), found from per-tick records.
+///
+/// Clearance at a tick: the ground-plane distance from the robot's centre x_0 to the nearest
+/// point of the FTD map's P_static (static) or of P_dyn,0 (dynamic), less the robot's
+/// circumscribed radius (half the footprint's diagonal). It is the map's view, not ground
+/// truth: a point the perception missed is not measured.
+///
+/// An event is an interval of ticks where the clearance is below
+/// report.near_collision_distance_m or the §III-D fallback drove; intervals closer than
+/// report.event_merge_gap_s are one event. Its worst tick is the one of least clearance
+/// (the first such). Its obstacle is what was nearest at the worst tick: "static", or the
+/// dynamic obstacle with its track id.
+///
+/// Likely causes, each with its evidence, in this order:
+/// - `late_track`: the dynamic obstacle was first tracked only T s before the worst tick
+///   (T < report.late_track_s);
+/// - `track_reborn`: during the event the obstacle nearest to the robot lost its track and a
+///   new id took its place;
+/// - `fallback`: the planner failed and the fallback command drove at N ticks;
+/// - `field_divergence`: the bag's /cmd_vel differed from the replayed command by up to X
+///   during the event.
+///
+/// Everything here is deterministic: no wall time enters a record.
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/parameters.hpp"
+#include "analysis/planner_tick.hpp"
+
+namespace pccbf::analysis {
+
+/// What a tick contributes to the events.
+struct TickRecord {
+  TimeNs time_ns = 0;
+  std::uint64_t tick = 0;
+  bool planned = false;
+  bool fallback = false;
+  /// Clearances as in the file comment, m; +infinity when there is no such point.
+  double static_clearance_m = std::numeric_limits<double>::infinity();
+  double dynamic_clearance_m = std::numeric_limits<double>::infinity();
+  int nearest_track_id = -1;          ///< The dynamic obstacle nearest to x_0, or -1.
+  TimeNs nearest_track_first_ns = 0;  ///< When that track was first seen by a planner tick.
+  /// |replayed - field| command difference (the larger of v in m/s and omega in rad/s); NaN
+  /// without a field record.
+  double field_diff = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Collects the records of a run's planner ticks (use as the planner hook).
+class TickRecorder {
+ public:
+  explicit TickRecorder(const Parameters& parameters);
+  void Record(const PlannerTick& tick);
+  const std::vector<TickRecord>& records() const { return records_; }
+
+ private:
+  double footprint_radius_m_;
+  std::map<int, TimeNs> first_seen_;  // Track id -> the first planner tick that saw it.
+  std::vector<TickRecord> records_;
+};
+
+struct EventCause {
+  std::string code;      ///< late_track, track_reborn, fallback, field_divergence.
+  std::string evidence;  ///< One sentence with the figures.
+};
+
+struct NearCollisionEvent {
+  TimeNs start_ns = 0;
+  TimeNs end_ns = 0;
+  TimeNs worst_ns = 0;
+  std::uint64_t worst_tick = 0;
+  double min_clearance_m = 0.0;
+  std::string obstacle;  ///< "static" or "dynamic".
+  int track_id = -1;     ///< The dynamic obstacle's track id, or -1.
+  std::vector<EventCause> causes;
+};
+
+/// The events of `records` (in tick order) under `config`.
+std::vector<NearCollisionEvent> FindNearCollisions(const std::vector<TickRecord>& records, const ReportConfig& config);
+
+}  // namespace pccbf::analysis

@@ -1,0 +1,86 @@
+#include "analysis/report_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.hpp"
+
+namespace pccbf::analysis {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kSchemaVersion = 1;
+
+Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+double SecondsAfter(TimeNs begin_ns, TimeNs time_ns) { return 1e-9 * static_cast<double>(time_ns - begin_ns); }
+
+std::string FrameName(std::uint64_t tick) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "frames/%06llu.png", static_cast<unsigned long long>(tick));
+  return name;
+}
+
+}  // namespace
+
+std::string ReportJsonText(const std::string& bag_path, const ReplaySummary& summary,
+                           const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events) {
+  const TimeNs begin_ns = summary.bag_begin_ns;
+  int planned = 0;
+  int fallbacks = 0;
+  const TickRecord* closest = nullptr;
+  for (const TickRecord& r : records) {
+    planned += r.planned;
+    fallbacks += r.fallback;
+    const double clearance = std::min(r.static_clearance_m, r.dynamic_clearance_m);
+    if (std::isfinite(clearance) &&
+        (closest == nullptr || clearance < std::min(closest->static_clearance_m, closest->dynamic_clearance_m))) {
+      closest = &r;
+    }
+  }
+  Json field = nullptr;
+  if (summary.commands_compared > 0) {
+    field = {{"max_cmd_diff", std::max(summary.max_command_diff_v_mps, summary.max_command_diff_omega_radps)},
+             {"max_v_mps", summary.max_command_diff_v_mps},
+             {"max_omega_radps", summary.max_command_diff_omega_radps}};
+  }
+  Json report;
+  report["schema_version"] = kSchemaVersion;
+  report["bag"] = std::filesystem::path(bag_path).filename().string();
+  report["summary"] = {
+      {"ticks", records.size()},
+      {"planned", planned},
+      {"fallbacks", fallbacks},
+      {"near_collision_events", events.size()},
+      {"min_clearance_m",
+       closest ? NumberOrNull(std::min(closest->static_clearance_m, closest->dynamic_clearance_m)) : Json(nullptr)},
+      {"min_clearance_s", closest ? Json(SecondsAfter(begin_ns, closest->time_ns)) : Json(nullptr)},
+      {"field_divergence", field}};
+  Json list = Json::array();
+  for (const NearCollisionEvent& e : events) {
+    Json causes = Json::array();
+    for (const EventCause& cause : e.causes) causes.push_back({{"code", cause.code}, {"evidence", cause.evidence}});
+    list.push_back({{"start_s", SecondsAfter(begin_ns, e.start_ns)},
+                    {"end_s", SecondsAfter(begin_ns, e.end_ns)},
+                    {"worst_s", SecondsAfter(begin_ns, e.worst_ns)},
+                    {"worst_tick", e.worst_tick},
+                    {"min_clearance_m", NumberOrNull(e.min_clearance_m)},
+                    {"obstacle", {{"kind", e.obstacle}, {"track_id", e.track_id >= 0 ? Json(e.track_id) : Json()}}},
+                    {"frame", summary.pictures.frames_dir.empty() ? Json(nullptr) : Json(FrameName(e.worst_tick))},
+                    {"causes", causes}});
+  }
+  report["events"] = list;
+  return report.dump(2) + "\n";
+}
+
+void WriteReportJson(const std::string& path, const std::string& bag_path, const ReplaySummary& summary,
+                     const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events) {
+  AtomicFile file(path);
+  file.stream() << ReportJsonText(bag_path, summary, records, events);
+  file.Commit();
+}
+
+}  // namespace pccbf::analysis

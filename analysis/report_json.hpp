@@ -1,0 +1,38 @@
+#pragma once
+
+/// @file
+/// `report.json` of a replay (DESIGN.md §5, issue 13), machine-readable and byte-identical
+/// between runs of the same bag and parameters (no wall time, no absolute paths):
+/// @code
+/// { "schema_version": 1, "bag": "run.bag",
+///   "summary": { "ticks", "planned", "fallbacks", "near_collision_events",
+///                "min_clearance_m", "min_clearance_s",
+///                "field_divergence": { "max_cmd_diff", "max_v_mps", "max_omega_radps" } },
+///   "events": [ { "start_s", "end_s", "worst_s", "worst_tick", "min_clearance_m",
+///                 "obstacle": { "kind": "static"|"dynamic", "track_id" },
+///                 "frame": "frames/000042.png" | null,
+///                 "causes": [ { "code", "evidence" } ] } ] }
+/// @endcode
+/// Times `*_s` are seconds after the bag's first message. Clearances are those of
+/// near_collision.hpp, m; null when nothing was measured. `field_divergence` is null without a
+/// field /cmd_vel; `max_cmd_diff` is the larger of its two maxima. `frame` names the worst
+/// tick's picture when the replay wrote frames.
+
+#include <string>
+#include <vector>
+
+#include "analysis/near_collision.hpp"
+#include "analysis/replay_run.hpp"
+
+namespace pccbf::analysis {
+
+/// The report's text (2-space indented JSON with a final newline).
+std::string ReportJsonText(const std::string& bag_path, const ReplaySummary& summary,
+                           const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events);
+
+/// Writes ReportJsonText to `path` through an AtomicFile.
+/// @throws pccbf::Error (kInput) naming the path when it cannot be written.
+void WriteReportJson(const std::string& path, const std::string& bag_path, const ReplaySummary& summary,
+                     const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events);
+
+}  // namespace pccbf::analysis

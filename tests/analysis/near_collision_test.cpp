@@ -1,0 +1,94 @@
+#include "analysis/near_collision.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+namespace pccbf::analysis {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr TimeNs kTickNs = 100'000'000;
+
+// Ticks every 0.1 s from t = 0 with the given static and dynamic clearances.
+std::vector<TickRecord> Ticks(const std::vector<double>& static_m, const std::vector<double>& dynamic_m) {
+  std::vector<TickRecord> records;
+  for (std::size_t i = 0; i < static_m.size(); ++i) {
+    TickRecord r;
+    r.time_ns = static_cast<TimeNs>(i) * kTickNs;
+    r.tick = i;
+    r.planned = true;
+    r.static_clearance_m = static_m[i];
+    r.dynamic_clearance_m = dynamic_m[i];
+    records.push_back(r);
+  }
+  return records;
+}
+
+TEST(NearCollisions, RunsBelowTheDistanceMergeAcrossShortGapsAndKeepTheirWorstTick) {
+  ReportConfig config;  // 0.2 m, merge gap 1 s
+  // Static approach at ticks 2-4 (worst 0.05 m at 3), clear 5-6, again at 7; far later at 20.
+  std::vector<double> s(22, 1.0);
+  s[2] = 0.15;
+  s[3] = 0.05;
+  s[4] = 0.12;
+  s[7] = 0.18;
+  s[20] = 0.1;
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(Ticks(s, std::vector<double>(22, kInf)), config);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].start_ns, 2 * kTickNs);
+  EXPECT_EQ(events[0].end_ns, 7 * kTickNs);
+  EXPECT_EQ(events[0].worst_tick, 3u);
+  EXPECT_DOUBLE_EQ(events[0].min_clearance_m, 0.05);
+  EXPECT_EQ(events[0].obstacle, "static");
+  EXPECT_EQ(events[0].track_id, -1);
+  EXPECT_TRUE(events[0].causes.empty());
+  EXPECT_EQ(events[1].worst_tick, 20u);
+  config.event_merge_gap_s = 0.2;
+  EXPECT_EQ(FindNearCollisions(Ticks(s, std::vector<double>(22, kInf)), config).size(), 3u);
+}
+
+TEST(NearCollisions, ALateTrackComesFirstThenTheFallbackAndTheFieldDivergence) {
+  std::vector<TickRecord> records =
+      Ticks(std::vector<double>(10, 2.0), {kInf, kInf, kInf, kInf, 0.6, 0.3, 0.1, 0.15, 0.5, kInf});
+  for (int i = 4; i <= 8; ++i) {
+    records[i].nearest_track_id = i < 6 ? 3 : 4;  // Track 3 lost after tick 5; track 4 born at tick 6.
+    records[i].nearest_track_first_ns = i < 6 ? 4 * kTickNs : 6 * kTickNs;
+    records[i].field_diff = 0.0;
+  }
+  records[7].fallback = true;
+  records[7].field_diff = 0.4;
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(events.size(), 1u);
+  const NearCollisionEvent& e = events[0];
+  EXPECT_EQ(e.start_ns, 6 * kTickNs);
+  EXPECT_EQ(e.end_ns, 7 * kTickNs);
+  EXPECT_EQ(e.obstacle, "dynamic");
+  EXPECT_EQ(e.track_id, 4);
+  ASSERT_EQ(e.causes.size(), 3u);
+  EXPECT_EQ(e.causes[0].code, "late_track");
+  EXPECT_EQ(e.causes[0].evidence,
+            "track #4 was first tracked 0.00 s before the closest approach (report.late_track_s = 1 s)");
+  EXPECT_EQ(e.causes[1].code, "fallback");
+  EXPECT_EQ(e.causes[2].code, "field_divergence");
+  EXPECT_NE(e.causes[2].evidence.find("0.4"), std::string::npos);
+
+  // The re-birth inside the event: start it a tick earlier.
+  ReportConfig wider;
+  wider.near_collision_distance_m = 0.4;
+  const std::vector<NearCollisionEvent> wide = FindNearCollisions(records, wider);
+  ASSERT_EQ(wide.size(), 1u);
+  ASSERT_GE(wide[0].causes.size(), 2u);
+  EXPECT_EQ(wide[0].causes[1].code, "track_reborn");
+  EXPECT_EQ(wide[0].causes[1].evidence,
+            "the nearest obstacle's track #3 was lost after 0.500 s and #4 was born in its place at 0.600 s");
+}
+
+TEST(NearCollisions, NoTickBelowTheDistanceAndNoFallbackIsNoEvent) {
+  EXPECT_TRUE(FindNearCollisions(Ticks({1.0, 0.5, kInf}, {kInf, 0.9, 0.3}), ReportConfig{}).empty());
+  EXPECT_TRUE(FindNearCollisions({}, ReportConfig{}).empty());
+}
+
+}  // namespace
+}  // namespace pccbf::analysis
