@@ -18,6 +18,14 @@ void AddInfoCommand(CLI::App& app);
 /// [--set k=v]... [--frames] [--video [--video-speed X]] [--quiet]`: the bag-time replay
 /// (cli/replay_command.cpp).
 void AddReplayCommand(CLI::App& app);
+/// `pccbf regress BAG... (--golden G.json | --golden-dir D) [--junit FILE] [--timing ...]
+/// [--profile P]... [--set k=v]... [--quiet]`: replays each bag and compares it with its golden
+/// (cli/regress_command.cpp); exits 1 when one differs.
+void AddRegressCommand(CLI::App& app);
+
+/// The exit code main() returns after a command that ran without an error: 0 unless the
+/// command set it (regress: 1 when a bag differs from its golden).
+int& CommandExitCode();
 /// `pccbf render BAG --at T --out PIC.png [--view panel|chase|top|camera] [--start S]
 /// [--timing nominal|recorded] [--topic role:=/name]... [--profile P]... [--set k=v]...
 /// [--quiet]`: one planner tick's picture (cli/render_command.cpp).

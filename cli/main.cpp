@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   pccbf::cli::AddInfoCommand(app);
   pccbf::cli::AddReplayCommand(app);
   pccbf::cli::AddRenderCommand(app);
+  pccbf::cli::AddRegressCommand(app);
   pccbf::cli::AddConfigCommand(app);
   pccbf::cli::AddSampleCommand(app);
   pccbf::cli::AddBenchCommand(app);
@@ -42,5 +43,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pccbf: error: %s\n", e.what());
     return kExitInput;
   }
-  return 0;
+  return pccbf::cli::CommandExitCode();
 }

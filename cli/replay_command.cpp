@@ -8,18 +8,20 @@
 // that a reused folder never mixes two runs; other files in it are left alone.
 
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "analysis/golden.hpp"
 #include "analysis/replay_run.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/topic_options.hpp"
+#include "common/error.hpp"
 #include "common/output_paths.hpp"
 #include "replay/bag_file.hpp"
 #include "replay/decode_result.hpp"
@@ -28,12 +30,14 @@ namespace pccbf::cli {
 namespace {
 
 // Every file and folder a replay writes now or DESIGN.md §5 lists, removed before a new run.
-const std::vector<std::string> kReplayOutputs = {"timeline.csv", "ticks.csv",   "risk_points.csv", "cbf_rows.csv",
-                                                 "solve_times.csv", "report.html", "report.json", "frames",
+const std::vector<std::string> kReplayOutputs = {"timeline.csv",    "ticks.csv",   "risk_points.csv", "cbf_rows.csv",
+                                                 "solve_times.csv", "report.html", "report.json",     "frames",
                                                  "video.mp4",       "results.bag"};
 
 struct ReplayOptions {
   analysis::ReplayRequest request;
+  std::string save_golden;
+  bool update_golden = false;
   analysis::ParameterRequest parameters;
   std::string timing;
   bool quiet = false;
@@ -107,7 +111,8 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
   for (const analysis::NearCollisionEvent& event : summary.events) {
     const double worst_s = 1e-9 * static_cast<double>(event.worst_ns - summary.bag_begin_ns);
     std::fprintf(stderr, "    near-collision at %.2f s: clearance %.3f m to %s%s%s\n", worst_s, event.min_clearance_m,
-                 event.obstacle.c_str(), event.track_id >= 0 ? (" track #" + std::to_string(event.track_id)).c_str() : "",
+                 event.obstacle.c_str(),
+                 event.track_id >= 0 ? (" track #" + std::to_string(event.track_id)).c_str() : "",
                  event.causes.empty() ? "" : ("; likely cause: " + event.causes.front().evidence).c_str());
   }
   const analysis::PanelRecordingSummary& pictures = summary.pictures;
@@ -125,6 +130,11 @@ void Run(ReplayOptions& options) {
   if (!options.timing.empty()) options.parameters.sets.push_back("scheduler.timing=" + options.timing);
   const analysis::ResolvedParameters parameters = analysis::ResolveParameters(options.parameters);
   replay::RequireReadableBag(options.request.bag_path);
+  if (!options.save_golden.empty()) {
+    CheckOutputFile("--save-golden", options.save_golden);
+    PCCBF_THROW_UNLESS(options.update_golden || !std::filesystem::exists(options.save_golden), kConfig,
+                       "--save-golden " + options.save_golden + " exists; pass --update to overwrite the golden");
+  }
   PrepareOutputFolder("--out", options.request.out_dir, kReplayOutputs);
   auto progress = std::make_shared<ProgressReporter>("replay", 0.0, "s of bag", options.quiet);
   analysis::ReplayHooks hooks;
@@ -136,9 +146,20 @@ void Run(ReplayOptions& options) {
   hooks.log = [quiet](const std::string& line) {
     if (!quiet) std::fprintf(stderr, "replay: %s\n", line.c_str());
   };
+  analysis::GoldenRecord golden;
+  golden.bag = std::filesystem::path(options.request.bag_path).filename().string();
+  if (!options.save_golden.empty()) {
+    hooks.planner = [&golden](const analysis::PlannerTick& tick) {
+      golden.ticks.push_back(analysis::GoldenTickOf(tick));
+    };
+  }
   const analysis::ReplaySummary summary = analysis::RunReplay(options.request, parameters.values(), hooks);
+  if (!options.save_golden.empty()) analysis::WriteGolden(options.save_golden, golden, options.update_golden);
   progress->Finish(1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns));
   if (!options.quiet) PrintSummary(summary);
+  if (!options.quiet && !options.save_golden.empty()) {
+    std::fprintf(stderr, "  wrote the golden %s (%zu ticks)\n", options.save_golden.c_str(), golden.ticks.size());
+  }
 }
 
 }  // namespace
@@ -147,8 +168,9 @@ void AddReplayCommand(CLI::App& app) {
   auto options = std::make_shared<ReplayOptions>();
   CLI::App* command = app.add_subcommand("replay", "Replay a bag through the bag-time scheduler");
   command->add_option("bag", options->request.bag_path, "The ROS 1 bag to replay")->required();
-  command->add_option("--out", options->request.out_dir,
-                      "Output folder (created if missing; pccbf's outputs of an earlier run are removed)")
+  command
+      ->add_option("--out", options->request.out_dir,
+                   "Output folder (created if missing; pccbf's outputs of an earlier run are removed)")
       ->required();
   command->add_option("--start", options->request.start_s, "Start of the window, s after the bag's first message")
       ->check(NonNegativeNumber("seconds"));
@@ -159,11 +181,16 @@ void AddReplayCommand(CLI::App& app) {
   AddTopicOptions(*command, &options->request.topic_remaps, &options->request.camera_ns);
   command->add_flag("!--no-stages", options->request.run_stages,
                     "Only read, decode and schedule (timeline.csv); do not run the pipeline's stages");
-  command->add_flag("--frames", options->request.write_frames, "Write DIR/frames/NNNNNN.png, one panel per planner tick");
+  command->add_flag("--frames", options->request.write_frames,
+                    "Write DIR/frames/NNNNNN.png, one panel per planner tick");
   command->add_flag("--video", options->request.write_video, "Write DIR/video.mp4 (H.264), one panel per planner tick");
-  command->add_option("--video-speed", options->request.video_speed,
-                      "Playback speed of video.mp4: 1 real time, 0.5 slow motion")
+  command
+      ->add_option("--video-speed", options->request.video_speed,
+                   "Playback speed of video.mp4: 1 real time, 0.5 slow motion")
       ->check(PositiveNumber("times real speed"));
+  command->add_option("--save-golden", options->save_golden,
+                      "Write the planner's canonical record here, for `pccbf regress`");
+  command->add_flag("--update", options->update_golden, "Let --save-golden overwrite an existing golden");
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");
   AddParameterOptions(*command, &options->parameters);
   command->callback([options]() { Run(*options); });
