@@ -37,12 +37,21 @@ pccbf_warnings(pccbf)
 
 # The data that ships with pccbf (common/data_dir.hpp): under share/pccbf/ of the build tree,
 # where build/pccbf and the test programs find it, and of the install prefix.
-set(PCCBF_SHIPPED_FILES models/fastestdet/FastestDet.onnx models/fastestdet/coco.names
-  models/fastestdet/LICENSE.md)
-foreach(file ${PCCBF_SHIPPED_FILES})
-  configure_file(${PROJECT_SOURCE_DIR}/${file} ${PROJECT_BINARY_DIR}/share/pccbf/${file} COPYONLY)
-  get_filename_component(folder ${file} DIRECTORY)
-  install(FILES ${file} DESTINATION ${CMAKE_INSTALL_DATADIR}/pccbf/${folder})
+# Each entry is SOURCE=SHARE_PATH: the source file and its path under share/pccbf/.
+set(PCCBF_SHIPPED_FILES
+  models/fastestdet/FastestDet.onnx=models/fastestdet/FastestDet.onnx
+  models/fastestdet/coco.names=models/fastestdet/coco.names
+  models/fastestdet/LICENSE.md=models/fastestdet/LICENSE.md
+  third_party/uplot/uPlot.iife.min.js=uplot/uPlot.iife.min.js
+  third_party/uplot/uPlot.min.css=uplot/uPlot.min.css
+  third_party/uplot/LICENSE=uplot/LICENSE)
+foreach(entry ${PCCBF_SHIPPED_FILES})
+  string(REPLACE "=" ";" parts ${entry})
+  list(GET parts 0 source)
+  list(GET parts 1 target)
+  configure_file(${PROJECT_SOURCE_DIR}/${source} ${PROJECT_BINARY_DIR}/share/pccbf/${target} COPYONLY)
+  get_filename_component(folder ${target} DIRECTORY)
+  install(FILES ${source} DESTINATION ${CMAKE_INSTALL_DATADIR}/pccbf/${folder})
 endforeach()
 install(TARGETS pccbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 include(cmake/Package.cmake)

@@ -99,6 +99,11 @@ void TickRecorder::Record(const PlannerTick& tick) {
     r.field_diff = std::max(std::abs(tick.command.linear_mps - tick.field_command->linear_mps),
                             std::abs(tick.command.angular_radps - tick.field_command->angular_radps));
   }
+  r.status = tick.planned ? pipeline::SolveStatusName(tick.plan.status) : tick.skip_reason;
+  r.v_mps = tick.command.linear_mps;
+  r.omega_radps = tick.command.angular_radps;
+  r.min_cbf_margin = tick.figures.min_cbf_margin;
+  r.solve_ms = 1e3 * tick.plan.solve_wall_s;
   records_.push_back(r);
 }
 

@@ -50,6 +50,12 @@ struct TickRecord {
   /// |replayed - field| command difference (the larger of v in m/s and omega in rad/s); NaN
   /// without a field record.
   double field_diff = std::numeric_limits<double>::quiet_NaN();
+  // For the report's plots and scrubber:
+  std::string status;                  ///< SolveStatusName, or the skip reason.
+  double v_mps = 0.0;                  ///< The replayed command.
+  double omega_radps = 0.0;
+  double min_cbf_margin = std::numeric_limits<double>::infinity();  ///< As PlanFigures.
+  double solve_ms = 0.0;               ///< Wall time (reports only, never in report.json).
 };
 
 /// Collects the records of a run's planner ticks (use as the planner hook).

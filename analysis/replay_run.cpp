@@ -4,6 +4,7 @@
 #include <memory>
 #include <utility>
 
+#include "analysis/report_html.hpp"
 #include "analysis/report_json.hpp"
 #include "analysis/replay_session.hpp"
 #include "common/error.hpp"
@@ -44,6 +45,8 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   if (report) {
     summary.report_path = (std::filesystem::path(request.out_dir) / "report.json").string();
     WriteReportJson(summary.report_path, request.bag_path, summary, records.records(), summary.events);
+    summary.report_html_path = (std::filesystem::path(request.out_dir) / "report.html").string();
+    WriteReportHtml(summary.report_html_path, request.bag_path, summary, records.records(), summary.events);
   }
   return summary;
 }

@@ -8,7 +8,7 @@
 /// pose history, the tf tree, the camera model), runs the planner on its timer
 /// (planner_tick.hpp), and writes `timeline.csv` and `ticks.csv` (ticks_csv.hpp) into the
 /// output folder, with `report.json` (report_json.hpp: near-collision events and their likely
-/// causes) and, when asked for, `frames/` and `video.mp4` (panel_recorder.hpp). Bad
+/// causes), `report.html` (report_html.hpp) and, when asked for, `frames/` and `video.mp4` (panel_recorder.hpp). Bad
 /// messages are skipped and counted per topic and reason, never fatal (an invalid transform
 /// drops only itself from its TFMessage); a bag that cannot be replayed at all (no depth, no
 /// pose, not one usable depth frame) is an error.
@@ -121,6 +121,7 @@ struct ReplaySummary {
   /// written when files are.
   std::vector<NearCollisionEvent> events;
   std::string report_path;                         ///< report.json; "" when no files are written.
+  std::string report_html_path;                    ///< report.html (report_html.hpp); "" likewise.
 };
 
 /// One perception tick (the detection timer with a new depth frame), as the bench and the

@@ -26,8 +26,8 @@ std::string FrameName(std::uint64_t tick) {
 
 }  // namespace
 
-std::string ReportJsonText(const std::string& bag_path, const ReplaySummary& summary,
-                           const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events) {
+Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const std::vector<TickRecord>& records,
+                const std::vector<NearCollisionEvent>& events) {
   const TimeNs begin_ns = summary.bag_begin_ns;
   int planned = 0;
   int fallbacks = 0;
@@ -73,7 +73,12 @@ std::string ReportJsonText(const std::string& bag_path, const ReplaySummary& sum
                     {"causes", causes}});
   }
   report["events"] = list;
-  return report.dump(2) + "\n";
+  return report;
+}
+
+std::string ReportJsonText(const std::string& bag_path, const ReplaySummary& summary,
+                           const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events) {
+  return ReportJson(bag_path, summary, records, events).dump(2) + "\n";
 }
 
 void WriteReportJson(const std::string& path, const std::string& bag_path, const ReplaySummary& summary,

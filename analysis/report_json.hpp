@@ -18,6 +18,8 @@
 /// field /cmd_vel; `max_cmd_diff` is the larger of its two maxima. `frame` names the worst
 /// tick's picture when the replay wrote frames.
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -26,7 +28,12 @@
 
 namespace pccbf::analysis {
 
-/// The report's text (2-space indented JSON with a final newline).
+/// The report as JSON.
+nlohmann::ordered_json ReportJson(const std::string& bag_path, const ReplaySummary& summary,
+                                  const std::vector<TickRecord>& records,
+                                  const std::vector<NearCollisionEvent>& events);
+
+/// The report's text: ReportJson, 2-space indented, with a final newline.
 std::string ReportJsonText(const std::string& bag_path, const ReplaySummary& summary,
                            const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events);
 

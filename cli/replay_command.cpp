@@ -108,6 +108,7 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
     std::fprintf(stderr, "  wrote %s (%zu near-collision event(s))\n", summary.report_path.c_str(),
                  summary.events.size());
   }
+  if (!summary.report_html_path.empty()) std::fprintf(stderr, "  wrote %s\n", summary.report_html_path.c_str());
   for (const analysis::NearCollisionEvent& event : summary.events) {
     const double worst_s = 1e-9 * static_cast<double>(event.worst_ns - summary.bag_begin_ns);
     std::fprintf(stderr, "    near-collision at %.2f s: clearance %.3f m to %s%s%s\n", worst_s, event.min_clearance_m,

@@ -59,6 +59,9 @@ TEST(Install, InstalledBinaryRunsFromAnyFolderWithItsOwnModel) {
   const fs::path model = prefix / "share/pccbf/models/fastestdet/FastestDet.onnx";
   ASSERT_TRUE(fs::is_regular_file(model));
   EXPECT_TRUE(fs::is_regular_file(prefix / "share/pccbf/models/fastestdet/LICENSE.md"));
+  // The report's chart library, with its licence.
+  EXPECT_TRUE(fs::is_regular_file(prefix / "share/pccbf/uplot/uPlot.iife.min.js"));
+  EXPECT_TRUE(fs::is_regular_file(prefix / "share/pccbf/uplot/LICENSE"));
 
   const fs::path binary = prefix / "bin" / "pccbf";
   const nlohmann::json entry = ModelPathEntry(binary, "/");

@@ -118,6 +118,59 @@ TEST_F(Pictures, TwoReplaysGiveIdenticalPngFiles) {
   }
 }
 
+// The DOM of `page` after its scripts ran, from Debian's headless Chromium.
+std::string DumpDom(const std::string& url) {
+  const ProcessResult run = RunProcess({"/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu",
+                                        "--virtual-time-budget=5000", "--dump-dom", url},
+                                       120.0);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return run.out;
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
+  return count;
+}
+
+TEST_F(Pictures, ReportHtmlOpensOfflineWithItsPlotsFramesAndAScrubberThatChangesTheTick) {
+  const fs::path out = Out("html");
+  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", out.string(), "--frames", "--quiet"}).exit_code, 0);
+  const std::string page = ReadBytes(out / "report.html");
+  // Nothing is loaded from the network: no remote script, style, image or CSS url.
+  for (const char* remote : {"src=\"http", "href=\"http", "url(http", "@import"}) {
+    EXPECT_EQ(page.find(remote), std::string::npos) << remote;
+  }
+  const std::string url = "file://" + (out / "report.html").string();
+
+  const std::string at5 = DumpDom(url + "#tick=5");
+  EXPECT_NE(at5.find("data-ready=\"yes\""), std::string::npos) << "the page's script ran to its end";
+  // uPlot drew the five plots (one canvas each) and the summary table is filled.
+  EXPECT_EQ(Count(at5, "<canvas"), 5u);
+  EXPECT_NE(at5.find("planner ticks"), std::string::npos);
+  EXPECT_NE(at5.find("tick 5 at "), std::string::npos);
+  EXPECT_NE(at5.find("src=\"frames/000005.png\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "frames" / "000005.png"));
+
+  const std::string at20 = DumpDom(url + "#tick=20");
+  EXPECT_NE(at20.find("tick 20 at "), std::string::npos);
+  EXPECT_NE(at20.find("src=\"frames/000020.png\""), std::string::npos);
+  EXPECT_EQ(at20.find("tick 5 at "), std::string::npos);
+
+  // A screenshot is a picture, not a blank page.
+  const fs::path shot = out / "screenshot.png";
+  const ProcessResult run =
+      RunProcess({"/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                  "--window-size=1280,1800", "--virtual-time-budget=5000", "--screenshot=" + shot.string(), url},
+                 120.0);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const cv::Mat picture = cv::imread(shot.string());
+  ASSERT_FALSE(picture.empty());
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(picture, mean, stddev);
+  EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 30.0);
+}
+
 TEST_F(Pictures, HalfSpeedVideoLastsTwiceAsLong) {
   const fs::path out = Out("slow");
   ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", out.string(), "--video", "--video-speed", "0.5", "--quiet"}).exit_code,

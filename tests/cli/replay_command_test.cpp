@@ -265,7 +265,9 @@ TEST(ReplayCommand, AReusedOutputFolderLosesOnlyPccbfsEarlierOutputs) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(fs::exists(out / "timeline.csv"));
   EXPECT_FALSE(fs::exists(out / "frames"));
-  EXPECT_FALSE(fs::exists(out / "report.html"));
+  // This run's own report replaced the earlier one.
+  EXPECT_NE(ReadBytes(out / "report.html"), "an earlier run's report");
+  EXPECT_NE(ReadBytes(out / "report.html").find("<!doctype html>"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / ".timeline.csv.partial-4242"));
   EXPECT_EQ(ReadBytes(out / "notes.txt"), "the user's own file");
 }
