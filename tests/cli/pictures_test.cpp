@@ -41,6 +41,15 @@ std::string Probe(const fs::path& video, const std::string& entry) {
   return result.out.substr(0, result.out.find('\n'));
 }
 
+// The sum of the per-channel standard deviations of the PNG at `path`; -1 if unreadable.
+double ColourSpread(const fs::path& path) {
+  const cv::Mat picture = cv::imread(path.string());
+  if (picture.empty()) return -1.0;
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(picture, mean, stddev);
+  return stddev[0] + stddev[1] + stddev[2];
+}
+
 class Pictures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -92,11 +101,7 @@ TEST_F(Pictures, ReplayWritesOnePngPerTickAndAVideoOfTheSpanAtRealSpeed) {
       RunProcess({"/usr/bin/ffmpeg", "-v", "error", "-i", video.string(), "-vf",
                   "select=eq(n\\," + std::to_string(ticks / 2) + ")", "-frames:v", "1", middle.string()});
   ASSERT_EQ(decode.exit_code, 0) << decode.err;
-  const cv::Mat picture = cv::imread(middle.string());
-  ASSERT_FALSE(picture.empty());
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(picture, mean, stddev);
-  EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 30.0);
+  EXPECT_GT(ColourSpread(middle), 30.0) << "a picture has many colours, a blank one few";
 }
 
 TEST_F(Pictures, TwoReplaysGiveIdenticalPngFiles) {
@@ -164,11 +169,7 @@ TEST_F(Pictures, ReportHtmlOpensOfflineWithItsPlotsFramesAndAScrubberThatChanges
                   "--window-size=1280,1800", "--virtual-time-budget=5000", "--screenshot=" + shot.string(), url},
                  120.0);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const cv::Mat picture = cv::imread(shot.string());
-  ASSERT_FALSE(picture.empty());
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(picture, mean, stddev);
-  EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 30.0);
+  EXPECT_GT(ColourSpread(shot), 30.0) << "a picture has many colours, a blank one few";
 }
 
 TEST_F(Pictures, HalfSpeedVideoLastsTwiceAsLong) {
