@@ -4,36 +4,41 @@
 #include <memory>
 #include <utility>
 
+#include "analysis/replay_session.hpp"
 #include "analysis/report_html.hpp"
 #include "analysis/report_json.hpp"
-#include "analysis/replay_session.hpp"
+#include "analysis/results_bag.hpp"
 #include "common/error.hpp"
 #include "replay/bag_reader.hpp"
 
 namespace pccbf::analysis {
 
-ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters,
-                        const ReplayHooks& hooks) {
+ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& parameters, const ReplayHooks& hooks) {
   const bool pictures = request.write_frames || request.write_video;
   const bool report = request.run_stages && !request.out_dir.empty();
-  PCCBF_THROW_UNLESS(!pictures || (request.run_stages && !request.out_dir.empty()), kConfig,
-                     "frames and video need the pipeline's stages and an output folder (not --no-stages)");
+  PCCBF_THROW_UNLESS(!(pictures || request.write_results_bag) || report, kConfig,
+                     "frames, video and results.bag need the pipeline's stages and an output folder (not --no-stages)");
   replay::BagReader bag(request.bag_path);
   // Each tick is recorded for the report and drawn before the caller's hook sees it; the
   // panel recorder is made once the session has created the output folder.
   std::unique_ptr<PanelRecorder> recorder;
+  std::unique_ptr<ResultsBagWriter> results;
   TickRecorder records(parameters);
   ReplayHooks run_hooks = hooks;
-  run_hooks.planner = [&recorder, &records, &hooks](const PlannerTick& tick) {
+  run_hooks.planner = [&recorder, &results, &records, &hooks](const PlannerTick& tick) {
     records.Record(tick);
     if (recorder) recorder->Record(tick);
+    if (results) results->Write(tick);
     if (hooks.planner) hooks.planner(tick);
   };
-  ReplaySession session(request, SessionBag{request.bag_path, bag.topics(), bag.begin_ns(), bag.end_ns()},
-                        parameters, run_hooks);
+  ReplaySession session(request, SessionBag{request.bag_path, bag.topics(), bag.begin_ns(), bag.end_ns()}, parameters,
+                        run_hooks);
   if (pictures) {
     recorder = std::make_unique<PanelRecorder>(
         parameters, PanelRecording{request.out_dir, request.write_frames, request.write_video, request.video_speed});
+  }
+  if (request.write_results_bag) {
+    results = std::make_unique<ResultsBagWriter>((std::filesystem::path(request.out_dir) / "results.bag").string());
   }
   // Latched topics are read from the start of the bag; the scheduler holds them back.
   auto source = bag.Messages(session.topics(), 0, session.read_end_ns());
@@ -41,6 +46,10 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   while (source->Next(&message)) session.Push(std::move(message));
   ReplaySummary summary = session.Finish(bag.damage());
   if (recorder) summary.pictures = recorder->Finish();
+  if (results) {
+    results->Close();
+    summary.results_bag_path = (std::filesystem::path(request.out_dir) / "results.bag").string();
+  }
   summary.events = FindNearCollisions(records.records(), parameters.report);
   if (report) {
     summary.report_path = (std::filesystem::path(request.out_dir) / "report.json").string();

@@ -66,6 +66,8 @@ struct ReplayRequest {
   bool write_frames = false;
   bool write_video = false;
   double video_speed = 1.0;
+  /// out_dir/results.bag (results_bag.hpp), with stages and an out_dir only.
+  bool write_results_bag = false;
 };
 
 /// Decode outcome of one topic.
@@ -122,6 +124,7 @@ struct ReplaySummary {
   std::vector<NearCollisionEvent> events;
   std::string report_path;                         ///< report.json; "" when no files are written.
   std::string report_html_path;                    ///< report.html (report_html.hpp); "" likewise.
+  std::string results_bag_path;                    ///< results.bag; "" unless asked for.
 };
 
 /// One perception tick (the detection timer with a new depth frame), as the bench and the

@@ -109,6 +109,7 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
                  summary.events.size());
   }
   if (!summary.report_html_path.empty()) std::fprintf(stderr, "  wrote %s\n", summary.report_html_path.c_str());
+  if (!summary.results_bag_path.empty()) std::fprintf(stderr, "  wrote %s\n", summary.results_bag_path.c_str());
   for (const analysis::NearCollisionEvent& event : summary.events) {
     const double worst_s = 1e-9 * static_cast<double>(event.worst_ns - summary.bag_begin_ns);
     std::fprintf(stderr, "    near-collision at %.2f s: clearance %.3f m to %s%s%s\n", worst_s, event.min_clearance_m,
@@ -189,6 +190,8 @@ void AddReplayCommand(CLI::App& app) {
       ->add_option("--video-speed", options->request.video_speed,
                    "Playback speed of video.mp4: 1 real time, 0.5 slow motion")
       ->check(PositiveNumber("times real speed"));
+  command->add_flag("--results-bag", options->request.write_results_bag,
+                    "Write DIR/results.bag: predicted paths, risk-point and track markers, FTD clouds");
   command->add_option("--save-golden", options->save_golden,
                       "Write the planner's canonical record here, for `pccbf regress`");
   command->add_flag("--update", options->update_golden, "Let --save-golden overwrite an existing golden");

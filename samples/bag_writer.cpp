@@ -20,6 +20,7 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "replay/point_field.hpp"
 #include "common/image_codec.hpp"
 #include "samples/internal/detection_array_message.hpp"
 
@@ -253,18 +254,11 @@ void BagWriter::WriteRiskPoints(const std::vector<pipeline::RiskPoint>& points, 
                                 TimeNs receive_ns) {
   sensor_msgs::PointCloud2 msg;
   msg.header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
-  const auto field = [](const char* name, std::uint32_t offset, std::uint8_t datatype) {
-    sensor_msgs::PointField f;
-    f.name = name;
-    f.offset = offset;
-    f.datatype = datatype;
-    f.count = 1;
-    return f;
-  };
+  using replay::PointFieldOf;
   using sensor_msgs::PointField;
-  msg.fields = {field("x", 0, PointField::FLOAT32),  field("y", 4, PointField::FLOAT32),
-                field("z", 8, PointField::FLOAT32),  field("step", 12, PointField::INT32),
-                field("kind", 16, PointField::UINT8), field("source", 17, PointField::UINT8)};
+  msg.fields = {PointFieldOf("x", 0, PointField::FLOAT32),  PointFieldOf("y", 4, PointField::FLOAT32),
+                PointFieldOf("z", 8, PointField::FLOAT32),  PointFieldOf("step", 12, PointField::INT32),
+                PointFieldOf("kind", 16, PointField::UINT8), PointFieldOf("source", 17, PointField::UINT8)};
   msg.height = 1;
   msg.width = static_cast<std::uint32_t>(points.size());
   msg.is_bigendian = false;

@@ -172,6 +172,31 @@ TEST_F(Pictures, ReportHtmlOpensOfflineWithItsPlotsFramesAndAScrubberThatChanges
   EXPECT_GT(ColourSpread(shot), 30.0) << "a picture has many colours, a blank one few";
 }
 
+TEST_F(Pictures, ResultsBagHoldsOneMessagePerTopicAndPlannedTickForRosbagInfo) {
+  const fs::path out = Out("results");
+  ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", out.string(), "--results-bag", "--quiet"}).exit_code, 0);
+  std::size_t planned = 0;
+  const std::vector<std::string> rows = SplitLines(ReadBytes(out / "ticks.csv"));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    // The third column, `planned`, is 1 or the reason the tick could not plan.
+    const std::size_t second_comma = rows[i].find(',', rows[i].find(',') + 1);
+    planned += rows[i].compare(second_comma + 1, 2, "1,") == 0;
+  }
+  ASSERT_GT(planned, 20u);
+  EXPECT_FALSE(fs::exists(out / ".results.bag.partial"));
+  // ROS's own tool reads it.
+  const ProcessResult info = RunProcess({"/usr/bin/rosbag", "info", (out / "results.bag").string()});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  for (const auto& [topic, type] : {std::pair{"/pccbf/path_predict", "nav_msgs/Path"},
+                                    std::pair{"/pccbf/markers", "visualization_msgs/MarkerArray"},
+                                    std::pair{"/pccbf/ftd_clouds", "sensor_msgs/PointCloud2"}}) {
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(info.out, match, std::regex(std::string(topic) + " +([0-9]+) msgs +: " + type)))
+        << info.out;
+    EXPECT_EQ(std::stoul(match[1]), planned) << topic;
+  }
+}
+
 TEST_F(Pictures, HalfSpeedVideoLastsTwiceAsLong) {
   const fs::path out = Out("slow");
   ASSERT_EQ(RunPccbf({"replay", Bag(), "--out", out.string(), "--video", "--video-speed", "0.5", "--quiet"}).exit_code,
