@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "analysis/internal/unknown_numbers.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
@@ -15,10 +16,10 @@ namespace pccbf::analysis {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using internal::KnownOrNan;
+using internal::NumberOrNull;
 
 constexpr int kSchemaVersion = 1;
-
-Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
 // A number of the file, NaN for null.
 double NumberOf(const Json& tick, const char* key, const std::string& where) {
@@ -29,9 +30,6 @@ double NumberOf(const Json& tick, const char* key, const std::string& where) {
 }
 
 std::string Text(double value) { return std::isfinite(value) ? fmt::format("{:.17g}", value) : "null"; }
-
-// Unknown (+infinity in PlanFigures: nothing to measure) is NaN here, as null in the file.
-double KnownOrNan(double value) { return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN(); }
 
 }  // namespace
 

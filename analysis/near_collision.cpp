@@ -64,7 +64,7 @@ std::vector<EventCause> CausesOf(const std::vector<TickRecord>& records, std::si
 }  // namespace
 
 TickRecorder::TickRecorder(const Parameters& parameters)
-    : footprint_radius_m_(0.5 * std::hypot(parameters.robot.length_m, parameters.robot.width_m)) {}
+    : footprint_radius_m_(parameters.robot.circumscribed_radius_m()) {}
 
 void TickRecorder::Record(const PlannerTick& tick) {
   TickRecord r;

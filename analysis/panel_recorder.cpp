@@ -20,15 +20,13 @@ namespace {
 constexpr double kMaxVideoSpeed = 100.0;
 constexpr double kMaxVideoRateHz = 240.0;
 
-// "000042.png": six digits sort in tick order for the first million ticks (a
-// day at 10 Hz).
-std::string FrameName(std::uint64_t tick) {
+}  // namespace
+
+std::string FrameFileName(std::uint64_t tick) {
   char name[32];
   std::snprintf(name, sizeof(name), "%06llu.png", static_cast<unsigned long long>(tick));
   return name;
 }
-
-}  // namespace
 
 struct PanelRecorder::Impl {
   Impl(const Parameters& parameters, const PanelRecording& recording_in)
@@ -89,7 +87,7 @@ void PanelRecorder::Record(const PlannerTick& tick) {
   Impl& s = *impl_;
   s.renderer.Render(s.scenes.Build(tick), &s.panel);
   if (!s.partial_frames.empty()) {
-    render::WritePng((s.partial_frames / FrameName(tick.index)).string(), s.panel, s.png_compression);
+    render::WritePng((s.partial_frames / FrameFileName(tick.index)).string(), s.panel, s.png_compression);
   }
   if (s.video) s.video->Write(s.panel);
   ++s.panels;

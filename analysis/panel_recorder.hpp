@@ -44,6 +44,10 @@ struct PanelRecordingSummary {
   double video_rate_hz = 0.0;  ///< Frames per second of the video.
 };
 
+/// The file name of tick `tick`'s frame in the frames folder: "000042.png" (six digits sort in
+/// tick order for the first million ticks, a day at 10 Hz).
+std::string FrameFileName(std::uint64_t tick);
+
 class PanelRecorder {
  public:
   /// Opens an EGL context and the panel renderer, and starts the video.

@@ -57,7 +57,9 @@ struct PlannerTick {
   /// the tick), or null when the bag has none yet.
   const VelocityCommand* field_command = nullptr;
   /// What else the tick's picture shows (analysis/tick_scene.hpp); each null until known.
-  const pipeline::PerceptionOutput* perception = nullptr;       ///< The latest detection tick's output.
+  /// The latest detection tick's output with this tick's static occupied centres (the planner's
+  /// input when it planned).
+  const pipeline::PerceptionOutput* perception = nullptr;
   const pipeline::PerceptionStage* perception_stage = nullptr;  ///< Its map and its person boxes.
   const ColorFrame* color = nullptr;                            ///< The latest colour frame.
   const CameraModel* camera = nullptr;                          ///< The settled camera model.

@@ -19,7 +19,7 @@ RenderTickResult RenderTickAt(const RenderTickRequest& request, const Parameters
   ReplayRequest replay = request.replay;
   replay.out_dir.clear();
   replay.run_stages = true;
-  replay.write_frames = replay.write_video = false;
+  replay.write_frames = replay.write_video = replay.write_results_bag = false;
   // One nanosecond more, so that a tick exactly at T is in the window.
   replay.duration_s = request.at_s - request.replay.start_s + 1e-9;
 

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "analysis/internal/unknown_numbers.hpp"
 #include "analysis/report_json.hpp"
 #include "common/atomic_file.hpp"
 #include "common/data_dir.hpp"
@@ -15,6 +16,7 @@ namespace pccbf::analysis {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using internal::NumberOrNull;
 
 std::string ReadShipped(const std::string& relative) {
   const std::filesystem::path path = ShippedDataDir() / relative;
@@ -23,8 +25,6 @@ std::string ReadShipped(const std::string& relative) {
                      path.string() + ": missing; report.html inlines it (reinstall pccbf or rebuild the build tree)");
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
-
-Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
 // JSON that may sit inside a <script> element: no "</" can close it early.
 std::string ScriptSafe(const std::string& json) {

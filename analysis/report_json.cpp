@@ -5,24 +5,19 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "analysis/internal/unknown_numbers.hpp"
+#include "analysis/panel_recorder.hpp"
 #include "common/atomic_file.hpp"
 
 namespace pccbf::analysis {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using internal::NumberOrNull;
 
 constexpr int kSchemaVersion = 1;
 
-Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
-
 double SecondsAfter(TimeNs begin_ns, TimeNs time_ns) { return 1e-9 * static_cast<double>(time_ns - begin_ns); }
-
-std::string FrameName(std::uint64_t tick) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "frames/%06llu.png", static_cast<unsigned long long>(tick));
-  return name;
-}
 
 }  // namespace
 
@@ -63,14 +58,15 @@ Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const
   for (const NearCollisionEvent& e : events) {
     Json causes = Json::array();
     for (const EventCause& cause : e.causes) causes.push_back({{"code", cause.code}, {"evidence", cause.evidence}});
-    list.push_back({{"start_s", SecondsAfter(begin_ns, e.start_ns)},
-                    {"end_s", SecondsAfter(begin_ns, e.end_ns)},
-                    {"worst_s", SecondsAfter(begin_ns, e.worst_ns)},
-                    {"worst_tick", e.worst_tick},
-                    {"min_clearance_m", NumberOrNull(e.min_clearance_m)},
-                    {"obstacle", {{"kind", e.obstacle}, {"track_id", e.track_id >= 0 ? Json(e.track_id) : Json()}}},
-                    {"frame", summary.pictures.frames_dir.empty() ? Json(nullptr) : Json(FrameName(e.worst_tick))},
-                    {"causes", causes}});
+    list.push_back(
+        {{"start_s", SecondsAfter(begin_ns, e.start_ns)},
+         {"end_s", SecondsAfter(begin_ns, e.end_ns)},
+         {"worst_s", SecondsAfter(begin_ns, e.worst_ns)},
+         {"worst_tick", e.worst_tick},
+         {"min_clearance_m", NumberOrNull(e.min_clearance_m)},
+         {"obstacle", {{"kind", e.obstacle}, {"track_id", e.track_id >= 0 ? Json(e.track_id) : Json()}}},
+         {"frame", summary.pictures.frames_dir.empty() ? Json(nullptr) : Json("frames/" + FrameFileName(e.worst_tick))},
+         {"causes", causes}});
   }
   report["events"] = list;
   return report;

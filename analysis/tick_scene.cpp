@@ -3,15 +3,12 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/internal/unknown_numbers.hpp"
 #include "render/panel_scene_fill.hpp"
 
 namespace pccbf::analysis {
-namespace {
 
-// +infinity ("nothing to measure") is shown as unknown.
-double KnownOrNan(double value) { return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN(); }
-
-}  // namespace
+using internal::KnownOrNan;
 
 TickSceneBuilder::TickSceneBuilder(const Parameters& parameters) : parameters_(parameters) {}
 
@@ -22,16 +19,13 @@ render::PanelScene TickSceneBuilder::Build(const PlannerTick& tick) {
   scene.tick = static_cast<std::int64_t>(tick.index);
   if (tick.pose != nullptr) last_X_WB_ = tick.pose->X_WB;
   scene.X_WB = last_X_WB_;
-  scene.footprint_radius_m = 0.5 * std::hypot(p.robot.length_m, p.robot.width_m);
+  scene.footprint_radius_m = p.robot.circumscribed_radius_m();
   scene.delta_s_m = p.cbf.delta_s_m;
   scene.delta_d_m = p.cbf.delta_d_m;
   scene.goal_W = Eigen::Vector2d(p.mpc.goal_x_m, p.mpc.goal_y_m);
 
   if (tick.perception != nullptr) render::FillPerception(*tick.perception, &scene);
-  if (tick.perception_stage != nullptr) {
-    scene.static_voxels_W = tick.perception_stage->map().OccupiedCentres();
-    scene.detections = tick.perception_stage->last_people();
-  }
+  if (tick.perception_stage != nullptr) scene.detections = tick.perception_stage->last_people();
   if (tick.stage != nullptr) render::FillFtdClouds(tick.stage->ftd_map(), &scene);
   render::FillPlan(tick.plan, nullptr, &scene);
   scene.previous_trajectory = previous_states_;

@@ -1,5 +1,4 @@
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 
@@ -16,6 +15,15 @@ constexpr int kExitInput = 1;
 constexpr int kExitUsage = 2;
 
 }  // namespace
+
+namespace pccbf::cli {
+
+int& CommandExitCode() {
+  static int code = 0;
+  return code;
+}
+
+}  // namespace pccbf::cli
 
 int main(int argc, char** argv) {
   pccbf::ReuseLargeBuffers();

@@ -168,11 +168,6 @@ void Run(RegressOptions& options) {
 
 }  // namespace
 
-int& CommandExitCode() {
-  static int code = 0;
-  return code;
-}
-
 void AddRegressCommand(CLI::App& app) {
   auto options = std::make_shared<RegressOptions>();
   CLI::App* command = app.add_subcommand("regress", "Compare replays of bags with their golden records");

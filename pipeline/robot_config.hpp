@@ -5,6 +5,7 @@
 /// Defaults are the paper's simulation robot, the Clearpath Jackal (§IV-B: 1.2 m/s, 1.2 rad/s;
 /// outer size 0.508 x 0.430 x 0.250 m).
 
+#include <cmath>
 #include <string>
 
 #include "common/params/param_spec.hpp"
@@ -35,6 +36,9 @@ struct RobotConfig {
     a->Visit("width_m", &width_m, Unit::kMeters, Range::AboveTo(0, 10), "Footprint width");
     a->Visit("height_m", &height_m, Unit::kMeters, Range::AboveTo(0, 10), "Overall height");
   }
+
+  /// Radius of the circle around the footprint (half its diagonal), m.
+  double circumscribed_radius_m() const { return 0.5 * std::hypot(length_m, width_m); }
 
   /// Rule: min_linear_mps < max_linear_mps.
   /// @throws pccbf::Error (kConfig).

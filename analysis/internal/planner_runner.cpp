@@ -16,7 +16,10 @@ pipeline::PlanningConfigs PlanningConfigsOf(const Parameters& p) {
 
 PlannerRunner::PlannerRunner(const Parameters& parameters, TicksCsvWriter* ticks, ReplaySummary& summary,
                              const ReplayHooks& hooks)
-    : parameters_(parameters), ticks_(ticks), summary_(summary), hooks_(hooks),
+    : parameters_(parameters),
+      ticks_(ticks),
+      summary_(summary),
+      hooks_(hooks),
       planner_(PlanningConfigsOf(parameters)) {}
 
 void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* latest,
@@ -28,7 +31,13 @@ void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* lates
   pipeline::PlanResult plan;
   plan.stamp_ns = time_ns;
   PlannerTick tick{time_ns, summary_.planner_ticks++, false, "", nullptr, plan, nullptr, {}, {}, nullptr};
-  tick.perception = latest;
+  // The map is the one of this tick: UpdateMap ran on its own timer since the detection tick.
+  std::optional<pipeline::PerceptionOutput> inputs;
+  if (latest != nullptr) {
+    inputs = *latest;
+    inputs->static_occupied_W = perception.map().OccupiedCentres();
+    tick.perception = &*inputs;
+  }
   tick.perception_stage = &perception;
   tick.color = color;
   tick.camera = camera;
@@ -37,10 +46,7 @@ void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* lates
   } else if (!pose) {
     tick.skip_reason = "no pose at the tick";
   } else {
-    // The map is the one of this tick: UpdateMap ran on its own timer since the detection tick.
-    pipeline::PerceptionOutput inputs = *latest;
-    inputs.static_occupied_W = perception.map().OccupiedCentres();
-    plan = planner_.Step({time_ns, pose->sample, inputs});
+    plan = planner_.Step({time_ns, pose->sample, *inputs});
     tick.planned = true;
     tick.pose = &pose->sample;
     tick.stage = &planner_;
@@ -55,8 +61,8 @@ void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* lates
     // Skipped ticks count too: they command zero.
     tick.field_command = &field_commands.back();
     ++summary_.commands_compared;
-    summary_.max_command_diff_v_mps = std::max(summary_.max_command_diff_v_mps,
-                                               std::abs(tick.command.linear_mps - tick.field_command->linear_mps));
+    summary_.max_command_diff_v_mps =
+        std::max(summary_.max_command_diff_v_mps, std::abs(tick.command.linear_mps - tick.field_command->linear_mps));
     summary_.max_command_diff_omega_radps =
         std::max(summary_.max_command_diff_omega_radps,
                  std::abs(tick.command.angular_radps - tick.field_command->angular_radps));
