@@ -128,6 +128,8 @@ cbf:
   use_inside_recovery: false   # eq. (4) at every step, x_0 inside or not
 solver:
   use_warm_start: false        # §6.4: Opti starts from zeros
+  mumps_scaling: 77            # §6.4: Ipopt's defaults under CasADi
+  mumps_mem_percent: 1000
 )yaml";
 
 // The real-robot experiment of §IV-A.

@@ -25,9 +25,11 @@ struct CbfConfig {
   BarrierForm barrier = BarrierForm::kSquared;
   /// Eq. (4) assumes x_0 is safe. When a point newly seen nearer than delta puts x_0 inside
   /// (h0 = h(x_0) < 0), its rows can be infeasible: the unicycle's first moves are along its
-  /// current heading. With this on, that point's rows use the shifted barrier h - h0, which
-  /// x_0 satisfies: the robot may turn away, and never gets closer than it is. Upstream: off
-  /// (its solves fail there and the fallback stops the robot).
+  /// current heading. With this on, each row's bound is lowered to what a robot held at x_0
+  /// achieves, when that is below 0 (CbfRowLowerBound): for a static point the shifted barrier
+  /// h - h0, so the robot may turn away and never gets closer than it is; for a pedestrian
+  /// closing in, at least as well as stopping. Standing still is then always feasible.
+  /// Upstream: off (its solves fail there and the fallback drives).
   bool use_inside_recovery = true;
 
   template <typename Archive>
@@ -40,7 +42,7 @@ struct CbfConfig {
     a->Visit("barrier", &barrier, {{"squared", BarrierForm::kSquared}, {"linear", BarrierForm::kLinear}},
              "Barrier form: squared distance (paper) or linear distance (upstream)");
     a->Visit("use_inside_recovery", &use_inside_recovery,
-             "With x_0 inside a point's barrier, its rows use h - h(x_0): turn away, never closer");
+             "Rows a robot held at x_0 would break are bounded by what it achieves: turn away, never closer");
   }
 
   /// Rule: delta_d_m >= delta_s_m (paper, after eq. 12).

@@ -25,6 +25,14 @@ struct SolverConfig {
   bool accept_acceptable = true;
   int print_level = 0;                     ///< Ipopt print_level, [0, 12].
   LinearSolver linear_solver = LinearSolver::kMumps;
+  /// Ipopt mumps_scaling (MUMPS ICNTL(8)); 0 = none. Ipopt's default 77 (automatic) doubles
+  /// each factorisation of the NMPC's KKT system (n = 324: 620 -> 310 us on this machine) and
+  /// left the planner's iteration counts unchanged on every closed-loop bag tried.
+  int mumps_scaling = 0;
+  /// Ipopt mumps_mem_percent (MUMPS ICNTL(14)): workspace over MUMPS' estimate, %. Ipopt's
+  /// default 1000 makes each factorisation allocate and touch ten times the memory it needs;
+  /// when MUMPS runs short, Ipopt doubles it and factorises again.
+  int mumps_mem_percent = 20;
   /// Start from the shifted previous solution (DESIGN §3); upstream starts from zeros.
   bool use_warm_start = true;
   /// With the warm start, also start from the shifted multipliers (Ipopt
@@ -46,6 +54,8 @@ struct SolverConfig {
     a->Visit("accept_acceptable", &accept_acceptable, "Solved_To_Acceptable_Level counts as success (CasADi)");
     a->Visit("print_level", &print_level, Unit::kCount, Range(0, 12), "Ipopt print_level");
     a->Visit("linear_solver", &linear_solver, {{"mumps", LinearSolver::kMumps}}, "Ipopt linear_solver (Debian: mumps only)");
+    a->Visit("mumps_scaling", &mumps_scaling, Unit::kNone, Range(-2, 77), "Ipopt mumps_scaling (MUMPS ICNTL(8)); Ipopt's default 77");
+    a->Visit("mumps_mem_percent", &mumps_mem_percent, Unit::kNone, Range(0, 100000), "Ipopt mumps_mem_percent (MUMPS ICNTL(14)), %; Ipopt's default 1000");
     a->Visit("use_warm_start", &use_warm_start, "Warm start from the shifted previous solution (upstream: cold)");
     a->Visit("warm_start_multipliers", &warm_start_multipliers, "Warm start also the multipliers (Ipopt warm_start_init_point)");
     a->Visit("time_budget_s", &time_budget_s, Unit::kSeconds, Range(0, 60), "Emulated time budget per solve; 0 = off");

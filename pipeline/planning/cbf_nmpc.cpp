@@ -36,6 +36,8 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const SolverConfig& sol
   o.SetNumericValue("acceptable_obj_change_tol", solver.acceptable_obj_change_tol);
   o.SetIntegerValue("acceptable_iter", solver.acceptable_iter);
   o.SetStringValue("linear_solver", "mumps");
+  o.SetIntegerValue("mumps_scaling", solver.mumps_scaling);
+  o.SetIntegerValue("mumps_mem_percent", solver.mumps_mem_percent);
   o.SetStringValue("hessian_approximation", "exact");
   if (solver.time_budget_s > 0.0) o.SetNumericValue("max_cpu_time", solver.time_budget_s);
   if (!log_path.empty()) {
@@ -83,7 +85,9 @@ double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen:
 
 double CbfRowLowerBound(const CbfConfig& cbf, const CbfRow& row, const Eigen::Vector2d& p0) {
   if (!cbf.use_inside_recovery) return 0.0;
-  return std::min(0.0, cbf.gamma * BarrierValue(cbf, p0, row.point_m, row.delta_m));
+  const double held = BarrierValue(cbf, p0, row.next_point_m, row.delta_m) -
+                      (1.0 - cbf.gamma) * BarrierValue(cbf, p0, row.point_m, row.delta_m);
+  return std::min(0.0, held);
 }
 
 double MinBindingDistance(const CbfConfig& cbf, double delta_m, double step_m) {

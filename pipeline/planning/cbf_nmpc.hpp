@@ -85,10 +85,13 @@ struct NmpcSolution {
 double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen::Vector2d& o,
                     double delta_m);
 
-/// The lower bound of a row's g = h(x_{k+1}) - (1 - gamma) h(x_k), with x_0 at `p0`: 0 (eq. 4),
-/// or, with cbf.use_inside_recovery and x_0 already inside the row point's barrier
-/// (h0 = h(x_0) < 0), gamma h0: eq. (4) for the shifted barrier h - h0, which x_0 satisfies,
-/// so the robot may turn away but never get closer than it is.
+/// The lower bound of a row's g = h(x_{k+1}; o') - (1 - gamma) h(x_k; o): 0 (eq. 4), or, with
+/// cbf.use_inside_recovery, min(0, g of the robot held at x_0 = `p0`), so that standing still
+/// is always feasible. For a static point that is gamma h0 when x_0 is already inside its
+/// barrier (h0 = h(x_0) < 0): eq. (4) for the shifted barrier h - h0, so the robot may turn
+/// away but never gets closer than it is. For a dynamic point it is negative only where the
+/// point closes in on a robot at rest faster than eq. (4) allows (near delta_d): the plan
+/// must then do at least as well as stopping, instead of the problem having no solution.
 double CbfRowLowerBound(const CbfConfig& cbf, const CbfRow& row, const Eigen::Vector2d& p0);
 
 /// The distance D* from a fixed point o beyond which the row h(x_{k+1}; o) >= (1 - gamma) h(x_k; o)

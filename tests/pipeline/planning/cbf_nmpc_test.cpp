@@ -197,6 +197,51 @@ TEST(PlanningCbfNmpc, StartingInsideABarrierTheRobotTurnsAwayInsteadOfFailing) {
   }
 }
 
+// A pedestrian walks head-on at a robot that cannot reverse, from 0.7 m at 1 m/s with
+// delta_d = 0.533 m: within two steps no plan keeps eq. (4), so the strict problem has no
+// solution. With the bound lowered to what the robot held at x_0 achieves, it solves, and
+// every row does at least as well as stopping would.
+TEST(PlanningCbfNmpc, APedestrianClosingInLeavesAPlanAtLeastAsGoodAsStopping) {
+  Configs c;
+  c.robot.min_linear_mps = 0.0;
+  c.cbf.delta_d_m = 0.533;
+  NmpcProblem problem;
+  problem.goal = {15.0, 0.0, 0.0};
+  const auto pedestrian = [&](int k) { return Eigen::Vector2d(0.7 - 1.0 * k * c.mpc.dt_s, 0.0); };
+  for (int k = 0; k < c.mpc.horizon; ++k) {
+    CbfRow row;
+    row.step = k;
+    row.point_m = pedestrian(k);
+    row.next_point_m = pedestrian(k + 1);
+    row.delta_m = c.cbf.delta_d_m;
+    row.key = 7;
+    problem.rows.push_back(row);
+  }
+
+  c.cbf.use_inside_recovery = false;
+  const NmpcSolution strict = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
+  EXPECT_FALSE(strict.success) << SolveStatusName(strict.status);
+
+  c.cbf.use_inside_recovery = true;
+  const NmpcSolution relaxed = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
+  ASSERT_TRUE(relaxed.success) << SolveStatusName(relaxed.status);
+  const double beta = 1.0 - c.cbf.gamma;
+  const Eigen::Vector2d x0 = problem.initial.position_m();
+  int lowered = 0;
+  for (const CbfRow& row : problem.rows) {
+    const double held = BarrierValue(c.cbf, x0, row.next_point_m, row.delta_m) -
+                        beta * BarrierValue(c.cbf, x0, row.point_m, row.delta_m);
+    const double bound = CbfRowLowerBound(c.cbf, row, x0);
+    EXPECT_DOUBLE_EQ(bound, std::min(0.0, held)) << "step " << row.step;
+    if (bound < 0.0) ++lowered;
+    const double g = BarrierValue(c.cbf, relaxed.states[row.step + 1].position_m(), row.next_point_m, row.delta_m) -
+                     beta * BarrierValue(c.cbf, relaxed.states[row.step].position_m(), row.point_m, row.delta_m);
+    EXPECT_GE(g, bound - 1e-6) << "step " << row.step;
+  }
+  EXPECT_GT(lowered, 0);
+  EXPECT_LT(lowered, c.mpc.horizon);  // far from the robot, eq. (4) still holds unchanged
+}
+
 TEST(PlanningCbfNmpc, WarmStartIsSameOrBetterWithFewerIterations) {
   // Solve, move the robot along its plan by one step, then solve the shifted problem cold
   // (upstream's zeros) and warm (the shifted solution and multipliers).
