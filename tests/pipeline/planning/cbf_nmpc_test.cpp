@@ -166,6 +166,17 @@ TEST(PlanningCbfNmpc, PlanBendsAroundARiskPointOnTheLineLinearBarrier) {
   ExpectBendsAround(c);
 }
 
+// Cold solves of `problem` with cbf.use_inside_recovery off (expected to fail) and on
+// (expected to succeed, into `recovered`).
+void ExpectOnlyRecoverySolves(Configs c, const NmpcProblem& problem, NmpcSolution* recovered) {
+  c.cbf.use_inside_recovery = false;
+  const NmpcSolution strict = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
+  EXPECT_FALSE(strict.success) << SolveStatusName(strict.status);
+  c.cbf.use_inside_recovery = true;
+  *recovered = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
+  ASSERT_TRUE(recovered->success) << SolveStatusName(recovered->status);
+}
+
 // The robot heads straight at a point it has just seen 0.2 m away, inside delta_s = 0.271 m
 // (the dense world's deadlock, deeper than Ipopt's acceptable violation): eq. (4) would need h
 // to recover by 90 % a step while the first moves are along the heading, so the solve fails;
@@ -180,13 +191,8 @@ TEST(PlanningCbfNmpc, StartingInsideABarrierTheRobotTurnsAwayInsteadOfFailing) {
   const double h0 = BarrierValue(c.cbf, problem.initial.position_m(), o, c.cbf.delta_s_m);
   ASSERT_LT(h0, 0.0);
 
-  c.cbf.use_inside_recovery = false;
-  const NmpcSolution strict = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
-  EXPECT_FALSE(strict.success) << SolveStatusName(strict.status);
-
-  c.cbf.use_inside_recovery = true;
-  const NmpcSolution recovered = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
-  ASSERT_TRUE(recovered.success) << SolveStatusName(recovered.status);
+  NmpcSolution recovered;
+  ASSERT_NO_FATAL_FAILURE(ExpectOnlyRecoverySolves(c, problem, &recovered));
   EXPECT_DOUBLE_EQ(CbfRowLowerBound(c.cbf, problem.rows.front(), problem.initial.position_m()), c.cbf.gamma * h0);
   for (int k = 0; k < c.mpc.horizon; ++k) {
     const double now = BarrierValue(c.cbf, recovered.states[k].position_m(), o, c.cbf.delta_s_m);
@@ -218,13 +224,8 @@ TEST(PlanningCbfNmpc, APedestrianClosingInLeavesAPlanAtLeastAsGoodAsStopping) {
     problem.rows.push_back(row);
   }
 
-  c.cbf.use_inside_recovery = false;
-  const NmpcSolution strict = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
-  EXPECT_FALSE(strict.success) << SolveStatusName(strict.status);
-
-  c.cbf.use_inside_recovery = true;
-  const NmpcSolution relaxed = NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, nullptr);
-  ASSERT_TRUE(relaxed.success) << SolveStatusName(relaxed.status);
+  NmpcSolution relaxed;
+  ASSERT_NO_FATAL_FAILURE(ExpectOnlyRecoverySolves(c, problem, &relaxed));
   const double beta = 1.0 - c.cbf.gamma;
   const Eigen::Vector2d x0 = problem.initial.position_m();
   int lowered = 0;
