@@ -3,39 +3,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "analysis/internal/html_page.hpp"
 #include "analysis/internal/unknown_numbers.hpp"
 #include "analysis/report_json.hpp"
 #include "common/atomic_file.hpp"
-#include "common/data_dir.hpp"
-#include "common/error.hpp"
 
 namespace pccbf::analysis {
 namespace {
 
 using Json = nlohmann::ordered_json;
 using internal::NumberOrNull;
-
-std::string ReadShipped(const std::string& relative) {
-  const std::filesystem::path path = ShippedDataDir() / relative;
-  std::ifstream in(path, std::ios::binary);
-  PCCBF_THROW_UNLESS(in.good(), kInput,
-                     path.string() + ": missing; report.html inlines it (reinstall pccbf or rebuild the build tree)");
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// JSON that may sit inside a <script> element: no "</" can close it early.
-std::string ScriptSafe(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    out += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out += "\\";
-  }
-  return out;
-}
 
 Json Series(const ReplaySummary& summary, const std::vector<TickRecord>& records) {
   Json t = Json::array(), tick = Json::array(), static_m = Json::array(), dynamic_m = Json::array(), v = Json::array(),
@@ -158,23 +137,20 @@ setTimeout(() => { show(first); document.body.setAttribute('data-ready', 'yes');
 
 void WriteReportHtml(const std::string& path, const std::string& bag_path, const ReplaySummary& summary,
                      const std::vector<TickRecord>& records, const std::vector<NearCollisionEvent>& events) {
-  const std::string uplot_js = ReadShipped("uplot/uPlot.iife.min.js");
-  const std::string uplot_css = ReadShipped("uplot/uPlot.min.css");
+  const std::string bag = std::filesystem::path(bag_path).filename().string();
+  const std::string head = internal::UplotPageHead("pccbf report: " + bag, kStyle, "report.html");
   const Json data = {{"report", ReportJson(bag_path, summary, records, events)},
                      {"series", Series(summary, records)},
                      {"frames", !summary.pictures.frames_dir.empty()}};
-  const std::string bag = std::filesystem::path(bag_path).filename().string();
   AtomicFile file(path);
   std::ofstream& out = file.stream();
-  out << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>pccbf report: " << bag
-      << "</title>\n<!-- uPlot 1.6.32, MIT licence (c) Leon Sorokin: share/pccbf/uplot/LICENSE -->\n<style>"
-      << uplot_css << kStyle << "</style>\n<script>" << uplot_js << "</script>\n</head><body>\n"
+  out << head
       << "<h1>pccbf replay report: " << bag << "</h1>\n<table class=\"summary\" id=\"summary\"></table>\n"
       << "<h2>Near-collision events</h2>\n<div id=\"events\"></div>\n"
       << "<h2>Tick</h2>\n<input type=\"range\" id=\"scrubber\" min=\"0\" value=\"0\" step=\"1\">\n"
       << "<div id=\"tick-text\"></div>\n<div id=\"tick-events\"></div>\n<img id=\"frame\" alt=\"\">\n"
       << "<h2>Plots against bag time</h2>\n<div class=\"plots\" id=\"plots\"></div>\n"
-      << "<script id=\"report-data\" type=\"application/json\">" << ScriptSafe(data.dump()) << "</script>\n"
+      << "<script id=\"report-data\" type=\"application/json\">" << internal::ScriptSafe(data.dump()) << "</script>\n"
       << "<script>" << kScript << "</script>\n</body></html>\n";
   file.Commit();
 }

@@ -32,16 +32,19 @@ const char* CommandSourceName(pipeline::CommandSource source) {
 struct TicksCsvWriter::Impl {
   explicit Impl(const std::filesystem::path& dir)
       : ticks((dir / "ticks.csv").string()), risk_points((dir / "risk_points.csv").string()),
-        cbf_rows((dir / "cbf_rows.csv").string()), solve_times((dir / "solve_times.csv").string()) {}
+        cbf_rows((dir / "cbf_rows.csv").string()), plans((dir / "plans.csv").string()),
+        solve_times((dir / "solve_times.csv").string()) {}
   AtomicFile ticks;
   AtomicFile risk_points;
   AtomicFile cbf_rows;
+  AtomicFile plans;
   AtomicFile solve_times;
 };
 
 TicksCsvWriter::TicksCsvWriter(const std::string& out_dir) : impl_(std::make_unique<Impl>(out_dir)) {
   impl_->risk_points.stream() << "bag_time_ns,tick,index,kind,source,step,x_m,y_m,next_x_m,next_y_m\n";
   impl_->cbf_rows.stream() << "bag_time_ns,tick,risk_index,step,h,h_next,margin\n";
+  impl_->plans.stream() << "bag_time_ns,tick,step,x_m,y_m,theta_rad,v_mps,omega_radps\n";
   impl_->ticks.stream()
       << "bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,"
          "command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,"
@@ -83,6 +86,14 @@ void TicksCsvWriter::Write(const PlannerTick& tick) {
     impl_->cbf_rows.stream() << fmt::format("{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, v.risk_index,
                                             v.step, Number(v.h), Number(v.h_next), Number(v.margin));
   }
+  for (std::size_t k = 0; k < plan.states.size(); ++k) {
+    const pipeline::UnicycleState& x = plan.states[k];
+    const bool has_input = k < plan.inputs.size();
+    impl_->plans.stream() << fmt::format(
+        "{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, k, Number(x.x_m), Number(x.y_m), Number(x.theta_rad),
+        has_input ? Number(plan.inputs[k].v_mps) : std::string(),
+        has_input ? Number(plan.inputs[k].omega_radps) : std::string());
+  }
   impl_->solve_times.stream() << fmt::format("{},{},{:.4f}\n", tick.time_ns, tick.index, 1e3 * plan.solve_wall_s);
 }
 
@@ -90,6 +101,7 @@ void TicksCsvWriter::Close() {
   impl_->ticks.Commit();
   impl_->risk_points.Commit();
   impl_->cbf_rows.Commit();
+  impl_->plans.Commit();
   impl_->solve_times.Commit();
 }
 

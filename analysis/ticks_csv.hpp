@@ -24,7 +24,10 @@
 ///   one row per risk point (kind static or dynamic, source RiskSourceName, step -1 for
 ///   historical points);
 /// - `cbf_rows.csv`: `bag_time_ns,tick,risk_index,step,h,h_next,margin`, one row per CBF row at
-///   the solution (risk_index: the `index` of risk_points.csv).
+///   the solution (risk_index: the `index` of risk_points.csv);
+/// - `plans.csv`: `bag_time_ns,tick,step,x_m,y_m,theta_rad,v_mps,omega_radps`, the plan the tick
+///   commanded (PlanResult: the solution, or the fallback's shifted plan), steps 0..N, the
+///   inputs empty at step N.
 ///
 /// solve_times.csv columns: `bag_time_ns,tick,solve_ms` (wall time of the Ipopt solve).
 /// Every file is written through AtomicFile: it appears whole when Close() succeeds.

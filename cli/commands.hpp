@@ -23,6 +23,11 @@ void AddReplayCommand(CLI::App& app);
 /// (cli/regress_command.cpp); exits 1 when one differs.
 void AddRegressCommand(CLI::App& app);
 
+/// `pccbf whatif BAG --out DIR [--set k=v]... [--sweep k=a,b,c]... [--jobs N] [--timing ...]
+/// [--start S] [--duration S] [--profile P]... [--config F]... [--base k=v]... [--quiet]`: the
+/// baseline and its variants replayed in parallel, and their comparison (cli/whatif_command.cpp).
+void AddWhatIfCommand(CLI::App& app);
+
 /// The exit code main() returns after a command that ran without an error: 0 unless the
 /// command set it (regress: 1 when a bag differs from its golden).
 int& CommandExitCode();

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   pccbf::cli::AddReplayCommand(app);
   pccbf::cli::AddRenderCommand(app);
   pccbf::cli::AddRegressCommand(app);
+  pccbf::cli::AddWhatIfCommand(app);
   pccbf::cli::AddConfigCommand(app);
   pccbf::cli::AddSampleCommand(app);
   pccbf::cli::AddBenchCommand(app);

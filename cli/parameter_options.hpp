@@ -8,6 +8,8 @@
 /// A command adds them with AddParameterOptions and resolves the request in its callback with
 /// analysis::ResolveParameters (analysis/parameters.hpp).
 
+#include <string>
+
 #include "analysis/parameters.hpp"
 
 namespace CLI {
@@ -18,6 +20,7 @@ namespace pccbf::cli {
 
 /// Adds --profile, --config and --set to `command`, each occurrence appending one value to
 /// `request` (not owned; it must outlive the parse, e.g. held by the command's shared state).
-void AddParameterOptions(CLI::App& command, analysis::ParameterRequest* request);
+/// `set_option` renames --set (`pccbf whatif` keeps --set for its variants: --base there).
+void AddParameterOptions(CLI::App& command, analysis::ParameterRequest* request, const std::string& set_option = "--set");
 
 }  // namespace pccbf::cli

@@ -31,7 +31,7 @@ namespace {
 
 // Every file and folder a replay writes now or DESIGN.md §5 lists, removed before a new run.
 const std::vector<std::string> kReplayOutputs = {"timeline.csv",    "ticks.csv",   "risk_points.csv", "cbf_rows.csv",
-                                                 "solve_times.csv", "report.html", "report.json",     "frames",
+                                                 "plans.csv",       "solve_times.csv", "report.html", "report.json",     "frames",
                                                  "video.mp4",       "results.bag"};
 
 struct ReplayOptions {
