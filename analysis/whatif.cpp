@@ -346,6 +346,27 @@ std::vector<WhatIfRun> PlanWhatIfRuns(const std::vector<std::string>& sets, cons
   return runs;
 }
 
+std::vector<std::string> LayerArguments(const ParameterRequest& baseline, const std::string& timing,
+                                        const std::vector<std::string>& assignments) {
+  std::vector<std::string> args;
+  if (!timing.empty()) args.insert(args.end(), {"--timing", timing});
+  for (const std::string& p : baseline.profiles) args.insert(args.end(), {"--profile", p});
+  for (const std::string& f : baseline.config_files) args.insert(args.end(), {"--config", f});
+  for (const std::string& s : baseline.sets) args.insert(args.end(), {"--set", s});
+  for (const std::string& s : assignments) args.insert(args.end(), {"--set", s});
+  return args;
+}
+
+void CheckRunParameters(const ParameterRequest& baseline, const std::string& timing,
+                        const std::vector<WhatIfRun>& runs) {
+  for (const WhatIfRun& run : runs) {
+    ParameterRequest request = baseline;
+    if (!timing.empty()) request.sets.push_back("scheduler.timing=" + timing);
+    request.sets.insert(request.sets.end(), run.assignments.begin(), run.assignments.end());
+    ResolveParameters(request);
+  }
+}
+
 nlohmann::ordered_json CompareWhatIfRuns(const std::string& bag_path, TimeNs bag_start_ns,
                                          const std::vector<WhatIfRun>& runs) {
   PCCBF_DEMAND(!runs.empty());

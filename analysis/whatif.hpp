@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/parameters.hpp"
 #include "pipeline/inputs.hpp"
 
 namespace pccbf::analysis {
@@ -59,6 +60,17 @@ struct WhatIfRun {
 ///   swept twice, or neither a set nor a sweep.
 std::vector<WhatIfRun> PlanWhatIfRuns(const std::vector<std::string>& sets, const std::vector<std::string>& sweeps,
                                       const std::string& out_dir);
+
+/// The parameter options of a run for `pccbf replay` and `pccbf regress`: --timing (unless
+/// ""), the baseline's --profile, --config and --set layers, then `assignments` as --set.
+std::vector<std::string> LayerArguments(const ParameterRequest& baseline, const std::string& timing,
+                                        const std::vector<std::string>& assignments);
+
+/// Resolves every run's parameters (the baseline's layers, the timing, its assignments), so
+/// that a bad key or value is found before any run starts.
+/// @throws pccbf::Error (kConfig) as ResolveParameters does.
+void CheckRunParameters(const ParameterRequest& baseline, const std::string& timing,
+                        const std::vector<WhatIfRun>& runs);
 
 /// Reads each run's report.json, ticks.csv and plans.csv and compares the variants with runs[0].
 /// `bag_start_ns` is the bag's first receive time (replay::BagInfo::start_ns).

@@ -10,6 +10,9 @@ class App;
 
 namespace pccbf::cli {
 
+/// The version `pccbf --version` prints and sweep manifests record.
+inline constexpr const char* kPccbfVersion = "0.1.0";
+
 /// `pccbf info BAG... [--json] [--topic role:=/name]... [--camera-ns NS]`: what a bag holds
 /// (cli/info_command.cpp).
 void AddInfoCommand(CLI::App& app);
@@ -27,6 +30,10 @@ void AddRegressCommand(CLI::App& app);
 /// [--start S] [--duration S] [--profile P]... [--config F]... [--base k=v]... [--quiet]`: the
 /// baseline and its variants replayed in parallel, and their comparison (cli/whatif_command.cpp).
 void AddWhatIfCommand(CLI::App& app);
+
+/// `pccbf sweep plan|run-item|submit|merge`: fleet sweeps from one manifest on the local cores,
+/// GNU parallel or a Slurm job array (cli/sweep_command.cpp).
+void AddSweepCommand(CLI::App& app);
 
 /// The exit code main() returns after a command that ran without an error: 0 unless the
 /// command set it (regress: 1 when a bag differs from its golden).

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
@@ -30,12 +31,13 @@ int main(int argc, char** argv) {
   pccbf::RemoveTemporariesOnSignals();
   CLI::App app{"pccbf: re-runs the PCCBF-MPC pipeline offline on recorded ROS 1 bags", "pccbf"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "pccbf 0.1.0");
+  app.set_version_flag("--version", std::string("pccbf ") + pccbf::cli::kPccbfVersion);
   pccbf::cli::AddInfoCommand(app);
   pccbf::cli::AddReplayCommand(app);
   pccbf::cli::AddRenderCommand(app);
   pccbf::cli::AddRegressCommand(app);
   pccbf::cli::AddWhatIfCommand(app);
+  pccbf::cli::AddSweepCommand(app);
   pccbf::cli::AddConfigCommand(app);
   pccbf::cli::AddSampleCommand(app);
   pccbf::cli::AddBenchCommand(app);

@@ -26,6 +26,7 @@
 #include "cli/parameter_options.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/markup.hpp"
 #include "common/output_paths.hpp"
 #include "replay/bag_file.hpp"
 #include "replay/decode_result.hpp"
@@ -66,32 +67,6 @@ std::string Describe(const BagOutcome& o) {
                      d.difference);
 }
 
-std::string XmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 void WriteJunit(const std::string& path, const std::vector<BagOutcome>& outcomes) {
   int failures = 0;
   double total_s = 0.0;
@@ -107,13 +82,13 @@ void WriteJunit(const std::string& path, const std::vector<BagOutcome>& outcomes
   out << fmt::format("  <testsuite name=\"pccbf regress\" tests=\"{}\" failures=\"{}\" errors=\"0\" time=\"{:.3f}\">\n",
                      outcomes.size(), failures, total_s);
   for (const BagOutcome& o : outcomes) {
-    out << fmt::format("    <testcase classname=\"pccbf.regress\" name=\"{}\" time=\"{:.3f}\"", XmlEscaped(o.bag),
+    out << fmt::format("    <testcase classname=\"pccbf.regress\" name=\"{}\" time=\"{:.3f}\"", MarkupEscaped(o.bag),
                        o.seconds);
     if (!o.difference) {
       out << "/>\n";
       continue;
     }
-    const std::string text = XmlEscaped(Describe(o));
+    const std::string text = MarkupEscaped(Describe(o));
     out << fmt::format(">\n      <failure message=\"{}\" type=\"golden mismatch\">{}</failure>\n    </testcase>\n",
                        text, text);
   }

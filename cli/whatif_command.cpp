@@ -9,31 +9,23 @@
 // usage error (exit 2) naming it. A run that fails is an error naming the run, its log and the
 // log's last line; the comparison is then not written.
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "analysis/whatif.hpp"
+#include "cli/child_runs.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "common/error.hpp"
 #include "common/output_paths.hpp"
+#include "common/text_file.hpp"
 #include "replay/bag_file.hpp"
 #include "replay/bag_info.hpp"
-
-extern char** environ;
 
 namespace pccbf::cli {
 namespace {
@@ -55,80 +47,28 @@ struct WhatIfOptions {
 
 // The `pccbf replay` command line of one run.
 std::vector<std::string> ReplayArguments(const WhatIfOptions& options, const analysis::WhatIfRun& run) {
-  std::vector<std::string> args = {
-      fs::read_symlink("/proc/self/exe").string(), "replay", options.bag, "--out", run.dir, "--quiet"};
-  if (!options.timing.empty()) args.insert(args.end(), {"--timing", options.timing});
+  std::vector<std::string> args = {SelfExecutable(), "replay", options.bag, "--out", run.dir, "--quiet"};
   if (options.start_s > 0.0) args.insert(args.end(), {"--start", std::to_string(options.start_s)});
   if (options.duration_s > 0.0) args.insert(args.end(), {"--duration", std::to_string(options.duration_s)});
-  for (const std::string& p : options.baseline.profiles) args.insert(args.end(), {"--profile", p});
-  for (const std::string& f : options.baseline.config_files) args.insert(args.end(), {"--config", f});
-  for (const std::string& s : options.baseline.sets) args.insert(args.end(), {"--set", s});
-  for (const std::string& s : run.assignments) args.insert(args.end(), {"--set", s});
+  const std::vector<std::string> layers = analysis::LayerArguments(options.baseline, options.timing, run.assignments);
+  args.insert(args.end(), layers.begin(), layers.end());
   return args;
 }
 
-// Starts one run with its stdout and stderr in DIR/runs/NAME/replay.log; returns its pid.
-pid_t StartRun(const WhatIfOptions& options, const analysis::WhatIfRun& run) {
-  fs::create_directories(run.dir);
-  const std::vector<std::string> args = ReplayArguments(options, run);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const std::string log = (fs::path(run.dir) / "replay.log").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  PCCBF_THROW_UNLESS(failed == 0, kInput, "whatif: cannot start the replay of " + run.name + " (" + argv[0] + ")");
-  return pid;
-}
-
-std::string LastLineOf(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
-}
-
-// Runs every replay, up to `jobs` at once; throws for the first run (in order) that failed.
+// Runs every replay, up to --jobs at once; throws for the first run (in order) that failed.
 void RunAll(const WhatIfOptions& options, const std::vector<analysis::WhatIfRun>& runs) {
-  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  const auto begin = std::chrono::steady_clock::now();
-  std::map<pid_t, std::size_t> running;
-  std::vector<int> exit_codes(runs.size(), 0);
-  std::size_t next = 0, done = 0;
-  while (done < runs.size()) {
-    while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
-      running[StartRun(options, runs[next])] = next;
-      ++next;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    const auto found = running.find(pid);
-    if (found == running.end()) continue;
-    const std::size_t index = found->second;
-    running.erase(found);
-    exit_codes[index] = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    ++done;
-    if (!options.quiet) {
-      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-      std::fprintf(stderr, "whatif: %zu/%zu runs done (%s %s), %.1f s\n", done, runs.size(), runs[index].name.c_str(),
-                   exit_codes[index] == 0 ? "ok" : "FAILED", elapsed_s);
-    }
+  std::vector<ChildRun> children;
+  for (const analysis::WhatIfRun& run : runs) {
+    children.push_back({run.name, ReplayArguments(options, run), (fs::path(run.dir) / "replay.log").string()});
   }
+  const std::vector<int> exit_codes = RunChildren(children, options.jobs, "whatif", options.quiet);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (exit_codes[i] == 0) continue;
-    const std::string log = (fs::path(runs[i].dir) / "replay.log").string();
     std::string what;
     for (const std::string& a : runs[i].assignments) what += (what.empty() ? "" : ", ") + a;
     ThrowInputError("whatif: the replay of " + runs[i].name + (what.empty() ? "" : " (" + what + ")") +
-                    " failed with exit code " + std::to_string(exit_codes[i]) + "; see " + log + ": " +
-                    LastLineOf(log));
+                    " failed with exit code " + std::to_string(exit_codes[i]) + "; see " + children[i].log_path + ": " +
+                    LastLineOf(children[i].log_path));
   }
 }
 
@@ -154,12 +94,7 @@ void PrintChanges(const nlohmann::ordered_json& comparison, const std::string& o
 
 void Run(const WhatIfOptions& options) {
   const std::vector<analysis::WhatIfRun> runs = analysis::PlanWhatIfRuns(options.sets, options.sweeps, options.out_dir);
-  for (const analysis::WhatIfRun& run : runs) {
-    analysis::ParameterRequest request = options.baseline;
-    if (!options.timing.empty()) request.sets.push_back("scheduler.timing=" + options.timing);
-    request.sets.insert(request.sets.end(), run.assignments.begin(), run.assignments.end());
-    analysis::ResolveParameters(request);
-  }
+  analysis::CheckRunParameters(options.baseline, options.timing, runs);
   replay::RequireReadableBag(options.bag);
   replay::BagInfo info;
   const Status read = replay::ReadBagInfo(options.bag, &info);

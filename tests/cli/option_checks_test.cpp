@@ -24,12 +24,12 @@ std::string UsageError(const std::vector<std::string>& args) {
 
 TEST(ParseErrors, AnUnknownCommandListsTheCommands) {
   EXPECT_EQ(UsageError({"play"}),
-            "pccbf: error: unknown command 'play' for pccbf; the commands are info, replay, render, regress, whatif, config, sample, bench "
+            "pccbf: error: unknown command 'play' for pccbf; the commands are info, replay, render, regress, whatif, sweep, config, sample, bench "
             "(see pccbf --help)\n");
   EXPECT_EQ(UsageError({"bench", "tracking", "x.bag"}),
             "pccbf: error: unknown command 'tracking' for pccbf bench; the commands are perception, planner (see "
             "pccbf bench --help)\n");
-  EXPECT_EQ(UsageError({}), "pccbf: error: pccbf: give a command: info, replay, render, regress, whatif, config, sample, bench (see pccbf --help)\n");
+  EXPECT_EQ(UsageError({}), "pccbf: error: pccbf: give a command: info, replay, render, regress, whatif, sweep, config, sample, bench (see pccbf --help)\n");
   EXPECT_EQ(UsageError({"config"}), "pccbf: error: pccbf config: give a command: show (see pccbf config --help)\n");
 }
 
