@@ -10,37 +10,81 @@ namespace {
 
 double SecondsBetween(TimeNs from_ns, TimeNs to_ns) { return 1e-9 * static_cast<double>(to_ns - from_ns); }
 
-double Clearance(const TickRecord& r) { return std::min(r.static_clearance_m, r.dynamic_clearance_m); }
+// What was nearest at a tick under a clearance source.
+struct Nearest {
+  double clearance_m = std::numeric_limits<double>::infinity();
+  bool dynamic = false;
+  int track_id = -1;
+  TimeNs track_first_ns = 0;
+  std::string name;  // Ground truth only.
+};
 
-bool InEvent(const TickRecord& r, const ReportConfig& config) {
-  return r.fallback || Clearance(r) < config.near_collision_distance_m;
+Nearest NearestOf(const TickRecord& r, ClearanceSource source) {
+  Nearest n;
+  if (source == ClearanceSource::kGroundTruth) {
+    n.dynamic = r.truth_pedestrian_clearance_m < r.truth_static_clearance_m;
+    n.clearance_m = n.dynamic ? r.truth_pedestrian_clearance_m : r.truth_static_clearance_m;
+    n.track_id = n.dynamic ? r.truth_track_id : -1;
+    n.track_first_ns = r.truth_track_first_ns;
+    n.name = n.dynamic ? r.truth_pedestrian : r.truth_static;
+  } else {
+    n.dynamic = r.dynamic_clearance_m < r.static_clearance_m;
+    n.clearance_m = std::min(r.static_clearance_m, r.dynamic_clearance_m);
+    n.track_id = n.dynamic ? r.nearest_track_id : -1;
+    n.track_first_ns = r.nearest_track_first_ns;
+  }
+  return n;
+}
+
+bool InEvent(const TickRecord& r, ClearanceSource source, const ReportConfig& config) {
+  return r.fallback || ClearanceOf(r, source) < config.near_collision_distance_m;
+}
+
+// The perception's share: the obstacle untracked, tracked late, or its track re-born.
+void PerceptionCauses(const std::vector<TickRecord>& records, std::size_t first, std::size_t last,
+                      const TickRecord& worst, ClearanceSource source, const ReportConfig& config,
+                      std::vector<EventCause>* causes) {
+  const Nearest at_worst = NearestOf(worst, source);
+  if (at_worst.dynamic && at_worst.track_id < 0 && source == ClearanceSource::kGroundTruth) {
+    int matched_ticks = 0;
+    for (std::size_t i = first; i <= last; ++i) {
+      matched_ticks += records[i].truth_pedestrian == worst.truth_pedestrian && records[i].truth_track_id >= 0;
+    }
+    causes->push_back(
+        {"not_tracked", fmt::format("ground truth puts pedestrian {} {:.3f} m from the footprint at the worst tick, "
+                                    "but no tracked obstacle lay within {:g} m of it (report.track_match_m); a track "
+                                    "matched it at {} of the event's {} ticks",
+                                    worst.truth_pedestrian, at_worst.clearance_m, config.track_match_m, matched_ticks,
+                                    last - first + 1)});
+  }
+  if (at_worst.dynamic && at_worst.track_id >= 0) {
+    const double age_s = SecondsBetween(at_worst.track_first_ns, worst.time_ns);
+    if (age_s < config.late_track_s) {
+      causes->push_back({"late_track", fmt::format("track #{} was first tracked {:.2f} s before the closest approach "
+                                                   "(report.late_track_s = {:g} s)",
+                                                   at_worst.track_id, age_s, config.late_track_s)});
+    }
+  }
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    const Nearest before = NearestOf(records[i - 1], source);
+    const Nearest after = NearestOf(records[i], source);
+    if (before.track_id >= 0 && after.track_id >= 0 && before.track_id != after.track_id &&
+        after.track_first_ns > records[i - 1].time_ns) {
+      causes->push_back(
+          {"track_reborn",
+           fmt::format("the nearest obstacle's track #{} was lost after {:.3f} s and #{} was born in its "
+                       "place at {:.3f} s",
+                       before.track_id, 1e-9 * records[i - 1].time_ns, after.track_id, 1e-9 * after.track_first_ns)});
+      break;
+    }
+  }
 }
 
 // The causes of the event over records[first..last] with its worst tick `worst`.
 std::vector<EventCause> CausesOf(const std::vector<TickRecord>& records, std::size_t first, std::size_t last,
-                                 const TickRecord& worst, const NearCollisionEvent& event, const ReportConfig& config) {
+                                 const TickRecord& worst, ClearanceSource source, const ReportConfig& config) {
   std::vector<EventCause> causes;
-  if (event.obstacle == "dynamic") {
-    const double age_s = SecondsBetween(worst.nearest_track_first_ns, worst.time_ns);
-    if (age_s < config.late_track_s) {
-      causes.push_back({"late_track", fmt::format("track #{} was first tracked {:.2f} s before the closest approach "
-                                                  "(report.late_track_s = {:g} s)",
-                                                  worst.nearest_track_id, age_s, config.late_track_s)});
-    }
-  }
-  for (std::size_t i = first + 1; i <= last; ++i) {
-    const TickRecord& before = records[i - 1];
-    const TickRecord& after = records[i];
-    if (before.nearest_track_id >= 0 && after.nearest_track_id >= 0 &&
-        before.nearest_track_id != after.nearest_track_id && after.nearest_track_first_ns > before.time_ns) {
-      causes.push_back({"track_reborn",
-                        fmt::format("the nearest obstacle's track #{} was lost after {:.3f} s and #{} was born in its "
-                                    "place at {:.3f} s",
-                                    before.nearest_track_id, 1e-9 * before.time_ns, after.nearest_track_id,
-                                    1e-9 * after.nearest_track_first_ns)});
-      break;
-    }
-  }
+  PerceptionCauses(records, first, last, worst, source, config, &causes);
   int fallbacks = 0;
   double max_diff = 0.0;
   for (std::size_t i = first; i <= last; ++i) {
@@ -63,8 +107,23 @@ std::vector<EventCause> CausesOf(const std::vector<TickRecord>& records, std::si
 
 }  // namespace
 
+const char* ClearanceSourceName(ClearanceSource source) {
+  return source == ClearanceSource::kGroundTruth ? "ground_truth" : "map";
+}
+
+ClearanceSource ClearanceSourceOf(const std::vector<TickRecord>& records) {
+  const bool truth = std::any_of(records.begin(), records.end(), [](const TickRecord& r) { return r.has_truth; });
+  return truth ? ClearanceSource::kGroundTruth : ClearanceSource::kMap;
+}
+
+double ClearanceOf(const TickRecord& record, ClearanceSource source) {
+  return source == ClearanceSource::kGroundTruth
+             ? std::min(record.truth_static_clearance_m, record.truth_pedestrian_clearance_m)
+             : std::min(record.static_clearance_m, record.dynamic_clearance_m);
+}
+
 TickRecorder::TickRecorder(const Parameters& parameters)
-    : footprint_radius_m_(parameters.robot.circumscribed_radius_m()) {}
+    : footprint_radius_m_(parameters.robot.circumscribed_radius_m()), track_match_m_(parameters.report.track_match_m) {}
 
 void TickRecorder::Record(const PlannerTick& tick) {
   TickRecord r;
@@ -95,6 +154,11 @@ void TickRecorder::Record(const PlannerTick& tick) {
     }
     if (r.nearest_track_id >= 0) r.nearest_track_first_ns = first_seen_.at(r.nearest_track_id);
   }
+  if (tick.pose != nullptr) {
+    r.has_pose = true;
+    r.position_m = tick.pose->X_WB.translation().head<2>();
+  }
+  if (tick.truth != nullptr) RecordTruth(*tick.truth, tick.perception, &r);
   if (tick.field_command != nullptr) {
     r.field_diff = std::max(std::abs(tick.command.linear_mps - tick.field_command->linear_mps),
                             std::abs(tick.command.angular_radps - tick.field_command->angular_radps));
@@ -107,11 +171,30 @@ void TickRecorder::Record(const PlannerTick& tick) {
   records_.push_back(r);
 }
 
+void TickRecorder::RecordTruth(const TruthClearance& truth, const pipeline::PerceptionOutput* perception,
+                               TickRecord* r) const {
+  r->has_truth = true;
+  r->truth_static_clearance_m = truth.static_m;
+  r->truth_static = truth.static_name;
+  r->truth_pedestrian_clearance_m = truth.pedestrian_m;
+  r->truth_pedestrian = truth.pedestrian_name;
+  if (perception == nullptr || truth.pedestrian_name.empty()) return;
+  for (const pipeline::DynamicObstacle& obstacle : perception->dynamic_obstacles) {
+    const double error_m = (obstacle.position_m - truth.pedestrian_position_m).norm();
+    if (error_m <= track_match_m_ && error_m < r->truth_track_error_m) {
+      r->truth_track_id = obstacle.track_id;
+      r->truth_track_first_ns = first_seen_.at(obstacle.track_id);
+      r->truth_track_error_m = error_m;
+    }
+  }
+}
+
 std::vector<NearCollisionEvent> FindNearCollisions(const std::vector<TickRecord>& records, const ReportConfig& config) {
   // Runs of ticks in an event, merged across gaps shorter than event_merge_gap_s.
+  const ClearanceSource source = ClearanceSourceOf(records);
   std::vector<std::pair<std::size_t, std::size_t>> runs;
   for (std::size_t i = 0; i < records.size(); ++i) {
-    if (!InEvent(records[i], config)) continue;
+    if (!InEvent(records[i], source, config)) continue;
     if (!runs.empty() &&
         SecondsBetween(records[runs.back().second].time_ns, records[i].time_ns) < config.event_merge_gap_s) {
       runs.back().second = i;
@@ -123,19 +206,21 @@ std::vector<NearCollisionEvent> FindNearCollisions(const std::vector<TickRecord>
   for (const auto& [first, last] : runs) {
     std::size_t worst = first;
     for (std::size_t i = first; i <= last; ++i) {
-      if (Clearance(records[i]) < Clearance(records[worst])) worst = i;
+      if (ClearanceOf(records[i], source) < ClearanceOf(records[worst], source)) worst = i;
     }
     const TickRecord& w = records[worst];
+    const Nearest nearest = NearestOf(w, source);
     NearCollisionEvent event;
     event.start_ns = records[first].time_ns;
     event.end_ns = records[last].time_ns;
     event.worst_ns = w.time_ns;
     event.worst_tick = w.tick;
-    event.min_clearance_m = Clearance(w);
-    const bool dynamic = w.dynamic_clearance_m < w.static_clearance_m;
-    event.obstacle = dynamic ? "dynamic" : "static";
-    event.track_id = dynamic ? w.nearest_track_id : -1;
-    event.causes = CausesOf(records, first, last, w, event, config);
+    event.min_clearance_m = nearest.clearance_m;
+    event.clearance_source = source;
+    event.obstacle = nearest.dynamic ? "dynamic" : "static";
+    event.track_id = nearest.track_id;
+    event.name = nearest.name;
+    event.causes = CausesOf(records, first, last, w, source, config);
     events.push_back(std::move(event));
   }
   return events;

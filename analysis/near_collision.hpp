@@ -3,18 +3,24 @@
 /// @file
 /// Near-collision events of a replay (DESIGN.md §5, issue 13), found from per-tick records.
 ///
-/// Clearance at a tick: the ground-plane distance from the robot's centre x_0 to the nearest
-/// point of the FTD map's P_static (static) or of P_dyn,0 (dynamic), less the robot's
-/// circumscribed radius (half the footprint's diagonal). It is the map's view, not ground
-/// truth: a point the perception missed is not measured.
+/// Clearance at a tick comes from one of two sources, the same for every tick of a run:
+/// - `ground_truth`, when the bag has the simulator's /sim/ ground truth: the footprint's
+///   distance to the nearest static solid and the nearest pedestrian (truth_clearance.hpp);
+/// - `map` otherwise: the ground-plane distance from the robot's centre x_0 to the nearest
+///   point of the FTD map's P_static (static) or of P_dyn,0 (dynamic), less the robot's
+///   circumscribed radius (half the footprint's diagonal). It is the map's view: a point the
+///   perception missed is not measured.
 ///
 /// An event is an interval of ticks where the clearance is below
 /// report.near_collision_distance_m or the §III-D fallback drove; intervals closer than
 /// report.event_merge_gap_s are one event. Its worst tick is the one of least clearance
 /// (the first such). Its obstacle is what was nearest at the worst tick: "static", or the
-/// dynamic obstacle with its track id.
+/// dynamic obstacle with its track id (with ground truth: the pedestrian, with the track whose
+/// Kalman position lies within report.track_match_m of its true position, if one does).
 ///
 /// Likely causes, each with its evidence, in this order:
+/// - `not_tracked` (ground truth only): the pedestrian was nearest, but no track matched it at
+///   the worst tick;
 /// - `late_track`: the dynamic obstacle was first tracked only T s before the worst tick
 ///   (T < report.late_track_s);
 /// - `track_reborn`: during the event the obstacle nearest to the robot lost its track and a
@@ -25,6 +31,7 @@
 ///
 /// Everything here is deterministic: no wall time enters a record.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -51,12 +58,40 @@ struct TickRecord {
   /// without a field record.
   double field_diff = std::numeric_limits<double>::quiet_NaN();
   // For the report's plots and scrubber:
-  std::string status;                  ///< SolveStatusName, or the skip reason.
-  double v_mps = 0.0;                  ///< The replayed command.
+  std::string status;  ///< SolveStatusName, or the skip reason.
+  double v_mps = 0.0;  ///< The replayed command.
   double omega_radps = 0.0;
   double min_cbf_margin = std::numeric_limits<double>::infinity();  ///< As PlanFigures.
-  double solve_ms = 0.0;               ///< Wall time (reports only, never in report.json).
+  double solve_ms = 0.0;                                            ///< Wall time (reports only, never in report.json).
+  /// The bag's pose at the tick, when it planned (for the run's metrics, run_metrics.hpp).
+  bool has_pose = false;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  /// Ground truth at the tick (PlannerTick::truth); has_truth is false without it.
+  bool has_truth = false;
+  double truth_static_clearance_m = std::numeric_limits<double>::infinity();
+  double truth_pedestrian_clearance_m = std::numeric_limits<double>::infinity();
+  std::string truth_static;      ///< The nearest static solid's name, or "".
+  std::string truth_pedestrian;  ///< The nearest pedestrian's name, or "".
+  /// The track matched to that pedestrian (Kalman position within report.track_match_m of its
+  /// true position, the nearest), or -1; when it was first seen; how far its Kalman position
+  /// was from the truth, m.
+  int truth_track_id = -1;
+  TimeNs truth_track_first_ns = 0;
+  double truth_track_error_m = std::numeric_limits<double>::infinity();
 };
+
+/// Where a run's clearances come from (file comment).
+enum class ClearanceSource { kMap, kGroundTruth };
+
+/// "map" or "ground_truth".
+const char* ClearanceSourceName(ClearanceSource source);
+
+/// kGroundTruth when any record has ground truth, else kMap.
+ClearanceSource ClearanceSourceOf(const std::vector<TickRecord>& records);
+
+/// The clearance of a tick under `source`, m: the smaller of its static and dynamic ones;
+/// +infinity when nothing was measured.
+double ClearanceOf(const TickRecord& record, ClearanceSource source);
 
 /// Collects the records of a run's planner ticks (use as the planner hook).
 class TickRecorder {
@@ -66,13 +101,17 @@ class TickRecorder {
   const std::vector<TickRecord>& records() const { return records_; }
 
  private:
+  // Copies the ground truth into `r` and matches a track to its pedestrian.
+  void RecordTruth(const TruthClearance& truth, const pipeline::PerceptionOutput* perception, TickRecord* r) const;
+
   double footprint_radius_m_;
+  double track_match_m_;
   std::map<int, TimeNs> first_seen_;  // Track id -> the first planner tick that saw it.
   std::vector<TickRecord> records_;
 };
 
 struct EventCause {
-  std::string code;      ///< late_track, track_reborn, fallback, field_divergence.
+  std::string code;      ///< not_tracked, late_track, track_reborn, fallback, field_divergence.
   std::string evidence;  ///< One sentence with the figures.
 };
 
@@ -82,8 +121,12 @@ struct NearCollisionEvent {
   TimeNs worst_ns = 0;
   std::uint64_t worst_tick = 0;
   double min_clearance_m = 0.0;
-  std::string obstacle;  ///< "static" or "dynamic".
-  int track_id = -1;     ///< The dynamic obstacle's track id, or -1.
+  ClearanceSource clearance_source = ClearanceSource::kMap;  ///< Where min_clearance_m comes from.
+  std::string obstacle;                                      ///< "static" or "dynamic".
+  int track_id = -1;                                         ///< The dynamic obstacle's track id, or -1.
+  /// With ground truth, what it was: the pedestrian's name or the static solid's ("table 0");
+  /// else "".
+  std::string name;
   std::vector<EventCause> causes;
 };
 

@@ -14,6 +14,7 @@
 #include <limits>
 #include <string>
 
+#include "analysis/truth_clearance.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/perception/perception_stage.hpp"
 #include "pipeline/planning/planning_stage.hpp"
@@ -41,12 +42,12 @@ PlanFigures MeasurePlan(const pipeline::PlanResult& plan, const pipeline::Planni
 
 /// One planner tick. References and pointers are valid during the hook call only.
 struct PlannerTick {
-  TimeNs time_ns = 0;             ///< The tick's bag time.
-  std::uint64_t index = 0;        ///< Planner ticks before this one.
+  TimeNs time_ns = 0;       ///< The tick's bag time.
+  std::uint64_t index = 0;  ///< Planner ticks before this one.
   /// False: the planner did not run (see skip_reason); the command is zero and `plan` is a
   /// default PlanResult (status not_run).
   bool planned = false;
-  std::string skip_reason;        ///< "no perception output yet", "no pose at the tick", or "".
+  std::string skip_reason;               ///< "no perception output yet", "no pose at the tick", or "".
   const OdometrySample* pose = nullptr;  ///< The pose the plan started from; null when skipped.
   const pipeline::PlanResult& plan;
   const pipeline::PlanningStage* stage = nullptr;  ///< The FTD map and history; null when skipped.
@@ -63,6 +64,9 @@ struct PlannerTick {
   const pipeline::PerceptionStage* perception_stage = nullptr;  ///< Its map and its person boxes.
   const ColorFrame* color = nullptr;                            ///< The latest colour frame.
   const CameraModel* camera = nullptr;                          ///< The settled camera model.
+  /// Ground-truth clearance (truth_clearance.hpp) at the bag's pose at the tick, planned or
+  /// not; null when the bag has no /sim/ ground truth or there is no pose at the tick.
+  const TruthClearance* truth = nullptr;
 };
 
 }  // namespace pccbf::analysis

@@ -28,7 +28,9 @@ class ProgressSink final : public replay::EventSink {
  public:
   ProgressSink(replay::EventSink& inner, const std::function<void(double, double)>& progress, TimeNs begin_ns,
                TimeNs end_ns)
-      : inner_(inner), progress_(progress), begin_ns_(begin_ns),
+      : inner_(inner),
+        progress_(progress),
+        begin_ns_(begin_ns),
         total_s_(1e-9 * static_cast<double>(end_ns - begin_ns)) {}
   void OnEvent(const ScheduledEvent& event) override {
     inner_.OnEvent(event);
@@ -109,9 +111,9 @@ struct ReplaySession::Impl {
     if (!request.out_dir.empty()) {
       std::error_code error;
       std::filesystem::create_directories(request.out_dir, error);
-      PCCBF_THROW_UNLESS(std::filesystem::is_directory(request.out_dir), kInput,
-                         request.out_dir + ": cannot create the output folder" +
-                             (error ? ": " + error.message() : std::string()));
+      PCCBF_THROW_UNLESS(
+          std::filesystem::is_directory(request.out_dir), kInput,
+          request.out_dir + ": cannot create the output folder" + (error ? ": " + error.message() : std::string()));
       const std::filesystem::path out(request.out_dir);
       summary.timeline_path = (out / "timeline.csv").string();
       summary.ticks_path = (out / "ticks.csv").string();
@@ -123,7 +125,7 @@ struct ReplaySession::Impl {
         parameters.detector.person_source, parameters.detector.model_path,
         summary.topics.role(Role::kDetections).present, summary.topics.role(Role::kColor).present);
     sink = internal::MakeReplaySink(parameters, request, roles, timeline ? &*timeline : nullptr,
-                                    ticks ? &*ticks : nullptr, summary, this->hooks);
+                                    ticks ? &*ticks : nullptr, summary, this->hooks, bag.ground_truth);
     const TimeNs progress_end_ns = window_end_ns != 0 ? window_end_ns : bag.end_ns;
     progress_sink = std::make_unique<ProgressSink>(*sink, this->hooks.progress, window_begin_ns, progress_end_ns);
     scheduler.emplace(timers, options);

@@ -26,6 +26,7 @@
 #include "analysis/parameters.hpp"
 #include "analysis/replay_run.hpp"
 #include "replay/bag_damage.hpp"
+#include "replay/decode_ground_truth.hpp"
 #include "replay/raw_message.hpp"
 #include "replay/topic_profile.hpp"
 
@@ -35,9 +36,12 @@ namespace pccbf::analysis {
 struct SessionBag {
   std::string path;                          ///< Names the bag in messages.
   std::vector<replay::BagTopicType> topics;  ///< Every topic the bag holds, with its type.
-  TimeNs begin_ns = 0;  ///< Receive time of the first message, or any time at or before it.
+  TimeNs begin_ns = 0;                       ///< Receive time of the first message, or any time at or before it.
   /// Receive time of the last message; 0 when not known yet (then --duration must be 0).
   TimeNs end_ns = 0;
+  /// The bag's /sim/ ground truth, read beforehand, for the ticks' ground-truth clearance;
+  /// null when it has none. Borrowed: it must outlive the session.
+  const replay::GroundTruth* ground_truth = nullptr;
 };
 
 class ReplaySession {

@@ -1,7 +1,8 @@
 #pragma once
 
 /// @file
-/// Configuration of the replay report (DESIGN.md §5): what counts as a near-collision. The
+/// Configuration of the replay report (DESIGN.md §5): what counts as a near-collision, and the
+/// figures of the run's metrics (run_metrics.hpp). The
 /// optional outputs (frames/, video.mp4, results.bag) get their switches with the code that
 /// writes them; a switch that wrote nothing would only mislead.
 
@@ -24,6 +25,15 @@ struct ReportConfig {
   /// A field /cmd_vel differing from the replayed one by more than this (m/s or rad/s) is a
   /// likely cause ("field_divergence").
   double field_divergence_tolerance = 1e-6;
+  /// With ground truth, a track whose Kalman position is within this of a pedestrian's true
+  /// position is that pedestrian's track; none within it is a likely cause ("not_tracked"), m.
+  double track_match_m = 0.5;
+  /// The goal (mpc.goal_x_m, mpc.goal_y_m) is reached when the robot's centre comes within this
+  /// of it, m (0.2: as `pccbf sample` judges its runs).
+  double goal_tolerance_m = 0.2;
+  /// The path is resampled every this many metres of arc length before its smoothness is
+  /// measured, so that the figure does not depend on the tick rate or on standing still, m.
+  double smoothness_step_m = 0.1;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -31,11 +41,18 @@ struct ReportConfig {
     using params::Unit;
     a->Visit("near_collision_distance_m", &near_collision_distance_m, Unit::kMeters, Range::AboveTo(0, 100),
              "Near-collision when footprint-to-obstacle clearance falls below this");
-    a->Visit("event_merge_gap_s", &event_merge_gap_s, Unit::kSeconds, Range(0, 3600), "Events closer than this are merged");
+    a->Visit("event_merge_gap_s", &event_merge_gap_s, Unit::kSeconds, Range(0, 3600),
+             "Events closer than this are merged");
     a->Visit("late_track_s", &late_track_s, Unit::kSeconds, Range(0, 3600),
              "A track younger than this at the closest approach is a likely cause");
     a->Visit("field_divergence_tolerance", &field_divergence_tolerance, Unit::kNone, Range(0, 100),
              "Field command differences above this are a likely cause");
+    a->Visit("track_match_m", &track_match_m, Unit::kMeters, Range::AboveTo(0, 100),
+             "With ground truth: a track within this of a pedestrian's true position is its track");
+    a->Visit("goal_tolerance_m", &goal_tolerance_m, Unit::kMeters, Range::AboveTo(0, 100),
+             "The goal is reached within this distance of it");
+    a->Visit("smoothness_step_m", &smoothness_step_m, Unit::kMeters, Range::AboveTo(0, 10),
+             "Arc-length step of the path resampled for its smoothness");
   }
 
   /// No cross-field rule.

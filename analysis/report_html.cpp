@@ -40,7 +40,8 @@ std::string ScriptSafe(const std::string& json) {
 Json Series(const ReplaySummary& summary, const std::vector<TickRecord>& records) {
   Json t = Json::array(), tick = Json::array(), static_m = Json::array(), dynamic_m = Json::array(), v = Json::array(),
        omega = Json::array(), margin = Json::array(), solve = Json::array(), field = Json::array(),
-       status = Json::array(), fallback = Json::array();
+       status = Json::array(), fallback = Json::array(), truth_static_m = Json::array(),
+       truth_pedestrian_m = Json::array();
   for (const TickRecord& r : records) {
     t.push_back(1e-9 * static_cast<double>(r.time_ns - summary.bag_begin_ns));
     tick.push_back(r.tick);
@@ -53,6 +54,8 @@ Json Series(const ReplaySummary& summary, const std::vector<TickRecord>& records
     field.push_back(NumberOrNull(r.field_diff));
     status.push_back(r.status);
     fallback.push_back(r.fallback);
+    truth_static_m.push_back(NumberOrNull(r.truth_static_clearance_m));
+    truth_pedestrian_m.push_back(NumberOrNull(r.truth_pedestrian_clearance_m));
   }
   return {{"t", t},
           {"tick", tick},
@@ -64,7 +67,9 @@ Json Series(const ReplaySummary& summary, const std::vector<TickRecord>& records
           {"solve_ms", solve},
           {"field_diff", field},
           {"status", status},
-          {"fallback", fallback}};
+          {"fallback", fallback},
+          {"truth_static_clearance_m", truth_static_m},
+          {"truth_pedestrian_clearance_m", truth_pedestrian_m}};
 }
 
 constexpr const char* kStyle = R"(
@@ -86,11 +91,20 @@ const pad = (k) => String(k).padStart(6, '0');
 const el = (tag, text, cls) => { const e = document.createElement(tag); if (text !== undefined) e.textContent = text; if (cls) e.className = cls; return e; };
 
 const summary = document.getElementById('summary');
-const fd = R.summary.field_divergence;
+const fd = R.summary.field_divergence, M = R.summary.metrics;
+const truth = R.summary.clearance_source === 'ground_truth';
+const source = truth ? 'ground truth' : 'map';
 [['bag', R.bag], ['planner ticks', R.summary.ticks], ['planned', R.summary.planned],
  ['fallbacks', R.summary.fallbacks], ['near-collision events', R.summary.near_collision_events],
- ['minimum clearance', fmt(R.summary.min_clearance_m, 3) + ' m at ' + fmt(R.summary.min_clearance_s, 2) + ' s'],
- ['field divergence (max |cmd diff|)', fd === null ? 'no field record' : String(fd.max_cmd_diff)]].forEach(([k, v]) => {
+ ['minimum clearance (' + source + ')', fmt(R.summary.min_clearance_m, 3) + ' m at ' + fmt(R.summary.min_clearance_s, 2) + ' s'],
+ ['field divergence (max |cmd diff|)', fd === null ? 'no field record' : String(fd.max_cmd_diff)],
+ ['metrics (Table I)', ''],
+ ['minimum distance to obstacles', M.ground_truth ? fmt(M.min_obstacle_distance_m, 3) + ' m' : 'no ground truth'],
+ ['path length', fmt(M.path_length_m, 2) + ' m'],
+ ['smoothness', fmt(M.smoothness_per_m2, 3) + ' 1/m\u00b2'],
+ ['time to goal', M.time_to_goal_s === null ? 'goal not reached' : fmt(M.time_to_goal_s, 2) + ' s'],
+ ['success', M.success === null ? 'no ground truth' : (M.success ? 'yes' : 'no') + ' (goal ' +
+  (M.goal_reached ? 'reached' : 'not reached') + ', ' + M.contacts + ' contact(s))']].forEach(([k, v]) => {
   const row = summary.insertRow(); row.insertCell().textContent = k; row.insertCell().textContent = v;
 });
 
@@ -98,10 +112,11 @@ const events = document.getElementById('events');
 if (R.events.length === 0) events.appendChild(el('p', 'No near-collision event.'));
 R.events.forEach((e, i) => {
   const box = el('div', undefined, 'event');
-  const obstacle = e.obstacle.kind + (e.obstacle.track_id === null ? '' : ' track #' + e.obstacle.track_id);
+  const obstacle = e.obstacle.kind + (e.obstacle.name === null ? '' : ' ' + e.obstacle.name) +
+                   (e.obstacle.track_id === null ? '' : ' track #' + e.obstacle.track_id);
   box.appendChild(el('b', 'Event ' + (i + 1) + ': ' + fmt(e.start_s, 2) + ' to ' + fmt(e.end_s, 2) + ' s, worst at ' +
                           fmt(e.worst_s, 2) + ' s (tick ' + e.worst_tick + '): clearance ' + fmt(e.min_clearance_m, 3) +
-                          ' m to ' + obstacle));
+                          ' m (' + e.clearance_source.replace('_', ' ') + ') to ' + obstacle));
   e.causes.forEach((c) => { const p = el('div', undefined, 'cause'); p.appendChild(el('span', c.code, 'code'));
                             p.appendChild(document.createTextNode(': ' + c.evidence)); box.appendChild(p); });
   if (e.frame) { const img = el('img'); img.src = e.frame; img.alt = 'tick ' + e.worst_tick; box.appendChild(img); }
@@ -122,7 +137,8 @@ function plot(title, series, unit) {
   u.over.addEventListener('click', () => { if (u.cursor.idx !== null) show(u.cursor.idx); });
   plots.push(u);
 }
-plot('Clearance of the footprint to the nearest map point', [['static', S.static_clearance_m], ['dynamic', S.dynamic_clearance_m]], 'm');
+plot('Clearance of the footprint to the nearest obstacle', [['map static', S.static_clearance_m], ['map dynamic', S.dynamic_clearance_m]]
+     .concat(truth ? [['true static', S.truth_static_clearance_m], ['true pedestrian', S.truth_pedestrian_clearance_m]] : []), 'm');
 plot('Replayed command', [['v (m/s)', S.v_mps], ['omega (rad/s)', S.omega_radps]], 'm/s, rad/s');
 plot('Smallest CBF margin h(x_k+1) - (1 - gamma) h(x_k)', [['margin', S.min_cbf_margin]], '');
 plot('Solve time (wall)', [['solve', S.solve_ms]], 'ms');
@@ -137,8 +153,9 @@ function show(i) {
   document.getElementById('tick-text').textContent =
       'tick ' + S.tick[i] + ' at ' + fmt(t, 3) + ' s: ' + S.status[i] + (S.fallback[i] ? ' (fallback)' : '') +
       ', v ' + fmt(S.v_mps[i], 3) + ' m/s, omega ' + fmt(S.omega_radps[i], 3) + ' rad/s, clearance static ' +
-      fmt(S.static_clearance_m[i], 3) + ' m, dynamic ' + fmt(S.dynamic_clearance_m[i], 3) + ' m, CBF margin ' +
-      fmt(S.min_cbf_margin[i], 4);
+      fmt(S.static_clearance_m[i], 3) + ' m, dynamic ' + fmt(S.dynamic_clearance_m[i], 3) + ' m' +
+      (truth ? ', true static ' + fmt(S.truth_static_clearance_m[i], 3) + ' m, pedestrian ' +
+               fmt(S.truth_pedestrian_clearance_m[i], 3) + ' m' : '') + ', CBF margin ' + fmt(S.min_cbf_margin[i], 4);
   const near = R.events.filter((e) => t >= e.start_s - 1 && t <= e.end_s + 1);
   document.getElementById('tick-events').textContent = near.length === 0 ? 'no event near this tick' :
       near.map((e) => 'event at ' + fmt(e.worst_s, 2) + ' s: ' + e.causes.map((c) => c.code).join(', ')).join('; ');

@@ -2,10 +2,11 @@
 
 /// @file
 /// `report.html` of a replay (DESIGN.md §5, issue 13): one self-contained page that opens
-/// offline from the output folder. It holds the summary, the near-collision events with their
-/// causes and, when the replay wrote frames, the worst tick's picture; plots against bag time
-/// drawn by uPlot (vendored in third_party/uplot, inlined into the page): clearance to the
-/// nearest static and dynamic point, speed and turn rate, the smallest CBF margin, solve time
+/// offline from the output folder. It holds the summary with the run's metrics (run_metrics.hpp),
+/// the near-collision events with their causes and, when the replay wrote frames, the worst
+/// tick's picture; plots against bag time drawn by uPlot (vendored in third_party/uplot,
+/// inlined into the page): clearance to the nearest static and dynamic map point (and, with
+/// ground truth, to the nearest true solid and pedestrian), speed and turn rate, the smallest CBF margin, solve time
 /// and the difference from the field command; and a tick scrubber: moving it (or clicking a
 /// plot) shows that tick's numbers, its frame and the events around it. `report.html#tick=K`
 /// opens at tick K.

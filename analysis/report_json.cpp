@@ -15,26 +15,37 @@ namespace {
 using Json = nlohmann::ordered_json;
 using internal::NumberOrNull;
 
-constexpr int kSchemaVersion = 1;
+// 2: clearances from ground truth when the bag has it, with their source; summary.metrics.
+constexpr int kSchemaVersion = 2;
 
 double SecondsAfter(TimeNs begin_ns, TimeNs time_ns) { return 1e-9 * static_cast<double>(time_ns - begin_ns); }
+
+Json MetricsJson(const RunMetrics& m) {
+  const bool truth = m.has_ground_truth;
+  return {{"ground_truth", truth},
+          {"min_obstacle_distance_m", NumberOrNull(m.min_obstacle_distance_m)},
+          {"path_length_m", m.path_length_m},
+          {"smoothness_per_m2", m.smoothness_per_m2},
+          {"goal_reached", m.goal_reached},
+          {"time_to_goal_s", NumberOrNull(m.time_to_goal_s)},
+          {"contacts", truth ? Json(m.num_contacts) : Json(nullptr)},
+          {"success", truth ? Json(m.success) : Json(nullptr)}};
+}
 
 }  // namespace
 
 Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const std::vector<TickRecord>& records,
                 const std::vector<NearCollisionEvent>& events) {
   const TimeNs begin_ns = summary.bag_begin_ns;
+  const ClearanceSource source = ClearanceSourceOf(records);
   int planned = 0;
   int fallbacks = 0;
   const TickRecord* closest = nullptr;
   for (const TickRecord& r : records) {
     planned += r.planned;
     fallbacks += r.fallback;
-    const double clearance = std::min(r.static_clearance_m, r.dynamic_clearance_m);
-    if (std::isfinite(clearance) &&
-        (closest == nullptr || clearance < std::min(closest->static_clearance_m, closest->dynamic_clearance_m))) {
-      closest = &r;
-    }
+    const double clearance = ClearanceOf(r, source);
+    if (std::isfinite(clearance) && (closest == nullptr || clearance < ClearanceOf(*closest, source))) closest = &r;
   }
   Json field = nullptr;
   if (summary.commands_compared > 0) {
@@ -45,15 +56,15 @@ Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const
   Json report;
   report["schema_version"] = kSchemaVersion;
   report["bag"] = std::filesystem::path(bag_path).filename().string();
-  report["summary"] = {
-      {"ticks", records.size()},
-      {"planned", planned},
-      {"fallbacks", fallbacks},
-      {"near_collision_events", events.size()},
-      {"min_clearance_m",
-       closest ? NumberOrNull(std::min(closest->static_clearance_m, closest->dynamic_clearance_m)) : Json(nullptr)},
-      {"min_clearance_s", closest ? Json(SecondsAfter(begin_ns, closest->time_ns)) : Json(nullptr)},
-      {"field_divergence", field}};
+  report["summary"] = {{"ticks", records.size()},
+                       {"planned", planned},
+                       {"fallbacks", fallbacks},
+                       {"near_collision_events", events.size()},
+                       {"clearance_source", ClearanceSourceName(source)},
+                       {"min_clearance_m", closest ? NumberOrNull(ClearanceOf(*closest, source)) : Json(nullptr)},
+                       {"min_clearance_s", closest ? Json(SecondsAfter(begin_ns, closest->time_ns)) : Json(nullptr)},
+                       {"field_divergence", field},
+                       {"metrics", MetricsJson(summary.metrics)}};
   Json list = Json::array();
   for (const NearCollisionEvent& e : events) {
     Json causes = Json::array();
@@ -64,7 +75,11 @@ Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const
          {"worst_s", SecondsAfter(begin_ns, e.worst_ns)},
          {"worst_tick", e.worst_tick},
          {"min_clearance_m", NumberOrNull(e.min_clearance_m)},
-         {"obstacle", {{"kind", e.obstacle}, {"track_id", e.track_id >= 0 ? Json(e.track_id) : Json()}}},
+         {"clearance_source", ClearanceSourceName(e.clearance_source)},
+         {"obstacle",
+          {{"kind", e.obstacle},
+           {"track_id", e.track_id >= 0 ? Json(e.track_id) : Json()},
+           {"name", e.name.empty() ? Json() : Json(e.name)}}},
          {"frame", summary.pictures.frames_dir.empty() ? Json(nullptr) : Json("frames/" + FrameFileName(e.worst_tick))},
          {"causes", causes}});
   }

@@ -1,9 +1,9 @@
 #include "analysis/ticks_csv.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "common/atomic_file.hpp"
 
@@ -12,6 +12,14 @@ namespace {
 
 // 17 significant digits: a double prints back to the same bits.
 std::string Number(double value) { return std::isfinite(value) ? fmt::format("{:.17g}", value) : std::string(); }
+
+// A name as one CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string CsvText(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
 
 const char* CommandSourceName(pipeline::CommandSource source) {
   switch (source) {
@@ -31,8 +39,10 @@ const char* CommandSourceName(pipeline::CommandSource source) {
 
 struct TicksCsvWriter::Impl {
   explicit Impl(const std::filesystem::path& dir)
-      : ticks((dir / "ticks.csv").string()), risk_points((dir / "risk_points.csv").string()),
-        cbf_rows((dir / "cbf_rows.csv").string()), solve_times((dir / "solve_times.csv").string()) {}
+      : ticks((dir / "ticks.csv").string()),
+        risk_points((dir / "risk_points.csv").string()),
+        cbf_rows((dir / "cbf_rows.csv").string()),
+        solve_times((dir / "solve_times.csv").string()) {}
   AtomicFile ticks;
   AtomicFile risk_points;
   AtomicFile cbf_rows;
@@ -42,11 +52,11 @@ struct TicksCsvWriter::Impl {
 TicksCsvWriter::TicksCsvWriter(const std::string& out_dir) : impl_(std::make_unique<Impl>(out_dir)) {
   impl_->risk_points.stream() << "bag_time_ns,tick,index,kind,source,step,x_m,y_m,next_x_m,next_y_m\n";
   impl_->cbf_rows.stream() << "bag_time_ns,tick,risk_index,step,h,h_next,margin\n";
-  impl_->ticks.stream()
-      << "bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,"
-         "command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,"
-         "min_cbf_margin,static_distance_m,dynamic_distance_m,field_time_ns,field_v_mps,"
-         "field_omega_radps,diff_v_mps,diff_omega_radps\n";
+  impl_->ticks.stream() << "bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,"
+                           "command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,"
+                           "min_cbf_margin,static_distance_m,dynamic_distance_m,field_time_ns,field_v_mps,"
+                           "field_omega_radps,diff_v_mps,diff_omega_radps,truth_static_clearance_m,truth_static,"
+                           "truth_pedestrian_clearance_m,truth_pedestrian\n";
   impl_->solve_times.stream() << "bag_time_ns,tick,solve_ms\n";
 }
 
@@ -62,26 +72,32 @@ void TicksCsvWriter::Write(const PlannerTick& tick) {
                         Number(tick.command.linear_mps - c.linear_mps),
                         Number(tick.command.angular_radps - c.angular_radps));
   }
+  std::string truth = ",,,";
+  if (tick.truth != nullptr) {
+    const TruthClearance& t = *tick.truth;
+    truth = fmt::format("{},{},{},{}", Number(t.static_m), CsvText(t.static_name), Number(t.pedestrian_m),
+                        CsvText(t.pedestrian_name));
+  }
   impl_->ticks.stream() << fmt::format(
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index,
-      tick.planned ? std::string("1") : tick.skip_reason, pipeline::SolveStatusName(plan.status),
-      plan.iterations, tick.planned ? Number(plan.objective) : std::string(), Number(tick.command.linear_mps),
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index,
+      tick.planned ? std::string("1") : tick.skip_reason, pipeline::SolveStatusName(plan.status), plan.iterations,
+      tick.planned ? Number(plan.objective) : std::string(), Number(tick.command.linear_mps),
       Number(tick.command.angular_radps), tick.planned ? CommandSourceName(plan.command_source) : "",
-      plan.fallback_used ? 1 : 0, plan.warm_started ? 1 : 0, f.num_static_risk_points,
-      f.num_dynamic_risk_points, f.num_cbf_rows, Number(f.min_cbf_margin), Number(f.static_distance_m),
-      Number(f.dynamic_distance_m), field);
+      plan.fallback_used ? 1 : 0, plan.warm_started ? 1 : 0, f.num_static_risk_points, f.num_dynamic_risk_points,
+      f.num_cbf_rows, Number(f.min_cbf_margin), Number(f.static_distance_m), Number(f.dynamic_distance_m), field,
+      truth);
   if (!tick.planned) return;
   for (std::size_t i = 0; i < plan.risk_points.size(); ++i) {
     const pipeline::RiskPoint& p = plan.risk_points[i];
-    impl_->risk_points.stream() << fmt::format(
-        "{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, i,
-        p.kind == pipeline::RiskKind::kStatic ? "static" : "dynamic", pipeline::RiskSourceName(p.source), p.step,
-        Number(p.position_m.x()), Number(p.position_m.y()), Number(p.next_position_m.x()),
-        Number(p.next_position_m.y()));
+    impl_->risk_points.stream() << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, i,
+                                               p.kind == pipeline::RiskKind::kStatic ? "static" : "dynamic",
+                                               pipeline::RiskSourceName(p.source), p.step, Number(p.position_m.x()),
+                                               Number(p.position_m.y()), Number(p.next_position_m.x()),
+                                               Number(p.next_position_m.y()));
   }
   for (const pipeline::CbfValue& v : plan.cbf_values) {
-    impl_->cbf_rows.stream() << fmt::format("{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, v.risk_index,
-                                            v.step, Number(v.h), Number(v.h_next), Number(v.margin));
+    impl_->cbf_rows.stream() << fmt::format("{},{},{},{},{},{},{}\n", tick.time_ns, tick.index, v.risk_index, v.step,
+                                            Number(v.h), Number(v.h_next), Number(v.margin));
   }
   impl_->solve_times.stream() << fmt::format("{},{},{:.4f}\n", tick.time_ns, tick.index, 1e3 * plan.solve_wall_s);
 }

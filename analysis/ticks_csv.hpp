@@ -9,13 +9,21 @@
 /// `bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,
 ///  command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,
 ///  min_cbf_margin,static_distance_m,dynamic_distance_m,field_time_ns,field_v_mps,
-///  field_omega_radps,diff_v_mps,diff_omega_radps`
+///  field_omega_radps,diff_v_mps,diff_omega_radps,truth_static_clearance_m,truth_static,
+///  truth_pedestrian_clearance_m,truth_pedestrian`
 /// - `planned` is 1, or the skip reason; `status` is SolveStatusName ("not_run" when skipped);
 /// - `min_cbf_margin`, `static_distance_m`, `dynamic_distance_m` as in PlanFigures, empty when
 ///   there is nothing to measure;
 /// - the `field_*` and `diff_*` columns compare with the bag's /cmd_vel received last at or
 ///   before the tick (--timing recorded: the one at the tick), diff = replayed - recorded;
-///   empty when the bag has none.
+///   empty when the bag has none;
+/// - the `truth_*` columns are the ground-truth clearance at the bag's pose at the tick
+///   (truth_clearance.hpp: the footprint robot.length_m x robot.width_m to the simulator's
+///   solids), when the bag has the simulator's /sim/ topics: the clearance to the nearest static
+///   solid in the footprint's height and its name ("table 0"), and to the nearest pedestrian and
+///   its name; all four empty when the bag has no ground truth or there is no pose at the tick,
+///   a clearance and its name empty when there is no such object. Names holding a comma or a
+///   quote are quoted as RFC 4180 says.
 /// Numbers are printed with 17 significant digits, so equal bits print equal and a difference
 /// of 0 means bit-identical commands.
 ///

@@ -112,8 +112,9 @@ void PrintSummary(const analysis::ReplaySummary& summary) {
   if (!summary.results_bag_path.empty()) std::fprintf(stderr, "  wrote %s\n", summary.results_bag_path.c_str());
   for (const analysis::NearCollisionEvent& event : summary.events) {
     const double worst_s = 1e-9 * static_cast<double>(event.worst_ns - summary.bag_begin_ns);
-    std::fprintf(stderr, "    near-collision at %.2f s: clearance %.3f m to %s%s%s\n", worst_s, event.min_clearance_m,
-                 event.obstacle.c_str(),
+    std::fprintf(stderr, "    near-collision at %.2f s: clearance %.3f m (%s) to %s%s%s%s\n", worst_s,
+                 event.min_clearance_m, analysis::ClearanceSourceName(event.clearance_source), event.obstacle.c_str(),
+                 event.name.empty() ? "" : (" " + event.name).c_str(),
                  event.track_id >= 0 ? (" track #" + std::to_string(event.track_id)).c_str() : "",
                  event.causes.empty() ? "" : ("; likely cause: " + event.causes.front().evidence).c_str());
   }

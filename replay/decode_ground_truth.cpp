@@ -130,9 +130,8 @@ DecodeResult<std::vector<CollisionTruth>> DecodeCollisions(const RawMessage& mes
 
 void GroundTruth::AddPedestrian(const PedestrianTruthSample& sample) {
   std::vector<PedestrianTruthSample>& samples = pedestrians_[sample.name];
-  const auto later = std::upper_bound(
-      samples.begin(), samples.end(), sample.stamp_ns,
-      [](TimeNs t, const PedestrianTruthSample& s) { return t < s.stamp_ns; });
+  const auto later = std::upper_bound(samples.begin(), samples.end(), sample.stamp_ns,
+                                      [](TimeNs t, const PedestrianTruthSample& s) { return t < s.stamp_ns; });
   samples.insert(later, sample);
 }
 
@@ -151,9 +150,8 @@ std::vector<PedestrianTruthSample> GroundTruth::PedestriansAt(TimeNs t_ns) const
   std::vector<PedestrianTruthSample> states;
   for (const auto& [name, samples] : pedestrians_) {
     if (samples.empty() || t_ns < samples.front().stamp_ns || t_ns > samples.back().stamp_ns) continue;
-    const auto after = std::lower_bound(
-        samples.begin(), samples.end(), t_ns,
-        [](const PedestrianTruthSample& s, TimeNs t) { return s.stamp_ns < t; });
+    const auto after = std::lower_bound(samples.begin(), samples.end(), t_ns,
+                                        [](const PedestrianTruthSample& s, TimeNs t) { return s.stamp_ns < t; });
     if (after->stamp_ns == t_ns || after == samples.begin()) {
       states.push_back(*after);
       continue;
@@ -188,17 +186,22 @@ Eigen::Vector3d GroundTruth::BodySizeOf(const std::string& name) const {
   return found == body_sizes_.end() ? Eigen::Vector3d::Zero() : found->second;
 }
 
+bool HasGroundTruth(const std::vector<BagTopicType>& topics) {
+  return std::any_of(topics.begin(), topics.end(), [](const BagTopicType& topic) {
+    return topic.name == kPedestriansTopic || topic.name == kObjectsTopic;
+  });
+}
+
 GroundTruth LoadGroundTruth(const std::string& bag_path) {
   const BagReader reader(bag_path);
-  bool has_truth = false;
   std::string depth_info_topic;
   for (const BagTopicType& topic : reader.topics()) {
-    has_truth = has_truth || topic.name == kPedestriansTopic || topic.name == kObjectsTopic;
     if (depth_info_topic.empty() && EndsWith(topic.name, kDepthInfoSuffix)) depth_info_topic = topic.name;
   }
-  PCCBF_THROW_UNLESS(has_truth, kInput,
-                     bag_path + " has no /sim/ ground truth (/sim/pedestrians, /sim/objects); it "
-                                "was not written by `pccbf sample`");
+  PCCBF_THROW_UNLESS(HasGroundTruth(reader.topics()), kInput,
+                     bag_path +
+                         " has no /sim/ ground truth (/sim/pedestrians, /sim/objects); it "
+                         "was not written by `pccbf sample`");
   GroundTruth truth;
   const std::unique_ptr<MessageSource> source =
       reader.Messages({kPedestriansTopic, kObjectsTopic, kCollisionsTopic, kTfStaticTopic, depth_info_topic});

@@ -23,27 +23,27 @@
 ///   for (const GroundTruthSolidShape& s : truth.static_solids()) Use(s.X_WS, s.size_m);
 /// @endcode
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include "pipeline/inputs.hpp"
 #include "replay/decode_result.hpp"
 #include "replay/raw_message.hpp"
+#include "replay/topic_profile.hpp"
 
 namespace pccbf::replay {
 
 /// One pedestrian's true state at one stamp.
 struct PedestrianTruthSample {
-  std::string name;                                        ///< child_frame_id.
-  TimeNs stamp_ns = 0;                                     ///< Header stamp.
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    ///< Body centre in W.
-  double yaw_rad = 0.0;                                    ///< Heading in W, (-pi, pi].
-  Eigen::Vector2d velocity_W_mps = Eigen::Vector2d::Zero(); ///< Planar velocity in W.
+  std::string name;                                          ///< child_frame_id.
+  TimeNs stamp_ns = 0;                                       ///< Header stamp.
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();      ///< Body centre in W.
+  double yaw_rad = 0.0;                                      ///< Heading in W, (-pi, pi].
+  Eigen::Vector2d velocity_W_mps = Eigen::Vector2d::Zero();  ///< Planar velocity in W.
 };
 
 /// The shape of a ground-truth marker.
@@ -52,9 +52,9 @@ enum class SolidKind { kBox, kCylinder };
 /// One solid of /sim/objects: an obstacle part or a pedestrian body.
 struct GroundTruthSolidShape {
   SolidKind kind = SolidKind::kBox;
-  std::string type;    ///< Marker ns: "box", "table", "pedestrian", ...
-  std::string name;    ///< Marker text: "<type> <index>" or the pedestrian's name.
-  int id = 0;          ///< Marker id.
+  std::string type;                                        ///< Marker ns: "box", "table", "pedestrian", ...
+  std::string name;                                        ///< Marker text: "<type> <index>" or the pedestrian's name.
+  int id = 0;                                              ///< Marker id.
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  ///< Centre of the solid in W.
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();        ///< Edge lengths (cylinder: 2r, 2r, h), > 0.
 
@@ -123,6 +123,10 @@ class GroundTruth {
   std::map<std::string, int> skipped_;
   std::optional<CameraModel> camera_;
 };
+
+/// True when `topics` (a bag's) hold `/sim/pedestrians` or `/sim/objects`: LoadGroundTruth
+/// can read the bag.
+bool HasGroundTruth(const std::vector<BagTopicType>& topics);
 
 /// Reads `/sim/pedestrians`, `/sim/objects` and `/sim/collisions` of a bag, and its true
 /// depth camera (GroundTruth::camera()).

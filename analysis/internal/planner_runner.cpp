@@ -15,19 +15,19 @@ pipeline::PlanningConfigs PlanningConfigsOf(const Parameters& p) {
 }  // namespace
 
 PlannerRunner::PlannerRunner(const Parameters& parameters, TicksCsvWriter* ticks, ReplaySummary& summary,
-                             const ReplayHooks& hooks)
+                             const ReplayHooks& hooks, const replay::GroundTruth* truth)
     : parameters_(parameters),
       ticks_(ticks),
       summary_(summary),
       hooks_(hooks),
+      truth_(truth),
       planner_(PlanningConfigsOf(parameters)) {}
 
 void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* latest,
                          const pipeline::PerceptionStage& perception, const replay::PoseBuffer& poses,
                          const std::vector<VelocityCommand>& field_commands, const ColorFrame* color,
                          const CameraModel* camera) {
-  const std::optional<replay::PoseAtStamp> pose =
-      latest != nullptr ? poses.At(time_ns, parameters_.scheduler.pose_lookup) : std::nullopt;
+  const std::optional<replay::PoseAtStamp> pose = poses.At(time_ns, parameters_.scheduler.pose_lookup);
   pipeline::PlanResult plan;
   plan.stamp_ns = time_ns;
   PlannerTick tick{time_ns, summary_.planner_ticks++, false, "", nullptr, plan, nullptr, {}, {}, nullptr};
@@ -41,6 +41,11 @@ void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* lates
   tick.perception_stage = &perception;
   tick.color = color;
   tick.camera = camera;
+  TruthClearance truth;
+  if (truth_ != nullptr && pose) {
+    truth = MeasureTruthClearance(*truth_, parameters_.robot, pose->sample.X_WB, time_ns);
+    tick.truth = &truth;
+  }
   if (latest == nullptr) {
     tick.skip_reason = "no perception output yet";
   } else if (!pose) {

@@ -11,15 +11,16 @@
 #include "analysis/ticks_csv.hpp"
 #include "pipeline/perception/perception_stage.hpp"
 #include "pipeline/planning/planning_stage.hpp"
+#include "replay/decode_ground_truth.hpp"
 #include "replay/pose_buffer.hpp"
 
 namespace pccbf::analysis::internal {
 
 class PlannerRunner {
  public:
-  // Borrows everything; `ticks` may be null (no file).
-  PlannerRunner(const Parameters& parameters, TicksCsvWriter* ticks, ReplaySummary& summary,
-                const ReplayHooks& hooks);
+  // Borrows everything; `ticks` may be null (no file), `truth` too (a bag without ground truth).
+  PlannerRunner(const Parameters& parameters, TicksCsvWriter* ticks, ReplaySummary& summary, const ReplayHooks& hooks,
+                const replay::GroundTruth* truth);
 
   // One tick at `time_ns`. `latest` is the latest detection tick's output (null before the
   // first), `perception` the stage whose map gives P_static; `field_commands` the bag's
@@ -34,6 +35,7 @@ class PlannerRunner {
   TicksCsvWriter* ticks_;
   ReplaySummary& summary_;
   const ReplayHooks& hooks_;
+  const replay::GroundTruth* truth_;
   pipeline::PlanningStage planner_;
 };
 

@@ -69,8 +69,7 @@ enum StageTimer {
 
 }  // namespace
 
-std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config,
-                                           const replay::TopicProfile& topics) {
+std::vector<replay::TimerSpec> StageTimers(const replay::SchedulerConfig& config, const replay::TopicProfile& topics) {
   using replay::SecondsToNs;
   std::vector<replay::TimerSpec> timers{
       {"detection", SecondsToNs(config.detection_period_s), ""},
@@ -98,9 +97,15 @@ namespace {
 class Sink final : public ReplaySink {
  public:
   Sink(const Parameters& parameters, const ReplayRequest& request, const std::map<std::string, Role>& roles,
-       replay::TimelineWriter* timeline, TicksCsvWriter* ticks, ReplaySummary& summary, const ReplayHooks& hooks)
-      : parameters_(parameters), run_stages_(request.run_stages), bag_path_(request.bag_path), roles_(roles),
-        timeline_(timeline), summary_(summary), hooks_(hooks),
+       replay::TimelineWriter* timeline, TicksCsvWriter* ticks, ReplaySummary& summary, const ReplayHooks& hooks,
+       const replay::GroundTruth* truth)
+      : parameters_(parameters),
+        run_stages_(request.run_stages),
+        bag_path_(request.bag_path),
+        roles_(roles),
+        timeline_(timeline),
+        summary_(summary),
+        hooks_(hooks),
         detections_(replay::DetectionDecodeOptions{parameters.detector.bag_center_is_top_left}) {
     replay::TfTreeOptions tf_options;
     tf_options.max_extrapolation_s = parameters.camera.tf_tolerance_s;
@@ -111,7 +116,7 @@ class Sink final : public ReplaySink {
       detector.person_source = summary_.person_source.source;
       perception_.emplace(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map, detector,
                                                       parameters.tracker, parameters.classifier});
-      planner_.emplace(parameters, ticks, summary, hooks);
+      planner_.emplace(parameters, ticks, summary, hooks, truth);
     }
   }
 
@@ -194,19 +199,18 @@ class Sink final : public ReplaySink {
     const OdometrySample* pose = PoseAtDepth();
     if (pose == nullptr) return;
     detected_sequence_ = depth_sequence_;
-    const Detections2D* people = detections_sequence_ != used_detections_sequence_ && inputs_.detections
-                                     ? &*inputs_.detections
-                                     : nullptr;
+    const Detections2D* people =
+        detections_sequence_ != used_detections_sequence_ && inputs_.detections ? &*inputs_.detections : nullptr;
     used_detections_sequence_ = detections_sequence_;
     const ColorFrame* color = inputs_.color ? &*inputs_.color : nullptr;
     const auto start = std::chrono::steady_clock::now();
-    const pipeline::PerceptionOutput& output = last_perception_.emplace(
-        perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color}));
+    const pipeline::PerceptionOutput& output =
+        last_perception_.emplace(perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color}));
     const double cost_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++summary_.perception_ticks;
     if (hooks_.perception) {
-      hooks_.perception(PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, *perception_,
-                                       map_cost_s_, cost_s});
+      hooks_.perception(
+          PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, *perception_, map_cost_s_, cost_s});
     }
   }
 
@@ -218,10 +222,11 @@ class Sink final : public ReplaySink {
     ++counts.received;
     if (event.stamp_check != replay::StampCheck::kOk) {
       const char* reason = event.stamp_check == replay::StampCheck::kDuplicate ? "duplicate stamp" : "backward stamp";
-      Skip(event, counts, reason, replay::DescribeMessage(message) + ": header stamp " +
-                                      (event.stamp_check == replay::StampCheck::kDuplicate
-                                           ? "repeats the previous message's; skipped"
-                                           : "is earlier than the previous message's; skipped"));
+      Skip(event, counts, reason,
+           replay::DescribeMessage(message) + ": header stamp " +
+               (event.stamp_check == replay::StampCheck::kDuplicate
+                    ? "repeats the previous message's; skipped"
+                    : "is earlier than the previous message's; skipped"));
       return;
     }
     std::string failure_reason;
@@ -340,9 +345,8 @@ class Sink final : public ReplaySink {
     replay::TfTree no_tf;
     const replay::TfTree& tf = config.use_bag_tf ? inputs_.tf : no_tf;
     replay::CameraModelChoice choice = replay::ChooseCameraModel(
-        recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id,
-        inputs_.depth->stamp_ns, pipeline::ExtrinsicToIsometry(config.extrinsic),
-        summary_.topics.role(Role::kDepthInfo).looked_for);
+        recorded, ConfiguredIntrinsics(config), tf, config.base_frame, inputs_.depth->frame_id, inputs_.depth->stamp_ns,
+        pipeline::ExtrinsicToIsometry(config.extrinsic), summary_.topics.role(Role::kDepthInfo).looked_for);
     const std::string& info_topic = summary_.topics.role(Role::kDepthInfo).topic;
     if (choice.intrinsics_from_camera_info) {
       const std::string problem = replay::DistortionProblem(*recorded);
@@ -385,9 +389,9 @@ class Sink final : public ReplaySink {
   ReplaySummary& summary_;
   const ReplayHooks& hooks_;
   replay::DetectionDecoder detections_;
-  std::optional<pipeline::PerceptionStage> perception_;  // Only when stages run.
+  std::optional<pipeline::PerceptionStage> perception_;        // Only when stages run.
   std::optional<pipeline::PerceptionOutput> last_perception_;  // Of the latest detection tick.
-  std::optional<PlannerRunner> planner_;                 // Only when stages run.
+  std::optional<PlannerRunner> planner_;                       // Only when stages run.
   Inputs inputs_;
   OdometrySample depth_pose_;
   std::vector<std::string> dropped_transforms_;  // Of the TFMessage being decoded.
@@ -407,8 +411,9 @@ class Sink final : public ReplaySink {
 std::unique_ptr<ReplaySink> MakeReplaySink(const Parameters& parameters, const ReplayRequest& request,
                                            const std::map<std::string, replay::Role>& roles,
                                            replay::TimelineWriter* timeline, TicksCsvWriter* ticks,
-                                           ReplaySummary& summary, const ReplayHooks& hooks) {
-  return std::make_unique<Sink>(parameters, request, roles, timeline, ticks, summary, hooks);
+                                           ReplaySummary& summary, const ReplayHooks& hooks,
+                                           const replay::GroundTruth* truth) {
+  return std::make_unique<Sink>(parameters, request, roles, timeline, ticks, summary, hooks, truth);
 }
 
 }  // namespace pccbf::analysis::internal

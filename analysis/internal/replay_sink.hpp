@@ -13,6 +13,7 @@
 #include "analysis/parameters.hpp"
 #include "analysis/replay_run.hpp"
 #include "analysis/ticks_csv.hpp"
+#include "replay/decode_ground_truth.hpp"
 #include "replay/scheduler.hpp"
 #include "replay/timeline_writer.hpp"
 #include "replay/topic_profile.hpp"
@@ -33,10 +34,12 @@ class ReplaySink : public replay::EventSink {
 };
 
 // The sink of one run. Everything is borrowed and must outlive it; `timeline` and `ticks` may be
-// null (no files). `summary.topics` and `summary.person_source` must be set.
+// null (no files), `truth` too (no ground truth). `summary.topics` and `summary.person_source`
+// must be set.
 std::unique_ptr<ReplaySink> MakeReplaySink(const Parameters& parameters, const ReplayRequest& request,
                                            const std::map<std::string, replay::Role>& roles,
                                            replay::TimelineWriter* timeline, TicksCsvWriter* ticks,
-                                           ReplaySummary& summary, const ReplayHooks& hooks);
+                                           ReplaySummary& summary, const ReplayHooks& hooks,
+                                           const replay::GroundTruth* truth);
 
 }  // namespace pccbf::analysis::internal
