@@ -85,6 +85,73 @@ TEST(NearCollisions, ALateTrackComesFirstThenTheFallbackAndTheFieldDivergence) {
             "the nearest obstacle's track #3 was lost after 0.500 s and #4 was born in its place at 0.600 s");
 }
 
+// The ticks of `Ticks` with ground truth: pedestrian "walker" at the given clearances, the
+// nearest static solid "box 0" 1 m away.
+std::vector<TickRecord> WithTruth(std::vector<TickRecord> records, const std::vector<double>& pedestrian_m) {
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    records[i].has_truth = true;
+    records[i].truth_static_clearance_m = 1.0;
+    records[i].truth_static = "box 0";
+    records[i].truth_pedestrian_clearance_m = pedestrian_m[i];
+    records[i].truth_pedestrian = "walker";
+  }
+  return records;
+}
+
+TEST(NearCollisions, GroundTruthRulesWhenTheBagHasItAndAnUntrackedPedestrianIsTheCause) {
+  // The map saw nothing near (2 m static, no dynamic point); the truth has the walker at 0.05 m.
+  std::vector<TickRecord> records = WithTruth(Ticks(std::vector<double>(8, 2.0), std::vector<double>(8, kInf)),
+                                              {1.5, 0.9, 0.15, 0.05, 0.0, 0.1, 0.6, 1.2});
+  records[4].fallback = true;
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(events.size(), 1u);
+  const NearCollisionEvent& e = events[0];
+  EXPECT_EQ(e.clearance_source, ClearanceSource::kGroundTruth);
+  EXPECT_EQ(e.start_ns, 2 * kTickNs);
+  EXPECT_EQ(e.end_ns, 5 * kTickNs);
+  EXPECT_EQ(e.worst_tick, 4u);
+  EXPECT_EQ(e.min_clearance_m, 0.0);
+  EXPECT_EQ(e.obstacle, "dynamic");
+  EXPECT_EQ(e.name, "walker");
+  EXPECT_EQ(e.track_id, -1);
+  ASSERT_EQ(e.causes.size(), 2u);
+  EXPECT_EQ(e.causes[0].code, "not_tracked");
+  EXPECT_EQ(e.causes[0].evidence,
+            "ground truth puts pedestrian walker 0.000 m from the footprint at the worst tick, but no tracked "
+            "obstacle lay within 0.5 m of it (report.track_match_m); a track matched it at 0 of the event's 4 ticks");
+  EXPECT_EQ(e.causes[1].code, "fallback");
+
+  // A track on the walker, born a tick before the worst: tracked late instead.
+  for (int i = 3; i <= 5; ++i) {
+    records[i].truth_track_id = 7;
+    records[i].truth_track_first_ns = 3 * kTickNs;
+  }
+  const std::vector<NearCollisionEvent> tracked = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(tracked.size(), 1u);
+  EXPECT_EQ(tracked[0].track_id, 7);
+  ASSERT_FALSE(tracked[0].causes.empty());
+  EXPECT_EQ(tracked[0].causes[0].code, "late_track");
+  EXPECT_EQ(tracked[0].causes[0].evidence,
+            "track #7 was first tracked 0.10 s before the closest approach (report.late_track_s = 1 s)");
+}
+
+TEST(NearCollisions, WithGroundTruthAStaticSolidIsNamedAndTheMapIsIgnored) {
+  // The map would put a static point at 0.05 m; the truth keeps everything 0.5 m away but
+  // box 0 at 0.12 m at tick 2.
+  std::vector<TickRecord> records = WithTruth(Ticks({0.05, 0.05, 0.05}, {kInf, kInf, kInf}), {0.5, 0.5, 0.5});
+  records[2].truth_static_clearance_m = 0.12;
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].worst_tick, 2u);
+  EXPECT_EQ(events[0].start_ns, 2 * kTickNs);
+  EXPECT_EQ(events[0].obstacle, "static");
+  EXPECT_EQ(events[0].name, "box 0");
+  EXPECT_DOUBLE_EQ(events[0].min_clearance_m, 0.12);
+  EXPECT_TRUE(events[0].causes.empty());
+  EXPECT_EQ(ClearanceSourceOf(records), ClearanceSource::kGroundTruth);
+  EXPECT_EQ(ClearanceSourceOf(Ticks({0.05}, {kInf})), ClearanceSource::kMap);
+}
+
 TEST(NearCollisions, NoTickBelowTheDistanceAndNoFallbackIsNoEvent) {
   EXPECT_TRUE(FindNearCollisions(Ticks({1.0, 0.5, kInf}, {kInf, 0.9, 0.3}), ReportConfig{}).empty());
   EXPECT_TRUE(FindNearCollisions({}, ReportConfig{}).empty());
