@@ -153,6 +153,10 @@ TEST_F(Pictures, ReportHtmlOpensOfflineWithItsPlotsFramesAndAScrubberThatChanges
   // uPlot drew the five plots (one canvas each) and the summary table is filled.
   EXPECT_EQ(Count(at5, "<canvas"), 5u);
   EXPECT_NE(at5.find("planner ticks"), std::string::npos);
+  // The sample bag has ground truth: the summary says so and gives the Table I metrics.
+  EXPECT_NE(at5.find("minimum clearance (ground truth)"), std::string::npos);
+  EXPECT_NE(at5.find("minimum distance to obstacles"), std::string::npos);
+  EXPECT_NE(at5.find("smoothness"), std::string::npos);
   EXPECT_NE(at5.find("tick 5 at "), std::string::npos);
   EXPECT_NE(at5.find("src=\"frames/000005.png\""), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "frames" / "000005.png"));
