@@ -14,6 +14,7 @@
 
 #include "analysis/replay_run.hpp"
 #include "replay/bag_reader.hpp"
+#include "replay/decode_ground_truth.hpp"
 #include "samples/builtin_scenarios.hpp"
 #include "samples/field_run.hpp"
 #include "tests/support/test_support.hpp"
@@ -134,7 +135,9 @@ TEST(ReplaySession, FedMessageByMessageWithAdvancesItTicksAsRunReplay) {
 
   replay::BagReader reader(bag);
   request.out_dir = (dir / "session").string();
-  ReplaySession session(request, SessionBag{bag, reader.topics(), reader.begin_ns(), reader.end_ns()},
+  // RunReplay reads the bag's /sim/ ground truth first; so does this caller.
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  ReplaySession session(request, SessionBag{bag, reader.topics(), reader.begin_ns(), reader.end_ns(), &truth},
                         parameters.values(), ReplayHooks{});
   auto source = reader.Messages(session.topics());
   replay::RawMessage message;
