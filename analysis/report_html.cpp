@@ -126,19 +126,23 @@ R.events.forEach((e, i) => {
 });
 
 const plots = [];
-function plot(title, series, unit) {
+// y_max, when given, caps the y axis: what lies above it is off the plot.
+function plot(title, series, unit, y_max) {
   const holder = el('div'); document.getElementById('plots').appendChild(holder);
   const colours = ['#0000ff', '#800080', '#00a000', '#e07000'];
+  const y = y_max === undefined ? {} : { range: (u, lo, hi) => [Math.min(0, lo), Math.min(hi, y_max)] };
   const opts = { title: title, width: Math.min(1100, window.innerWidth - 60), height: 180,
-                 scales: { x: { time: false } }, axes: [{ label: 'bag time, s' }, { label: unit }],
+                 scales: { x: { time: false }, y: y }, axes: [{ label: 'bag time, s' }, { label: unit }],
                  series: [{}].concat(series.map((s, i) => ({ label: s[0], stroke: colours[i], width: 1.5 }))),
                  cursor: { drag: { x: false, y: false } } };
   const u = new uPlot(opts, [S.t].concat(series.map((s) => s[1])), holder);
   u.over.addEventListener('click', () => { if (u.cursor.idx !== null) show(u.cursor.idx); });
   plots.push(u);
 }
-plot('Clearance of the footprint to the nearest obstacle', [['map static', S.static_clearance_m], ['map dynamic', S.dynamic_clearance_m]]
-     .concat(truth ? [['true static', S.truth_static_clearance_m], ['true pedestrian', S.truth_pedestrian_clearance_m]] : []), 'm');
+// Near-collisions happen within a metre or two: clearances beyond 3 m are off the plot.
+plot('Clearance of the footprint to the nearest obstacle (up to 3 m)',
+     [['map static', S.static_clearance_m], ['map dynamic', S.dynamic_clearance_m]]
+     .concat(truth ? [['true static', S.truth_static_clearance_m], ['true pedestrian', S.truth_pedestrian_clearance_m]] : []), 'm', 3);
 plot('Replayed command', [['v (m/s)', S.v_mps], ['omega (rad/s)', S.omega_radps]], 'm/s, rad/s');
 plot('Smallest CBF margin h(x_k+1) - (1 - gamma) h(x_k)', [['margin', S.min_cbf_margin]], '');
 plot('Solve time (wall)', [['solve', S.solve_ms]], 'ms');
