@@ -158,6 +158,13 @@ TEST(ReplayReport, ACrossingRunsPedestrianHitIsFoundAtItsContactFromGroundTruthA
   }
   EXPECT_GE(with_pedestrian + 2, truth.size());
   EXPECT_GT(truth.size(), 80u);
+
+  // Ground truth keeps the replay deterministic: a second run writes the same bytes.
+  args[3] = (dir / "again").string();
+  ASSERT_EQ(RunPccbf(args, 300).exit_code, 0);
+  for (const char* file : {"report.json", "ticks.csv"}) {
+    EXPECT_EQ(ReadBytes(dir / "out" / file), ReadBytes(dir / "again" / file)) << file;
+  }
 }
 
 }  // namespace
