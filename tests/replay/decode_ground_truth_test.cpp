@@ -1,7 +1,6 @@
 #include "replay/decode_ground_truth.hpp"
 
 #include <gtest/gtest.h>
-
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Image.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -21,8 +20,8 @@ using testing::TestBag;
 
 constexpr TimeNs kReceiveNs = 7000000011;
 
-nav_msgs::Odometry PedestrianMessage(const std::string& name, TimeNs stamp_ns, double x, double y,
-                                     double yaw_rad, double speed_mps) {
+nav_msgs::Odometry PedestrianMessage(const std::string& name, TimeNs stamp_ns, double x, double y, double yaw_rad,
+                                     double speed_mps) {
   nav_msgs::Odometry odom;
   odom.header.stamp.fromNSec(static_cast<std::uint64_t>(stamp_ns));
   odom.header.frame_id = "odom";
@@ -36,9 +35,8 @@ nav_msgs::Odometry PedestrianMessage(const std::string& name, TimeNs stamp_ns, d
   return odom;
 }
 
-visualization_msgs::Marker SolidMarker(const std::string& ns, int id, const std::string& text,
-                                       int type, double x, double y, double z, double sx, double sy,
-                                       double sz) {
+visualization_msgs::Marker SolidMarker(const std::string& ns, int id, const std::string& text, int type, double x,
+                                       double y, double z, double sx, double sy, double sz) {
   visualization_msgs::Marker marker;
   marker.header.frame_id = "odom";
   marker.ns = ns;
@@ -59,8 +57,9 @@ visualization_msgs::Marker SolidMarker(const std::string& ns, int id, const std:
 TEST(DecodeGroundTruth, PedestrianVelocityIsRotatedIntoWorld) {
   TempDir dir;
   // Heading -pi/2 (walking towards -y) at 1.2 m/s: v_W = (0, -1.2).
-  const auto result = DecodePedestrianTruth(RoundTrip(
-      dir / "p.bag", "/sim/pedestrians", kReceiveNs, PedestrianMessage("crosser", 6999000000, 2.5, 3.0, -M_PI / 2, 1.2)));
+  const auto result =
+      DecodePedestrianTruth(RoundTrip(dir / "p.bag", "/sim/pedestrians", kReceiveNs,
+                                      PedestrianMessage("crosser", 6999000000, 2.5, 3.0, -M_PI / 2, 1.2)));
   ASSERT_TRUE(result.ok()) << result.message();
   const PedestrianTruthSample& sample = result.value();
   EXPECT_EQ(sample.name, "crosser");
@@ -86,7 +85,8 @@ TEST(DecodeGroundTruth, ObjectMarkersBecomeSolidsAndDeletesAreSkipped) {
   array.markers.push_back(SolidMarker("box", 0, "box 0", visualization_msgs::Marker::CUBE, 1, 2, 0.5, 0.8, 0.6, 1.0));
   array.markers.push_back(
       SolidMarker("table", 3, "table 0", visualization_msgs::Marker::CYLINDER, 3, -1, 0.35, 0.05, 0.05, 0.7));
-  visualization_msgs::Marker deleted = SolidMarker("box", 9, "gone", visualization_msgs::Marker::CUBE, 0, 0, 0, 1, 1, 1);
+  visualization_msgs::Marker deleted =
+      SolidMarker("box", 9, "gone", visualization_msgs::Marker::CUBE, 0, 0, 0, 1, 1, 1);
   deleted.action = visualization_msgs::Marker::DELETE;
   array.markers.push_back(deleted);
   TempDir dir;
@@ -125,8 +125,8 @@ TEST(DecodeGroundTruth, MarkerOfOtherShapeOrZeroScaleFails) {
 
 TEST(DecodeGroundTruth, CollisionsKeepWhatWasHit) {
   visualization_msgs::MarkerArray array;
-  visualization_msgs::Marker sphere =
-      SolidMarker("collision", 1, "pedestrian actor2", visualization_msgs::Marker::SPHERE, 1.5, -0.25, 0, 0.3, 0.3, 0.3);
+  visualization_msgs::Marker sphere = SolidMarker("collision", 1, "pedestrian actor2",
+                                                  visualization_msgs::Marker::SPHERE, 1.5, -0.25, 0, 0.3, 0.3, 0.3);
   sphere.header.stamp.fromNSec(6500000000);
   array.markers.push_back(sphere);
   TempDir dir;
@@ -195,6 +195,14 @@ TEST(GroundTruth, BagWithoutSimTopicsIsRejected) {
                                          " has no /sim/ ground truth (/sim/pedestrians, /sim/objects); it was "
                                          "not written by `pccbf sample`");
   }
+}
+
+TEST(GroundTruth, EitherSimTopicMakesABagOneWithGroundTruth) {
+  EXPECT_TRUE(HasGroundTruth({{"/tf", "tf2_msgs/TFMessage"}, {"/sim/objects", "visualization_msgs/MarkerArray"}}));
+  EXPECT_TRUE(HasGroundTruth({{"/sim/pedestrians", "nav_msgs/Odometry"}}));
+  // Collisions alone say nothing of where anything was.
+  EXPECT_FALSE(HasGroundTruth({{"/sim/collisions", "visualization_msgs/MarkerArray"}, {"/tf", "tf2_msgs/TFMessage"}}));
+  EXPECT_FALSE(HasGroundTruth({}));
 }
 
 }  // namespace
