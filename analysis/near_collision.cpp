@@ -179,12 +179,13 @@ void TickRecorder::RecordTruth(const TruthClearance& truth, const pipeline::Perc
   r->truth_pedestrian_clearance_m = truth.pedestrian_m;
   r->truth_pedestrian = truth.pedestrian_name;
   if (perception == nullptr || truth.pedestrian_name.empty()) return;
+  double nearest_m = std::numeric_limits<double>::infinity();
   for (const pipeline::DynamicObstacle& obstacle : perception->dynamic_obstacles) {
     const double error_m = (obstacle.position_m - truth.pedestrian_position_m).norm();
-    if (error_m <= track_match_m_ && error_m < r->truth_track_error_m) {
+    if (error_m <= track_match_m_ && error_m < nearest_m) {
+      nearest_m = error_m;
       r->truth_track_id = obstacle.track_id;
       r->truth_track_first_ns = first_seen_.at(obstacle.track_id);
-      r->truth_track_error_m = error_m;
     }
   }
 }

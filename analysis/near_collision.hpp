@@ -72,12 +72,10 @@ struct TickRecord {
   double truth_pedestrian_clearance_m = std::numeric_limits<double>::infinity();
   std::string truth_static;      ///< The nearest static solid's name, or "".
   std::string truth_pedestrian;  ///< The nearest pedestrian's name, or "".
-  /// The track matched to that pedestrian (Kalman position within report.track_match_m of its
-  /// true position, the nearest), or -1; when it was first seen; how far its Kalman position
-  /// was from the truth, m.
+  /// The track matched to that pedestrian (the nearest whose Kalman position is within
+  /// report.track_match_m of its true position), or -1, and when it was first seen.
   int truth_track_id = -1;
   TimeNs truth_track_first_ns = 0;
-  double truth_track_error_m = std::numeric_limits<double>::infinity();
 };
 
 /// Where a run's clearances come from (file comment).

@@ -2,9 +2,9 @@
 
 /// @file
 /// Configuration of the replay report (DESIGN.md §5): what counts as a near-collision, and the
-/// figures of the run's metrics (run_metrics.hpp). The
-/// optional outputs (frames/, video.mp4, results.bag) get their switches with the code that
-/// writes them; a switch that wrote nothing would only mislead.
+/// figures of the run's metrics (run_metrics.hpp). The optional outputs (frames/, video.mp4,
+/// results.bag) get their switches with the code that writes them; a switch that wrote nothing
+/// would only mislead.
 
 #include "common/params/param_spec.hpp"
 

@@ -152,6 +152,46 @@ TEST(NearCollisions, WithGroundTruthAStaticSolidIsNamedAndTheMapIsIgnored) {
   EXPECT_EQ(ClearanceSourceOf(Ticks({0.05}, {kInf})), ClearanceSource::kMap);
 }
 
+TEST(TickRecorder, MatchesThePedestrianToTheNearestTrackWithinTheMatchDistance) {
+  TickRecorder recorder(Parameters{});  // report.track_match_m 0.5 m.
+  const pipeline::PlanResult plan;
+  pipeline::PerceptionOutput perception;
+  const auto obstacle = [](int id, double x_m, double y_m) {
+    pipeline::DynamicObstacle o;
+    o.track_id = id;
+    o.position_m = {x_m, y_m};
+    return o;
+  };
+  perception.dynamic_obstacles = {obstacle(4, 2.3, 1.0), obstacle(9, 2.0, 1.1), obstacle(2, 2.6, 1.0)};
+  TruthClearance truth;
+  truth.static_m = 1.5;
+  truth.static_name = "box 0";
+  truth.pedestrian_m = 0.8;
+  truth.pedestrian_name = "walker";
+  truth.pedestrian_position_m = {2.0, 1.0};
+  PlannerTick tick{3 * kTickNs, 3, false, "no pose at the tick", nullptr, plan};
+  tick.perception = &perception;
+  tick.truth = &truth;
+  recorder.Record(tick);
+  // Only track 4 is left, 0.6 m away: the walker has no track.
+  perception.dynamic_obstacles = {obstacle(4, 2.6, 1.0)};
+  tick.time_ns = 4 * kTickNs;
+  tick.index = 4;
+  recorder.Record(tick);
+
+  const std::vector<TickRecord>& records = recorder.records();
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_TRUE(records[0].has_truth);
+  EXPECT_FALSE(records[0].has_pose);  // The tick did not plan.
+  EXPECT_EQ(records[0].truth_static_clearance_m, 1.5);
+  EXPECT_EQ(records[0].truth_static, "box 0");
+  EXPECT_EQ(records[0].truth_pedestrian_clearance_m, 0.8);
+  EXPECT_EQ(records[0].truth_pedestrian, "walker");
+  EXPECT_EQ(records[0].truth_track_id, 9);  // 0.1 m from the truth; track 4 is 0.3 m.
+  EXPECT_EQ(records[0].truth_track_first_ns, 3 * kTickNs);
+  EXPECT_EQ(records[1].truth_track_id, -1);
+}
+
 TEST(NearCollisions, NoTickBelowTheDistanceAndNoFallbackIsNoEvent) {
   EXPECT_TRUE(FindNearCollisions(Ticks({1.0, 0.5, kInf}, {kInf, 0.9, 0.3}), ReportConfig{}).empty());
   EXPECT_TRUE(FindNearCollisions({}, ReportConfig{}).empty());
