@@ -85,6 +85,113 @@ TEST(NearCollisions, ALateTrackComesFirstThenTheFallbackAndTheFieldDivergence) {
             "the nearest obstacle's track #3 was lost after 0.500 s and #4 was born in its place at 0.600 s");
 }
 
+// The ticks of `Ticks` with ground truth: pedestrian "walker" at the given clearances, the
+// nearest static solid "box 0" 1 m away.
+std::vector<TickRecord> WithTruth(std::vector<TickRecord> records, const std::vector<double>& pedestrian_m) {
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    records[i].has_truth = true;
+    records[i].truth_static_clearance_m = 1.0;
+    records[i].truth_static = "box 0";
+    records[i].truth_pedestrian_clearance_m = pedestrian_m[i];
+    records[i].truth_pedestrian = "walker";
+  }
+  return records;
+}
+
+TEST(NearCollisions, GroundTruthRulesWhenTheBagHasItAndAnUntrackedPedestrianIsTheCause) {
+  // The map saw nothing near (2 m static, no dynamic point); the truth has the walker at 0.05 m.
+  std::vector<TickRecord> records = WithTruth(Ticks(std::vector<double>(8, 2.0), std::vector<double>(8, kInf)),
+                                              {1.5, 0.9, 0.15, 0.05, 0.0, 0.1, 0.6, 1.2});
+  records[4].fallback = true;
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(events.size(), 1u);
+  const NearCollisionEvent& e = events[0];
+  EXPECT_EQ(e.clearance_source, ClearanceSource::kGroundTruth);
+  EXPECT_EQ(e.start_ns, 2 * kTickNs);
+  EXPECT_EQ(e.end_ns, 5 * kTickNs);
+  EXPECT_EQ(e.worst_tick, 4u);
+  EXPECT_EQ(e.min_clearance_m, 0.0);
+  EXPECT_EQ(e.obstacle, "dynamic");
+  EXPECT_EQ(e.name, "walker");
+  EXPECT_EQ(e.track_id, -1);
+  ASSERT_EQ(e.causes.size(), 2u);
+  EXPECT_EQ(e.causes[0].code, "not_tracked");
+  EXPECT_EQ(e.causes[0].evidence,
+            "ground truth puts pedestrian walker 0.000 m from the footprint at the worst tick, but no tracked "
+            "obstacle lay within 0.5 m of it (report.track_match_m); a track matched it at 0 of the event's 4 ticks");
+  EXPECT_EQ(e.causes[1].code, "fallback");
+
+  // A track on the walker, born a tick before the worst: tracked late instead.
+  for (int i = 3; i <= 5; ++i) {
+    records[i].truth_track_id = 7;
+    records[i].truth_track_first_ns = 3 * kTickNs;
+  }
+  const std::vector<NearCollisionEvent> tracked = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(tracked.size(), 1u);
+  EXPECT_EQ(tracked[0].track_id, 7);
+  ASSERT_FALSE(tracked[0].causes.empty());
+  EXPECT_EQ(tracked[0].causes[0].code, "late_track");
+  EXPECT_EQ(tracked[0].causes[0].evidence,
+            "track #7 was first tracked 0.10 s before the closest approach (report.late_track_s = 1 s)");
+}
+
+TEST(NearCollisions, WithGroundTruthAStaticSolidIsNamedAndTheMapIsIgnored) {
+  // The map would put a static point at 0.05 m; the truth keeps everything 0.5 m away but
+  // box 0 at 0.12 m at tick 2.
+  std::vector<TickRecord> records = WithTruth(Ticks({0.05, 0.05, 0.05}, {kInf, kInf, kInf}), {0.5, 0.5, 0.5});
+  records[2].truth_static_clearance_m = 0.12;
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].worst_tick, 2u);
+  EXPECT_EQ(events[0].start_ns, 2 * kTickNs);
+  EXPECT_EQ(events[0].obstacle, "static");
+  EXPECT_EQ(events[0].name, "box 0");
+  EXPECT_DOUBLE_EQ(events[0].min_clearance_m, 0.12);
+  EXPECT_TRUE(events[0].causes.empty());
+  EXPECT_EQ(ClearanceSourceOf(records), ClearanceSource::kGroundTruth);
+  EXPECT_EQ(ClearanceSourceOf(Ticks({0.05}, {kInf})), ClearanceSource::kMap);
+}
+
+TEST(TickRecorder, MatchesThePedestrianToTheNearestTrackWithinTheMatchDistance) {
+  TickRecorder recorder(Parameters{});  // report.track_match_m 0.5 m.
+  const pipeline::PlanResult plan;
+  pipeline::PerceptionOutput perception;
+  const auto obstacle = [](int id, double x_m, double y_m) {
+    pipeline::DynamicObstacle o;
+    o.track_id = id;
+    o.position_m = {x_m, y_m};
+    return o;
+  };
+  perception.dynamic_obstacles = {obstacle(4, 2.3, 1.0), obstacle(9, 2.0, 1.1), obstacle(2, 2.6, 1.0)};
+  TruthClearance truth;
+  truth.static_m = 1.5;
+  truth.static_name = "box 0";
+  truth.pedestrian_m = 0.8;
+  truth.pedestrian_name = "walker";
+  truth.pedestrian_position_m = {2.0, 1.0};
+  PlannerTick tick{3 * kTickNs, 3, false, "no pose at the tick", nullptr, plan};
+  tick.perception = &perception;
+  tick.truth = &truth;
+  recorder.Record(tick);
+  // Only track 4 is left, 0.6 m away: the walker has no track.
+  perception.dynamic_obstacles = {obstacle(4, 2.6, 1.0)};
+  tick.time_ns = 4 * kTickNs;
+  tick.index = 4;
+  recorder.Record(tick);
+
+  const std::vector<TickRecord>& records = recorder.records();
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_TRUE(records[0].has_truth);
+  EXPECT_FALSE(records[0].has_pose);  // The tick did not plan.
+  EXPECT_EQ(records[0].truth_static_clearance_m, 1.5);
+  EXPECT_EQ(records[0].truth_static, "box 0");
+  EXPECT_EQ(records[0].truth_pedestrian_clearance_m, 0.8);
+  EXPECT_EQ(records[0].truth_pedestrian, "walker");
+  EXPECT_EQ(records[0].truth_track_id, 9);  // 0.1 m from the truth; track 4 is 0.3 m.
+  EXPECT_EQ(records[0].truth_track_first_ns, 3 * kTickNs);
+  EXPECT_EQ(records[1].truth_track_id, -1);
+}
+
 TEST(NearCollisions, NoTickBelowTheDistanceAndNoFallbackIsNoEvent) {
   EXPECT_TRUE(FindNearCollisions(Ticks({1.0, 0.5, kInf}, {kInf, 0.9, 0.3}), ReportConfig{}).empty());
   EXPECT_TRUE(FindNearCollisions({}, ReportConfig{}).empty());
