@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pipeline/perception/kd_tree.hpp"
+
 namespace pccbf::analysis {
 namespace {
 
@@ -80,11 +82,53 @@ void PerceptionCauses(const std::vector<TickRecord>& records, std::size_t first,
   }
 }
 
-// The causes of the event over records[first..last] with its worst tick `worst`.
+// The planner's share: its prediction of the nearest track, and map points it left out.
+void PlannerCauses(const std::vector<TickRecord>& records, std::size_t first, std::size_t last, std::size_t worst_index,
+                   ClearanceSource source, const ReportConfig& config, std::vector<EventCause>* causes) {
+  const TickRecord& worst = records[worst_index];
+  const Nearest at_worst = NearestOf(worst, source);
+  if (at_worst.dynamic && at_worst.track_id >= 0) {
+    // The latest tick at least prediction_lookback_s before the worst one that had the track.
+    for (std::size_t i = worst_index; i-- > 0;) {
+      const double lead_s = SecondsBetween(records[i].time_ns, worst.time_ns);
+      if (lead_s < config.prediction_lookback_s) continue;
+      const auto track = records[i].tracks.find(at_worst.track_id);
+      if (track == records[i].tracks.end()) break;
+      const Eigen::Vector2d predicted = track->second.first + lead_s * track->second.second;
+      const bool truth = source == ClearanceSource::kGroundTruth;
+      const Eigen::Vector2d actual =
+          truth ? worst.truth_pedestrian_position_m : worst.tracks.at(at_worst.track_id).first;
+      const double error_m = (predicted - actual).norm();
+      if (error_m > config.prediction_error_m) {
+        causes->push_back({"prediction_off",
+                           fmt::format("the prediction of track #{} made {:.2f} s before the worst tick put it at "
+                                       "({:.2f}, {:.2f}) m; {} it was at ({:.2f}, {:.2f}) m, {:.2f} m off "
+                                       "(report.prediction_error_m = {:g} m)",
+                                       at_worst.track_id, lead_s, predicted.x(), predicted.y(),
+                                       truth ? "ground truth says" : "its track says", actual.x(), actual.y(),
+                                       error_m, config.prediction_error_m)});
+      }
+      break;
+    }
+  }
+  for (std::size_t i = first; i <= last; ++i) {
+    const TickRecord& r = records[i];
+    if (!std::isfinite(r.unrisked_point_distance_m)) continue;
+    causes->push_back({"unrisked_map_point",
+                       fmt::format("at {:.2f} s (tick {}) the map point ({:.2f}, {:.2f}) m lay {:.3f} m from the "
+                                   "robot, within delta_s, but no static risk point covered it",
+                                   1e-9 * static_cast<double>(r.time_ns), r.tick, r.unrisked_point_m.x(),
+                                   r.unrisked_point_m.y(), r.unrisked_point_distance_m)});
+    break;
+  }
+}
+
+// The causes of the event over records[first..last] with its worst tick records[worst_index].
 std::vector<EventCause> CausesOf(const std::vector<TickRecord>& records, std::size_t first, std::size_t last,
-                                 const TickRecord& worst, ClearanceSource source, const ReportConfig& config) {
+                                 std::size_t worst_index, ClearanceSource source, const ReportConfig& config) {
   std::vector<EventCause> causes;
-  PerceptionCauses(records, first, last, worst, source, config, &causes);
+  PerceptionCauses(records, first, last, records[worst_index], source, config, &causes);
+  PlannerCauses(records, first, last, worst_index, source, config, &causes);
   int fallbacks = 0;
   double max_diff = 0.0;
   for (std::size_t i = first; i <= last; ++i) {
@@ -123,7 +167,10 @@ double ClearanceOf(const TickRecord& record, ClearanceSource source) {
 }
 
 TickRecorder::TickRecorder(const Parameters& parameters)
-    : footprint_radius_m_(parameters.robot.circumscribed_radius_m()), track_match_m_(parameters.report.track_match_m) {}
+    : footprint_radius_m_(parameters.robot.circumscribed_radius_m()),
+      track_match_m_(parameters.report.track_match_m),
+      delta_s_m_(parameters.cbf.delta_s_m),
+      voxel_m_(parameters.map.resolution_m) {}
 
 void TickRecorder::Record(const PlannerTick& tick) {
   TickRecord r;
@@ -138,6 +185,7 @@ void TickRecorder::Record(const PlannerTick& tick) {
   if (tick.perception != nullptr) {
     for (const pipeline::DynamicObstacle& obstacle : tick.perception->dynamic_obstacles) {
       first_seen_.emplace(obstacle.track_id, tick.time_ns);
+      r.tracks[obstacle.track_id] = {obstacle.position_m, obstacle.velocity_mps};
     }
   }
   if (tick.planned && tick.pose != nullptr && tick.perception != nullptr) {
@@ -153,6 +201,9 @@ void TickRecorder::Record(const PlannerTick& tick) {
       }
     }
     if (r.nearest_track_id >= 0) r.nearest_track_first_ns = first_seen_.at(r.nearest_track_id);
+  }
+  if (tick.planned && tick.pose != nullptr && tick.stage != nullptr) {
+    RecordUnriskedPoint(tick, tick.pose->X_WB.translation().head<2>(), &r);
   }
   if (tick.pose != nullptr) {
     r.has_pose = true;
@@ -171,6 +222,19 @@ void TickRecorder::Record(const PlannerTick& tick) {
   records_.push_back(r);
 }
 
+void TickRecorder::RecordUnriskedPoint(const PlannerTick& tick, const Eigen::Vector2d& x0, TickRecord* r) const {
+  const pipeline::KdTree3& tree = tick.stage->ftd_map().static_tree();
+  if (tree.size() == 0) return;
+  const pipeline::KdTree3::Nearest nearest = tree.FindNearest({x0.x(), x0.y(), 0.0});
+  if (nearest.distance_m >= delta_s_m_) return;
+  const Eigen::Vector2d point = tree.points()[nearest.index].head<2>();
+  for (const pipeline::RiskPoint& risk : tick.plan.risk_points) {
+    if (risk.kind == pipeline::RiskKind::kStatic && (risk.position_m - point).norm() <= voxel_m_) return;
+  }
+  r->unrisked_point_distance_m = nearest.distance_m;
+  r->unrisked_point_m = point;
+}
+
 void TickRecorder::RecordTruth(const TruthClearance& truth, const pipeline::PerceptionOutput* perception,
                                TickRecord* r) const {
   r->has_truth = true;
@@ -178,6 +242,7 @@ void TickRecorder::RecordTruth(const TruthClearance& truth, const pipeline::Perc
   r->truth_static = truth.static_name;
   r->truth_pedestrian_clearance_m = truth.pedestrian_m;
   r->truth_pedestrian = truth.pedestrian_name;
+  r->truth_pedestrian_position_m = truth.pedestrian_position_m;
   if (perception == nullptr || truth.pedestrian_name.empty()) return;
   double nearest_m = std::numeric_limits<double>::infinity();
   for (const pipeline::DynamicObstacle& obstacle : perception->dynamic_obstacles) {
@@ -221,7 +286,7 @@ std::vector<NearCollisionEvent> FindNearCollisions(const std::vector<TickRecord>
     event.obstacle = nearest.dynamic ? "dynamic" : "static";
     event.track_id = nearest.track_id;
     event.name = nearest.name;
-    event.causes = CausesOf(records, first, last, w, source, config);
+    event.causes = CausesOf(records, first, last, worst, source, config);
     events.push_back(std::move(event));
   }
   return events;

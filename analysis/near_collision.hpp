@@ -25,6 +25,13 @@
 ///   (T < report.late_track_s);
 /// - `track_reborn`: during the event the obstacle nearest to the robot lost its track and a
 ///   new id took its place;
+/// - `prediction_off`: the planner's prediction of the nearest track, made
+///   report.prediction_lookback_s before the worst tick (its Kalman position moved at its
+///   Kalman velocity), missed where the obstacle was at the worst tick (ground truth's
+///   pedestrian, else the track's own position) by more than report.prediction_error_m;
+/// - `unrisked_map_point`: at a tick of the event, the map point nearest to the robot lay
+///   within delta_s of it, yet no static risk point lay within a voxel (map.resolution_m) of
+///   that point: the risk-point detection left it out of the constraints;
 /// - `fallback`: the planner failed and the fallback command drove at N ticks;
 /// - `field_divergence`: the bag's /cmd_vel differed from the replayed command by up to X
 ///   during the event.
@@ -76,6 +83,14 @@ struct TickRecord {
   /// report.track_match_m of its true position), or -1, and when it was first seen.
   int truth_track_id = -1;
   TimeNs truth_track_first_ns = 0;
+  /// The true position of that pedestrian, when there is one.
+  Eigen::Vector2d truth_pedestrian_position_m = Eigen::Vector2d::Zero();
+  /// Every track at the tick: its Kalman position and velocity, by track id.
+  std::map<int, std::pair<Eigen::Vector2d, Eigen::Vector2d>> tracks;
+  /// When the map point nearest to x_0 lay within delta_s and no static risk point was within a
+  /// voxel of it: its distance from x_0 and its position; +infinity otherwise.
+  double unrisked_point_distance_m = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d unrisked_point_m = Eigen::Vector2d::Zero();
 };
 
 /// Where a run's clearances come from (file comment).
@@ -101,9 +116,13 @@ class TickRecorder {
  private:
   // Copies the ground truth into `r` and matches a track to its pedestrian.
   void RecordTruth(const TruthClearance& truth, const pipeline::PerceptionOutput* perception, TickRecord* r) const;
+  // Finds the map point within delta_s of x_0 that no static risk point covers, if any.
+  void RecordUnriskedPoint(const PlannerTick& tick, const Eigen::Vector2d& x0, TickRecord* r) const;
 
   double footprint_radius_m_;
   double track_match_m_;
+  double delta_s_m_;
+  double voxel_m_;
   std::map<int, TimeNs> first_seen_;  // Track id -> the first planner tick that saw it.
   std::vector<TickRecord> records_;
 };

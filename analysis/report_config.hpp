@@ -34,6 +34,11 @@ struct ReportConfig {
   /// The path is resampled every this many metres of arc length before its smoothness is
   /// measured, so that the figure does not depend on the tick rate or on standing still, m.
   double smoothness_step_m = 0.1;
+  /// The planner's prediction of the nearest track made this long before an event's worst tick
+  /// (constant velocity, as the FTD map moves it) is compared with where the obstacle was, s.
+  double prediction_lookback_s = 1.0;
+  /// A prediction off by more than this is a likely cause ("prediction_off"), m.
+  double prediction_error_m = 0.3;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -53,6 +58,10 @@ struct ReportConfig {
              "The goal is reached within this distance of it");
     a->Visit("smoothness_step_m", &smoothness_step_m, Unit::kMeters, Range::AboveTo(0, 10),
              "Arc-length step of the path resampled for its smoothness");
+    a->Visit("prediction_lookback_s", &prediction_lookback_s, Unit::kSeconds, Range::AboveTo(0, 60),
+             "How long before the worst tick the track's prediction is checked");
+    a->Visit("prediction_error_m", &prediction_error_m, Unit::kMeters, Range::AboveTo(0, 100),
+             "A prediction off by more than this is a likely cause");
   }
 
   /// No cross-field rule.

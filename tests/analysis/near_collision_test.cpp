@@ -192,6 +192,48 @@ TEST(TickRecorder, MatchesThePedestrianToTheNearestTrackWithinTheMatchDistance) 
   EXPECT_EQ(records[1].truth_track_id, -1);
 }
 
+// A walker tracked for 2 s at (1, 0) m/s turns away at 1.5 s: the prediction made 1 s before
+// the closest approach is 1 m off, which is a cause; one that held is not.
+TEST(NearCollisions, APredictionThatMissedTheObstacleByMoreThanTheLimitIsACause) {
+  std::vector<double> dynamic(21, 2.0);
+  dynamic[20] = 0.1;
+  std::vector<TickRecord> records = Ticks(std::vector<double>(21, kInf), dynamic);
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.1 * i;
+    const Eigen::Vector2d position = t <= 1.5 ? Eigen::Vector2d(t, 0.0) : Eigen::Vector2d(1.5, t - 1.5);
+    records[i].tracks[5] = {position, t < 1.5 ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0)};
+    records[i].nearest_track_id = 5;
+  }
+  ReportConfig config;
+  config.late_track_s = 0.0;
+  std::vector<NearCollisionEvent> events = FindNearCollisions(records, config);
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].causes.size(), 1u);
+  EXPECT_EQ(events[0].causes[0].code, "prediction_off");
+  // Predicted at 1.0 s for 2.0 s: (2, 0); it was at (1.5, 0.5): 0.71 m off.
+  EXPECT_NE(events[0].causes[0].evidence.find("(2.00, 0.00) m"), std::string::npos) << events[0].causes[0].evidence;
+  EXPECT_NE(events[0].causes[0].evidence.find("0.71 m off"), std::string::npos) << events[0].causes[0].evidence;
+
+  config.prediction_error_m = 0.8;
+  events = FindNearCollisions(records, config);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_TRUE(events[0].causes.empty());
+}
+
+TEST(NearCollisions, AMapPointWithinDeltaThatNoRiskPointCoveredIsACause) {
+  std::vector<double> s(6, 1.0);
+  s[3] = 0.05;
+  std::vector<TickRecord> records = Ticks(s, std::vector<double>(6, kInf));
+  records[3].unrisked_point_distance_m = 0.3;
+  records[3].unrisked_point_m = {1.25, -0.5};
+  const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].causes.size(), 1u);
+  EXPECT_EQ(events[0].causes[0].code, "unrisked_map_point");
+  EXPECT_NE(events[0].causes[0].evidence.find("(1.25, -0.50) m lay 0.300 m from the robot"), std::string::npos)
+      << events[0].causes[0].evidence;
+}
+
 TEST(NearCollisions, NoTickBelowTheDistanceAndNoFallbackIsNoEvent) {
   EXPECT_TRUE(FindNearCollisions(Ticks({1.0, 0.5, kInf}, {kInf, 0.9, 0.3}), ReportConfig{}).empty());
   EXPECT_TRUE(FindNearCollisions({}, ReportConfig{}).empty());
