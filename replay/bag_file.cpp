@@ -285,9 +285,14 @@ Status OpenBagFile(const std::string& path, std::uint64_t* size_bytes, std::uniq
 }  // namespace
 
 void RequireReadableBag(const std::string& path) {
-  BagFileCheck check;
-  const Status status = CheckBagFile(path, &check);
-  if (!status.ok() && !check.scanned) ThrowInputError(status.message());
+  // CheckBagFile fails without walking the records exactly when this fails; past the bag
+  // header, every problem leaves records that BagReader walks.
+  std::uint64_t size_bytes = 0;
+  std::unique_ptr<FileRecordSource> file;
+  std::string version;
+  BagRecordHeader bag_header;
+  const Status status = OpenBagFile(path, &size_bytes, &file, &version, &bag_header);
+  if (!status.ok()) ThrowInputError(status.message());
 }
 
 std::string RosbagFailureMessage(const std::string& path, const std::string& what) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <deque>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -29,65 +30,45 @@ using internal::BagChunk;
 using internal::BagConnection;
 using internal::BagIndexEntry;
 
-// A chunk's decompressed records, made by the read-ahead thread (or on demand).
-struct ChunkSlot {
-  std::uint32_t chunk = 0;
-  internal::ChunkBytes records;
-  bool ready = false;
-  bool failed = false;
-  bool reported = false;  // Touched by the reader only.
-  std::string why;
+// One step of a stream: its next message, unless it has ended, and the damage found on the way
+// to that message (a chunk that does not decompress, a message record that cannot be read).
+struct Step {
+  bool has_message = false;
+  RawMessage message;
+  std::vector<BagDamage> damage;
 };
 
-// Streams the messages of the index in time order. The order is worked out at construction
-// (cheap: the index alone); chunks are then decompressed in the order the messages first need
-// them, by a second thread that stays at most kReadAhead chunks ahead, and dropped after their
-// last message. Which bytes come out depends only on the file, never on the thread's timing.
-class IndexSource final : public MessageSource {
+// Makes the messages of the index in time order, on whichever thread calls it. The order is
+// worked out at construction (cheap: the index alone); each chunk is decompressed when its
+// first message is due and dropped after its last, so few are alive at a time.
+class MessageProducer {
  public:
-  static constexpr std::size_t kReadAhead = 4;
-
-  // Borrows the file and the index; appends chunks that do not decompress to `damage`.
-  IndexSource(const internal::FileRecordSource& file, const internal::BagIndex& index,
-              std::vector<BagDamage>* damage, const std::vector<std::string>& topics, TimeNs begin_ns,
-              TimeNs end_ns, bool read_ahead)
-      : file_(file), index_(index), damage_(*damage), remaining_(index.chunks.size(), 0),
-        slot_of_chunk_(index.chunks.size(), kNoSlot) {
+  // Borrows the file and the index, which must outlive it.
+  MessageProducer(const internal::FileRecordSource& file, const internal::BagIndex& index,
+                  const std::vector<std::string>& topics, TimeNs begin_ns, TimeNs end_ns)
+      : file_(file), index_(index), chunks_(index.chunks.size()) {
     MergeOrder(topics, begin_ns, end_ns);
-    for (const Pending& pending : order_) {
-      ++remaining_[pending.entry->chunk];
-      if (slot_of_chunk_[pending.entry->chunk] == kNoSlot) {
-        slot_of_chunk_[pending.entry->chunk] = slots_.size();
-        slots_.emplace_back();
-        slots_.back().chunk = pending.entry->chunk;
-      }
-    }
-    if (read_ahead && slots_.size() > 1) worker_ = std::thread([this] { ReadAhead(); });
+    for (const Pending& pending : order_) ++chunks_[pending.entry->chunk].remaining;
   }
 
-  ~IndexSource() override {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    changed_.notify_all();
-    if (worker_.joinable()) worker_.join();
-  }
-
-  bool Next(RawMessage* message) override {
+  // Fills `step` with the next message (and any damage before it); false at the end, where
+  // `step` may still hold damage found after the last message.
+  bool Produce(Step* step) {
     while (next_ < order_.size()) {
       const Pending pending = order_[next_++];
-      const std::size_t slot = slot_of_chunk_[pending.entry->chunk];
-      const bool read = Read(*pending.entry, *pending.connection, Await(slot), message);
-      if (--remaining_[pending.entry->chunk] == 0) Release(slot);
-      if (read) return true;
+      LiveChunk& chunk = chunks_[pending.entry->chunk];
+      if (!chunk.decompressed) Decompress(pending.entry->chunk, &step->damage);
+      const bool read = !chunk.failed && Read(pending, &step->damage, &step->message);
+      if (--chunk.remaining == 0) Release(pending.entry->chunk);
+      if (read) {
+        step->has_message = true;
+        return true;
+      }
     }
     return false;
   }
 
  private:
-  static constexpr std::size_t kNoSlot = std::numeric_limits<std::size_t>::max();
-
   struct Pending {
     const BagIndexEntry* entry;
     const BagConnection* connection;
@@ -98,6 +79,14 @@ class IndexSource final : public MessageSource {
     const BagIndexEntry* next;
     const BagIndexEntry* end;
     const BagConnection* connection;
+  };
+
+  // A chunk from its first message to its last.
+  struct LiveChunk {
+    std::uint32_t remaining = 0;  // Its messages still to give.
+    bool decompressed = false;    // Tried; `failed` says how it went.
+    bool failed = false;          // It does not decompress, or one of its records is unreadable.
+    internal::ChunkBytes records;
   };
 
   // rosbag::View's order: cursors sorted by their next time, latest first, the earliest taken
@@ -134,98 +123,117 @@ class IndexSource final : public MessageSource {
     }
   }
 
-  void Decompress(ChunkSlot* slot) const {
-    const BagChunk& chunk = index_.chunks[slot->chunk];
+  // The chunk's stored bytes are read rather than viewed through the mapping: that costs a
+  // copy but no page faults, and leaves no file pages to drop after the chunk's last message.
+  void Decompress(std::uint32_t number, std::vector<BagDamage>* damage) {
+    const BagChunk& chunk = index_.chunks[number];
+    LiveChunk& live = chunks_[number];
+    live.decompressed = true;
+    internal::ChunkBytes stored;
+    std::string why = "the chunk's data is cut";
+    live.failed =
+        !file_.ReadAt(chunk.data_offset, chunk.data_len, stored.Allocate(chunk.data_len)) ||
+        !internal::DecompressChunk(chunk.compression, stored.view(), chunk.uncompressed_size, &live.records, &why);
+    // An uncompressed chunk's records are the stored bytes themselves (borrowed until now).
+    if (!live.failed && chunk.compression == "none") live.records = std::move(stored);
+    if (live.failed) damage->push_back({chunk.offset, chunk.start_ns, chunk.end_ns, why});
+  }
+
+  void Release(std::uint32_t number) { chunks_[number].records = internal::ChunkBytes(); }
+
+  // Copies the message out of its decompressed chunk. A record the index points at that is
+  // not a whole message record marks its chunk damaged: the rest of the chunk is skipped too,
+  // since its bytes cannot be trusted.
+  bool Read(const Pending& pending, std::vector<BagDamage>* damage, RawMessage* message) {
+    const BagIndexEntry& entry = *pending.entry;
+    LiveChunk& live = chunks_[entry.chunk];
     std::string_view data;
-    slot->why = "the chunk's data is cut";
-    slot->failed = !file_.View(chunk.data_offset, chunk.data_len, &data) ||
-                   !internal::DecompressChunk(chunk.compression, data, chunk.uncompressed_size, &slot->records,
-                                              &slot->why);
-  }
-
-  // The read-ahead thread: decompresses the slots in order, never more than kReadAhead alive
-  // unless the reader already waits for the next one.
-  void ReadAhead() {
-    for (std::size_t i = 0; i < slots_.size(); ++i) {
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [&] { return stop_ || alive_ < kReadAhead || wanted_ >= i; });
-        if (stop_) return;
-        ++alive_;
-      }
-      ChunkSlot unlocked;
-      unlocked.chunk = slots_[i].chunk;
-      Decompress(&unlocked);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        slots_[i] = std::move(unlocked);
-        slots_[i].ready = true;
-      }
-      changed_.notify_all();
-    }
-  }
-
-  // The slot, decompressed; a failed chunk is reported at its first use, in the reader's order.
-  const ChunkSlot& Await(std::size_t index) {
-    ChunkSlot& slot = slots_[index];
-    if (!worker_.joinable()) {
-      if (!slot.ready) Decompress(&slot);
-      slot.ready = true;
-    } else {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wanted_ = std::max(wanted_, index);
-      changed_.notify_all();
-      changed_.wait(lock, [&] { return slot.ready; });
-    }
-    if (!slot.reported && slot.failed) {
-      const BagChunk& chunk = index_.chunks[slot.chunk];
-      damage_.push_back({chunk.offset, chunk.start_ns, chunk.end_ns, slot.why});
-    }
-    slot.reported = true;
-    return slot;
-  }
-
-  void Release(std::size_t index) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    slots_[index].records = internal::ChunkBytes();
-    const BagChunk& chunk = index_.chunks[slots_[index].chunk];
-    file_.Forget(chunk.data_offset, chunk.data_len);
-    if (worker_.joinable()) --alive_;
-    changed_.notify_all();
-  }
-
-  static bool Read(const BagIndexEntry& entry, const BagConnection& connection, const ChunkSlot& slot,
-                   RawMessage* message) {
-    if (slot.failed) return false;
-    const internal::MemoryRecordSource source(slot.records.view());
-    internal::BagRecordHeader header;
-    std::string why;
-    std::string_view data;
-    if (internal::ReadBagRecordHeader(source, entry.offset, &header, &why) != internal::RecordRead::kOk ||
-        header.op != static_cast<int>(internal::BagOp::kMessageData) ||
-        !source.View(header.data_offset, header.data_len, &data)) {
+    if (!internal::ViewMessageData(internal::MemoryRecordSource(live.records.view()), entry.offset, &data)) {
+      const BagChunk& chunk = index_.chunks[entry.chunk];
+      damage->push_back({chunk.offset, chunk.start_ns, chunk.end_ns,
+                         "no message record where the index points (byte " + std::to_string(entry.offset) +
+                             " of the chunk's records)"});
+      live.failed = true;
       return false;
     }
-    message->topic = connection.topic;
+    message->topic = pending.connection->topic;
     message->receive_ns = entry.time_ns;
-    message->type = connection.type;
-    message->bytes.assign(data.begin(), data.end());
+    message->type = pending.connection->type;
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(data.data());
+    message->bytes.assign(bytes, bytes + data.size());  // Same element type: one memcpy.
     return true;
   }
 
   const internal::FileRecordSource& file_;
   const internal::BagIndex& index_;
-  std::vector<BagDamage>& damage_;
-  std::vector<Pending> order_;              // Every message to give, in order.
+  std::vector<Pending> order_;  // Every message to give, in order.
   std::size_t next_ = 0;
-  std::vector<std::uint32_t> remaining_;    // Messages still to give, per chunk.
-  std::vector<std::size_t> slot_of_chunk_;  // Chunk -> its slot (kNoSlot: not needed).
-  std::vector<ChunkSlot> slots_;            // In the order the messages first need them.
+  std::vector<LiveChunk> chunks_;  // By chunk number.
+};
 
-  std::mutex mutex_;                        // Guards the slots' contents, alive_, wanted_, stop_.
+// The producer's steps, made on the caller's thread or, with read-ahead, on a second thread
+// that stays at most kReadAheadBytes of messages ahead (a bounded queue). Both give the same
+// steps in the same order, since the producer alone decides them; damage enters the reader's
+// list when the caller reaches the message it was found before.
+class ProducerSource final : public MessageSource {
+ public:
+  static constexpr std::size_t kReadAheadBytes = 8u << 20;
+
+  ProducerSource(std::unique_ptr<MessageProducer> producer, std::vector<BagDamage>* damage, bool read_ahead)
+      : producer_(std::move(producer)), damage_(*damage) {
+    if (read_ahead) worker_ = std::thread([this] { ReadAhead(); });
+  }
+
+  ~ProducerSource() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    if (worker_.joinable()) worker_.join();
+  }
+
+  bool Next(RawMessage* message) override {
+    if (ended_) return false;
+    Step step;
+    if (worker_.joinable()) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return !queue_.empty(); });
+      step = std::move(queue_.front());
+      queue_.pop_front();
+      queued_bytes_ -= step.message.bytes.size();
+      changed_.notify_all();
+    } else {
+      producer_->Produce(&step);
+    }
+    damage_.insert(damage_.end(), step.damage.begin(), step.damage.end());
+    ended_ = !step.has_message;
+    if (!ended_) *message = std::move(step.message);
+    return !ended_;
+  }
+
+ private:
+  void ReadAhead() {
+    for (bool more = true; more;) {
+      Step step;
+      more = producer_->Produce(&step);
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return stop_ || queued_bytes_ < kReadAheadBytes; });
+      if (stop_) return;
+      queued_bytes_ += step.message.bytes.size();
+      queue_.push_back(std::move(step));
+      changed_.notify_all();
+    }
+  }
+
+  std::unique_ptr<MessageProducer> producer_;  // Used by the worker alone while there is one.
+  std::vector<BagDamage>& damage_;
+  bool ended_ = false;
+
+  std::mutex mutex_;  // Guards queue_, queued_bytes_ and stop_.
   std::condition_variable changed_;
-  std::size_t alive_ = 0;                   // Decompressed and not yet released.
-  std::size_t wanted_ = 0;                  // The slot the reader waits for.
+  std::deque<Step> queue_;  // Ends with a step without a message.
+  std::size_t queued_bytes_ = 0;
   bool stop_ = false;
   std::thread worker_;
 };
@@ -269,8 +277,9 @@ const std::vector<BagDamage>& BagReader::damage() const { return impl_->damage; 
 
 std::unique_ptr<MessageSource> BagReader::Messages(const std::vector<std::string>& topics, TimeNs begin_ns,
                                                    TimeNs end_ns, bool read_ahead) const {
-  return std::make_unique<IndexSource>(*impl_->file, impl_->index, &impl_->damage, topics, begin_ns, end_ns,
-                                       read_ahead);
+  return std::make_unique<ProducerSource>(
+      std::make_unique<MessageProducer>(*impl_->file, impl_->index, topics, begin_ns, end_ns), &impl_->damage,
+      read_ahead);
 }
 
 }  // namespace pccbf::replay

@@ -37,9 +37,9 @@ class BagReader {
   BagReader& operator=(BagReader&&) noexcept;
 
   const std::string& path() const;
-  TimeNs begin_ns() const;   ///< Receive time of the first message (0 for an empty bag).
-  TimeNs end_ns() const;     ///< Receive time of the last message.
-  const std::vector<BagTopicType>& topics() const;   ///< The bag's topics and types, sorted by name.
+  TimeNs begin_ns() const;                          ///< Receive time of the first message (0 for an empty bag).
+  TimeNs end_ns() const;                            ///< Receive time of the last message.
+  const std::vector<BagTopicType>& topics() const;  ///< The bag's topics and types, sorted by name.
   /// True when the bag's index section was read; false when its records were walked.
   bool indexed() const;
   /// What could not be read: found at open (a cut end, chunks that do not decompress while
@@ -48,7 +48,9 @@ class BagReader {
 
   /// A source of the messages on `topics` (all topics if empty) with receive times in
   /// [begin_ns, end_ns] (end_ns == 0: to the end). With `read_ahead` a second thread
-  /// decompresses the next chunks while the caller works; the messages are the same either way.
+  /// decompresses the chunks and copies out their messages while the caller works, at most
+  /// 8 MB of messages ahead; the messages, their order and damage() are the same either way.
+  /// Only the chunks that hold messages on `topics` are decompressed, each once.
   /// The source borrows this reader, which must outlive it; one source at a time.
   std::unique_ptr<MessageSource> Messages(const std::vector<std::string>& topics, TimeNs begin_ns = 0,
                                           TimeNs end_ns = 0, bool read_ahead = true) const;

@@ -12,7 +12,8 @@ namespace {
 
 // The first message of `topic`, or nullopt when it has none.
 std::optional<RawMessage> FirstMessage(BagReader& bag, const std::string& topic) {
-  const std::unique_ptr<MessageSource> source = bag.Messages({topic});
+  // One message is wanted: reading ahead would decompress chunks for nothing.
+  const std::unique_ptr<MessageSource> source = bag.Messages({topic}, 0, 0, /*read_ahead=*/false);
   RawMessage message;
   if (!source->Next(&message)) return std::nullopt;
   return message;

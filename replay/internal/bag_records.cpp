@@ -1,7 +1,5 @@
 #include "replay/internal/bag_records.hpp"
 
-#include <algorithm>
-
 #include <bzlib.h>
 #include <fcntl.h>
 #include <lz4frame.h>
@@ -9,6 +7,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <xxhash.h>
+
+#include <algorithm>
 
 namespace pccbf::replay::internal {
 namespace {
@@ -24,14 +24,26 @@ std::uint32_t LoadU32(const char* bytes) {
 }
 
 std::uint64_t LoadU64(const char* bytes) {
-  return static_cast<std::uint64_t>(LoadU32(bytes)) |
-         (static_cast<std::uint64_t>(LoadU32(bytes + 4)) << 32);
+  return static_cast<std::uint64_t>(LoadU32(bytes)) | (static_cast<std::uint64_t>(LoadU32(bytes + 4)) << 32);
 }
 
-// Decompresses one LZ4 frame (what roslz4 writes) into exactly `size` bytes at `out`, and
+// The largest block an LZ4 frame may hold, from its block descriptor (the byte after the flag
+// byte); the largest the format allows when the header is too short to say.
+std::size_t Lz4MaxBlockSize(std::string_view frame) {
+  constexpr std::size_t kLargest = 4u << 20;
+  if (frame.size() < 6) return kLargest;
+  const int block_size_id = (static_cast<unsigned char>(frame[5]) >> 4) & 7;
+  return block_size_id >= 4 ? std::size_t{1} << (8 + 2 * block_size_id) : kLargest;
+}
+
+// Decompresses one LZ4 frame (what roslz4 writes) into exactly `size` bytes of `chunk`, and
 // checks the frame's content checksum with libxxhash: liblz4's own check ran at a twentieth of
 // libxxhash's speed here and was 45 % of a replay.
-bool DecompressLz4Frame(std::string_view data, char* out, std::size_t size, std::string* why) {
+bool DecompressLz4Frame(std::string_view data, std::size_t size, ChunkBytes* chunk, std::string* why) {
+  // liblz4 decodes a block straight into the output only where a whole block still fits, and
+  // otherwise into a buffer of its own that it then copies: room for one more block saves a
+  // copy of every chunk (which is most often a single block).
+  char* out = chunk->Allocate(size, Lz4MaxBlockSize(data));
   LZ4F_dctx* context = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&context, LZ4F_VERSION))) {
     *why = "an lz4 chunk: no decompression context";
@@ -39,11 +51,12 @@ bool DecompressLz4Frame(std::string_view data, char* out, std::size_t size, std:
   }
   LZ4F_decompressOptions_t options{};
   options.skipChecksums = 1;
+  const std::size_t room = size + Lz4MaxBlockSize(data);
   std::size_t written = 0;
   std::size_t consumed = 0;
   std::size_t hint = 1;
   while (hint != 0 && consumed < data.size()) {
-    std::size_t out_size = size - written;
+    std::size_t out_size = room - written;
     std::size_t in_size = data.size() - consumed;
     hint = LZ4F_decompress(context, out + written, &out_size, data.data() + consumed, &in_size, &options);
     if (LZ4F_isError(hint)) {
@@ -75,6 +88,7 @@ bool DecompressLz4Frame(std::string_view data, char* out, std::size_t size, std:
 FileRecordSource::FileRecordSource(const std::string& path) {
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return;
+  fd_ = fd;
   struct stat status {};
   if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode)) {
     const auto size = static_cast<std::size_t>(status.st_size);
@@ -90,11 +104,23 @@ FileRecordSource::FileRecordSource(const std::string& path) {
       }
     }
   }
-  close(fd);
 }
 
 FileRecordSource::~FileRecordSource() {
   if (mapping_ != nullptr) munmap(mapping_, bytes_.size());
+  if (fd_ >= 0) close(fd_);
+}
+
+bool FileRecordSource::ReadAt(std::uint64_t offset, std::uint64_t length, char* out) const {
+  if (offset > bytes_.size() || length > bytes_.size() - offset) return false;
+  while (length > 0) {
+    const ssize_t read = pread(fd_, out, length, static_cast<off_t>(offset));
+    if (read <= 0) return false;
+    out += read;
+    offset += static_cast<std::uint64_t>(read);
+    length -= static_cast<std::uint64_t>(read);
+  }
+  return true;
 }
 
 void FileRecordSource::Forget(std::uint64_t offset, std::uint64_t length) const {
@@ -146,6 +172,31 @@ std::string BagRecordHeader::GetString(const std::string& name) const {
   return it == fields.end() ? std::string() : it->second;
 }
 
+bool ViewMessageData(const RecordSource& source, std::uint64_t offset, std::string_view* data) {
+  std::string_view word;
+  if (!source.View(offset, 4, &word)) return false;
+  const std::uint32_t header_len = LoadU32(word.data());
+  std::string_view block;
+  if (header_len > kMaxHeaderLen || !source.View(offset + 4, header_len, &block) ||
+      !source.View(offset + 4 + header_len, 4, &word)) {
+    return false;
+  }
+  // The header's fields, looked at in place for op alone.
+  bool is_message = false;
+  for (std::size_t pos = 0; pos < block.size();) {
+    if (block.size() - pos < 4) return false;
+    const std::uint32_t length = LoadU32(block.data() + pos);
+    pos += 4;
+    if (length > block.size() - pos) return false;
+    const std::string_view field = block.substr(pos, length);
+    if (field.size() == 4 && field.compare(0, 3, "op=") == 0) {
+      is_message = static_cast<unsigned char>(field[3]) == static_cast<int>(BagOp::kMessageData);
+    }
+    pos += length;
+  }
+  return is_message && source.View(offset + 8 + header_len, LoadU32(word.data()), data);
+}
+
 bool ParseHeaderFields(std::string_view block, std::map<std::string, std::string>* fields) {
   fields->clear();
   std::size_t pos = 0;
@@ -156,14 +207,15 @@ bool ParseHeaderFields(std::string_view block, std::map<std::string, std::string
     if (length > block.size() - pos) return false;
     const std::size_t equals = block.substr(pos, length).find('=');
     if (equals == std::string_view::npos) return false;
-    (*fields)[std::string(block.substr(pos, equals))] = std::string(block.substr(pos + equals + 1, length - equals - 1));
+    (*fields)[std::string(block.substr(pos, equals))] =
+        std::string(block.substr(pos + equals + 1, length - equals - 1));
     pos += length;
   }
   return true;
 }
 
-RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
-                               BagRecordHeader* header, std::string* why) {
+RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset, BagRecordHeader* header,
+                               std::string* why) {
   *header = BagRecordHeader();
   header->offset = offset;
   if (offset == source.size()) return RecordRead::kEnd;
@@ -174,13 +226,11 @@ RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
   }
   const std::uint32_t header_len = LoadU32(word.data());
   if (header_len > kMaxHeaderLen) {
-    *why = "a record header length of " + std::to_string(header_len) + " bytes at byte " +
-           std::to_string(offset);
+    *why = "a record header length of " + std::to_string(header_len) + " bytes at byte " + std::to_string(offset);
     return RecordRead::kCorrupt;
   }
   std::string_view block;
-  if (!source.View(offset + 4, header_len, &block) ||
-      !source.View(offset + 4 + header_len, 4, &word)) {
+  if (!source.View(offset + 4, header_len, &block) || !source.View(offset + 4 + header_len, 4, &word)) {
     *why = "the file ends inside the record header at byte " + std::to_string(offset);
     return RecordRead::kTruncated;
   }
@@ -212,16 +262,17 @@ bool DecompressChunk(const std::string& compression, std::string_view data, std:
     out->Borrow(data);
     return true;
   }
-  if (compression == "lz4") return DecompressLz4Frame(data, out->Allocate(uncompressed_size), uncompressed_size, why);
+  if (compression == "lz4") return DecompressLz4Frame(data, uncompressed_size, out, why);
   if (compression == "bz2") {
     unsigned int size = uncompressed_size;
-    const int result = BZ2_bzBuffToBuffDecompress(out->Allocate(uncompressed_size), &size,
-                                                  const_cast<char*>(data.data()),
-                                                  static_cast<unsigned int>(data.size()), 0, 0);
+    const int result =
+        BZ2_bzBuffToBuffDecompress(out->Allocate(uncompressed_size), &size, const_cast<char*>(data.data()),
+                                   static_cast<unsigned int>(data.size()), 0, 0);
     if (result == BZ_OK && size == uncompressed_size) return true;
     *why = "a bz2 chunk that does not decompress (" +
            (result == BZ_OK ? std::to_string(size) + " bytes where the chunk says " + std::to_string(uncompressed_size)
-                            : "libbz2 error " + std::to_string(result)) + ")";
+                            : "libbz2 error " + std::to_string(result)) +
+           ")";
     return false;
   }
   *why = "an unknown chunk compression '" + compression + "'";

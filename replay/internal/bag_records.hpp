@@ -61,9 +61,14 @@ class FileRecordSource final : public RecordSource {
   // Lets the kernel drop the resident pages wholly inside [offset, offset + length), so that a
   // long replay's memory does not grow with the file; later views re-read them.
   void Forget(std::uint64_t offset, std::uint64_t length) const;
+  // Copies the `length` bytes at `offset` into `out` with a read, not through the mapping: no
+  // page faults, and nothing stays mapped to forget afterwards. False when they are not all
+  // there or the read fails. Safe to call from several threads.
+  bool ReadAt(std::uint64_t offset, std::uint64_t length, char* out) const;
 
  private:
   bool open_ = false;
+  int fd_ = -1;
   void* mapping_ = nullptr;
 };
 
@@ -79,9 +84,11 @@ class ChunkBytes {
     owned_.reset();
     view_ = bytes;
   }
-  // `size` bytes of its own, not initialised (the decompressor fills them).
-  char* Allocate(std::size_t size) {
-    owned_.reset(new char[size]);
+  // `size` bytes of its own, not initialised (the decompressor fills them), followed by
+  // `spare` bytes that a decompressor may use as room to write into but that are no part of
+  // the view.
+  char* Allocate(std::size_t size, std::size_t spare = 0) {
+    owned_.reset(new char[size + spare]);
     view_ = std::string_view(owned_.get(), size);
     return owned_.get();
   }
@@ -93,8 +100,8 @@ class ChunkBytes {
 
 // One record's header fields and where its data lies.
 struct BagRecordHeader {
-  std::uint64_t offset = 0;       // Where the record starts.
-  int op = -1;                    // The "op" field, or -1 when absent.
+  std::uint64_t offset = 0;  // Where the record starts.
+  int op = -1;               // The "op" field, or -1 when absent.
   std::map<std::string, std::string> fields;
   std::uint64_t data_offset = 0;  // Where its data starts.
   std::uint32_t data_len = 0;
@@ -121,8 +128,13 @@ enum class RecordRead {
 
 // Reads the record header at `offset`. With kTruncated or kCorrupt, `why` says what was wrong.
 // The data is not read; a record whose data runs past the end is kTruncated.
-RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset,
-                               BagRecordHeader* header, std::string* why);
+RecordRead ReadBagRecordHeader(const RecordSource& source, std::uint64_t offset, BagRecordHeader* header,
+                               std::string* why);
+
+// The data of the message data record (op 0x02) at `offset`, without parsing its header into
+// fields: what a reader that knows from the index where every message lies needs per message.
+// False when no whole message data record starts there.
+bool ViewMessageData(const RecordSource& source, std::uint64_t offset, std::string_view* data);
 
 // Parses a block in header format (a connection record's data is one) into fields; false when
 // it is malformed.
