@@ -53,7 +53,8 @@ Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const
       {"min_clearance_m",
        closest ? NumberOrNull(std::min(closest->static_clearance_m, closest->dynamic_clearance_m)) : Json(nullptr)},
       {"min_clearance_s", closest ? Json(SecondsAfter(begin_ns, closest->time_ns)) : Json(nullptr)},
-      {"field_divergence", field}};
+      {"field_divergence", field},
+      {"complete", summary.damage.empty()}};
   Json list = Json::array();
   for (const NearCollisionEvent& e : events) {
     Json causes = Json::array();

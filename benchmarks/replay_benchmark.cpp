@@ -1,17 +1,21 @@
 // Throughput of the replay layer (bag reading, decoding, scheduling, timeline) on 640x360
-// 15 Hz ZED2i-like bags, as a multiple of real time on one core.
+// 15 Hz ZED2i-like bags, as a multiple of real time, and of reading alone: our bag reader
+// beside rosbag's View on the same bag.
 //
-//   build/benchmarks/pccbf_replay_benchmark
+//   build/benchmarks/pccbf_replay_benchmark [--bag=PATH ...] [benchmark options]
 //
-// Each bag holds 10 s: depth (raw 32FC1 or compressedDepth), jpeg colour, camera_info,
-// odometry at 30 Hz and tf_static, all under /zed2i/zed_node/. The counter `x_real_time` is
-// seconds of bag replayed per second of wall time.
+// The built-in bags hold 10 s: depth (raw 32FC1 or compressedDepth), jpeg colour, camera_info,
+// odometry at 30 Hz and tf_static, all under /zed2i/zed_node/. Each --bag adds the same three
+// cases on that bag (e.g. `pccbf sample comparison --out X.bag`, raw bgra8 colour). The counter
+// `x_real_time` is seconds of bag (the replay's window, or the bag's span for reading alone)
+// per second of wall time, not of the main thread's CPU time: our reader works on a second
+// thread too, as in the replay.
 
 #include <benchmark/benchmark.h>
-
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
@@ -20,13 +24,14 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "analysis/replay_run.hpp"
 #include "common/allocation.hpp"
 #include "common/image_codec.hpp"
+#include "replay/bag_reader.hpp"
 #include "replay/compressed_depth.hpp"
 
 namespace {
@@ -63,8 +68,8 @@ pccbf::DepthFrame SceneDepth(int frame) {
 }
 
 std::string WriteBag(bool compressed_depth) {
-  const fs::path path = fs::temp_directory_path() /
-                        (compressed_depth ? "pccbf-bench-compressed-depth.bag" : "pccbf-bench-raw-depth.bag");
+  const fs::path path =
+      fs::temp_directory_path() / (compressed_depth ? "pccbf-bench-compressed-depth.bag" : "pccbf-bench-raw-depth.bag");
   rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
   bag.setCompression(rosbag::compression::LZ4);
   const std::string prefix = "/zed2i/zed_node/";
@@ -155,13 +160,23 @@ std::string WriteBag(bool compressed_depth) {
   return path.string();
 }
 
-void ReplayBag(benchmark::State& state, bool compressed_depth) {
-  cv::setNumThreads(1);
-  pccbf::ReuseLargeBuffers();
+const std::string& BuiltInBag(bool compressed_depth) {
   static const std::string raw_bag = WriteBag(false);
   static const std::string compressed_bag = WriteBag(true);
+  return compressed_depth ? compressed_bag : raw_bag;
+}
+
+void Counters(benchmark::State& state, const std::string& bag_path, double seconds) {
+  state.counters["x_real_time"] = benchmark::Counter(seconds, benchmark::Counter::kIsRate);
+  state.counters["bag_MB"] = static_cast<double>(fs::file_size(bag_path)) / 1e6;
+}
+
+// The replay layer with no stages: what `pccbf replay BAG --no-stages` runs after start-up.
+void ReplayBag(benchmark::State& state, const std::string& bag_path) {
+  cv::setNumThreads(1);
+  pccbf::ReuseLargeBuffers();
   pccbf::analysis::ReplayRequest request;
-  request.bag_path = compressed_depth ? compressed_bag : raw_bag;
+  request.bag_path = bag_path;
   request.out_dir = (fs::temp_directory_path() / "pccbf-bench-replay").string();
   request.run_stages = false;  // The replay layer alone: reading, decoding, scheduling.
   const pccbf::analysis::ResolvedParameters parameters = pccbf::analysis::ResolveParameters({});
@@ -172,16 +187,90 @@ void ReplayBag(benchmark::State& state, bool compressed_depth) {
     replayed_s += 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
     benchmark::DoNotOptimize(summary.schedule.events);
   }
-  state.counters["x_real_time"] = benchmark::Counter(replayed_s, benchmark::Counter::kIsRate);
-  state.counters["bag_MB"] = static_cast<double>(fs::file_size(request.bag_path)) / 1e6;
+  Counters(state, bag_path, replayed_s);
 }
 
-void BM_ReplayRaw32FC1DepthJpegColor(benchmark::State& state) { ReplayBag(state, false); }
-void BM_ReplayCompressedDepthJpegColor(benchmark::State& state) { ReplayBag(state, true); }
+// Every message's serialized bytes into a buffer of their own, through our reader.
+void ReadWithBagReader(benchmark::State& state, const std::string& bag_path) {
+  pccbf::ReuseLargeBuffers();
+  double read_s = 0.0;
+  for (auto _ : state) {
+    const pccbf::replay::BagReader reader(bag_path);
+    const auto source = reader.Messages({});
+    std::size_t bytes = 0;
+    for (pccbf::replay::RawMessage message; source->Next(&message);) bytes += message.bytes.size();
+    benchmark::DoNotOptimize(bytes);
+    read_s += 1e-9 * static_cast<double>(reader.end_ns() - reader.begin_ns());
+  }
+  Counters(state, bag_path, read_s);
+}
 
-BENCHMARK(BM_ReplayRaw32FC1DepthJpegColor)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_ReplayCompressedDepthJpegColor)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// The same through rosbag's View, as the replay read bags before our reader.
+void ReadWithRosbagView(benchmark::State& state, const std::string& bag_path) {
+  pccbf::ReuseLargeBuffers();
+  double read_s = 0.0;
+  for (auto _ : state) {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+    rosbag::View view(bag);
+    std::vector<std::uint8_t> buffer;
+    std::size_t bytes = 0;
+    for (const rosbag::MessageInstance& instance : view) {
+      buffer.resize(instance.size());
+      ros::serialization::OStream stream(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
+      instance.write(stream);
+      bytes += buffer.size();
+    }
+    benchmark::DoNotOptimize(bytes);
+    read_s += (view.getEndTime() - view.getBeginTime()).toSec();
+  }
+  Counters(state, bag_path, read_s);
+}
+
+void BM_ReplayRaw32FC1DepthJpegColor(benchmark::State& state) { ReplayBag(state, BuiltInBag(false)); }
+void BM_ReplayCompressedDepthJpegColor(benchmark::State& state) { ReplayBag(state, BuiltInBag(true)); }
+void BM_ReadRaw32FC1DepthWithBagReader(benchmark::State& state) { ReadWithBagReader(state, BuiltInBag(false)); }
+void BM_ReadRaw32FC1DepthWithRosbagView(benchmark::State& state) { ReadWithRosbagView(state, BuiltInBag(false)); }
+
+BENCHMARK(BM_ReplayRaw32FC1DepthJpegColor)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_ReplayCompressedDepthJpegColor)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_ReadRaw32FC1DepthWithBagReader)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_ReadRaw32FC1DepthWithRosbagView)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
+// Registers the three cases on each --bag=PATH and removes those arguments.
+void RegisterBagArguments(int* argc, char** argv) {
+  const std::string flag = "--bag=";
+  int kept = 1;
+  for (int i = 1; i < *argc; ++i) {
+    const std::string argument = argv[i];
+    if (argument.compare(0, flag.size(), flag) != 0) {
+      argv[kept++] = argv[i];
+      continue;
+    }
+    const std::string path = argument.substr(flag.size());
+    const std::string name = fs::path(path).filename().string();
+    benchmark::RegisterBenchmark(("BM_Replay/" + name).c_str(), ReplayBag, path)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(3.0)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("BM_ReadWithBagReader/" + name).c_str(), ReadWithBagReader, path)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(3.0)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("BM_ReadWithRosbagView/" + name).c_str(), ReadWithRosbagView, path)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(3.0)
+        ->UseRealTime();
+  }
+  *argc = kept;
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  RegisterBagArguments(&argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -177,7 +177,7 @@ class MessageProducer {
 // list when the caller reaches the message it was found before.
 class ProducerSource final : public MessageSource {
  public:
-  static constexpr std::size_t kReadAheadBytes = 8u << 20;
+  static constexpr std::size_t kReadAheadBytes = 4u << 20;
 
   ProducerSource(std::unique_ptr<MessageProducer> producer, std::vector<BagDamage>* damage, bool read_ahead)
       : producer_(std::move(producer)), damage_(*damage) {

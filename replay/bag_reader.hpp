@@ -49,7 +49,7 @@ class BagReader {
   /// A source of the messages on `topics` (all topics if empty) with receive times in
   /// [begin_ns, end_ns] (end_ns == 0: to the end). With `read_ahead` a second thread
   /// decompresses the chunks and copies out their messages while the caller works, at most
-  /// 8 MB of messages ahead; the messages, their order and damage() are the same either way.
+  /// 4 MB of messages ahead; the messages, their order and damage() are the same either way.
   /// Only the chunks that hold messages on `topics` are decompressed, each once.
   /// The source borrows this reader, which must outlive it; one source at a time.
   std::unique_ptr<MessageSource> Messages(const std::vector<std::string>& topics, TimeNs begin_ns = 0,

@@ -5,6 +5,7 @@
 
 #include "common/image_codec.hpp"
 #include "replay/internal/image_checks.hpp"
+#include "replay/internal/image_in_place.hpp"
 #include "replay/internal/ros_decode.hpp"
 
 namespace pccbf::replay {
@@ -48,29 +49,29 @@ bool EndsWithJpegEndMarker(const std::vector<std::uint8_t>& data) {
   return end >= 2 && data[end - 2] == 0xFF && data[end - 1] == 0xD9;
 }
 
-}  // namespace
-
-DecodeResult<ColorFrame> DecodeColorImage(const RawMessage& message) {
-  auto ros = internal::DeserializeRos<sensor_msgs::Image>(message);
-  if (!ros.ok()) return DecodeResult<ColorFrame>::FailureOf(ros);
-  const sensor_msgs::Image& image = ros.value();
-  const PixelLayout* layout = FindLayout(image.encoding);
+// A raw colour image, its pixels converted to BGR when `convert` (else `bgr` stays empty).
+DecodeResult<ColorFrame> ReadColorImage(const RawMessage& message, bool convert) {
+  auto read = internal::ReadImageInPlace(message);
+  if (!read.ok()) return DecodeResult<ColorFrame>::FailureOf(read);
+  const internal::ImageInPlace& image = read.value();
+  const sensor_msgs::Image& fields = image.fields;
+  const PixelLayout* layout = FindLayout(fields.encoding);
   if (layout == nullptr) {
-    const bool is_depth = image.encoding == "32FC1" || image.encoding == "16UC1";
+    const bool is_depth = fields.encoding == "32FC1" || fields.encoding == "16UC1";
     return FailAt<ColorFrame>(message, DecodeFailure::kInvalid,
-                              "encoding " + image.encoding + " is " +
-                                  (is_depth ? "a depth" : "an unsupported") +
+                              "encoding " + fields.encoding + " is " + (is_depth ? "a depth" : "an unsupported") +
                                   " encoding, expected bgra8, bgr8, rgb8, rgba8 or mono8");
   }
   ColorFrame frame;
   const std::string layout_error =
-      internal::StartFrameFromImage(image, layout->bytes_per_pixel, &frame);
+      internal::StartFrameFromImage(fields, image.data_size, layout->bytes_per_pixel, &frame);
   if (!layout_error.empty()) return FailAt<ColorFrame>(message, DecodeFailure::kInvalid, layout_error);
-  frame.bgr.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+  if (!convert) return DecodeResult<ColorFrame>::Success(std::move(frame));
+  frame.bgr.resize(static_cast<std::size_t>(fields.width) * fields.height * 3);
   std::uint8_t* out = frame.bgr.data();
-  for (std::uint32_t v = 0; v < image.height; ++v) {
-    const std::uint8_t* pixel = image.data.data() + static_cast<std::size_t>(v) * image.step;
-    for (std::uint32_t u = 0; u < image.width; ++u, pixel += layout->bytes_per_pixel, out += 3) {
+  for (std::uint32_t v = 0; v < fields.height; ++v) {
+    const std::uint8_t* pixel = image.data + static_cast<std::size_t>(v) * fields.step;
+    for (std::uint32_t u = 0; u < fields.width; ++u, pixel += layout->bytes_per_pixel, out += 3) {
       out[0] = pixel[layout->b];
       out[1] = pixel[layout->g];
       out[2] = pixel[layout->r];
@@ -79,7 +80,9 @@ DecodeResult<ColorFrame> DecodeColorImage(const RawMessage& message) {
   return DecodeResult<ColorFrame>::Success(std::move(frame));
 }
 
-DecodeResult<ColorFrame> DecodeCompressedColorImage(const RawMessage& message) {
+// A compressed colour image, its payload decoded when `decode`; else only the format and a
+// JPEG's end marker are checked and the frame has no size or pixels.
+DecodeResult<ColorFrame> ReadCompressedColorImage(const RawMessage& message, bool decode) {
   auto ros = internal::DeserializeRos<sensor_msgs::CompressedImage>(message);
   if (!ros.ok()) return DecodeResult<ColorFrame>::FailureOf(ros);
   const sensor_msgs::CompressedImage& compressed = ros.value();
@@ -95,6 +98,10 @@ DecodeResult<ColorFrame> DecodeCompressedColorImage(const RawMessage& message) {
     return FailAt<ColorFrame>(message, DecodeFailure::kCorruptPayload,
                               payload + " is truncated (no end-of-image marker)");
   }
+  ColorFrame frame;
+  frame.stamp_ns = internal::ToTimeNs(compressed.header.stamp);
+  frame.frame_id = compressed.header.frame_id;
+  if (!decode) return DecodeResult<ColorFrame>::Success(std::move(frame));
   Image bgr;
   std::string why;
   if (!DecodeImage(compressed.data.data(), compressed.data.size(), ImageLayout::kBgr8, &bgr, &why)) {
@@ -103,19 +110,30 @@ DecodeResult<ColorFrame> DecodeCompressedColorImage(const RawMessage& message) {
   const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(bgr.width_px),
                                                           static_cast<std::uint64_t>(bgr.height_px));
   if (!size_error.empty()) return FailAt<ColorFrame>(message, DecodeFailure::kInvalid, size_error);
-  ColorFrame frame;
   frame.width_px = bgr.width_px;
   frame.height_px = bgr.height_px;
   frame.bgr = std::move(bgr.pixels);
-  frame.stamp_ns = internal::ToTimeNs(compressed.header.stamp);
-  frame.frame_id = compressed.header.frame_id;
   return DecodeResult<ColorFrame>::Success(std::move(frame));
+}
+
+}  // namespace
+
+DecodeResult<ColorFrame> DecodeColorImage(const RawMessage& message) { return ReadColorImage(message, true); }
+
+DecodeResult<ColorFrame> DecodeCompressedColorImage(const RawMessage& message) {
+  return ReadCompressedColorImage(message, true);
 }
 
 DecodeResult<ColorFrame> DecodeColor(const RawMessage& message) {
   return internal::DecodeByType<ColorFrame>(
       message, {{"sensor_msgs/Image", DecodeColorImage},
                 {"sensor_msgs/CompressedImage", DecodeCompressedColorImage}});
+}
+
+DecodeResult<ColorFrame> CheckColor(const RawMessage& message) {
+  return internal::DecodeByType<ColorFrame>(
+      message, {{"sensor_msgs/Image", [](const RawMessage& m) { return ReadColorImage(m, false); }},
+                {"sensor_msgs/CompressedImage", [](const RawMessage& m) { return ReadCompressedColorImage(m, false); }}});
 }
 
 }  // namespace pccbf::replay

@@ -33,4 +33,10 @@ DecodeResult<ColorFrame> DecodeCompressedColorImage(const RawMessage& message);
 /// other datatype fails as kWrongType.
 DecodeResult<ColorFrame> DecodeColor(const RawMessage& message);
 
+/// DecodeColor for a run that uses no pixels (a replay without stages): the same checks of
+/// the type, the bytes and a raw image's encoding and layout, with the stamp, frame_id and a
+/// raw image's size, but `bgr` stays empty. A compressed payload is not decoded: only its
+/// format and a JPEG's end-of-image marker are checked, and its size reads 0 x 0.
+DecodeResult<ColorFrame> CheckColor(const RawMessage& message);
+
 }  // namespace pccbf::replay

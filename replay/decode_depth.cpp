@@ -11,6 +11,7 @@
 
 #include "replay/compressed_depth.hpp"
 #include "replay/internal/image_checks.hpp"
+#include "replay/internal/image_in_place.hpp"
 #include "replay/internal/ros_decode.hpp"
 
 namespace pccbf::replay {
@@ -42,32 +43,32 @@ float MillimetresToMetres(std::uint16_t depth_mm) {
 }  // namespace
 
 DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) {
-  auto ros = internal::DeserializeRos<sensor_msgs::Image>(message);
-  if (!ros.ok()) return DecodeResult<DepthFrame>::FailureOf(ros);
-  const sensor_msgs::Image& image = ros.value();
-  const bool is_float = image.encoding == "32FC1";
-  if (!is_float && image.encoding != "16UC1") {
-    const char* kind = internal::IsColorEncoding(image.encoding) ? "a colour" : "not a depth";
+  auto read = internal::ReadImageInPlace(message);
+  if (!read.ok()) return DecodeResult<DepthFrame>::FailureOf(read);
+  const internal::ImageInPlace& image = read.value();
+  const sensor_msgs::Image& fields = image.fields;
+  const bool is_float = fields.encoding == "32FC1";
+  if (!is_float && fields.encoding != "16UC1") {
+    const char* kind = internal::IsColorEncoding(fields.encoding) ? "a colour" : "not a depth";
     return FailAt<DepthFrame>(message, DecodeFailure::kInvalid,
-                              "encoding " + image.encoding + " is " + kind +
-                                  " encoding, expected 32FC1 or 16UC1");
+                              "encoding " + fields.encoding + " is " + kind + " encoding, expected 32FC1 or 16UC1");
   }
   const std::size_t bytes_per_pixel = is_float ? 4 : 2;
   DepthFrame frame;
-  const std::string layout_error = internal::StartFrameFromImage(image, bytes_per_pixel, &frame);
+  const std::string layout_error = internal::StartFrameFromImage(fields, image.data_size, bytes_per_pixel, &frame);
   if (!layout_error.empty()) return FailAt<DepthFrame>(message, DecodeFailure::kInvalid, layout_error);
-  frame.depth_m.resize(static_cast<std::size_t>(image.width) * image.height);
-  const bool swap = image.is_bigendian != 0;
-  std::vector<std::uint16_t> millimetres(is_float ? 0 : image.width);
-  for (std::uint32_t v = 0; v < image.height; ++v) {
-    const std::uint8_t* row = image.data.data() + static_cast<std::size_t>(v) * image.step;
-    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * image.width;
+  frame.depth_m.resize(static_cast<std::size_t>(fields.width) * fields.height);
+  const bool swap = fields.is_bigendian != 0;
+  std::vector<std::uint16_t> millimetres(is_float ? 0 : fields.width);
+  for (std::uint32_t v = 0; v < fields.height; ++v) {
+    const std::uint8_t* row = image.data + static_cast<std::size_t>(v) * fields.step;
+    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * fields.width;
     if (is_float) {
-      LoadRow(row, image.width, swap, out);
-      for (std::uint32_t u = 0; u < image.width; ++u) out[u] = MetresOrNoReturn(out[u]);
+      LoadRow(row, fields.width, swap, out);
+      for (std::uint32_t u = 0; u < fields.width; ++u) out[u] = MetresOrNoReturn(out[u]);
     } else {
-      LoadRow(row, image.width, swap, millimetres.data());
-      for (std::uint32_t u = 0; u < image.width; ++u) out[u] = MillimetresToMetres(millimetres[u]);
+      LoadRow(row, fields.width, swap, millimetres.data());
+      for (std::uint32_t u = 0; u < fields.width; ++u) out[u] = MillimetresToMetres(millimetres[u]);
     }
   }
   return DecodeResult<DepthFrame>::Success(std::move(frame));

@@ -273,7 +273,8 @@ class Sink final : public ReplaySink {
         Store(replay::DecodeDepth(message), &inputs_.depth, reason, text);
         return;
       case Role::kColor:
-        Store(replay::DecodeColor(message), &inputs_.color, reason, text);
+        // Without stages nothing looks at the pixels: the frame is checked, not converted.
+        Store(run_stages_ ? replay::DecodeColor(message) : replay::CheckColor(message), &inputs_.color, reason, text);
         return;
       case Role::kDepthInfo:
         Store(replay::DecodeCameraInfo(message), &inputs_.depth_info, reason, text);

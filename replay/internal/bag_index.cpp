@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "replay/decode_result.hpp"
+
 namespace pccbf::replay::internal {
 namespace {
 
@@ -150,9 +152,41 @@ void WalkChunk(std::string_view records, std::uint32_t chunk_number, BagIndex* i
   if (chunk.start_ns < 0) chunk.start_ns = 0;
 }
 
+// The receive-time span of the index data records from `offset` on (the ones a recorder writes
+// after each chunk); false when there are none. It still dates a chunk that does not decompress.
+bool IndexedTimeSpan(const RecordSource& file, std::uint64_t offset, TimeNs* start_ns, TimeNs* end_ns) {
+  bool any = false;
+  std::string why;
+  std::string_view data;
+  BagRecordHeader header;
+  while (ReadBagRecordHeader(file, offset, &header, &why) == RecordRead::kOk &&
+         header.op == static_cast<int>(BagOp::kIndexData) && header.data_len % 12 == 0 &&
+         file.View(header.data_offset, header.data_len, &data)) {
+    for (std::size_t k = 0; k < data.size(); k += 12) {
+      const TimeNs time_ns = LoadTimeNs(data.data() + k);
+      *start_ns = any ? std::min(*start_ns, time_ns) : time_ns;
+      *end_ns = any ? std::max(*end_ns, time_ns) : time_ns;
+      any = true;
+    }
+    offset = header.end();
+  }
+  return any;
+}
+
+// What a cut end leaves readable, for its damage line: where the whole chunks' messages end.
+std::string WholeChunksEnd(const BagIndex& index) {
+  TimeNs end_ns = -1;
+  for (const auto& [connection, entries] : index.entries) {
+    for (const BagIndexEntry& entry : entries) end_ns = std::max(end_ns, entry.time_ns);
+  }
+  return end_ns < 0 ? "; no whole chunk comes before it"
+                    : "; the messages of the whole chunks before it end at " + FormatTimeS(end_ns) + " s";
+}
+
 // Builds the index by walking every record from the end of the bag header, as `rosbag
 // reindex` does: whole chunks are kept, a chunk that does not decompress is skipped, and the
-// walk ends at the first record that is cut or cannot be parsed.
+// walk ends at the first record that is cut or cannot be parsed, or at a chunk the recorder
+// never finished.
 void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index) {
   std::string why;
   std::string_view data;
@@ -162,7 +196,7 @@ void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index
     const RecordRead read = ReadBagRecordHeader(file, offset, &header, &why);
     if (read == RecordRead::kEnd) return;
     if (read != RecordRead::kOk) {
-      index->damage.push_back({offset, -1, -1, why + "; the rest of the file is unreadable"});
+      index->damage.push_back({offset, -1, -1, why + "; the rest of the file is unreadable" + WholeChunksEnd(*index)});
       return;
     }
     if (header.op == static_cast<int>(BagOp::kConnection)) {
@@ -171,14 +205,21 @@ void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index
       BagChunk chunk;
       ReadChunkHeader(file, offset, &chunk, &header);
       // A recorder that crashed inside a chunk leaves its sizes at 0: nothing more is whole.
-      if (chunk.uncompressed_size == 0 && chunk.data_len == 0) return;
+      if (chunk.uncompressed_size == 0 && chunk.data_len == 0) {
+        index->damage.push_back({offset, -1, -1,
+                                 "an unfinished chunk (the recording stopped inside it); the rest of the file is "
+                                 "unreadable" + WholeChunksEnd(*index)});
+        return;
+      }
       const std::uint32_t number = static_cast<std::uint32_t>(index->chunks.size());
       index->chunks.push_back(chunk);
       if (file.View(chunk.data_offset, chunk.data_len, &data) &&
           DecompressChunk(chunk.compression, data, chunk.uncompressed_size, &records, &why)) {
         WalkChunk(records.view(), number, index);
       } else {
-        index->damage.push_back({offset, -1, -1, why});
+        BagChunk& lost = index->chunks.back();
+        const bool dated = IndexedTimeSpan(file, header.end(), &lost.start_ns, &lost.end_ns);
+        index->damage.push_back({offset, dated ? lost.start_ns : -1, dated ? lost.end_ns : -1, why});
       }
     }
     offset = header.end();

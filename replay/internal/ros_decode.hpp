@@ -32,18 +32,27 @@ DecodeResult<T> FailAt(const RawMessage& message, DecodeFailure failure, const s
   return DecodeResult<T>::Failure(failure, DescribeMessage(message) + ": " + what);
 }
 
-/// The message as a RosMsg, or a kWrongType / kMalformed failure. `alias`, when not null, is
-/// an older datatype name accepted for the same layout and MD5 ("tf/tfMessage").
+/// A success (true) when `message` is a RosMsg whose bytes have its layout, else a kWrongType /
+/// kMalformed failure. `alias`, when not null, is an older datatype name accepted for the same
+/// layout and MD5 ("tf/tfMessage").
 template <typename RosMsg>
-DecodeResult<RosMsg> DeserializeRos(const RawMessage& message, const char* alias = nullptr) {
+DecodeResult<bool> CheckRosMessage(const RawMessage& message, const char* alias = nullptr) {
   using Traits = ros::message_traits::DataType<RosMsg>;
   const std::string wrong = CheckConnectionType(
       message, Traits::value(), ros::message_traits::MD5Sum<RosMsg>::value(), alias);
-  if (!wrong.empty()) return FailAt<RosMsg>(message, DecodeFailure::kWrongType, wrong);
+  if (!wrong.empty()) return FailAt<bool>(message, DecodeFailure::kWrongType, wrong);
   static const MessageSchema schema =
       CompiledSchema(Traits::value(), ros::message_traits::Definition<RosMsg>::value());
   Status layout = ReadWireMessage(schema, message.bytes.data(), message.bytes.size(), nullptr);
-  if (!layout.ok()) return FailAt<RosMsg>(message, DecodeFailure::kMalformed, layout.message());
+  if (!layout.ok()) return FailAt<bool>(message, DecodeFailure::kMalformed, layout.message());
+  return DecodeResult<bool>::Success(true);
+}
+
+/// The message as a RosMsg, or CheckRosMessage's failure.
+template <typename RosMsg>
+DecodeResult<RosMsg> DeserializeRos(const RawMessage& message, const char* alias = nullptr) {
+  const DecodeResult<bool> checked = CheckRosMessage<RosMsg>(message, alias);
+  if (!checked.ok()) return DecodeResult<RosMsg>::FailureOf(checked);
   RosMsg decoded;
   // roscpp's stream takes a non-const pointer but only reads through it.
   ros::serialization::IStream stream(const_cast<std::uint8_t*>(message.bytes.data()),
@@ -80,13 +89,13 @@ TimeNs ToTimeNs(const RosTime& time) {
   return static_cast<TimeNs>(time.sec) * 1000000000 + static_cast<TimeNs>(time.nsec);
 }
 
-/// Checks a raw sensor_msgs/Image's size, step and data size for `bytes_per_pixel`, then
+/// Checks a raw sensor_msgs/Image's size, step and `data_size` for `bytes_per_pixel`, then
 /// copies its stamp, frame_id and size into `frame` (a DepthFrame or ColorFrame). Returns the
 /// failure text, or empty.
 template <typename Frame, typename RosImage>
-std::string StartFrameFromImage(const RosImage& image, std::size_t bytes_per_pixel, Frame* frame) {
-  std::string error = CheckRawImageLayout(image.width, image.height, image.step, bytes_per_pixel,
-                                          image.data.size());
+std::string StartFrameFromImage(const RosImage& image, std::size_t data_size, std::size_t bytes_per_pixel,
+                                Frame* frame) {
+  std::string error = CheckRawImageLayout(image.width, image.height, image.step, bytes_per_pixel, data_size);
   if (!error.empty()) return error;
   frame->stamp_ns = ToTimeNs(image.header.stamp);
   frame->frame_id = image.header.frame_id;

@@ -141,13 +141,8 @@ TEST(CheckBagFile, AnUnterminatedChunkEndsTheCount) {
   ASSERT_TRUE(CheckBagFile(path.string(), &original).ok());
   ASSERT_GT(original.chunks.size(), 6u);
   const std::size_t open_chunk = original.chunks[5].offset_bytes;
-  std::string bytes = ReadBytes(path).substr(0, original.chunks[6].offset_bytes);
-  const std::size_t size_field = bytes.find("size=", open_chunk) + 5;
-  bytes.replace(size_field, 4, std::string(4, '\0'));
-  const std::uint32_t header_len = static_cast<unsigned char>(bytes[open_chunk]) |
-                                   (static_cast<unsigned char>(bytes[open_chunk + 1]) << 8);
-  bytes.replace(open_chunk + 4 + header_len, 4, std::string(4, '\0'));
-  WriteBytes(dir / "crashed.bag", WithoutIndexPos(bytes));
+  WriteBytes(dir / "crashed.bag",
+             pccbf::testing::CrashedInsideChunk(ReadBytes(path), open_chunk, original.chunks[6].offset_bytes));
 
   BagFileCheck check;
   EXPECT_EQ(CheckBagFile((dir / "crashed.bag").string(), &check).code(), StatusCode::kUnindexed);

@@ -5,7 +5,6 @@
 #include "replay/bag_reader.hpp"
 
 #include <gtest/gtest.h>
-
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <std_msgs/String.h>
@@ -35,13 +34,13 @@ using pccbf::testing::WriteBytes;
 
 // One message as both readers give it, in one comparable line plus its bytes.
 struct Seen {
-  std::string what;   // topic, time, type, md5 and the definition's size.
+  std::string what;  // topic, time, type, md5 and the definition's size.
   std::string bytes;
   bool operator==(const Seen& other) const { return what == other.what && bytes == other.bytes; }
 };
 
-std::string Describe(const std::string& topic, TimeNs time_ns, const std::string& datatype,
-                     const std::string& md5, std::size_t definition_size) {
+std::string Describe(const std::string& topic, TimeNs time_ns, const std::string& datatype, const std::string& md5,
+                     std::size_t definition_size) {
   return topic + " " + std::to_string(time_ns) + " " + datatype + " " + md5 + " " + std::to_string(definition_size);
 }
 
@@ -93,8 +92,8 @@ std::string SampleComparisonBag(const TempDir& dir, const std::string& name, con
 }
 
 TEST(BagReader, GivesRosbagsMessagesInRosbagsOrderOnEveryFixtureBag) {
-  for (const char* name : {"example.bag", "example-lz4.bag", "example-bz2.bag", "example-unsorted-chunks.bag",
-                           "no-messages.bag"}) {
+  for (const char* name :
+       {"example.bag", "example-lz4.bag", "example-bz2.bag", "example-unsorted-chunks.bag", "no-messages.bag"}) {
     ExpectSameAsRosbag(FixtureBag(name));
   }
   // A topic query keeps rosbag's order too.
@@ -215,37 +214,110 @@ TEST(BagReader, ACutBagGivesTheIntactBagsMessagesUpToTheCut) {
   }
 }
 
+// A sample bag with 8 bytes overwritten in the middle of one chunk's lz4 data.
+struct DamagedBag {
+  std::string intact;
+  std::string damaged;
+  internal::BagChunk chunk;  // The damaged one, as the intact bag's index has it.
+};
+
+DamagedBag DamageOneChunk(const TempDir& dir) {
+  DamagedBag bag;
+  bag.intact = SampleComparisonBag(dir, "intact.bag", "2");
+  if (bag.intact.empty()) return bag;
+  const internal::FileRecordSource file(bag.intact);
+  const internal::BagIndex index = internal::BuildBagIndex(file);
+  EXPECT_GT(index.chunks.size(), 4u);
+  bag.chunk = index.chunks[index.chunks.size() / 2];
+  std::string bytes = ReadBytes(bag.intact);
+  bytes.replace(bag.chunk.data_offset + bag.chunk.data_len / 2, 8, "DAMAGED!");
+  bag.damaged = (dir / "damaged.bag").string();
+  WriteBytes(bag.damaged, bytes);
+  return bag;
+}
+
+// Through its index, and walked once the index is gone (the chunk's index records after it
+// still date it), the chunk is skipped, named and dated, and everything else is read in order.
 TEST(BagReader, SkipsADamagedChunkAndNamesItsOffsetAndTimeSpan) {
   TempDir dir;
-  const std::string intact = SampleComparisonBag(dir, "intact.bag", "2");
-  ASSERT_FALSE(intact.empty());
-  const internal::FileRecordSource file(intact);
-  const internal::BagIndex index = internal::BuildBagIndex(file);
-  ASSERT_GT(index.chunks.size(), 4u);
-  const internal::BagChunk& chunk = index.chunks[index.chunks.size() / 2];
-  std::string bytes = ReadBytes(intact);
-  bytes.replace(chunk.data_offset + chunk.data_len / 2, 8, "DAMAGED!");
-  const fs::path damaged = dir / "damaged.bag";
-  WriteBytes(damaged, bytes);
+  const DamagedBag bag = DamageOneChunk(dir);
+  ASSERT_FALSE(bag.damaged.empty());
+  const fs::path unindexed = dir / "damaged-unindexed.bag";
+  WriteBytes(unindexed, WithoutIndexPos(ReadBytes(bag.damaged)));
+  const std::vector<Seen> whole = ReadWithOurs(BagReader(bag.intact));
+  for (const std::string& path : {bag.damaged, unindexed.string()}) {
+    SCOPED_TRACE(path);
+    const BagReader reader(path);
+    EXPECT_EQ(reader.indexed(), path == bag.damaged);
+    const std::vector<Seen> read = ReadWithOurs(reader);
+    ASSERT_EQ(reader.damage().size(), 1u);
+    EXPECT_EQ(reader.damage()[0].offset_bytes, bag.chunk.offset);
+    EXPECT_EQ(reader.damage()[0].start_ns, bag.chunk.start_ns);
+    EXPECT_EQ(reader.damage()[0].end_ns, bag.chunk.end_ns);
+    EXPECT_NE(reader.damage()[0].what.find("lz4"), std::string::npos) << reader.damage()[0].what;
+    // Everything outside the chunk is still there, in order.
+    const auto outside = [&](const std::vector<Seen>& messages) {
+      std::vector<Seen> kept;
+      for (const Seen& message : messages) {
+        if (TimeOf(message) < bag.chunk.start_ns || TimeOf(message) > bag.chunk.end_ns) kept.push_back(message);
+      }
+      return kept;
+    };
+    ASSERT_LT(read.size(), whole.size());
+    EXPECT_EQ(outside(read), outside(whole));
+  }
+}
 
-  const std::vector<Seen> whole = ReadWithOurs(BagReader(intact));
-  const BagReader reader(damaged.string());
-  const std::vector<Seen> read = ReadWithOurs(reader);
-  ASSERT_EQ(reader.damage().size(), 1u);
-  EXPECT_EQ(reader.damage()[0].offset_bytes, chunk.offset);
-  EXPECT_EQ(reader.damage()[0].start_ns, chunk.start_ns);
-  EXPECT_EQ(reader.damage()[0].end_ns, chunk.end_ns);
-  EXPECT_NE(reader.damage()[0].what.find("lz4"), std::string::npos) << reader.damage()[0].what;
-  // Everything outside the chunk is still there, in order.
-  const auto outside = [&](const std::vector<Seen>& messages) {
-    std::vector<Seen> kept;
-    for (const Seen& message : messages) {
-      if (TimeOf(message) < chunk.start_ns || TimeOf(message) > chunk.end_ns) kept.push_back(message);
+TEST(BagReader, ReadingAheadFindsTheSameDamageAtTheSameMessage) {
+  TempDir dir;
+  const DamagedBag bag = DamageOneChunk(dir);
+  ASSERT_FALSE(bag.damaged.empty());
+  // The damage is listed once the caller has read up to where it was found.
+  const auto read = [&](bool read_ahead) {
+    const BagReader reader(bag.damaged);
+    std::vector<std::string> seen;
+    auto source = reader.Messages({}, 0, 0, read_ahead);
+    for (RawMessage message; source->Next(&message);) {
+      seen.push_back(message.topic + " " + std::to_string(message.receive_ns) + " " +
+                     std::to_string(reader.damage().size()) + " " + std::to_string(message.bytes.size()));
     }
-    return kept;
+    seen.push_back("damage " + std::to_string(reader.damage().size()));
+    return seen;
   };
-  ASSERT_LT(read.size(), whole.size());
-  EXPECT_EQ(outside(read), outside(whole));
+  const std::vector<std::string> alone = read(false);
+  EXPECT_EQ(read(true), alone);
+  EXPECT_EQ(alone.back(), "damage 1");
+}
+
+// A recorder that crashed inside a chunk: the chunks before it are read, and the unfinished
+// one is named.
+TEST(BagReader, ReadsTheWholeChunksBeforeAnUnfinishedOne) {
+  TempDir dir;
+  const fs::path path = dir / "chunky.bag";
+  testing::WriteChunkyBag(path, 200, rosbag::compression::LZ4);
+  const internal::FileRecordSource file(path.string());
+  const internal::BagIndex index = internal::BuildBagIndex(file);
+  ASSERT_GT(index.chunks.size(), 6u);
+  const fs::path crashed = dir / "crashed.bag";
+  WriteBytes(crashed, testing::CrashedInsideChunk(ReadBytes(path), index.chunks[5].offset, index.chunks[6].offset));
+  const BagReader reader(crashed.string());
+  EXPECT_FALSE(reader.indexed());
+  ASSERT_EQ(reader.damage().size(), 1u);
+  EXPECT_EQ(reader.damage()[0].offset_bytes, index.chunks[5].offset);
+  EXPECT_NE(reader.damage()[0].what.find("an unfinished chunk"), std::string::npos) << reader.damage()[0].what;
+  // The first five chunks' messages, as the intact bag gives them.
+  std::vector<Seen> first_five;
+  for (const Seen& message : ReadWithOurs(BagReader(path.string()))) {
+    const TimeNs time_ns = TimeOf(message);
+    for (std::size_t k = 0; k < 5; ++k) {
+      if (time_ns >= index.chunks[k].start_ns && time_ns <= index.chunks[k].end_ns) {
+        first_five.push_back(message);
+        break;
+      }
+    }
+  }
+  EXPECT_FALSE(first_five.empty());
+  EXPECT_EQ(ReadWithOurs(reader), first_five);
 }
 
 TEST(BagReader, FilesThatAreNoBagsGiveTheCheckersWords) {

@@ -1,14 +1,12 @@
 #include "replay/decode_color.hpp"
 
 #include <gtest/gtest.h>
-
-#include <cstdlib>
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
+
+#include <cstdlib>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "tests/replay/decode_test_bags.hpp"
 #include "tests/support/test_support.hpp"
@@ -95,8 +93,8 @@ TEST(DecodeColor, RawEncodingsBecomeBgr) {
     int channels;
     bool rgb_order;
   };
-  for (const Case& c : {Case{"bgra8", 4, false}, Case{"bgr8", 3, false}, Case{"rgb8", 3, true},
-                        Case{"rgba8", 4, true}, Case{"mono8", 1, false}}) {
+  for (const Case& c : {Case{"bgra8", 4, false}, Case{"bgr8", 3, false}, Case{"rgb8", 3, true}, Case{"rgba8", 4, true},
+                        Case{"mono8", 1, false}}) {
     SCOPED_TRACE(c.encoding);
     const auto result = Decode(RawImage(c.encoding, c.channels, c.rgb_order));
     ASSERT_TRUE(result.ok()) << result.message();
@@ -155,14 +153,12 @@ TEST(DecodeColor, BadImagesAreRejectedWithTheirReason) {
   sensor_msgs::Image short_data = RawImage("bgr8", 3, false);
   short_data.data.resize(short_data.data.size() - 1);
   result = Decode(short_data);
-  EXPECT_EQ(result.message(),
-            Prefix() + "data holds 2667 bytes, expected step 116 x height 23 = 2668");
+  EXPECT_EQ(result.message(), Prefix() + "data holds 2667 bytes, expected step 116 x height 23 = 2668");
 
   sensor_msgs::Image huge = RawImage("mono8", 1, false);
   huge.width = 20000;
   result = Decode(huge);
-  EXPECT_EQ(result.message(),
-            Prefix() + "image size 20000x23 px is out of range (1 to 16384 per side)");
+  EXPECT_EQ(result.message(), Prefix() + "image size 20000x23 px is out of range (1 to 16384 per side)");
 }
 
 TEST(DecodeColor, BadCompressedPayloadsAreRejected) {
@@ -183,8 +179,7 @@ TEST(DecodeColor, BadCompressedPayloadsAreRejected) {
   truncated.data.resize(truncated.data.size() / 2);
   result = Decode(truncated);
   EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
-  EXPECT_EQ(result.message(), Prefix() + "jpeg payload of " +
-                                  std::to_string(truncated.data.size()) +
+  EXPECT_EQ(result.message(), Prefix() + "jpeg payload of " + std::to_string(truncated.data.size()) +
                                   " bytes is truncated (no end-of-image marker)");
 
   sensor_msgs::CompressedImage garbage;
@@ -200,8 +195,48 @@ TEST(DecodeColor, BadCompressedPayloadsAreRejected) {
   cut_png.data.resize(cut_png.data.size() - 20);
   result = Decode(cut_png);
   EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
-  EXPECT_EQ(result.message(), Prefix() + "png payload of " + std::to_string(cut_png.data.size()) +
-                                  " bytes cannot be decoded");
+  EXPECT_EQ(result.message(),
+            Prefix() + "png payload of " + std::to_string(cut_png.data.size()) + " bytes cannot be decoded");
+}
+
+// CheckColor, for a run that uses no pixels: a raw image fails exactly as DecodeColor does and
+// otherwise gives its stamp, frame and size without pixels; a compressed one is only checked
+// up to its end marker (a payload that cannot be decoded passes).
+TEST(CheckColor, RejectsWhatDecodeColorRejectsShortOfThePixels) {
+  TempDir dir;
+  const auto both = [&](const auto& image) {
+    const RawMessage message = RoundTrip(dir / "c.bag", kTopic, kReceiveNs, image);
+    return std::make_pair(CheckColor(message), DecodeColor(message));
+  };
+  sensor_msgs::Image depth = RawImage("bgr8", 4, false);
+  depth.encoding = "32FC1";
+  sensor_msgs::Image short_data = RawImage("bgr8", 3, false);
+  short_data.data.resize(short_data.data.size() - 1);
+  for (const sensor_msgs::Image& bad : {depth, short_data}) {
+    const auto [checked, decoded] = both(bad);
+    ASSERT_FALSE(decoded.ok());
+    EXPECT_EQ(checked.failure(), decoded.failure());
+    EXPECT_EQ(checked.message(), decoded.message());
+  }
+
+  const auto [checked, decoded] = both(RawImage("bgra8", 4, false));
+  ASSERT_TRUE(checked.ok()) << checked.message();
+  EXPECT_EQ(checked.value().stamp_ns, 6999000000);
+  EXPECT_EQ(checked.value().frame_id, "zed2i_left_camera_optical_frame");
+  EXPECT_EQ(checked.value().width_px, kWidth);
+  EXPECT_EQ(checked.value().height_px, kHeight);
+  EXPECT_TRUE(checked.value().bgr.empty());
+  EXPECT_EQ(decoded.value().bgr.size(), static_cast<std::size_t>(kWidth * kHeight * 3));
+
+  sensor_msgs::CompressedImage truncated = Compressed("jpeg", ".jpg");
+  truncated.data.resize(truncated.data.size() / 2);
+  EXPECT_EQ(both(truncated).first.failure(), DecodeFailure::kCorruptPayload);
+  sensor_msgs::CompressedImage cut_png = Compressed("png", ".png");
+  cut_png.data.resize(cut_png.data.size() - 20);
+  const auto [unchecked_png, decoded_png] = both(cut_png);
+  EXPECT_TRUE(unchecked_png.ok());
+  EXPECT_TRUE(unchecked_png.value().bgr.empty());
+  EXPECT_EQ(decoded_png.failure(), DecodeFailure::kCorruptPayload);
 }
 
 }  // namespace

@@ -185,4 +185,16 @@ inline std::string WithoutIndexPos(std::string bytes) {
   return bytes;
 }
 
+// What a recorder that crashed inside the chunk at `open_chunk` leaves of `bytes`: the file ends
+// at `next_chunk`, the open chunk's sizes are still 0, and the index was never written.
+inline std::string CrashedInsideChunk(std::string bytes, std::size_t open_chunk, std::size_t next_chunk) {
+  bytes.resize(next_chunk);
+  const std::size_t size_field = bytes.find("size=", open_chunk) + 5;
+  bytes.replace(size_field, 4, std::string(4, '\0'));
+  const std::uint32_t header_len = static_cast<unsigned char>(bytes[open_chunk]) |
+                                   (static_cast<unsigned char>(bytes[open_chunk + 1]) << 8);
+  bytes.replace(open_chunk + 4 + header_len, 4, std::string(4, '\0'));
+  return WithoutIndexPos(bytes);
+}
+
 }  // namespace pccbf::testing
