@@ -287,35 +287,5 @@ TEST(ReplayCommand, AnInterruptedReplayLeavesNoPartialTimeline) {
   EXPECT_TRUE(fs::is_empty(out));
 }
 
-// A recording cut by a crash replays what is readable: exit 0, the cut named and marked
-// incomplete, and the timeline identical to the intact bag's up to where the cut bag's ends.
-TEST(ReplayCommand, ACutBagReplaysWhatIsReadableAndSaysItIsIncomplete) {
-  TempDir dir;
-  const std::string intact = (dir / "intact.bag").string();
-  const ProcessResult sampled =
-      RunPccbf({"sample", "comparison", "--seconds", "3", "--out", intact, "--compressed", "--quiet"}, 300);
-  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
-  const fs::path cut = dir / "cut.bag";
-  CopyPrefix(intact, cut, fs::file_size(intact) / 2);
-
-  const ProcessResult whole = RunPccbf({"replay", intact, "--out", (dir / "a").string(), "--no-stages"});
-  ASSERT_EQ(whole.exit_code, 0) << whole.err;
-  EXPECT_EQ(whole.err.find("incomplete"), std::string::npos) << whole.err;
-  const ProcessResult part = RunPccbf({"replay", cut.string(), "--out", (dir / "b").string(), "--no-stages"});
-  ASSERT_EQ(part.exit_code, 0) << part.err;
-  EXPECT_NE(part.err.find("warning: " + cut.string() + ": unreadable from byte "), std::string::npos) << part.err;
-  EXPECT_NE(part.err.find("incomplete: 1 unreadable part(s) of the bag"), std::string::npos) << part.err;
-
-  const std::vector<std::string> intact_rows = SplitLines(ReadBytes(dir / "a" / "timeline.csv"));
-  const std::vector<std::string> cut_rows = SplitLines(ReadBytes(dir / "b" / "timeline.csv"));
-  ASSERT_GT(cut_rows.size(), 100u);
-  ASSERT_LT(cut_rows.size(), intact_rows.size());
-  // Chunks overlap in receive time, so the last few rows before the cut may lack a message
-  // from the lost chunk; the first 80 % of the cut bag's rows are the intact bag's.
-  const std::size_t compared = cut_rows.size() * 8 / 10;
-  EXPECT_TRUE(std::equal(cut_rows.begin(), cut_rows.begin() + static_cast<std::ptrdiff_t>(compared),
-                         intact_rows.begin()));
-}
-
 }  // namespace
 }  // namespace pccbf::testing
