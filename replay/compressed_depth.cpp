@@ -20,8 +20,7 @@ const char* EncodingName(CompressedDepthEncoding encoding) {
 }
 
 // The uint16 the codec stores for depth `depth_m`: A / d + B truncated, 0 for no return.
-std::uint16_t QuantizeInverseDepth(float depth_m, const InverseDepthQuantization& q,
-                                   float depth_max_m) {
+std::uint16_t QuantizeInverseDepth(float depth_m, const InverseDepthQuantization& q, float depth_max_m) {
   if (!std::isfinite(depth_m) || depth_m <= 0.0f || depth_m >= depth_max_m) return 0;
   const float value = q.a / depth_m + q.b;
   if (value >= 65535.0f) return 65535;  // Closer than A / 65534 m: the nearest code.
@@ -43,8 +42,7 @@ DecodeResult<T> Fail(DecodeFailure failure, const std::string& what) {
 
 // Splits "32FC1; compressedDepth png" into the encoding and whether the codec is PNG.
 // Returns the failure text, or empty.
-std::string ParseFormat(const std::string& format, std::string* encoding,
-                        DecodeFailure* failure) {
+std::string ParseFormat(const std::string& format, std::string* encoding, DecodeFailure* failure) {
   const auto split = format.find(';');
   *encoding = internal::TrimBlanks(format.substr(0, split));
   *failure = DecodeFailure::kUnsupported;
@@ -60,8 +58,7 @@ std::string ParseFormat(const std::string& format, std::string* encoding,
 
 }  // namespace
 
-InverseDepthQuantization ComputeInverseDepthQuantization(double depth_quantization,
-                                                         double depth_max_m) {
+InverseDepthQuantization ComputeInverseDepthQuantization(double depth_quantization, double depth_max_m) {
   const float z0 = static_cast<float>(depth_quantization);
   InverseDepthQuantization q;
   q.a = z0 * (z0 + 1.0f);
@@ -69,28 +66,22 @@ InverseDepthQuantization ComputeInverseDepthQuantization(double depth_quantizati
   return q;
 }
 
-CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
-                                           const CompressedDepthOptions& options) {
-  PCCBF_THROW_UNLESS(options.depth_max_m > 0.0 && options.depth_max_m <= 1000.0, kConfig,
-                     "compressedDepth depth_max_m = " + std::to_string(options.depth_max_m) +
-                         ", expected a value in (0, 1000] m");
-  PCCBF_THROW_UNLESS(options.depth_quantization >= 1.0 && options.depth_quantization <= 10000.0,
-                     kConfig,
-                     "compressedDepth depth_quantization = " +
-                         std::to_string(options.depth_quantization) +
+CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame, const CompressedDepthOptions& options) {
+  PCCBF_THROW_UNLESS(
+      options.depth_max_m > 0.0 && options.depth_max_m <= 1000.0, kConfig,
+      "compressedDepth depth_max_m = " + std::to_string(options.depth_max_m) + ", expected a value in (0, 1000] m");
+  PCCBF_THROW_UNLESS(options.depth_quantization >= 1.0 && options.depth_quantization <= 10000.0, kConfig,
+                     "compressedDepth depth_quantization = " + std::to_string(options.depth_quantization) +
                          ", expected a value in [1, 10000]");
   PCCBF_THROW_UNLESS(options.png_level >= 0 && options.png_level <= 9, kConfig,
-                     "compressedDepth png_level = " + std::to_string(options.png_level) +
-                         ", expected 0 to 9");
-  const std::string size_error = internal::CheckImageSize(
-      static_cast<std::uint64_t>(std::max(frame.width_px, 0)),
-      static_cast<std::uint64_t>(std::max(frame.height_px, 0)));
+                     "compressedDepth png_level = " + std::to_string(options.png_level) + ", expected 0 to 9");
+  const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(std::max(frame.width_px, 0)),
+                                                          static_cast<std::uint64_t>(std::max(frame.height_px, 0)));
   PCCBF_THROW_UNLESS(size_error.empty(), kInput, "cannot encode a depth frame: " + size_error);
   const std::size_t count = static_cast<std::size_t>(frame.width_px) * frame.height_px;
   PCCBF_THROW_UNLESS(frame.depth_m.size() == count, kInput,
-                     "cannot encode a depth frame: it holds " +
-                         std::to_string(frame.depth_m.size()) + " values, expected " +
-                         std::to_string(frame.width_px) + " x " +
+                     "cannot encode a depth frame: it holds " + std::to_string(frame.depth_m.size()) +
+                         " values, expected " + std::to_string(frame.width_px) + " x " +
                          std::to_string(frame.height_px) + " = " + std::to_string(count));
 
   Image stored;
@@ -111,8 +102,7 @@ CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
     std::uint16_t* row = samples + static_cast<std::size_t>(v) * frame.width_px;
     for (int u = 0; u < frame.width_px; ++u) {
       const float depth = frame.at(u, v);
-      row[u] = inverse ? QuantizeInverseDepth(depth, q, depth_max_m)
-                       : QuantizeMillimetres(depth, max_mm);
+      row[u] = inverse ? QuantizeInverseDepth(depth, q, depth_max_m) : QuantizeMillimetres(depth, max_mm);
     }
   }
   const std::vector<std::uint8_t> png = EncodePng(stored, options.png_level);
@@ -129,46 +119,93 @@ CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
   return result;
 }
 
-DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
-                                                      const std::vector<std::uint8_t>& data) {
+namespace {
+
+// The payload's config header, checked: which variant it is and its quantisation.
+struct PayloadHeader {
+  bool inverse = false;
+  InverseDepthQuantization q;
+};
+
+DecodeResult<PayloadHeader> ReadPayloadHeader(const std::string& format, const std::vector<std::uint8_t>& data) {
   std::string encoding;
   DecodeFailure failure = DecodeFailure::kNone;
   const std::string format_error = ParseFormat(format, &encoding, &failure);
-  if (!format_error.empty()) return Fail<DepthFrame>(failure, format_error);
-  const bool inverse = encoding == "32FC1";
-  if (!inverse && encoding != "16UC1") {
-    return Fail<DepthFrame>(DecodeFailure::kInvalid,
-                            "compressedDepth encoding '" + encoding +
-                                "' is not a depth encoding, expected 32FC1 or 16UC1");
+  if (!format_error.empty()) return Fail<PayloadHeader>(failure, format_error);
+  PayloadHeader header;
+  header.inverse = encoding == "32FC1";
+  if (!header.inverse && encoding != "16UC1") {
+    return Fail<PayloadHeader>(DecodeFailure::kInvalid, "compressedDepth encoding '" + encoding +
+                                                            "' is not a depth encoding, expected 32FC1 or 16UC1");
   }
   if (data.size() <= kConfigHeaderBytes) {
-    return Fail<DepthFrame>(DecodeFailure::kMalformed,
-                            "compressedDepth payload of " + std::to_string(data.size()) +
-                                " bytes has no PNG after its 12-byte header");
+    return Fail<PayloadHeader>(DecodeFailure::kMalformed, "compressedDepth payload of " + std::to_string(data.size()) +
+                                                              " bytes has no PNG after its 12-byte header");
   }
-  InverseDepthQuantization q;
+  InverseDepthQuantization& q = header.q;
   std::memcpy(&q.a, data.data() + 4, 4);
   std::memcpy(&q.b, data.data() + 8, 4);
-  if (inverse && !(std::isfinite(q.a) && std::isfinite(q.b) && q.a > 0.0f)) {
-    return Fail<DepthFrame>(DecodeFailure::kInvalid,
-                            "compressedDepth header holds quantisation A = " +
-                                std::to_string(q.a) + ", B = " + std::to_string(q.b) +
-                                ", expected finite values with A > 0");
+  if (header.inverse && !(std::isfinite(q.a) && std::isfinite(q.b) && q.a > 0.0f)) {
+    return Fail<PayloadHeader>(DecodeFailure::kInvalid,
+                               "compressedDepth header holds quantisation A = " + std::to_string(q.a) +
+                                   ", B = " + std::to_string(q.b) + ", expected finite values with A > 0");
   }
+  return DecodeResult<PayloadHeader>::Success(header);
+}
+
+std::string ChannelsProblem(int channels, int bit_depth) {
+  if (channels == 1 && bit_depth == 16) return "";
+  return "compressedDepth PNG holds " + std::to_string(channels) + " channel(s) of " + std::to_string(bit_depth) +
+         " bits, expected 1 channel of 16 bits";
+}
+
+}  // namespace
+
+DecodeResult<DepthFrame> CheckCompressedDepthPayload(const std::string& format, const std::vector<std::uint8_t>& data) {
+  const DecodeResult<PayloadHeader> header = ReadPayloadHeader(format, data);
+  if (!header.ok()) return DecodeResult<DepthFrame>::FailureOf(header);
+  // A PNG starts with its 8-byte signature and the IHDR chunk: length 13, "IHDR", width and
+  // height (big-endian uint32), bit depth, colour type.
+  const std::uint8_t* png = data.data() + kConfigHeaderBytes;
+  const std::size_t png_size = data.size() - kConfigHeaderBytes;
+  if (png_size < 26 || !IsPng(png, png_size) || std::memcmp(png + 12, "IHDR", 4) != 0) {
+    return Fail<DepthFrame>(DecodeFailure::kCorruptPayload,
+                            "compressedDepth PNG of " + std::to_string(png_size) + " bytes cannot be decoded");
+  }
+  const auto big_endian = [](const std::uint8_t* bytes) {
+    return (std::uint64_t{bytes[0]} << 24) | (std::uint64_t{bytes[1]} << 16) | (std::uint64_t{bytes[2]} << 8) |
+           std::uint64_t{bytes[3]};
+  };
+  constexpr int kChannelsOfColourType[] = {1, 0, 3, 1, 2, 0, 4};
+  const int colour_type = png[25];
+  const std::string channels_problem =
+      ChannelsProblem(colour_type <= 6 ? kChannelsOfColourType[colour_type] : 0, png[24]);
+  if (!channels_problem.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, channels_problem);
+  const std::uint64_t width_px = big_endian(png + 16);
+  const std::uint64_t height_px = big_endian(png + 20);
+  const std::string size_error = internal::CheckImageSize(width_px, height_px);
+  if (!size_error.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, size_error);
+  DepthFrame frame;
+  frame.width_px = static_cast<int>(width_px);
+  frame.height_px = static_cast<int>(height_px);
+  return DecodeResult<DepthFrame>::Success(std::move(frame));
+}
+
+DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
+                                                      const std::vector<std::uint8_t>& data) {
+  const DecodeResult<PayloadHeader> header = ReadPayloadHeader(format, data);
+  if (!header.ok()) return DecodeResult<DepthFrame>::FailureOf(header);
+  const bool inverse = header.value().inverse;
+  const InverseDepthQuantization& q = header.value().q;
   const std::size_t png_size = data.size() - kConfigHeaderBytes;
   Image stored;
   std::string why;
   if (!DecodeImage(data.data() + kConfigHeaderBytes, png_size, ImageLayout::kAsStored, &stored, &why)) {
     return Fail<DepthFrame>(DecodeFailure::kCorruptPayload,
-                            "compressedDepth PNG of " + std::to_string(png_size) +
-                                " bytes cannot be decoded");
+                            "compressedDepth PNG of " + std::to_string(png_size) + " bytes cannot be decoded");
   }
-  if (stored.channels != 1 || stored.bit_depth != 16) {
-    return Fail<DepthFrame>(DecodeFailure::kInvalid,
-                            "compressedDepth PNG holds " + std::to_string(stored.channels) +
-                                " channel(s) of " + std::to_string(stored.bit_depth) +
-                                " bits, expected 1 channel of 16 bits");
-  }
+  const std::string channels_problem = ChannelsProblem(stored.channels, stored.bit_depth);
+  if (!channels_problem.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, channels_problem);
   const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(stored.width_px),
                                                           static_cast<std::uint64_t>(stored.height_px));
   if (!size_error.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, size_error);

@@ -67,23 +67,26 @@ struct InverseDepthQuantization {
 };
 
 /// A and B for `depth_quantization` z0 and `depth_max_m`, computed in float32 as the codec does.
-InverseDepthQuantization ComputeInverseDepthQuantization(double depth_quantization,
-                                                         double depth_max_m);
+InverseDepthQuantization ComputeInverseDepthQuantization(double depth_quantization, double depth_max_m);
 
 /// Encodes `frame` (metres, NaN = no return; width_px * height_px values) as the codec does.
 /// The frame's stamp and frame_id are not part of the payload.
 /// @throws Error (kConfig) if an option is out of its range.
 /// @throws Error (kInput) if the frame is empty, over 16384 px per side, or its value count
 ///   does not match its size.
-CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame,
-                                           const CompressedDepthOptions& options);
+CompressedDepthImage EncodeCompressedDepth(const DepthFrame& frame, const CompressedDepthOptions& options);
 
 /// Decodes a compressedDepth `format` and `data` into a frame in metres (NaN = no return);
 /// stamp and frame_id are left empty. The failure message names what is wrong, without topic
 /// (DecodeDepth adds it): an unknown or unsupported format (RVL), a non-depth encoding, a
 /// payload too short for its header, a PNG that does not decode or is not 16-bit single
 /// channel, an image size of 0 or over 16384 per side.
-DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
-                                                      const std::vector<std::uint8_t>& data);
+DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format, const std::vector<std::uint8_t>& data);
+
+/// DecodeCompressedDepthPayload for a run that uses no depth values: the same checks of the
+/// format and the config header, and of the PNG's signature, channels, bit depth and size as
+/// its header (IHDR) states them, but the PNG is not inflated: `depth_m` stays empty and a
+/// PNG damaged past its header passes.
+DecodeResult<DepthFrame> CheckCompressedDepthPayload(const std::string& format, const std::vector<std::uint8_t>& data);
 
 }  // namespace pccbf::replay

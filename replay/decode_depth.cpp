@@ -1,13 +1,13 @@
 #include "replay/decode_depth.hpp"
 
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
-
-#include <sensor_msgs/CompressedImage.h>
-#include <sensor_msgs/Image.h>
 
 #include "replay/compressed_depth.hpp"
 #include "replay/internal/image_checks.hpp"
@@ -36,13 +36,15 @@ float MetresOrNoReturn(float depth_m) {
 }
 
 float MillimetresToMetres(std::uint16_t depth_mm) {
-  return depth_mm == 0 ? std::numeric_limits<float>::quiet_NaN()
-                       : static_cast<float>(depth_mm / 1000.0);
+  return depth_mm == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(depth_mm / 1000.0);
 }
 
 }  // namespace
 
-DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) {
+namespace {
+
+// A raw depth image, converted to metres when `convert` (else `depth_m` stays empty).
+DecodeResult<DepthFrame> ReadDepthImage(const RawMessage& message, bool convert) {
   auto read = internal::ReadImageInPlace(message);
   if (!read.ok()) return DecodeResult<DepthFrame>::FailureOf(read);
   const internal::ImageInPlace& image = read.value();
@@ -57,6 +59,7 @@ DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) {
   DepthFrame frame;
   const std::string layout_error = internal::StartFrameFromImage(fields, image.data_size, bytes_per_pixel, &frame);
   if (!layout_error.empty()) return FailAt<DepthFrame>(message, DecodeFailure::kInvalid, layout_error);
+  if (!convert) return DecodeResult<DepthFrame>::Success(std::move(frame));
   frame.depth_m.resize(static_cast<std::size_t>(fields.width) * fields.height);
   const bool swap = fields.is_bigendian != 0;
   std::vector<std::uint16_t> millimetres(is_float ? 0 : fields.width);
@@ -74,11 +77,13 @@ DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) {
   return DecodeResult<DepthFrame>::Success(std::move(frame));
 }
 
-DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
+// A compressedDepth image, its PNG inflated into metres when `decode` (else only checked).
+DecodeResult<DepthFrame> ReadCompressedDepthImage(const RawMessage& message, bool decode) {
   auto ros = internal::DeserializeRos<sensor_msgs::CompressedImage>(message);
   if (!ros.ok()) return DecodeResult<DepthFrame>::FailureOf(ros);
   const sensor_msgs::CompressedImage& compressed = ros.value();
-  auto decoded = DecodeCompressedDepthPayload(compressed.format, compressed.data);
+  auto decoded = decode ? DecodeCompressedDepthPayload(compressed.format, compressed.data)
+                        : CheckCompressedDepthPayload(compressed.format, compressed.data);
   if (!decoded.ok()) return FailAt<DepthFrame>(message, decoded.failure(), decoded.message());
   DepthFrame& frame = decoded.value();
   frame.stamp_ns = internal::ToTimeNs(compressed.header.stamp);
@@ -86,10 +91,24 @@ DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
   return decoded;
 }
 
+}  // namespace
+
+DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) { return ReadDepthImage(message, true); }
+
+DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
+  return ReadCompressedDepthImage(message, true);
+}
+
 DecodeResult<DepthFrame> DecodeDepth(const RawMessage& message) {
   return internal::DecodeByType<DepthFrame>(
-      message, {{"sensor_msgs/Image", DecodeDepthImage},
-                {"sensor_msgs/CompressedImage", DecodeCompressedDepthImage}});
+      message, {{"sensor_msgs/Image", DecodeDepthImage}, {"sensor_msgs/CompressedImage", DecodeCompressedDepthImage}});
+}
+
+DecodeResult<DepthFrame> CheckDepth(const RawMessage& message) {
+  return internal::DecodeByType<DepthFrame>(
+      message,
+      {{"sensor_msgs/Image", [](const RawMessage& m) { return ReadDepthImage(m, false); }},
+       {"sensor_msgs/CompressedImage", [](const RawMessage& m) { return ReadCompressedDepthImage(m, false); }}});
 }
 
 }  // namespace pccbf::replay

@@ -35,4 +35,9 @@ DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message);
 /// other datatype fails as kWrongType.
 DecodeResult<DepthFrame> DecodeDepth(const RawMessage& message);
 
+/// DecodeDepth for a run that uses no depth values (a replay without stages): the same checks,
+/// with the stamp, frame_id and size, but `depth_m` stays empty and a compressedDepth PNG is
+/// checked up to its header only (CheckCompressedDepthPayload).
+DecodeResult<DepthFrame> CheckDepth(const RawMessage& message);
+
 }  // namespace pccbf::replay

@@ -269,11 +269,11 @@ class Sink final : public ReplaySink {
 
   void Decode(Role role, const replay::RawMessage& message, std::string* reason, std::string* text) {
     switch (role) {
+      // Without stages nothing looks at the pixels or depths: frames are checked, not decoded.
       case Role::kDepth:
-        Store(replay::DecodeDepth(message), &inputs_.depth, reason, text);
+        Store(run_stages_ ? replay::DecodeDepth(message) : replay::CheckDepth(message), &inputs_.depth, reason, text);
         return;
       case Role::kColor:
-        // Without stages nothing looks at the pixels: the frame is checked, not converted.
         Store(run_stages_ ? replay::DecodeColor(message) : replay::CheckColor(message), &inputs_.color, reason, text);
         return;
       case Role::kDepthInfo:

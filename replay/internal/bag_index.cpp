@@ -14,9 +14,7 @@ std::uint32_t LoadU32(const char* bytes) {
   return value;
 }
 
-TimeNs LoadTimeNs(const char* bytes) {
-  return static_cast<TimeNs>(LoadU32(bytes)) * 1000000000 + LoadU32(bytes + 4);
-}
+TimeNs LoadTimeNs(const char* bytes) { return static_cast<TimeNs>(LoadU32(bytes)) * 1000000000 + LoadU32(bytes + 4); }
 
 // Adds the connection record `header` (its data read from `source`); false when malformed.
 bool AddConnection(const RecordSource& source, const BagRecordHeader& header, BagIndex* index) {
@@ -39,8 +37,8 @@ bool AddConnection(const RecordSource& source, const BagRecordHeader& header, Ba
 
 // Reads the index data records that follow a chunk (one per connection in it) into the
 // entries; false when one is missing or malformed.
-bool ReadChunkIndexRecords(const RecordSource& file, std::uint64_t offset, std::size_t num_records,
-                           std::uint32_t chunk, BagIndex* index) {
+bool ReadChunkIndexRecords(const RecordSource& file, std::uint64_t offset, std::size_t num_records, std::uint32_t chunk,
+                           BagIndex* index) {
   std::string why;
   std::string_view data;
   for (std::size_t i = 0; i < num_records; ++i) {
@@ -67,8 +65,7 @@ bool ReadChunkIndexRecords(const RecordSource& file, std::uint64_t offset, std::
 }
 
 // The chunk record at `offset` (header only); false when it is not a whole chunk record.
-bool ReadChunkHeader(const RecordSource& file, std::uint64_t offset, BagChunk* chunk,
-                     BagRecordHeader* header) {
+bool ReadChunkHeader(const RecordSource& file, std::uint64_t offset, BagChunk* chunk, BagRecordHeader* header) {
   std::string why;
   if (ReadBagRecordHeader(file, offset, header, &why) != RecordRead::kOk ||
       header->op != static_cast<int>(BagOp::kChunk) || !header->GetU32("size", &chunk->uncompressed_size)) {
@@ -81,8 +78,17 @@ bool ReadChunkHeader(const RecordSource& file, std::uint64_t offset, BagChunk* c
   return true;
 }
 
+// Drops the entries of chunk `number`, the last chunk read: its index records were not whole.
+void DropEntriesOfChunk(std::uint32_t number, BagIndex* index) {
+  for (auto& [connection, entries] : index->entries) {
+    while (!entries.empty() && entries.back().chunk == number) entries.pop_back();
+  }
+}
+
 // The index section: connection records, then chunk info records, each chunk's index records
-// after its data. False (and `index` to be discarded) when any part is missing or malformed.
+// after its data. A chunk whose record header or index records are damaged is skipped and
+// listed, dated by its chunk info; the rest of the index stands. False (and `index` to be
+// discarded) when the section itself is missing or malformed.
 bool ReadIndexSection(const RecordSource& file, const BagRecordHeader& bag_header, BagIndex* index) {
   std::uint64_t index_pos = 0;
   std::uint32_t num_connections = 0;
@@ -113,13 +119,16 @@ bool ReadIndexSection(const RecordSource& file, const BagRecordHeader& bag_heade
       return false;
     }
     offset = info.end();
+    chunk.start_ns = std::min(chunk.start_ns, chunk.end_ns);
+    const auto number = static_cast<std::uint32_t>(index->chunks.size());
     BagRecordHeader chunk_header;
     if (!ReadChunkHeader(file, chunk_pos, &chunk, &chunk_header) ||
-        !ReadChunkIndexRecords(file, chunk_header.end(), count, static_cast<std::uint32_t>(index->chunks.size()),
-                               index)) {
-      return false;
+        !ReadChunkIndexRecords(file, chunk_header.end(), count, number, index)) {
+      DropEntriesOfChunk(number, index);
+      index->damage.push_back(
+          {chunk_pos, chunk.start_ns, chunk.end_ns, "a chunk whose record header or index records cannot be read"});
+      continue;
     }
-    chunk.start_ns = std::min(chunk.start_ns, chunk.end_ns);
     index->chunks.push_back(chunk);
   }
   index->from_index_section = true;
@@ -183,10 +192,35 @@ std::string WholeChunksEnd(const BagIndex& index) {
                     : "; the messages of the whole chunks before it end at " + FormatTimeS(end_ns) + " s";
 }
 
+// Where the first chunk record after `from` starts: a record header that holds the field
+// op=0x05 and parses as a chunk's (a size and a compression). False when there is none.
+bool FindNextChunk(const RecordSource& file, std::uint64_t from, std::uint64_t* found) {
+  static const std::string kChunkOp("\x04\x00\x00\x00op=\x05", 8);
+  // The op field may come anywhere in the header, so starts up to this far before it are tried.
+  constexpr std::uint64_t kMaxFieldsBefore = 512;
+  std::string_view bytes;
+  if (!file.View(0, file.size(), &bytes)) return false;
+  std::string why;
+  BagRecordHeader header;
+  for (std::size_t op = bytes.find(kChunkOp, from); op != std::string_view::npos; op = bytes.find(kChunkOp, op + 1)) {
+    const std::uint64_t lowest = std::max<std::uint64_t>(from, op >= kMaxFieldsBefore ? op - kMaxFieldsBefore : 0);
+    for (std::uint64_t start = op - 4; start + 1 > lowest && start < op; --start) {
+      std::uint32_t size = 0;
+      if (ReadBagRecordHeader(file, start, &header, &why) == RecordRead::kOk &&
+          header.op == static_cast<int>(BagOp::kChunk) && header.data_offset > op && header.GetU32("size", &size) &&
+          header.has("compression")) {
+        *found = start;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 // Builds the index by walking every record from the end of the bag header, as `rosbag
-// reindex` does: whole chunks are kept, a chunk that does not decompress is skipped, and the
-// walk ends at the first record that is cut or cannot be parsed, or at a chunk the recorder
-// never finished.
+// reindex` does: whole chunks are kept, a chunk that does not decompress is skipped, a record
+// that cannot be parsed is skipped up to the next chunk record found after it, and the walk
+// ends at the end of the file, a cut, or a chunk the recorder never finished.
 void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index) {
   std::string why;
   std::string_view data;
@@ -195,6 +229,14 @@ void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index
     BagRecordHeader header;
     const RecordRead read = ReadBagRecordHeader(file, offset, &header, &why);
     if (read == RecordRead::kEnd) return;
+    std::uint64_t next_chunk = 0;
+    if (read != RecordRead::kOk && FindNextChunk(file, offset + 1, &next_chunk)) {
+      index->damage.push_back({offset, -1, -1,
+                               why + "; skipped " + std::to_string(next_chunk - offset) +
+                                   " bytes to the next chunk record, at byte " + std::to_string(next_chunk)});
+      offset = next_chunk;
+      continue;
+    }
     if (read != RecordRead::kOk) {
       index->damage.push_back({offset, -1, -1, why + "; the rest of the file is unreadable" + WholeChunksEnd(*index)});
       return;
@@ -208,7 +250,8 @@ void WalkRecords(const RecordSource& file, std::uint64_t offset, BagIndex* index
       if (chunk.uncompressed_size == 0 && chunk.data_len == 0) {
         index->damage.push_back({offset, -1, -1,
                                  "an unfinished chunk (the recording stopped inside it); the rest of the file is "
-                                 "unreadable" + WholeChunksEnd(*index)});
+                                 "unreadable" +
+                                     WholeChunksEnd(*index)});
         return;
       }
       const std::uint32_t number = static_cast<std::uint32_t>(index->chunks.size());

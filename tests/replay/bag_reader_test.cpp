@@ -214,57 +214,70 @@ TEST(BagReader, ACutBagGivesTheIntactBagsMessagesUpToTheCut) {
   }
 }
 
-// A sample bag with 8 bytes overwritten in the middle of one chunk's lz4 data.
+// The messages received outside the chunk's time span.
+std::vector<Seen> OutsideOf(const std::vector<Seen>& messages, const internal::BagChunk& chunk) {
+  std::vector<Seen> kept;
+  for (const Seen& message : messages) {
+    if (TimeOf(message) < chunk.start_ns || TimeOf(message) > chunk.end_ns) kept.push_back(message);
+  }
+  return kept;
+}
+
+// A sample bag with 8 bytes overwritten in the middle of one chunk's lz4 data, or over the
+// start of its record header.
 struct DamagedBag {
   std::string intact;
   std::string damaged;
   internal::BagChunk chunk;  // The damaged one, as the intact bag's index has it.
 };
 
-DamagedBag DamageOneChunk(const TempDir& dir) {
+DamagedBag DamageOneChunk(const TempDir& dir, bool in_header = false) {
   DamagedBag bag;
-  bag.intact = SampleComparisonBag(dir, "intact.bag", "2");
+  bag.intact = (dir / "intact.bag").string();
+  if (!fs::exists(bag.intact)) bag.intact = SampleComparisonBag(dir, "intact.bag", "2");
   if (bag.intact.empty()) return bag;
   const internal::FileRecordSource file(bag.intact);
   const internal::BagIndex index = internal::BuildBagIndex(file);
   EXPECT_GT(index.chunks.size(), 4u);
   bag.chunk = index.chunks[index.chunks.size() / 2];
   std::string bytes = ReadBytes(bag.intact);
-  bytes.replace(bag.chunk.data_offset + bag.chunk.data_len / 2, 8, "DAMAGED!");
+  bytes.replace(in_header ? bag.chunk.offset : bag.chunk.data_offset + bag.chunk.data_len / 2, 8, "DAMAGED!");
   bag.damaged = (dir / "damaged.bag").string();
   WriteBytes(bag.damaged, bytes);
   return bag;
 }
 
-// Through its index, and walked once the index is gone (the chunk's index records after it
-// still date it), the chunk is skipped, named and dated, and everything else is read in order.
+// 8 bytes overwritten in one chunk's data or over its record header; read through the index,
+// and walked once the index is gone. The chunk is skipped and named, dated by its chunk info or
+// its index records (a walk cannot date a chunk whose header it cannot read; it goes on at the
+// next chunk record), and every other message is read in order, up to the intact bag's last.
 TEST(BagReader, SkipsADamagedChunkAndNamesItsOffsetAndTimeSpan) {
   TempDir dir;
-  const DamagedBag bag = DamageOneChunk(dir);
-  ASSERT_FALSE(bag.damaged.empty());
-  const fs::path unindexed = dir / "damaged-unindexed.bag";
-  WriteBytes(unindexed, WithoutIndexPos(ReadBytes(bag.damaged)));
-  const std::vector<Seen> whole = ReadWithOurs(BagReader(bag.intact));
-  for (const std::string& path : {bag.damaged, unindexed.string()}) {
-    SCOPED_TRACE(path);
-    const BagReader reader(path);
-    EXPECT_EQ(reader.indexed(), path == bag.damaged);
-    const std::vector<Seen> read = ReadWithOurs(reader);
-    ASSERT_EQ(reader.damage().size(), 1u);
-    EXPECT_EQ(reader.damage()[0].offset_bytes, bag.chunk.offset);
-    EXPECT_EQ(reader.damage()[0].start_ns, bag.chunk.start_ns);
-    EXPECT_EQ(reader.damage()[0].end_ns, bag.chunk.end_ns);
-    EXPECT_NE(reader.damage()[0].what.find("lz4"), std::string::npos) << reader.damage()[0].what;
-    // Everything outside the chunk is still there, in order.
-    const auto outside = [&](const std::vector<Seen>& messages) {
-      std::vector<Seen> kept;
-      for (const Seen& message : messages) {
-        if (TimeOf(message) < bag.chunk.start_ns || TimeOf(message) > bag.chunk.end_ns) kept.push_back(message);
-      }
-      return kept;
-    };
-    ASSERT_LT(read.size(), whole.size());
-    EXPECT_EQ(outside(read), outside(whole));
+  for (const bool in_header : {false, true}) {
+    SCOPED_TRACE(in_header ? "header" : "data");
+    const DamagedBag bag = DamageOneChunk(dir, in_header);
+    ASSERT_FALSE(bag.damaged.empty());
+    const fs::path unindexed = dir / "damaged-unindexed.bag";
+    WriteBytes(unindexed, WithoutIndexPos(ReadBytes(bag.damaged)));
+    const std::vector<Seen> whole = ReadWithOurs(BagReader(bag.intact));
+    for (const std::string& path : {bag.damaged, unindexed.string()}) {
+      SCOPED_TRACE(path);
+      const bool indexed = path == bag.damaged;
+      const BagReader reader(path);
+      EXPECT_EQ(reader.indexed(), indexed);
+      const std::vector<Seen> read = ReadWithOurs(reader);
+      ASSERT_EQ(reader.damage().size(), 1u);
+      const BagDamage& damage = reader.damage()[0];
+      const bool dated = indexed || !in_header;
+      EXPECT_EQ(damage.offset_bytes, bag.chunk.offset);
+      EXPECT_EQ(damage.start_ns, dated ? bag.chunk.start_ns : -1);
+      EXPECT_EQ(damage.end_ns, dated ? bag.chunk.end_ns : -1);
+      const char* what = !in_header ? "an lz4 chunk" : indexed ? "record header" : "bytes to the next chunk record";
+      EXPECT_NE(damage.what.find(what), std::string::npos) << damage.what;
+      ASSERT_LT(read.size(), whole.size());
+      EXPECT_EQ(read.back(), whole.back());
+      EXPECT_EQ(OutsideOf(read, bag.chunk), OutsideOf(whole, bag.chunk));
+    }
   }
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -111,8 +110,7 @@ TEST(CompressedDepth, DecoderInvertsAnIndependentlyBuiltPayload) {
   }
   stored.at<std::uint16_t>(0, 1) = 1;
   stored.at<std::uint16_t>(0, 2) = 65535;
-  const auto decoded = DecodeCompressedDepthPayload("32FC1; compressedDepth png",
-                                                    Payload(a, b, stored));
+  const auto decoded = DecodeCompressedDepthPayload("32FC1; compressedDepth png", Payload(a, b, stored));
   ASSERT_TRUE(decoded.ok()) << decoded.message();
   const DepthFrame& frame = decoded.value();
   ASSERT_EQ(frame.width_px, kWidth);
@@ -138,8 +136,7 @@ TEST(CompressedDepth, RoundTripErrorStaysWithinOneQuantisationStep) {
   const DepthFrame frame = TestFrame();
   const CompressedDepthOptions options;
   const auto decoded =
-      DecodeCompressedDepthPayload("32FC1; compressedDepth png",
-                                   EncodeCompressedDepth(frame, options).data);
+      DecodeCompressedDepthPayload("32FC1; compressedDepth png", EncodeCompressedDepth(frame, options).data);
   ASSERT_TRUE(decoded.ok()) << decoded.message();
   const double a = 10100.0;
   for (int i = 0; i < kWidth * kHeight; ++i) {
@@ -234,8 +231,7 @@ TEST(CompressedDepth, BadPayloadsFailWithTheirReason) {
       {"32FC1; compressedDepth png", garbage, DecodeFailure::kCorruptPayload,
        "compressedDepth PNG of 200 bytes cannot be decoded"},
       {"32FC1; compressedDepth png", truncated, DecodeFailure::kCorruptPayload,
-       "compressedDepth PNG of " + std::to_string(truncated.size() - 12) +
-           " bytes cannot be decoded"},
+       "compressedDepth PNG of " + std::to_string(truncated.size() - 12) + " bytes cannot be decoded"},
       {"32FC1; compressedDepth png", eight_bit, DecodeFailure::kInvalid,
        "compressedDepth PNG holds 1 channel(s) of 8 bits, expected 1 channel of 16 bits"},
   };
@@ -244,6 +240,18 @@ TEST(CompressedDepth, BadPayloadsFailWithTheirReason) {
     ASSERT_FALSE(result.ok()) << c.format;
     EXPECT_EQ(result.failure(), c.failure) << c.message;
     EXPECT_EQ(result.message(), c.message);
+    // The check without inflating finds the same, except damage past the PNG's header.
+    const auto checked = CheckCompressedDepthPayload(c.format, c.data);
+    if (&c.data == &cases[5].data) {
+      ASSERT_TRUE(checked.ok()) << checked.message();
+      EXPECT_EQ(checked.value().width_px, kWidth);
+      EXPECT_EQ(checked.value().height_px, kHeight);
+      EXPECT_TRUE(checked.value().depth_m.empty());
+      continue;
+    }
+    ASSERT_FALSE(checked.ok()) << c.format;
+    EXPECT_EQ(checked.failure(), c.failure);
+    EXPECT_EQ(checked.message(), c.message);
   }
   std::vector<std::uint8_t> nan_header = good;
   std::memcpy(nan_header.data() + 4, &kNaN, 4);
@@ -263,8 +271,7 @@ TEST(CompressedDepth, EncoderRejectsBadOptionsAndFrames) {
     FAIL() << "expected a config error";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kConfig);
-    EXPECT_EQ(std::string(e.what()),
-              "compressedDepth depth_max_m = 0.000000, expected a value in (0, 1000] m");
+    EXPECT_EQ(std::string(e.what()), "compressedDepth depth_max_m = 0.000000, expected a value in (0, 1000] m");
   }
   DepthFrame short_frame = frame;
   short_frame.depth_m.pop_back();
@@ -273,8 +280,7 @@ TEST(CompressedDepth, EncoderRejectsBadOptionsAndFrames) {
     FAIL() << "expected an input error";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kInput);
-    EXPECT_EQ(std::string(e.what()),
-              "cannot encode a depth frame: it holds 850 values, expected 37 x 23 = 851");
+    EXPECT_EQ(std::string(e.what()), "cannot encode a depth frame: it holds 850 values, expected 37 x 23 = 851");
   }
 }
 

@@ -1,14 +1,13 @@
 #include "replay/decode_depth.hpp"
 
 #include <gtest/gtest.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
-
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/CompressedImage.h>
-#include <sensor_msgs/Image.h>
 
 #include "replay/compressed_depth.hpp"
 #include "tests/replay/decode_test_bags.hpp"
@@ -33,8 +32,8 @@ std::string Prefix() { return std::string(kTopic) + " at 12.345678900 s: "; }
 float DepthAt(int u, int v) { return 0.3f + 0.01f * static_cast<float>(u) + 0.1f * v; }
 
 // A kWidth x kHeight image with its data filled with 0xEE, for the builders to overwrite.
-sensor_msgs::Image BlankImage(const std::string& encoding, TimeNs stamp_ns,
-                              const std::string& frame_id, std::uint32_t step) {
+sensor_msgs::Image BlankImage(const std::string& encoding, TimeNs stamp_ns, const std::string& frame_id,
+                              std::uint32_t step) {
   sensor_msgs::Image image;
   image.header.stamp.fromNSec(static_cast<std::uint64_t>(stamp_ns));
   image.header.frame_id = frame_id;
@@ -47,8 +46,8 @@ sensor_msgs::Image BlankImage(const std::string& encoding, TimeNs stamp_ns,
 }
 
 sensor_msgs::Image FloatDepthImage(std::uint32_t padding_bytes) {
-  sensor_msgs::Image image = BlankImage("32FC1", 12300000001, "zed2i_left_camera_optical_frame",
-                                        kWidth * 4 + padding_bytes);
+  sensor_msgs::Image image =
+      BlankImage("32FC1", 12300000001, "zed2i_left_camera_optical_frame", kWidth * 4 + padding_bytes);
   for (int v = 0; v < kHeight; ++v) {
     for (int u = 0; u < kWidth; ++u) {
       float d = DepthAt(u, v);
@@ -107,8 +106,7 @@ TEST(DecodeDepth, Float32MetresWithRowPaddingAndNoReturns) {
 TEST(DecodeDepth, Uint16MillimetresBothByteOrders) {
   for (bool big_endian : {false, true}) {
     TempDir dir;
-    const RawMessage raw =
-        RoundTrip(dir / "d.bag", kTopic, kReceiveNs, MillimetreDepthImage(big_endian));
+    const RawMessage raw = RoundTrip(dir / "d.bag", kTopic, kReceiveNs, MillimetreDepthImage(big_endian));
     const auto result = DecodeDepth(raw);
     ASSERT_TRUE(result.ok()) << result.message();
     const DepthFrame& frame = result.value();
@@ -146,12 +144,19 @@ TEST(DecodeDepth, CompressedDepthMessageFromTheEncoder) {
   message.format = payload.format;
   message.data = payload.data;
   TempDir dir;
-  const RawMessage raw =
-      RoundTrip(dir / "d.bag", std::string(kTopic) + "/compressedDepth", kReceiveNs, message);
+  const RawMessage raw = RoundTrip(dir / "d.bag", std::string(kTopic) + "/compressedDepth", kReceiveNs, message);
   const auto result = DecodeDepth(raw);
   ASSERT_TRUE(result.ok()) << result.message();
   EXPECT_EQ(result.value().stamp_ns, 12300000003);
   EXPECT_EQ(result.value().frame_id, "zed2i_left_camera_optical_frame");
+  // Checked only (a run without stages): the same stamp, frame and size, and no depths.
+  const auto checked = CheckDepth(raw);
+  ASSERT_TRUE(checked.ok()) << checked.message();
+  EXPECT_EQ(checked.value().stamp_ns, 12300000003);
+  EXPECT_EQ(checked.value().frame_id, "zed2i_left_camera_optical_frame");
+  EXPECT_EQ(checked.value().width_px, kWidth);
+  EXPECT_EQ(checked.value().height_px, kHeight);
+  EXPECT_TRUE(checked.value().depth_m.empty());
   // The same values as decoding the payload alone; within one quantisation step of the input.
   const auto direct = DecodeCompressedDepthPayload(payload.format, payload.data);
   ASSERT_TRUE(direct.ok());
@@ -167,7 +172,8 @@ TEST(DecodeDepth, CompressedDepthMessageFromTheEncoder) {
   }
 }
 
-// Decodes `image` written to the depth topic and returns the failure message.
+// Decodes `image` written to the depth topic and returns the failure message, which checking
+// it without decoding (CheckDepth) gives too.
 template <typename M>
 std::string FailureOf(const M& message, DecodeFailure expected) {
   TempDir dir;
@@ -175,6 +181,9 @@ std::string FailureOf(const M& message, DecodeFailure expected) {
   const auto result = DecodeDepth(raw);
   EXPECT_FALSE(result.ok());
   EXPECT_EQ(result.failure(), expected) << result.message();
+  const auto checked = CheckDepth(raw);
+  EXPECT_EQ(checked.failure(), expected) << checked.message();
+  EXPECT_EQ(checked.message(), result.message());
   return result.message();
 }
 
@@ -219,8 +228,7 @@ TEST(DecodeDepth, WrongTypesAreRejected) {
                 "sensor_msgs/CompressedImage");
 
   // Declared sensor_msgs/Image, but with another MD5 (another version of the type).
-  testing::HandMadeMessage fake =
-      testing::WithBytes<sensor_msgs::Image>(testing::Serialize(FloatDepthImage(0)));
+  testing::HandMadeMessage fake = testing::WithBytes<sensor_msgs::Image>(testing::Serialize(FloatDepthImage(0)));
   fake.md5sum = "0123456789abcdef0123456789abcdef";
   EXPECT_EQ(FailureOf(fake, DecodeFailure::kWrongType),
             Prefix() +
