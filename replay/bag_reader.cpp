@@ -86,7 +86,8 @@ class MessageProducer {
     std::uint32_t remaining = 0;  // Its messages still to give.
     bool decompressed = false;    // Tried; `failed` says how it went.
     bool failed = false;          // It does not decompress, or one of its records is unreadable.
-    internal::ChunkBytes records;
+    // Shared with the messages read from it, which keep it alive after its last one is due.
+    std::shared_ptr<internal::ChunkBytes> records;
   };
 
   // rosbag::View's order: cursors sorted by their next time, latest first, the earliest taken
@@ -129,26 +130,27 @@ class MessageProducer {
     const BagChunk& chunk = index_.chunks[number];
     LiveChunk& live = chunks_[number];
     live.decompressed = true;
+    live.records = std::make_shared<internal::ChunkBytes>();
     internal::ChunkBytes stored;
     std::string why = "the chunk's data is cut";
     live.failed =
         !file_.ReadAt(chunk.data_offset, chunk.data_len, stored.Allocate(chunk.data_len)) ||
-        !internal::DecompressChunk(chunk.compression, stored.view(), chunk.uncompressed_size, &live.records, &why);
+        !internal::DecompressChunk(chunk.compression, stored.view(), chunk.uncompressed_size, live.records.get(), &why);
     // An uncompressed chunk's records are the stored bytes themselves (borrowed until now).
-    if (!live.failed && chunk.compression == "none") live.records = std::move(stored);
+    if (!live.failed && chunk.compression == "none") *live.records = std::move(stored);
     if (live.failed) damage->push_back({chunk.offset, chunk.start_ns, chunk.end_ns, why});
   }
 
-  void Release(std::uint32_t number) { chunks_[number].records = internal::ChunkBytes(); }
+  void Release(std::uint32_t number) { chunks_[number].records.reset(); }
 
-  // Copies the message out of its decompressed chunk. A record the index points at that is
-  // not a whole message record marks its chunk damaged: the rest of the chunk is skipped too,
-  // since its bytes cannot be trusted.
+  // The message, as a view into its decompressed chunk (no copy). A record the index points
+  // at that is not a whole message record marks its chunk damaged: the rest of the chunk is
+  // skipped too, since its bytes cannot be trusted.
   bool Read(const Pending& pending, std::vector<BagDamage>* damage, RawMessage* message) {
     const BagIndexEntry& entry = *pending.entry;
     LiveChunk& live = chunks_[entry.chunk];
     std::string_view data;
-    if (!internal::ViewMessageData(internal::MemoryRecordSource(live.records.view()), entry.offset, &data)) {
+    if (!internal::ViewMessageData(internal::MemoryRecordSource(live.records->view()), entry.offset, &data)) {
       const BagChunk& chunk = index_.chunks[entry.chunk];
       damage->push_back({chunk.offset, chunk.start_ns, chunk.end_ns,
                          "no message record where the index points (byte " + std::to_string(entry.offset) +
@@ -159,8 +161,7 @@ class MessageProducer {
     message->topic = pending.connection->topic;
     message->receive_ns = entry.time_ns;
     message->type = pending.connection->type;
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(data.data());
-    message->bytes.assign(bytes, bytes + data.size());  // Same element type: one memcpy.
+    message->bytes = MessageBytes(live.records, reinterpret_cast<const std::uint8_t*>(data.data()), data.size());
     return true;
   }
 

@@ -111,8 +111,8 @@ struct BagWriter::Impl {
           datatype, ros::message_traits::md5sum<M>(), ros::message_traits::definition<M>()});
     }
     raw.type = type;
-    raw.bytes.resize(ros::serialization::serializationLength(message));
-    ros::serialization::OStream stream(raw.bytes.data(), static_cast<std::uint32_t>(raw.bytes.size()));
+    const std::uint32_t size = ros::serialization::serializationLength(message);
+    ros::serialization::OStream stream(raw.bytes.Allocate(size), size);
     ros::serialization::serialize(stream, message);
     return raw;
   }

@@ -151,8 +151,7 @@ class TestBag {
       raw.topic = instance.getTopic();
       raw.receive_ns = static_cast<TimeNs>(instance.getTime().toNSec());
       raw.type = type;
-      raw.bytes.resize(instance.size());
-      ros::serialization::OStream stream(raw.bytes.data(), static_cast<std::uint32_t>(raw.bytes.size()));
+      ros::serialization::OStream stream(raw.bytes.Allocate(instance.size()), instance.size());
       instance.write(stream);
       messages.push_back(std::move(raw));
     }
