@@ -64,7 +64,8 @@ Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const
                        {"min_clearance_m", closest ? NumberOrNull(ClearanceOf(*closest, source)) : Json(nullptr)},
                        {"min_clearance_s", closest ? Json(SecondsAfter(begin_ns, closest->time_ns)) : Json(nullptr)},
                        {"field_divergence", field},
-                       {"metrics", MetricsJson(summary.metrics)}};
+                       {"metrics", MetricsJson(summary.metrics)},
+                       {"complete", summary.damage.empty()}};
   Json list = Json::array();
   for (const NearCollisionEvent& e : events) {
     Json causes = Json::array();

@@ -1,16 +1,17 @@
 #include "replay/decode_depth.hpp"
 
+#include <sensor_msgs/CompressedImage.h>
+#include <sensor_msgs/Image.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
 
-#include <sensor_msgs/CompressedImage.h>
-#include <sensor_msgs/Image.h>
-
 #include "replay/compressed_depth.hpp"
 #include "replay/internal/image_checks.hpp"
+#include "replay/internal/image_in_place.hpp"
 #include "replay/internal/ros_decode.hpp"
 
 namespace pccbf::replay {
@@ -35,49 +36,54 @@ float MetresOrNoReturn(float depth_m) {
 }
 
 float MillimetresToMetres(std::uint16_t depth_mm) {
-  return depth_mm == 0 ? std::numeric_limits<float>::quiet_NaN()
-                       : static_cast<float>(depth_mm / 1000.0);
+  return depth_mm == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(depth_mm / 1000.0);
 }
 
 }  // namespace
 
-DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) {
-  auto ros = internal::DeserializeRos<sensor_msgs::Image>(message);
-  if (!ros.ok()) return DecodeResult<DepthFrame>::FailureOf(ros);
-  const sensor_msgs::Image& image = ros.value();
-  const bool is_float = image.encoding == "32FC1";
-  if (!is_float && image.encoding != "16UC1") {
-    const char* kind = internal::IsColorEncoding(image.encoding) ? "a colour" : "not a depth";
+namespace {
+
+// A raw depth image, converted to metres when `convert` (else `depth_m` stays empty).
+DecodeResult<DepthFrame> ReadDepthImage(const RawMessage& message, bool convert) {
+  auto read = internal::ReadImageInPlace(message);
+  if (!read.ok()) return DecodeResult<DepthFrame>::FailureOf(read);
+  const internal::ImageInPlace& image = read.value();
+  const sensor_msgs::Image& fields = image.fields;
+  const bool is_float = fields.encoding == "32FC1";
+  if (!is_float && fields.encoding != "16UC1") {
+    const char* kind = internal::IsColorEncoding(fields.encoding) ? "a colour" : "not a depth";
     return FailAt<DepthFrame>(message, DecodeFailure::kInvalid,
-                              "encoding " + image.encoding + " is " + kind +
-                                  " encoding, expected 32FC1 or 16UC1");
+                              "encoding " + fields.encoding + " is " + kind + " encoding, expected 32FC1 or 16UC1");
   }
   const std::size_t bytes_per_pixel = is_float ? 4 : 2;
   DepthFrame frame;
-  const std::string layout_error = internal::StartFrameFromImage(image, bytes_per_pixel, &frame);
+  const std::string layout_error = internal::StartFrameFromImage(fields, image.data_size, bytes_per_pixel, &frame);
   if (!layout_error.empty()) return FailAt<DepthFrame>(message, DecodeFailure::kInvalid, layout_error);
-  frame.depth_m.resize(static_cast<std::size_t>(image.width) * image.height);
-  const bool swap = image.is_bigendian != 0;
-  std::vector<std::uint16_t> millimetres(is_float ? 0 : image.width);
-  for (std::uint32_t v = 0; v < image.height; ++v) {
-    const std::uint8_t* row = image.data.data() + static_cast<std::size_t>(v) * image.step;
-    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * image.width;
+  if (!convert) return DecodeResult<DepthFrame>::Success(std::move(frame));
+  frame.depth_m.resize(static_cast<std::size_t>(fields.width) * fields.height);
+  const bool swap = fields.is_bigendian != 0;
+  std::vector<std::uint16_t> millimetres(is_float ? 0 : fields.width);
+  for (std::uint32_t v = 0; v < fields.height; ++v) {
+    const std::uint8_t* row = image.data + static_cast<std::size_t>(v) * fields.step;
+    float* out = frame.depth_m.data() + static_cast<std::size_t>(v) * fields.width;
     if (is_float) {
-      LoadRow(row, image.width, swap, out);
-      for (std::uint32_t u = 0; u < image.width; ++u) out[u] = MetresOrNoReturn(out[u]);
+      LoadRow(row, fields.width, swap, out);
+      for (std::uint32_t u = 0; u < fields.width; ++u) out[u] = MetresOrNoReturn(out[u]);
     } else {
-      LoadRow(row, image.width, swap, millimetres.data());
-      for (std::uint32_t u = 0; u < image.width; ++u) out[u] = MillimetresToMetres(millimetres[u]);
+      LoadRow(row, fields.width, swap, millimetres.data());
+      for (std::uint32_t u = 0; u < fields.width; ++u) out[u] = MillimetresToMetres(millimetres[u]);
     }
   }
   return DecodeResult<DepthFrame>::Success(std::move(frame));
 }
 
-DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
+// A compressedDepth image, its PNG inflated into metres when `decode` (else only checked).
+DecodeResult<DepthFrame> ReadCompressedDepthImage(const RawMessage& message, bool decode) {
   auto ros = internal::DeserializeRos<sensor_msgs::CompressedImage>(message);
   if (!ros.ok()) return DecodeResult<DepthFrame>::FailureOf(ros);
   const sensor_msgs::CompressedImage& compressed = ros.value();
-  auto decoded = DecodeCompressedDepthPayload(compressed.format, compressed.data);
+  auto decoded = decode ? DecodeCompressedDepthPayload(compressed.format, compressed.data)
+                        : CheckCompressedDepthPayload(compressed.format, compressed.data);
   if (!decoded.ok()) return FailAt<DepthFrame>(message, decoded.failure(), decoded.message());
   DepthFrame& frame = decoded.value();
   frame.stamp_ns = internal::ToTimeNs(compressed.header.stamp);
@@ -85,10 +91,24 @@ DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
   return decoded;
 }
 
+}  // namespace
+
+DecodeResult<DepthFrame> DecodeDepthImage(const RawMessage& message) { return ReadDepthImage(message, true); }
+
+DecodeResult<DepthFrame> DecodeCompressedDepthImage(const RawMessage& message) {
+  return ReadCompressedDepthImage(message, true);
+}
+
 DecodeResult<DepthFrame> DecodeDepth(const RawMessage& message) {
   return internal::DecodeByType<DepthFrame>(
-      message, {{"sensor_msgs/Image", DecodeDepthImage},
-                {"sensor_msgs/CompressedImage", DecodeCompressedDepthImage}});
+      message, {{"sensor_msgs/Image", DecodeDepthImage}, {"sensor_msgs/CompressedImage", DecodeCompressedDepthImage}});
+}
+
+DecodeResult<DepthFrame> CheckDepth(const RawMessage& message) {
+  return internal::DecodeByType<DepthFrame>(
+      message,
+      {{"sensor_msgs/Image", [](const RawMessage& m) { return ReadDepthImage(m, false); }},
+       {"sensor_msgs/CompressedImage", [](const RawMessage& m) { return ReadCompressedDepthImage(m, false); }}});
 }
 
 }  // namespace pccbf::replay
