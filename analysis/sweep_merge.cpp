@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "analysis/internal/unknown_numbers.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/markup.hpp"
@@ -19,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using internal::NumberOrNull;
 
 constexpr int kSchemaVersion = 1;
 
@@ -40,8 +42,6 @@ double Percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   return values[std::min(values.size() - 1, static_cast<std::size_t>(q * static_cast<double>(values.size())))];
 }
-
-Json NumberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 double Clearance(const Json& summary) {
   return summary["min_clearance_m"].is_null() ? INFINITY : summary["min_clearance_m"].get<double>();

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "analysis/internal/html_page.hpp"
+#include "analysis/internal/unknown_numbers.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
@@ -17,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using internal::NumberOrNull;
 
 constexpr int kSchemaVersion = 1;
 
@@ -35,8 +37,6 @@ std::vector<std::string> SplitList(const std::string& text, char separator) {
   while (std::getline(in, item, separator)) out.push_back(item);
   return out;
 }
-
-Json NanToNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 
 // The planner ticks of a run's ticks.csv that the comparison plots.
 struct TickRow {
@@ -127,8 +127,8 @@ Json ReadPlans(const std::string& path, TimeNs start_ns) {
       x.push_back(Json::array());
       y.push_back(Json::array());
     }
-    x.back().push_back(NanToNull(NumberOrNan(cells[3], where)));
-    y.back().push_back(NanToNull(NumberOrNan(cells[4], where)));
+    x.back().push_back(NumberOrNull(NumberOrNan(cells[3], where)));
+    y.back().push_back(NumberOrNull(NumberOrNan(cells[4], where)));
   }
   return {{"t", t}, {"x", x}, {"y", y}};
 }
@@ -162,10 +162,10 @@ Json Series(const std::vector<TickRow>& ticks, TimeNs start_ns) {
   Json t = Json::array(), v = Json::array(), omega = Json::array(), static_m = Json::array(), dynamic_m = Json::array();
   for (const TickRow& row : ticks) {
     t.push_back(1e-9 * static_cast<double>(row.time_ns - start_ns));
-    v.push_back(NanToNull(row.v_mps));
-    omega.push_back(NanToNull(row.omega_radps));
-    static_m.push_back(NanToNull(row.static_distance_m));
-    dynamic_m.push_back(NanToNull(row.dynamic_distance_m));
+    v.push_back(NumberOrNull(row.v_mps));
+    omega.push_back(NumberOrNull(row.omega_radps));
+    static_m.push_back(NumberOrNull(row.static_distance_m));
+    dynamic_m.push_back(NumberOrNull(row.dynamic_distance_m));
   }
   return {{"t", t},
           {"v_mps", v},
