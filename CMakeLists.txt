@@ -21,7 +21,7 @@ include(cmake/PccbfLibrary.cmake)
 # analysis -> replay, replay -> the pipeline's input types (header-only) and common.
 pccbf_library(common DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PNG::PNG PkgConfig::TURBOJPEG)
 pccbf_library(pipeline DEPS pccbf_common Eigen3::Eigen opencv_core opencv_imgproc opencv_dnn ${PCL_LIBRARIES}
-  nanoflann::nanoflann PkgConfig::IPOPT)
+  nanoflann::nanoflann PkgConfig::IPOPT LAPACK::LAPACK)
 pccbf_library(replay DEPS pccbf_common rosbag_storage_plain PkgConfig::LZ4 PkgConfig::XXHASH BZip2::BZip2 Eigen3::Eigen)
 pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL opencv_core opencv_imgproc
   opencv_freetype)

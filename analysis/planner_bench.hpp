@@ -44,7 +44,7 @@ struct PlannerBenchResult {
   int fallbacks = 0;                    ///< Solves whose command came from the §III-D fallback.
   std::map<std::string, int> statuses;  ///< Solves per SolveStatusName.
   Quantiles solve_ms;                   ///< Ipopt solve wall time per solve, ms.
-  /// Share of all solves' wall time spent in the linear solver (MUMPS), [0, 1].
+  /// Share of all solves' wall time spent in the linear solver (solver.linear_solver), [0, 1].
   double linear_solver_share = 0.0;
   Quantiles iterations;
   Quantiles cbf_rows;                   ///< CBF constraint rows per solve.

@@ -128,6 +128,7 @@ cbf:
   use_inside_recovery: false   # eq. (4) at every step, x_0 inside or not
 solver:
   use_warm_start: false        # §6.4: Opti starts from zeros
+  linear_solver: mumps         # §6.4: Ipopt's default under CasADi
   mumps_scaling: 77            # §6.4: Ipopt's defaults under CasADi
   mumps_mem_percent: 1000
 )yaml";

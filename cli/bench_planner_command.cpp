@@ -74,7 +74,7 @@ void PrintTable(const analysis::PlannerBenchResult& r) {
   for (const auto& [status, count] : r.statuses) statuses += " " + status + " " + std::to_string(count);
   std::printf("  outcomes:%s\n", statuses.c_str());
   PrintQuantiles("solve (wall)", r.solve_ms, "ms");
-  std::printf("  %-22s %.1f %% of the solve time\n", "in MUMPS", 100.0 * r.linear_solver_share);
+  std::printf("  %-22s %.1f %% of the solve time\n", "in the KKT solver", 100.0 * r.linear_solver_share);
   PrintQuantiles("iterations", r.iterations, "");
   PrintQuantiles("CBF rows", r.cbf_rows, "");
   PrintQuantiles("static risk points", r.static_risk_points, "");

@@ -30,6 +30,7 @@ if(NOT TARGET opencv_freetype)
   message(FATAL_ERROR "OpenCV's freetype module is missing: install the Debian package libopencv-contrib-dev")
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(LAPACK REQUIRED)  # dsytrf/dsytrs of the planner's KKT solver
 find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search)
 find_package(nanoflann REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

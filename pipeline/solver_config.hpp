@@ -9,8 +9,9 @@
 
 namespace pccbf::pipeline {
 
-/// Ipopt's linear solver. Debian's Ipopt 3.11 has only MUMPS (no HSL, no Pardiso).
-enum class LinearSolver { kMumps };
+/// The linear solver of Ipopt's KKT systems. Debian's Ipopt 3.11 has MUMPS and no HSL or
+/// Pardiso; kBlockLdlt is ours (planning/internal/block_ldlt.hpp), given to Ipopt as MA27.
+enum class LinearSolver { kMumps, kBlockLdlt };
 
 /// Section `solver`.
 struct SolverConfig {
@@ -24,8 +25,9 @@ struct SolverConfig {
   /// Treat "Solved_To_Acceptable_Level" as success, as CasADi's Opti does (upstream Unsure).
   bool accept_acceptable = true;
   int print_level = 0;                     ///< Ipopt print_level, [0, 12].
-  LinearSolver linear_solver = LinearSolver::kMumps;
-  /// Ipopt mumps_scaling (MUMPS ICNTL(8)); 0 = none. Ipopt's default 77 (automatic) doubles
+  /// kBlockLdlt: a block-tridiagonal LDL^T in breadth-first order; kMumps: MUMPS, as upstream.
+  LinearSolver linear_solver = LinearSolver::kBlockLdlt;
+  /// Ipopt mumps_scaling (MUMPS ICNTL(8)), with linear_solver mumps; 0 = none. Ipopt's default 77 (automatic) doubles
   /// each factorisation of the NMPC's KKT system (n = 324: 620 -> 310 us on this machine) and
   /// left the planner's iteration counts unchanged on every closed-loop bag tried.
   int mumps_scaling = 0;
@@ -53,7 +55,7 @@ struct SolverConfig {
     a->Visit("acceptable_iter", &acceptable_iter, Unit::kCount, Range(0, 1000000), "Ipopt acceptable_iter");
     a->Visit("accept_acceptable", &accept_acceptable, "Solved_To_Acceptable_Level counts as success (CasADi)");
     a->Visit("print_level", &print_level, Unit::kCount, Range(0, 12), "Ipopt print_level");
-    a->Visit("linear_solver", &linear_solver, {{"mumps", LinearSolver::kMumps}}, "Ipopt linear_solver (Debian: mumps only)");
+    a->Visit("linear_solver", &linear_solver, {{"mumps", LinearSolver::kMumps}, {"block_ldlt", LinearSolver::kBlockLdlt}}, "KKT solver: block_ldlt (ours, block-tridiagonal LDL^T) or mumps");
     a->Visit("mumps_scaling", &mumps_scaling, Unit::kNone, Range(-2, 77), "Ipopt mumps_scaling (MUMPS ICNTL(8)); Ipopt's default 77");
     a->Visit("mumps_mem_percent", &mumps_mem_percent, Unit::kNone, Range(0, 100000), "Ipopt mumps_mem_percent (MUMPS ICNTL(14)), %; Ipopt's default 1000");
     a->Visit("use_warm_start", &use_warm_start, "Warm start from the shifted previous solution (upstream: cold)");

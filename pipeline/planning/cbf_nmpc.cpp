@@ -13,6 +13,7 @@
 #include <IpTimingStatistics.hpp>
 
 #include "common/error.hpp"
+#include "pipeline/planning/internal/ipopt_block_ldlt.hpp"
 #include "pipeline/planning/internal/ipopt_cpu_clock.hpp"
 #include "pipeline/planning/nmpc_tnlp.hpp"
 
@@ -35,9 +36,15 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const SolverConfig& sol
   o.SetNumericValue("acceptable_tol", solver.acceptable_tol);
   o.SetNumericValue("acceptable_obj_change_tol", solver.acceptable_obj_change_tol);
   o.SetIntegerValue("acceptable_iter", solver.acceptable_iter);
-  o.SetStringValue("linear_solver", "mumps");
-  o.SetIntegerValue("mumps_scaling", solver.mumps_scaling);
-  o.SetIntegerValue("mumps_mem_percent", solver.mumps_mem_percent);
+  if (solver.linear_solver == LinearSolver::kBlockLdlt) {
+    internal::RegisterBlockLdltAsMa27();
+    o.SetStringValue("linear_solver", "ma27");
+    o.SetStringValue("linear_system_scaling", "none");  // MC19 is HSL's
+  } else {
+    o.SetStringValue("linear_solver", "mumps");
+    o.SetIntegerValue("mumps_scaling", solver.mumps_scaling);
+    o.SetIntegerValue("mumps_mem_percent", solver.mumps_mem_percent);
+  }
   o.SetStringValue("hessian_approximation", "exact");
   if (solver.time_budget_s > 0.0) o.SetNumericValue("max_cpu_time", solver.time_budget_s);
   if (!log_path.empty()) {

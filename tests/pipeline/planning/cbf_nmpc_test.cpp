@@ -89,6 +89,33 @@ TEST(PlanningCbfNmpc, DerivativeCheckerFindsNoErrorOnRandomProblems) {
   }
 }
 
+TEST(PlanningCbfNmpc, BlockLdltAndMumpsReachTheSamePlan) {
+  // The KKT solver changes how Ipopt's Newton systems are solved, not the problem: on random
+  // problems with static and dynamic rows, cold and warm, both reach the same optimum.
+  std::mt19937 rng(17);
+  int solved = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    Configs c;
+    NmpcWarmStart at;
+    const NmpcProblem problem = RandomProblem(&rng, c.mpc.horizon, c.cbf.delta_s_m, &at);
+    std::vector<NmpcSolution> solutions;
+    for (const LinearSolver linear : {LinearSolver::kBlockLdlt, LinearSolver::kMumps}) {
+      c.solver.linear_solver = linear;
+      solutions.push_back(NmpcSolver(c.mpc, c.cbf, c.solver, c.robot).Solve(problem, trial % 2 ? &at : nullptr));
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(solutions[0].success, solutions[1].success);
+    if (!solutions[0].success || !solutions[1].success) continue;
+    ++solved;
+    EXPECT_NEAR(solutions[0].objective, solutions[1].objective, 1e-6 * std::abs(solutions[1].objective));
+    for (int k = 0; k <= c.mpc.horizon; ++k) {
+      EXPECT_NEAR((solutions[0].states[k].position_m() - solutions[1].states[k].position_m()).norm(), 0.0, 1e-4)
+          << "step " << k;
+    }
+  }
+  EXPECT_GE(solved, 6);
+}
+
 TEST(PlanningCbfNmpc, RowsBeyondTheBindingDistanceCannotBind) {
   // From any x_k at D* or more from o, no move of at most s violates the row; from just inside
   // D*, the move straight at o does.
