@@ -34,6 +34,7 @@
 #include "pipeline/cbf_config.hpp"
 #include "pipeline/classifier_config.hpp"
 #include "pipeline/depth_projection_config.hpp"
+#include "pipeline/detour_config.hpp"
 #include "pipeline/detector_config.hpp"
 #include "pipeline/ftd_config.hpp"
 #include "pipeline/mpc_config.hpp"
@@ -61,6 +62,7 @@ struct Parameters {
   pipeline::CbfConfig cbf;
   pipeline::SolverConfig solver;
   pipeline::RobotConfig robot;
+  pipeline::DetourConfig detour;
   replay::SchedulerConfig scheduler;
   render::RenderConfig render;
   ReportConfig report;
@@ -79,6 +81,7 @@ struct Parameters {
     a->Section(cbf.kSection, &cbf);
     a->Section(solver.kSection, &solver);
     a->Section(robot.kSection, &robot);
+    a->Section(detour.kSection, &detour);
     a->Section(scheduler.kSection, &scheduler);
     a->Section(render.kSection, &render);
     a->Section(report.kSection, &report);

@@ -31,6 +31,8 @@ const char* CommandSourceName(pipeline::CommandSource source) {
       return "no_solution";
     case pipeline::CommandSource::kGoalReached:
       return "goal_reached";
+    case pipeline::CommandSource::kDetourTurn:
+      return "detour_turn";
   }
   return "";
 }

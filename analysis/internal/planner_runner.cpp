@@ -9,7 +9,7 @@ namespace pccbf::analysis::internal {
 namespace {
 
 pipeline::PlanningConfigs PlanningConfigsOf(const Parameters& p) {
-  return pipeline::PlanningConfigs{p.ftd, p.risk, p.cbf, p.mpc, p.solver, p.robot, p.map};
+  return pipeline::PlanningConfigs{p.ftd, p.risk, p.cbf, p.mpc, p.solver, p.robot, p.map, p.detour};
 }
 
 }  // namespace

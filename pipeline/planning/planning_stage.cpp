@@ -67,12 +67,14 @@ struct PlanningStage::Impl {
       : configs(c),
         ftd(c.ftd, c.risk),
         history(c.risk),
-        solver(c.mpc, c.cbf, c.solver, c.robot) {}
+        solver(c.mpc, c.cbf, c.solver, c.robot),
+        detour(c.detour, c.cbf.delta_s_m) {}
 
   PlanningConfigs configs;
   FtdMap ftd;
   RiskHistory history;
   NmpcSolver solver;
+  Detour detour;
   std::optional<NmpcSolution> last_success;
   TimeNs last_success_ns = 0;
 };
@@ -131,7 +133,10 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
 
   NmpcProblem problem;
   problem.initial = x0;
-  problem.goal = {c.mpc.goal_x_m, c.mpc.goal_y_m, c.mpc.goal_yaw_rad};
+  const UnicycleState goal{c.mpc.goal_x_m, c.mpc.goal_y_m, c.mpc.goal_yaw_rad};
+  problem.goal = s.detour.GoalFor(in.now_ns, x0, goal, s.ftd.static_tree().points());
+  result.goal = problem.goal;
+  result.detour_active = s.detour.active();
   if (s.last_success) {
     problem.reference_m.assign(previous.begin(), previous.end() - 1);
   }
@@ -185,6 +190,14 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
     result.inputs.assign(N, UnicycleInput{});
     result.command_source = CommandSource::kNoSolution;
     result.fallback_used = true;
+  }
+  // A stalled robot facing what stopped it turns in place to the detour first: from rest the
+  // NMPC's gradient in omega is only the small heading weight (its plan of standing is a KKT
+  // point), so it would turn at a few hundredths of a rad/s.
+  const double heading_error = WrapAngle(problem.goal.theta_rad - x0.theta_rad);
+  if (result.detour_active && std::abs(heading_error) > c.detour.turn_in_place_rad) {
+    result.command = {0.0, std::copysign(c.robot.max_angular_radps, heading_error)};
+    result.command_source = CommandSource::kDetourTurn;
   }
   if (std::abs(x0.x_m - c.mpc.goal_x_m) < c.mpc.goal_tolerance_m &&
       std::abs(x0.y_m - c.mpc.goal_y_m) < c.mpc.goal_tolerance_m) {

@@ -12,10 +12,12 @@
 ///   3. static risk points are detected on it and enter the historical set, which is pruned
 ///      around x_0; upstream's nearest-to-step-1 point constrains this tick only, while the
 ///      removal rule keeps it; dynamic risk points are detected per step;
-///   4. the NMPC is solved with one CBF row per static point and step (except the steps where
+///   4. the goal is mpc's, or a detour's sub-goal while the robot works out of a stall
+///      (detour.hpp; not in the paper);
+///   5. the NMPC is solved with one CBF row per static point and step (except the steps where
 ///      it cannot bind, MinBindingDistance), one per dynamic point, warm-started from the last
 ///      success shifted by m (solver.use_warm_start);
-///   5. success: the command is u_0. Failure (§III-D): input m of the last success (the plan
+///   6. success: the command is u_0. Failure (§III-D): input m of the last success (the plan
 ///      shifted by m is returned), or zero before any success.
 /// Within mpc.goal_tolerance_m of the goal (x and y) the command is zero; the solve still runs.
 ///
@@ -29,11 +31,13 @@
 #include <memory>
 
 #include "pipeline/cbf_config.hpp"
+#include "pipeline/detour_config.hpp"
 #include "pipeline/ftd_config.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/mpc_config.hpp"
 #include "pipeline/occupancy_map_config.hpp"
 #include "pipeline/perception/perception_types.hpp"
+#include "pipeline/planning/detour.hpp"
 #include "pipeline/planning/ftd_map.hpp"
 #include "pipeline/planning/planning_types.hpp"
 #include "pipeline/planning/risk_points.hpp"
@@ -52,6 +56,7 @@ struct PlanningConfigs {
   SolverConfig solver;
   RobotConfig robot;
   OccupancyMapConfig map;  ///< Only resolution_m: upstream's occupied-state test.
+  DetourConfig detour;
 };
 
 /// One tick's inputs. References are borrowed for the call only.

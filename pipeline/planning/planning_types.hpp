@@ -109,6 +109,8 @@ enum class CommandSource {
   kFallback,       ///< §III-D: input round(dT / dt) of the last successful solution.
   kNoSolution,     ///< Failure before any success: zero command.
   kGoalReached,    ///< Within mpc.goal_tolerance_m of the goal: zero command.
+  /// A detour's first move: turning in place to its sub-goal (detour.hpp), from standing.
+  kDetourTurn,
 };
 
 /// One planner tick, as data.
@@ -130,9 +132,11 @@ struct PlanResult {
   bool warm_started = false;
   /// Wall time of the solve, s: measured for reports only; no result depends on it.
   double solve_wall_s = 0.0;
-  /// Of that, the wall time in Ipopt's linear solver (MUMPS), s; reports only.
+  /// Of that, the wall time in Ipopt's linear solver (solver.linear_solver), s; reports only.
   double solve_linear_solver_wall_s = 0.0;
   bool fallback_used = false;         ///< command_source is kFallback or kNoSolution.
+  UnicycleState goal;                 ///< The goal the NMPC was given: mpc's, or a detour's.
+  bool detour_active = false;         ///< goal is a detour's sub-goal (detour.hpp).
 };
 
 }  // namespace pccbf::pipeline
