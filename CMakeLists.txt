@@ -27,7 +27,7 @@ pccbf_library(render DEPS pccbf_pipeline OpenGL::OpenGL OpenGL::EGL opencv_core 
   opencv_freetype)
 pccbf_library(analysis DEPS pccbf_replay pccbf_render pccbf_pipeline nlohmann_json::nlohmann_json)
 # The closed loop drives the replay run's session (DESIGN.md §1: cli -> samples -> analysis).
-pccbf_library(samples DEPS pccbf_analysis pccbf_replay pccbf_render pccbf_pipeline)
+pccbf_library(samples DEPS pccbf_analysis pccbf_replay pccbf_render pccbf_pipeline opencv_calib3d)
 
 file(GLOB PCCBF_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 add_executable(pccbf ${PCCBF_CLI_SOURCES})

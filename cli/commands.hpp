@@ -51,12 +51,16 @@ void AddConfigCommand(CLI::App& app);
 void AddSampleCommand(CLI::App& app);
 /// `pccbf bench perception BAG [--compare P]... [--profile P]... [--set k=v]... [--camera-ns NS]
 /// [--json] [--quiet]`: perception figures against a synthetic bag's /sim/ ground truth, one
-/// run per --compare (cli/bench_command.cpp); and `pccbf bench planner BAG ...`
-/// (AddBenchPlannerCommand).
+/// run per --compare (cli/bench_command.cpp); `pccbf bench planner BAG ...`
+/// (AddBenchPlannerCommand) and `pccbf bench camera` (AddBenchCameraCommand).
 void AddBenchCommand(CLI::App& app);
 /// `pccbf bench planner BAG [--profile P]... [--config F]... [--set k=v]... [--json] [--quiet]`:
 /// the planner's solve times, iterations, constraint counts and fallbacks over a replay, with
 /// the warm start on and off (cli/bench_planner_command.cpp). `bench` is the parent command.
 void AddBenchPlannerCommand(CLI::App& bench);
+/// `pccbf bench camera [--frames N] [--speed-frames N] [--confidence C] [--images DIR] [--json]`:
+/// the simulated ZED2i's stereo depth against the stereo error model, flying points with the
+/// left-right check off and on, and generation speed (cli/bench_camera_command.cpp).
+void AddBenchCameraCommand(CLI::App& bench);
 
 }  // namespace pccbf::cli

@@ -2,7 +2,7 @@
 
 /// @file
 /// Triangle meshes for the offscreen renderer: boxes, vertical cylinders and floor planes,
-/// each with one flat colour.
+/// each with one colour and a procedural texture (plain unless set; surface_texture.hpp).
 ///
 /// A mesh lives in its own frame M (metres). The factories centre every solid on M's origin
 /// so that a pose X_WM places the solid's centre: a box spans ±size/2 on each axis, a
@@ -16,6 +16,8 @@
 
 #include <Eigen/Geometry>
 
+#include "render/surface_texture.hpp"
+
 namespace pccbf::render {
 
 /// An 8-bit RGB colour.
@@ -25,12 +27,14 @@ struct ColorRgb {
   std::uint8_t b = 200;
 };
 
-/// A triangle mesh with per-vertex normals and one colour.
+/// A triangle mesh with per-vertex normals, one colour and one texture (evaluated at the
+/// positions in M, so it moves with the mesh).
 struct Mesh {
   std::vector<Eigen::Vector3f> positions_m;    ///< Vertex positions in M.
   std::vector<Eigen::Vector3f> normals;        ///< Unit normals in M, one per vertex.
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< Indices into positions_m.
   ColorRgb color;
+  SurfaceTexture texture;                      ///< Plain unless set after the factory.
 };
 
 /// A mesh placed in the world for one frame. `mesh` is not owned and must stay valid while

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,37 +15,51 @@
 #include "common/params/param_table.hpp"
 #include "render/egl_context.hpp"
 #include "render/internal/gl_program.hpp"
+#include "render/internal/surface_texture_glsl.hpp"
 
 namespace pccbf::render {
 namespace {
 
-// Vertices arrive in OpenGL eye coordinates with their normal and colour already resolved on
-// the CPU (in double precision), so the shaders only project and shade.
+// Vertices arrive in OpenGL eye coordinates with their normal, colour and texture point
+// already resolved on the CPU (in double precision), so the shaders only project, texture and
+// shade.
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position_E;
 layout(location = 1) in vec3 normal_E;
 layout(location = 2) in vec3 color;
+layout(location = 3) in vec3 texture_point;
+layout(location = 4) in float texture_code;
 uniform mat4 projection;
 out vec3 frag_normal_E;
 out vec3 frag_color;
+out vec3 frag_texture_point;
+flat out int frag_texture_code;
 void main() {
   frag_normal_E = normal_E;
   frag_color = color;
+  frag_texture_point = texture_point;
+  frag_texture_code = int(texture_code + 0.5);
   gl_Position = projection * vec4(position_E, 1.0);
 }
 )";
 
-constexpr const char* kFragmentShader = R"(#version 330 core
+constexpr const char* kFragmentShaderHead = R"(#version 330 core
 in vec3 frag_normal_E;
 in vec3 frag_color;
+in vec3 frag_texture_point;
+flat in int frag_texture_code;
 uniform vec3 to_light_E;
 uniform float ambient;
 out vec4 out_color;
+)";
+
+constexpr const char* kFragmentShaderMain = R"(
 void main() {
   vec3 n = normalize(frag_normal_E);
   if (!gl_FrontFacing) n = -n;
   float lambert = max(dot(n, to_light_E), 0.0);
-  out_color = vec4(frag_color * (ambient + (1.0 - ambient) * lambert), 1.0);
+  vec3 albedo = frag_color * TextureFactor(frag_texture_code, frag_texture_point);
+  out_color = vec4(albedo * (ambient + (1.0 - ambient) * lambert), 1.0);
 }
 )";
 
@@ -58,11 +73,14 @@ void CheckIntrinsics(const CameraIntrinsics& k) {
                          std::to_string(k.fy_px));
 }
 
-// One interleaved vertex: eye position, eye normal, colour in [0, 1].
+// One interleaved vertex: eye position, eye normal, colour in [0, 1], the texture's pattern
+// point p_M / scale_m + o(seed) and its pattern code.
 struct Vertex {
   float position[3];
   float normal[3];
   float color[3];
+  float texture_point[3];
+  float texture_code;
 };
 
 }  // namespace
@@ -132,12 +150,21 @@ struct SceneRenderer::Impl {
       const Eigen::Vector3d p_EM = optical_to_eye * X_CM.translation();
       const float color[3] = {mesh.color.r / 255.0f, mesh.color.g / 255.0f,
                               mesh.color.b / 255.0f};
+      const std::array<float, 3> offset = TextureOffset(mesh.texture.seed);
+      const double inverse_scale = 1.0 / mesh.texture.scale_m;
+      const auto code = static_cast<float>(mesh.texture.pattern);
       const auto first = static_cast<std::uint32_t>(vertices.size());
       for (std::size_t i = 0; i < mesh.positions_m.size(); ++i) {
-        const Eigen::Vector3f p = (R_EM * mesh.positions_m[i].cast<double>() + p_EM).cast<float>();
+        const Eigen::Vector3d p_M = mesh.positions_m[i].cast<double>();
+        const Eigen::Vector3f p = (R_EM * p_M + p_EM).cast<float>();
         const Eigen::Vector3f n = (R_EM * mesh.normals[i].cast<double>()).cast<float>();
-        vertices.push_back(
-            {{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {color[0], color[1], color[2]}});
+        const Eigen::Vector3f q =
+            (inverse_scale * p_M + Eigen::Vector3d(offset[0], offset[1], offset[2])).cast<float>();
+        vertices.push_back({{p.x(), p.y(), p.z()},
+                            {n.x(), n.y(), n.z()},
+                            {color[0], color[1], color[2]},
+                            {q.x(), q.y(), q.z()},
+                            code});
       }
       for (const auto& triangle : mesh.triangles) {
         for (std::uint32_t index : triangle) {
@@ -155,7 +182,9 @@ SceneRenderer::SceneRenderer(EglContext* context, SceneRendererConfig config)
   config.Validate();
   impl_->config = config;
   context->MakeCurrent();
-  impl_->program = internal::BuildGlProgram(kVertexShader, kFragmentShader);
+  const std::string fragment_shader =
+      std::string(kFragmentShaderHead) + internal::kSurfaceTextureGlsl + kFragmentShaderMain;
+  impl_->program = internal::BuildGlProgram(kVertexShader, fragment_shader.c_str());
   impl_->context = context;
   glGenVertexArrays(1, &impl_->vertex_array);
   glGenBuffers(1, &impl_->vertex_buffer);
@@ -163,9 +192,9 @@ SceneRenderer::SceneRenderer(EglContext* context, SceneRendererConfig config)
   glBindVertexArray(impl_->vertex_array);
   glBindBuffer(GL_ARRAY_BUFFER, impl_->vertex_buffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl_->index_buffer);
-  for (GLuint attribute = 0; attribute < 3; ++attribute) {
+  for (GLuint attribute = 0; attribute < 5; ++attribute) {
     glEnableVertexAttribArray(attribute);
-    glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+    glVertexAttribPointer(attribute, attribute < 4 ? 3 : 1, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(attribute * 3 * sizeof(float)));
   }
   glBindVertexArray(0);

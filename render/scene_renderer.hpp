@@ -18,8 +18,9 @@
 /// surface lies beyond the far plane. Accuracy: the depth buffer is 32-bit float, so the
 /// error is below about z^2 * 1e-7 / near_m (1e-4 m at 10 m with near_m = 0.05).
 ///
-/// Colour. Each mesh's colour, Lambert-shaded by one directional light fixed in the world plus
-/// an ambient term; pixels that nothing covers get the background colour.
+/// Colour. Each mesh's colour times its texture's factor (surface_texture.hpp), Lambert-shaded
+/// by one directional light fixed in the world plus an ambient term; pixels that nothing covers
+/// get the background colour.
 ///
 /// Usage:
 /// @code

@@ -27,30 +27,59 @@ render::ColorRgb ReadColor(const YamlField& map, const render::ColorRgb& fallbac
           static_cast<std::uint8_t>(rgb[2])};
 }
 
-BoxObstacle ReadBox(const YamlField& f) {
-  f.RejectUnknown({"type", "centre_m", "size_m", "yaw_rad", "elevation_m", "color_rgb"});
+// The optional `texture` of an obstacle, a pedestrian or the floor; `index` is the default seed.
+render::SurfaceTexture ReadTexture(const YamlField& map, render::SurfaceTexture texture,
+                                   std::size_t index) {
+  texture.seed = index;
+  if (!map.Has("texture")) return texture;
+  const YamlField f = map.Child("texture", "a mapping with pattern, scale_m and seed");
+  f.RequireMap();
+  f.RejectUnknown({"pattern", "scale_m", "seed"});
+  if (f.Has("pattern")) {
+    const YamlField pattern = f.Child("pattern", "");
+    const std::string name = pattern.Text();
+    if (!render::ParseTexturePattern(name, &texture.pattern)) {
+      pattern.Fail("plain, noise, wood, fabric or checker, got " + name);
+    }
+  }
+  texture.scale_m = f.Number("scale_m", texture.scale_m, Range::kPositive);
+  if (f.Has("seed")) {
+    const YamlField seed = f.Child("seed", "");
+    const double value = seed.Number(Range::kNonNegative);
+    if (value != std::floor(value) || value > 4294967295.0) {
+      seed.Fail("a whole number in 0..4294967295");
+    }
+    texture.seed = static_cast<std::uint64_t>(value);
+  }
+  return texture;
+}
+
+BoxObstacle ReadBox(const YamlField& f, std::size_t index) {
+  f.RejectUnknown({"type", "centre_m", "size_m", "yaw_rad", "elevation_m", "color_rgb", "texture"});
   BoxObstacle box;
   box.centre_m = f.Child("centre_m", "2 numbers").Vector2(Range::kAny);
   box.size_m = f.Child("size_m", "3 numbers > 0").Vector3(Range::kPositive);
   box.yaw_rad = f.Number("yaw_rad", box.yaw_rad, Range::kAny);
   box.elevation_m = f.Number("elevation_m", box.elevation_m, Range::kNonNegative);
   box.color = ReadColor(f, box.color);
+  box.texture = ReadTexture(f, box.texture, index);
   return box;
 }
 
-CylinderObstacle ReadCylinder(const YamlField& f) {
-  f.RejectUnknown({"type", "centre_m", "radius_m", "height_m", "elevation_m", "color_rgb"});
+CylinderObstacle ReadCylinder(const YamlField& f, std::size_t index) {
+  f.RejectUnknown({"type", "centre_m", "radius_m", "height_m", "elevation_m", "color_rgb", "texture"});
   CylinderObstacle cylinder;
   cylinder.centre_m = f.Child("centre_m", "2 numbers").Vector2(Range::kAny);
   cylinder.radius_m = f.Child("radius_m", "a number > 0").Number(Range::kPositive);
   cylinder.height_m = f.Child("height_m", "a number > 0").Number(Range::kPositive);
   cylinder.elevation_m = f.Number("elevation_m", cylinder.elevation_m, Range::kNonNegative);
   cylinder.color = ReadColor(f, cylinder.color);
+  cylinder.texture = ReadTexture(f, cylinder.texture, index);
   return cylinder;
 }
 
-WallObstacle ReadWall(const YamlField& f) {
-  f.RejectUnknown({"type", "from_m", "to_m", "height_m", "thickness_m", "color_rgb"});
+WallObstacle ReadWall(const YamlField& f, std::size_t index) {
+  f.RejectUnknown({"type", "from_m", "to_m", "height_m", "thickness_m", "color_rgb", "texture"});
   WallObstacle wall;
   wall.from_m = f.Child("from_m", "2 numbers").Vector2(Range::kAny);
   const YamlField to = f.Child("to_m", "2 numbers");
@@ -59,12 +88,13 @@ WallObstacle ReadWall(const YamlField& f) {
   wall.height_m = f.Number("height_m", wall.height_m, Range::kPositive);
   wall.thickness_m = f.Number("thickness_m", wall.thickness_m, Range::kPositive);
   wall.color = ReadColor(f, wall.color);
+  wall.texture = ReadTexture(f, wall.texture, index);
   return wall;
 }
 
-TableObstacle ReadTable(const YamlField& f) {
+TableObstacle ReadTable(const YamlField& f, std::size_t index) {
   f.RejectUnknown({"type", "centre_m", "yaw_rad", "top_size_m", "top_height_m",
-                   "top_thickness_m", "leg_radius_m", "leg_inset_m", "color_rgb"});
+                   "top_thickness_m", "leg_radius_m", "leg_inset_m", "color_rgb", "texture"});
   TableObstacle table;
   table.centre_m = f.Child("centre_m", "2 numbers").Vector2(Range::kAny);
   table.yaw_rad = f.Number("yaw_rad", table.yaw_rad, Range::kAny);
@@ -83,12 +113,13 @@ TableObstacle ReadTable(const YamlField& f) {
         .Fail("leg insets less than half the top size on each axis");
   }
   table.color = ReadColor(f, table.color);
+  table.texture = ReadTexture(f, table.texture, index);
   return table;
 }
 
-BlackboardObstacle ReadBlackboard(const YamlField& f) {
+BlackboardObstacle ReadBlackboard(const YamlField& f, std::size_t index) {
   f.RejectUnknown({"type", "centre_m", "yaw_rad", "board_width_m", "board_height_m",
-                   "board_thickness_m", "bottom_height_m", "leg_radius_m", "color_rgb"});
+                   "board_thickness_m", "bottom_height_m", "leg_radius_m", "color_rgb", "texture"});
   BlackboardObstacle board;
   board.centre_m = f.Child("centre_m", "2 numbers").Vector2(Range::kAny);
   board.yaw_rad = f.Number("yaw_rad", board.yaw_rad, Range::kAny);
@@ -99,24 +130,25 @@ BlackboardObstacle ReadBlackboard(const YamlField& f) {
   board.bottom_height_m = f.Number("bottom_height_m", board.bottom_height_m, Range::kNonNegative);
   board.leg_radius_m = f.Number("leg_radius_m", board.leg_radius_m, Range::kPositive);
   board.color = ReadColor(f, board.color);
+  board.texture = ReadTexture(f, board.texture, index);
   return board;
 }
 
-Obstacle ReadObstacle(const YamlField& f) {
+Obstacle ReadObstacle(const YamlField& f, std::size_t index) {
   f.RequireMap();
   const YamlField type_field = f.Child("type", "box, cylinder, wall, table or blackboard");
   const std::string type = type_field.Text();
-  if (type == "box") return ReadBox(f);
-  if (type == "cylinder") return ReadCylinder(f);
-  if (type == "wall") return ReadWall(f);
-  if (type == "table") return ReadTable(f);
-  if (type == "blackboard") return ReadBlackboard(f);
+  if (type == "box") return ReadBox(f, index);
+  if (type == "cylinder") return ReadCylinder(f, index);
+  if (type == "wall") return ReadWall(f, index);
+  if (type == "table") return ReadTable(f, index);
+  if (type == "blackboard") return ReadBlackboard(f, index);
   type_field.Fail("box, cylinder, wall, table or blackboard, got " + type);
 }
 
 Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
   f.RejectUnknown({"name", "waypoints_m", "speed_mps", "start_time_s", "loop", "size_m",
-                   "color_rgb"});
+                   "color_rgb", "texture"});
   Pedestrian person;
   person.name = f.Text("name", "pedestrian" + std::to_string(index));
   const YamlField waypoints = f.Child("waypoints_m", "a list of >= 2 points [x, y]");
@@ -133,6 +165,7 @@ Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
   person.loop = f.Flag("loop", person.loop);
   person.size_m = f.Vector3("size_m", person.size_m, Range::kPositive);
   person.color = ReadColor(f, person.color);
+  person.texture = ReadTexture(f, person.texture, index);
   return person;
 }
 
@@ -185,7 +218,8 @@ CameraIntrinsics ReadIntrinsics(const YamlField& f) {
 }
 
 CameraSetup ReadCamera(const YamlField& f) {
-  f.RejectUnknown({"preset", "intrinsics", "mount", "depth_rate_hz", "color_rate_hz"});
+  f.RejectUnknown(
+      {"preset", "intrinsics", "mount", "depth_rate_hz", "color_rate_hz", "depth_model"});
   CameraSetup camera;
   if (f.Has("intrinsics")) {
     if (f.Has("preset")) f.Child("preset", "").Fail("either preset or intrinsics, not both");
@@ -210,15 +244,23 @@ CameraSetup ReadCamera(const YamlField& f) {
   }
   camera.depth_rate_hz = f.Number("depth_rate_hz", camera.depth_rate_hz, Range::kPositive);
   camera.color_rate_hz = f.Number("color_rate_hz", camera.color_rate_hz, Range::kPositive);
+  if (f.Has("depth_model")) {
+    const YamlField model = f.Child("depth_model", "");
+    const std::string name = model.Text();
+    if (!ParseDepthModel(name, &camera.depth_model)) {
+      model.Fail("exact_noise or stereo, got " + name);
+    }
+  }
   return camera;
 }
 
 FloorSetup ReadFloor(const YamlField& f) {
-  f.RejectUnknown({"size_m", "centre_m", "color_rgb"});
+  f.RejectUnknown({"size_m", "centre_m", "color_rgb", "texture"});
   FloorSetup floor;
   floor.size_m = f.Vector2("size_m", floor.size_m, Range::kPositive);
   floor.centre_m = f.Vector2("centre_m", floor.centre_m, Range::kAny);
   floor.color = ReadColor(f, floor.color);
+  floor.texture = ReadTexture(f, floor.texture, 0);
   return floor;
 }
 
@@ -245,7 +287,9 @@ Scenario ReadScenario(const YamlField& root) {
   if (root.Has("obstacles")) {
     const YamlField list = root.Child("obstacles", "");
     if (!list.IsNull()) {
-      for (const YamlField& item : list.Elements()) scenario.obstacles.push_back(ReadObstacle(item));
+      for (const YamlField& item : list.Elements()) {
+        scenario.obstacles.push_back(ReadObstacle(item, scenario.obstacles.size()));
+      }
     }
   }
   if (root.Has("pedestrians")) {
@@ -297,6 +341,16 @@ CameraIntrinsics CameraPresetIntrinsics(const std::string& preset) {
   if (preset == "upstream_sim_110deg") return UpstreamSimIntrinsics110Deg();
   ThrowConfigError("camera preset '" + preset +
                    "' is unknown (expected zed2i_640x360 or upstream_sim_110deg)");
+}
+
+const char* DepthModelName(DepthModel model) {
+  return model == DepthModel::kStereo ? "stereo" : "exact_noise";
+}
+
+bool ParseDepthModel(const std::string& name, DepthModel* model) {
+  if (name != "exact_noise" && name != "stereo") return false;
+  *model = name == "stereo" ? DepthModel::kStereo : DepthModel::kExactNoise;
+  return true;
 }
 
 const char* RobotProfileName(RobotProfile profile) {

@@ -10,12 +10,18 @@
 /// obstacle stands on the floor unless it says otherwise.
 ///
 /// The YAML format, with every field (a field with a default may be left out; `color_rgb`
-/// is [r, g, b] in 0..255 on every obstacle and pedestrian):
+/// is [r, g, b] in 0..255 on every obstacle and pedestrian, and so is `texture`, a procedural
+/// pattern for stereo matching (render/surface_texture.hpp) given as
+/// `texture: {pattern: wood, scale_m: 0.15, seed: 3}`; pattern is plain, noise, wood, fabric or
+/// checker, scale_m > 0 (default 0.1), seed a whole number >= 0 (default the obstacle's or
+/// pedestrian's index in its list). Default patterns: box and table wood, cylinder and
+/// blackboard noise, pedestrian fabric, wall and floor plain, as many real walls are):
 /// @code
 ///   name: comparison                 # required, a word used in file and topic names
 ///   description: "free text"         # default ""
 ///   duration_s: 30                   # > 0, default 30
 ///   floor: {size_m: [40, 40], centre_m: [7, 0], color_rgb: [120, 120, 120]}   # all optional
+///                                    # (texture too)
 ///   robot:
 ///     profile: jackal                # jackal | turtlebot4 (required)
 ///     start_pose: [0, 0, 0]          # x_m, y_m, yaw_rad (default 0 0 0)
@@ -30,6 +36,9 @@
 ///                                    # > 0 tilts the camera down (default as shown)
 ///     depth_rate_hz: 15              # > 0, default 15
 ///     color_rate_hz: 15             # > 0, default 15
+///     depth_model: exact_noise       # exact_noise (default): the rendered z with range noise
+///                                    # and edge dropouts; stereo: SGBM on a rendered stereo pair
+///                                    # (zed2i_simulator.hpp)
 ///   obstacles:                       # default none; each has a `type`
 ///     - {type: box, centre_m: [8.15, 2.06], size_m: [1.01, 1.0, 2.0], yaw_rad: 0, elevation_m: 0}
 ///     - {type: cylinder, centre_m: [5, 0], radius_m: 0.5, height_m: 1.0, elevation_m: 0}
@@ -69,6 +78,7 @@ struct BoxObstacle {
   double yaw_rad = 0.0;
   double elevation_m = 0.0;                             ///< Height of its bottom face, >= 0.
   render::ColorRgb color{150, 110, 70};
+  render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kWood};
 };
 
 /// A vertical cylinder standing on the floor (or raised by elevation_m).
@@ -78,6 +88,7 @@ struct CylinderObstacle {
   double height_m = 1.0;
   double elevation_m = 0.0;
   render::ColorRgb color{90, 120, 160};
+  render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kNoise};
 };
 
 /// A straight wall from one end point to the other (the thickness centred on that line).
@@ -87,6 +98,7 @@ struct WallObstacle {
   double height_m = 2.0;
   double thickness_m = 0.1;
   render::ColorRgb color{210, 205, 195};
+  render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kPlain};
 };
 
 /// A table: a top (a flat box) on four thin cylindrical legs at its corners, inset from the
@@ -100,6 +112,7 @@ struct TableObstacle {
   double leg_radius_m = 0.02;
   Eigen::Vector2d leg_inset_m{0.05, 0.05};       ///< Leg axis to the top's edge, along x, y.
   render::ColorRgb color{160, 120, 80};
+  render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kWood};
 };
 
 /// A blackboard, the paper's hollow obstacle: a board on two legs, one at each end of the
@@ -113,6 +126,7 @@ struct BlackboardObstacle {
   double bottom_height_m = 0.6;                  ///< Height of the board's lower edge, >= 0.
   double leg_radius_m = 0.03;                    ///< Legs run from the floor to the board's top.
   render::ColorRgb color{40, 70, 50};
+  render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kNoise};
 };
 
 /// One static obstacle.
@@ -130,6 +144,7 @@ struct Pedestrian {
   bool loop = false;
   Eigen::Vector3d size_m{0.5, 0.4, 1.7};         ///< Width across the walk, depth along it, height.
   render::ColorRgb color{200, 80, 60};
+  render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kFabric};  ///< Every part's.
 };
 
 /// The robot platform; it fixes speed limits and the footprint (see scene.hpp).
@@ -145,7 +160,16 @@ struct RobotSetup {
   std::vector<Eigen::Vector3d> route;
 };
 
-/// The simulated depth/colour camera: intrinsics, mount and rates.
+/// How the simulated camera makes depth (zed2i_simulator.hpp).
+enum class DepthModel { kExactNoise, kStereo };
+
+/// "exact_noise" or "stereo".
+const char* DepthModelName(DepthModel model);
+
+/// The model named `name` (one of DepthModelName's), or false if there is none.
+bool ParseDepthModel(const std::string& name, DepthModel* model);
+
+/// The simulated depth/colour camera: intrinsics, mount, rates and depth model.
 struct CameraSetup {
   std::string preset = "zed2i_640x360";          ///< The preset used, or "custom".
   CameraIntrinsics intrinsics;                   ///< Resolved from the preset or given.
@@ -153,6 +177,7 @@ struct CameraSetup {
   double mount_pitch_rad = 0.0;                  ///< Downward tilt of the optical axis.
   double depth_rate_hz = 15.0;
   double color_rate_hz = 15.0;
+  DepthModel depth_model = DepthModel::kExactNoise;
 
   /// The pose of the optical frame C (z forward, x right, y down) in the base B: R_BC maps
   /// z_C to x_B, x_C to -y_B and y_C to -z_B, pitched down by mount_pitch_rad about y_B.
@@ -164,6 +189,7 @@ struct FloorSetup {
   Eigen::Vector2d size_m{60.0, 60.0};
   Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
   render::ColorRgb color{125, 125, 118};
+  render::SurfaceTexture texture;                ///< Plain.
 };
 
 /// A whole scenario.

@@ -26,15 +26,15 @@ Eigen::Isometry3d YawPose(const Eigen::Vector2d& xy_m, double z_m, double yaw_ra
 }
 
 SolidPart Box(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WP,
-              render::ColorRgb color) {
-  return {SolidPart::Shape::kBox, size_m, X_WP, color};
+              render::ColorRgb color, const render::SurfaceTexture& texture) {
+  return {SolidPart::Shape::kBox, size_m, X_WP, color, texture};
 }
 
 // A vertical cylinder whose bottom is at bottom_m.
 SolidPart Cylinder(double radius_m, double height_m, const Eigen::Vector2d& xy_m,
-                   double bottom_m, render::ColorRgb color) {
+                   double bottom_m, render::ColorRgb color, const render::SurfaceTexture& texture) {
   return {SolidPart::Shape::kCylinder, Eigen::Vector3d(2 * radius_m, 2 * radius_m, height_m),
-          YawPose(xy_m, bottom_m + 0.5 * height_m, 0.0), color};
+          YawPose(xy_m, bottom_m + 0.5 * height_m, 0.0), color, texture};
 }
 
 // A point given in an obstacle's own frame (centre, yaw) in W.
@@ -49,41 +49,42 @@ struct PartsOf {
   void operator()(const BoxObstacle& box) const {
     parts->push_back(Box(box.size_m, YawPose(box.centre_m, box.elevation_m + 0.5 * box.size_m.z(),
                                              box.yaw_rad),
-                         box.color));
+                         box.color, box.texture));
   }
   void operator()(const CylinderObstacle& c) const {
-    parts->push_back(Cylinder(c.radius_m, c.height_m, c.centre_m, c.elevation_m, c.color));
+    parts->push_back(
+        Cylinder(c.radius_m, c.height_m, c.centre_m, c.elevation_m, c.color, c.texture));
   }
   void operator()(const WallObstacle& wall) const {
     const Eigen::Vector2d along = wall.to_m - wall.from_m;
     parts->push_back(Box(Eigen::Vector3d(along.norm(), wall.thickness_m, wall.height_m),
                          YawPose(0.5 * (wall.from_m + wall.to_m), 0.5 * wall.height_m,
                                  std::atan2(along.y(), along.x())),
-                         wall.color));
+                         wall.color, wall.texture));
   }
   void operator()(const TableObstacle& t) const {
     const double top_z = t.top_height_m - 0.5 * t.top_thickness_m;
     parts->push_back(Box(Eigen::Vector3d(t.top_size_m.x(), t.top_size_m.y(), t.top_thickness_m),
-                         YawPose(t.centre_m, top_z, t.yaw_rad), t.color));
+                         YawPose(t.centre_m, top_z, t.yaw_rad), t.color, t.texture));
     const Eigen::Vector2d leg = 0.5 * t.top_size_m - t.leg_inset_m;
     const double leg_height = t.top_height_m - t.top_thickness_m;
     for (const Eigen::Vector2d& sign : {Eigen::Vector2d(1, 1), Eigen::Vector2d(1, -1),
                                        Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1)}) {
       parts->push_back(Cylinder(t.leg_radius_m, leg_height,
                                 Place(t.centre_m, t.yaw_rad, leg.cwiseProduct(sign)), 0.0,
-                                t.color));
+                                t.color, t.texture));
     }
   }
   void operator()(const BlackboardObstacle& b) const {
     parts->push_back(Box(Eigen::Vector3d(b.board_width_m, b.board_thickness_m, b.board_height_m),
                          YawPose(b.centre_m, b.bottom_height_m + 0.5 * b.board_height_m,
                                  b.yaw_rad),
-                         b.color));
+                         b.color, b.texture));
     const double leg_x = 0.5 * b.board_width_m + b.leg_radius_m;
     for (double sign : {1.0, -1.0}) {
       parts->push_back(Cylinder(b.leg_radius_m, b.bottom_height_m + b.board_height_m,
                                 Place(b.centre_m, b.yaw_rad, Eigen::Vector2d(sign * leg_x, 0.0)),
-                                0.0, render::ColorRgb{90, 90, 95}));
+                                0.0, render::ColorRgb{90, 90, 95}, b.texture));
     }
   }
 };
@@ -102,19 +103,24 @@ std::vector<SolidPart> PedestrianBodyParts(const Pedestrian& person) {
   for (double side : {1.0, -1.0}) {
     parts.push_back(Box(Eigen::Vector3d(0.6 * depth, 0.3 * width, leg_height),
                         YawPose(Eigen::Vector2d(0.0, side * 0.22 * width), 0.5 * leg_height, 0.0),
-                        trousers));
+                        trousers, person.texture));
   }
   parts.push_back(Box(Eigen::Vector3d(depth, width, torso_top - leg_height),
                       YawPose(Eigen::Vector2d::Zero(), 0.5 * (leg_height + torso_top), 0.0),
-                      person.color));
+                      person.color, person.texture));
   parts.push_back(Cylinder(0.3 * std::min(width, depth), height - torso_top,
-                           Eigen::Vector2d::Zero(), torso_top, skin));
+                           Eigen::Vector2d::Zero(), torso_top, skin, person.texture));
   return parts;
 }
 
 render::Mesh MeshOf(const SolidPart& part) {
-  if (part.shape == SolidPart::Shape::kBox) return render::MakeBox(part.size_m, part.color);
-  return render::MakeCylinder(0.5 * part.size_m.x(), part.size_m.z(), kCylinderSides, part.color);
+  render::Mesh mesh =
+      part.shape == SolidPart::Shape::kBox
+          ? render::MakeBox(part.size_m, part.color)
+          : render::MakeCylinder(0.5 * part.size_m.x(), part.size_m.z(), kCylinderSides,
+                                 part.color);
+  mesh.texture = part.texture;
+  return mesh;
 }
 
 internal::PlanarShape PlanarOf(const SolidPart& part) {
@@ -152,6 +158,7 @@ Scene::Scene(Scenario scenario) : scenario_(std::move(scenario)) {
   for (const SolidPart& part : static_parts_) static_meshes_.push_back(MeshOf(part));
   floor_mesh_ = render::MakePlane(scenario_.floor.size_m.x(), scenario_.floor.size_m.y(),
                                   scenario_.floor.color);
+  floor_mesh_.texture = scenario_.floor.texture;
   for (const Pedestrian& person : scenario_.pedestrians) {
     PCCBF_DEMAND(person.waypoints_m.size() >= 2 && person.speed_mps > 0.0);
     PedestrianModel model;

@@ -37,6 +37,7 @@ struct SolidPart {
   /// Pose of the part's centre; its z axis is vertical (only yaw turns a part).
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   render::ColorRgb color;
+  render::SurfaceTexture texture;  ///< Its obstacle's or pedestrian's.
 };
 
 /// Ground truth of one pedestrian at one time.

@@ -36,6 +36,7 @@ void Zed2iSimulatorConfig::Validate() const {
   params::CheckOrder(params::Key(kSection, "max_range_m"), max_range_m, params::Order::kLess,
                      renderer_section + ".far_m", renderer.far_m,
                      "the renderer must draw everything in range");
+  stereo.Validate(params::Key(kSection, StereoDepthConfig::kSection).c_str());
 }
 
 double StereoDepthSigmaM(double z_m, double fx_px, const Zed2iSimulatorConfig& config) {
@@ -89,6 +90,9 @@ Zed2iSimulator::Zed2iSimulator(const Scene* scene, Zed2iSimulatorConfig config)
   config_.Validate();
   context_ = std::make_unique<render::EglContext>();
   renderer_ = std::make_unique<render::SceneRenderer>(context_.get(), config_.renderer);
+  if (scene_->scenario().camera.depth_model == DepthModel::kStereo) {
+    matcher_ = std::make_unique<StereoMatcher>(config_.stereo);
+  }
 }
 
 Zed2iSimulator::~Zed2iSimulator() = default;
@@ -104,14 +108,37 @@ CameraModel Zed2iSimulator::camera_model() const {
   return model;
 }
 
+Eigen::Isometry3d Zed2iSimulator::X_CR() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation().x() = config_.baseline_m;
+  return X;
+}
+
 void Zed2iSimulator::Render(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index,
                             DepthFrame* depth, ColorFrame* color) {
   const CameraSetup& camera = scene_->scenario().camera;
   const Eigen::Isometry3d X_WC = X_WB * camera.X_BC();
-  renderer_->Render(camera.intrinsics, X_WC, scene_->MeshesAt(t_s), depth, color);
+  const std::vector<render::MeshInstance> meshes = scene_->MeshesAt(t_s);
+  if (matcher_ != nullptr) {
+    ColorFrame* left = color != nullptr ? color : &left_;
+    if (depth != nullptr || color != nullptr) {
+      renderer_->Render(camera.intrinsics, X_WC, meshes, nullptr, left);
+      ExposeAndAddNoise(config_.stereo, config_.seed, frame_index, 0, left);
+    }
+    if (depth != nullptr) {
+      renderer_->Render(camera.intrinsics, X_WC * X_CR(), meshes, nullptr, &right_);
+      ExposeAndAddNoise(config_.stereo, config_.seed, frame_index, 1, &right_);
+      matcher_->ComputeDepth(*left, right_, camera.intrinsics.fx_px, config_.baseline_m,
+                             config_.min_range_m, config_.max_range_m, depth);
+    }
+  } else {
+    renderer_->Render(camera.intrinsics, X_WC, meshes, depth, color);
+    if (depth != nullptr) {
+      ApplyStereoDepthModel(config_, camera.intrinsics.fx_px, frame_index, depth);
+    }
+  }
   const TimeNs stamp_ns = std::llround(t_s * 1e9);
   if (depth != nullptr) {
-    ApplyStereoDepthModel(config_, camera.intrinsics.fx_px, frame_index, depth);
     depth->stamp_ns = stamp_ns;
     depth->frame_id = config_.frame_id;
   }

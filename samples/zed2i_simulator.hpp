@@ -1,10 +1,11 @@
 #pragma once
 
 /// @file
-/// A simulated ZED2i: renders a Scene's depth and colour images from the robot's camera, with
-/// a stereo-like depth noise model, into the pipeline's DepthFrame and ColorFrame.
+/// A simulated ZED2i: renders a Scene's depth and colour images from the robot's camera into
+/// the pipeline's DepthFrame and ColorFrame, with one of two depth models, chosen by the
+/// scenario's camera.depth_model (scenario.hpp).
 ///
-/// Depth model, applied to the rendered z-depth z (metres along the optical axis):
+/// `exact_noise`, applied to the rendered z-depth z (metres along the optical axis):
 /// - no return (NaN) where nothing was hit, and where z < min_range_m or z > max_range_m;
 /// - a stereo camera measures disparity d = fx * b / z with a roughly constant error
 ///   sigma_d (pixels), so the depth error grows with the square of range:
@@ -15,8 +16,18 @@
 ///   edge pixel loses its return with probability edge_dropout_probability.
 /// Colour is the rendered BGR8 image without noise.
 ///
-/// Determinism: the noise of frame k comes from a std::mt19937_64 seeded with (seed, k) only,
-/// so a frame is reproducible by itself, in any order, with no clock and no global RNG.
+/// `stereo`: depth computed the way the real camera does (stereo_depth.hpp). The renderer
+/// draws the left camera (the depth camera) and a right camera baseline_m to its right
+/// (translated along x_C, same intrinsics); each image gets the exposure gain and pixel noise
+/// of the `stereo` settings; OpenCV's SGBM matches them and depth = fx * b / d on the left
+/// pixels, NaN where there is no disparity or the depth is outside [min_range_m, max_range_m].
+/// Colour is the left image, with its exposure and noise. Surfaces need a texture
+/// (scenario.hpp `texture`) to be matched; plain ones come out mostly without depth.
+///
+/// Determinism: the noise of frame k comes from a std::mt19937_64 seeded with (seed, k) only
+/// (and the camera, for stereo), so a frame is reproducible by itself, in any order, with no
+/// clock and no global RNG. The renderer and the matcher give the same bytes for the same
+/// input on one machine whatever the number of threads (stereo_depth.hpp).
 ///
 /// Usage:
 /// @code
@@ -37,6 +48,7 @@
 #include "pipeline/inputs.hpp"
 #include "render/scene_renderer.hpp"
 #include "samples/scene.hpp"
+#include "samples/stereo_depth.hpp"
 
 namespace pccbf::render {
 class EglContext;
@@ -61,6 +73,8 @@ struct Zed2iSimulatorConfig {
   std::uint64_t seed = 1;
   /// Clip planes, background and lighting of the renderer (far_m must exceed max_range_m).
   render::SceneRendererConfig renderer;
+  /// Image formation and matching of the `stereo` depth model.
+  StereoDepthConfig stereo;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -75,10 +89,11 @@ struct Zed2iSimulatorConfig {
     a->Visit("use_noise", &use_noise, "Apply the depth noise and edge dropouts");
     a->Visit("frame_id", &frame_id, "Optical frame name written into each image");
     a->Section(render::SceneRendererConfig::kSection, &renderer);
+    a->Section(StereoDepthConfig::kSection, &stereo);
   }
 
   /// Checks the ranges of Serialize, min_range_m < max_range_m < renderer.far_m and the
-  /// renderer's own rules, naming keys as `simulator.max_range_m`.
+  /// renderer's and stereo settings' own rules, naming keys as `simulator.max_range_m`.
   /// @throws pccbf::Error (kConfig) naming the key, its value and the rule broken.
   void Validate() const;
 };
@@ -107,10 +122,15 @@ class Zed2iSimulator {
   CameraModel camera_model() const;
 
   /// Renders the frame `frame_index` seen at time t_s (seconds from the run's start) by the
-  /// robot at pose X_WB. Either output may be null. Each frame's stamp_ns is t_s in
-  /// nanoseconds (rounded) and its frame_id the config's; the caller shifts stamps to bag time.
+  /// robot at pose X_WB, with the scenario's depth model. Either output may be null. Each
+  /// frame's stamp_ns is t_s in nanoseconds (rounded) and its frame_id the config's; the caller
+  /// shifts stamps to bag time.
   void Render(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index,
               DepthFrame* depth, ColorFrame* color);
+
+  /// The pose of the right camera of the stereo pair in the left camera's frame C: a
+  /// translation by (baseline_m, 0, 0).
+  Eigen::Isometry3d X_CR() const;
 
   const Zed2iSimulatorConfig& config() const { return config_; }
 
@@ -119,6 +139,9 @@ class Zed2iSimulator {
   Zed2iSimulatorConfig config_;
   std::unique_ptr<render::EglContext> context_;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  std::unique_ptr<StereoMatcher> matcher_;  // Only for the stereo depth model.
+  ColorFrame left_;                         // The stereo model's images when not returned.
+  ColorFrame right_;
 };
 
 }  // namespace pccbf::samples

@@ -1,0 +1,171 @@
+#include "samples/stereo_depth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <utility>
+
+#include "common/error.hpp"
+#include "common/params/check.hpp"
+#include "common/params/param_table.hpp"
+#include "samples/internal/normal_sampler.hpp"
+
+namespace pccbf::samples {
+namespace {
+
+// The grey image of a BGR8 frame.
+cv::Mat Grey(const ColorFrame& image) {
+  const cv::Mat bgr(image.height_px, image.width_px, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data()));
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
+// `grey` padded on the left by `pad` replicated columns.
+cv::Mat PadLeft(const cv::Mat& grey, int pad) {
+  cv::Mat padded;
+  cv::copyMakeBorder(grey, padded, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  return padded;
+}
+
+// True (255) where the standard deviation of `grey` over a block x block window is at least
+// min_dn.
+cv::Mat TexturedMask(const cv::Mat& grey, int block, double min_dn) {
+  cv::Mat values;
+  grey.convertTo(values, CV_32F);
+  cv::Mat mean;
+  cv::Mat mean_sq;
+  const cv::Size window(block, block);
+  cv::boxFilter(values, mean, CV_32F, window, cv::Point(-1, -1), true, cv::BORDER_REFLECT);
+  cv::boxFilter(values.mul(values), mean_sq, CV_32F, window, cv::Point(-1, -1), true, cv::BORDER_REFLECT);
+  return mean_sq - mean.mul(mean) >= min_dn * min_dn;
+}
+
+// 65536 fixed N(0, 1) draws (seed 1): the pixel noise picks one by 16 random bits, four to a
+// random word, which costs a quarter of a word and no arithmetic per value.
+std::vector<float> NormalTable() {
+  std::mt19937_64 rng(1);
+  const internal::NormalSampler normal;
+  std::vector<float> table(65536);
+  for (float& value : table) value = static_cast<float>(normal(rng));
+  return table;
+}
+
+}  // namespace
+
+void StereoDepthConfig::Validate(const char* section) const {
+  StereoDepthConfig copy = *this;
+  params::ParamTable table;
+  params::TableBuilder(&table).Section(section, &copy);
+  table.CheckRanges();
+  params::CheckRule(num_disparities % 16 == 0, params::Key(section, "num_disparities"), std::to_string(num_disparities),
+                    "must be a multiple of 16");
+  params::CheckRule(block_size_px % 2 == 1, params::Key(section, "block_size_px"), std::to_string(block_size_px),
+                    "must be odd");
+}
+
+void ApplyZedConfidence(int confidence, StereoDepthConfig* config) {
+  PCCBF_THROW_UNLESS(confidence >= 1 && confidence <= 100, kConfig,
+                     "ZED confidence threshold must be in 1..100, got " + std::to_string(confidence));
+  const int doubt = 100 - confidence;
+  config->uniqueness_ratio = static_cast<int>(std::lround(15.0 * doubt / 100.0));
+  config->speckle_window_px = 2 * doubt;
+  config->speckle_range_px = 2;
+  config->use_lr_check = confidence < 100;
+  config->lr_max_diff_px = confidence >= 50 ? 2 : 1;
+}
+
+void ExposeAndAddNoise(const StereoDepthConfig& config, std::uint64_t seed, std::int64_t frame_index, int camera,
+                       ColorFrame* image) {
+  const auto frame = static_cast<std::uint64_t>(frame_index);
+  std::seed_seq seed_sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                              static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(frame >> 32),
+                              static_cast<std::uint32_t>(camera)};
+  std::mt19937_64 rng(seed_sequence);
+  static const std::vector<float> normal = NormalTable();
+  const auto gain = static_cast<float>(config.exposure);
+  const auto sigma = static_cast<float>(config.image_noise_dn);
+  std::uint8_t* values = image->bgr.data();
+  const std::size_t size = image->bgr.size();
+  // Four 16-bit table indices per random word; +0.5 and truncation round a value >= 0.
+  for (std::size_t i = 0; i < size; i += 4) {
+    std::uint64_t bits = rng();
+    for (std::size_t j = i; j < std::min(i + 4, size); ++j, bits >>= 16) {
+      const float noisy = gain * values[j] + sigma * normal[bits & 0xffff] + 0.5f;
+      values[j] = static_cast<std::uint8_t>(std::clamp(noisy, 0.0f, 255.0f));
+    }
+  }
+}
+
+struct StereoMatcher::Impl {
+  StereoDepthConfig config;
+  cv::Ptr<cv::StereoSGBM> sgbm;
+  cv::Mat disparity;  // CV_16S, 1/16 px, of the padded pair.
+};
+
+StereoMatcher::StereoMatcher(const StereoDepthConfig& config) : impl_(std::make_unique<Impl>()) {
+  config.Validate();
+  impl_->config = config;
+  const int block = config.block_size_px;
+  // Without the check, a tolerance wider than any disparity lets every pixel pass.
+  const int max_diff = config.use_lr_check ? config.lr_max_diff_px : config.num_disparities;
+  impl_->sgbm = cv::StereoSGBM::create(
+      /*minDisparity=*/0, config.num_disparities, block, /*P1=*/8 * block * block,
+      /*P2=*/32 * block * block, max_diff, /*preFilterCap=*/63, config.uniqueness_ratio, config.speckle_window_px,
+      config.speckle_range_px, cv::StereoSGBM::MODE_SGBM_3WAY);
+}
+
+StereoMatcher::~StereoMatcher() = default;
+StereoMatcher::StereoMatcher(StereoMatcher&&) noexcept = default;
+StereoMatcher& StereoMatcher::operator=(StereoMatcher&&) noexcept = default;
+
+const StereoDepthConfig& StereoMatcher::config() const { return impl_->config; }
+
+std::vector<float> StereoMatcher::ComputeDisparity(const ColorFrame& left, const ColorFrame& right) {
+  PCCBF_DEMAND(left.width_px == right.width_px && left.height_px == right.height_px);
+  PCCBF_DEMAND(left.bgr.size() == static_cast<std::size_t>(left.width_px) * left.height_px * 3);
+  PCCBF_DEMAND(right.bgr.size() == left.bgr.size());
+  const StereoDepthConfig& config = impl_->config;
+  const int pad = config.num_disparities;
+  const cv::Mat left_grey = Grey(left);
+  impl_->sgbm->compute(PadLeft(left_grey, pad), PadLeft(Grey(right), pad), impl_->disparity);
+  const cv::Mat textured = config.min_texture_dn > 0.0
+                               ? TexturedMask(left_grey, config.block_size_px, config.min_texture_dn)
+                               : cv::Mat(left_grey.size(), CV_8U, cv::Scalar(255));
+  const int width = left.width_px;
+  const int height = left.height_px;
+  std::vector<float> out(static_cast<std::size_t>(width) * height);
+  const float none = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < height; ++v) {
+    const std::int16_t* row = impl_->disparity.ptr<std::int16_t>(v) + pad;
+    const std::uint8_t* textured_row = textured.ptr<std::uint8_t>(v);
+    float* out_row = out.data() + static_cast<std::size_t>(v) * width;
+    for (int u = 0; u < width; ++u) {
+      out_row[u] =
+          row[u] > 0 && textured_row[u] != 0 ? static_cast<float>(row[u]) / cv::StereoMatcher::DISP_SCALE : none;
+    }
+  }
+  return out;
+}
+
+void StereoMatcher::ComputeDepth(const ColorFrame& left, const ColorFrame& right, double fx_px, double baseline_m,
+                                 double min_range_m, double max_range_m, DepthFrame* depth) {
+  std::vector<float> values = ComputeDisparity(left, right);
+  const double fb = fx_px * baseline_m;
+  const float none = std::numeric_limits<float>::quiet_NaN();
+  for (float& value : values) {
+    if (std::isnan(value)) continue;
+    const double z = fb / value;
+    value = z >= min_range_m && z <= max_range_m ? static_cast<float>(z) : none;
+  }
+  depth->width_px = left.width_px;
+  depth->height_px = left.height_px;
+  depth->depth_m = std::move(values);
+}
+
+}  // namespace pccbf::samples
