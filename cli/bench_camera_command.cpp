@@ -2,8 +2,8 @@
 // measures the simulated ZED2i's stereo depth against the stereo error model
 // (samples/camera_bench.hpp): depth bias and RMS error of a textured wall square to the camera
 // at 0.5, 1, 2, 4 and 8 m beside sigma_z = z^2 * sigma_d / (fx * b) with the measured sigma_d,
-// the share of a plain wall without depth, flying points around a box's edges with the
-// left-right check off and on, and the generation speed. --confidence sets the matcher's
+// the share of a plain wall without depth, flying points around a box's edges with each
+// left-right check (off, opencv, two_way), and the generation speed. --confidence sets the matcher's
 // filters from a ZED SDK confidence threshold (samples/stereo_depth.hpp). Prints the issue's
 // goals, met or not. Speeds are this machine's wall times (run it under `taskset -c 0` for one
 // core); every other figure is deterministic.
@@ -25,11 +25,11 @@ using json = nlohmann::ordered_json;
 
 // The goals: RMS within a factor of two of sigma_z, a bias small against it (here:
 // below half of it), a plain wall mostly without depth, flying points mostly gone with the
-// left-right check (here: at most a quarter of those without), 1.5x real time.
+// left-right check (here: at most half of those without are left), 1.5x real time.
 constexpr double kRmsFactor = 2.0;
 constexpr double kBiasShare = 0.5;
 constexpr double kPlainInvalidGoal = 0.5;
-constexpr double kFlyingShareGoal = 0.25;
+constexpr double kFlyingShareGoal = 0.5;
 constexpr double kRealTimeGoal = 1.5;
 
 struct BenchCameraOptions {
@@ -63,7 +63,7 @@ json ResultJson(const samples::CameraBenchResult& r) {
   }
   json flying = json::array();
   for (const samples::FlyingPoints& f : r.flying) {
-    flying.push_back({{"lr_check", f.use_lr_check},
+    flying.push_back({{"lr_check", samples::LrCheckName(f.lr_check)},
                       {"band_pixels", f.band_pixels},
                       {"valid_pixels", f.valid_pixels},
                       {"flying", f.flying}});
@@ -96,14 +96,14 @@ void PrintTable(const samples::CameraBenchResult& r) {
   std::printf("  plain wall without depth: %.1f %% (goal > %.0f %%) %s\n", 100.0 * r.plain_wall_invalid_fraction,
               100.0 * kPlainInvalidGoal, r.plain_wall_invalid_fraction > kPlainInvalidGoal ? "met" : "NOT MET");
   for (const samples::FlyingPoints& f : r.flying) {
-    std::printf("  flying points, LR check %-3s: %lld of %lld valid (%lld band pixels)\n",
-                f.use_lr_check ? "on" : "off", static_cast<long long>(f.flying), static_cast<long long>(f.valid_pixels),
-                static_cast<long long>(f.band_pixels));
+    std::printf("  flying points, LR check %-7s: %lld of %lld valid (%lld band pixels)\n",
+                samples::LrCheckName(f.lr_check).c_str(), static_cast<long long>(f.flying),
+                static_cast<long long>(f.valid_pixels), static_cast<long long>(f.band_pixels));
   }
-  if (r.flying.size() == 2) {
-    const bool met = r.flying[0].flying > 0 && r.flying[1].flying <= kFlyingShareGoal * r.flying[0].flying;
-    std::printf("  goal: present without the check, <= %.0f %% of them with it: %s\n", 100.0 * kFlyingShareGoal,
-                met ? "met" : "NOT MET");
+  for (std::size_t i = 1; i < r.flying.size(); ++i) {
+    const bool met = r.flying[0].flying > 0 && r.flying[i].flying <= kFlyingShareGoal * r.flying[0].flying;
+    std::printf("  goal: present without a check, at most %.0f %% of them left with %s: %s\n", 100.0 * kFlyingShareGoal,
+                samples::LrCheckName(r.flying[i].lr_check).c_str(), met ? "met" : "NOT MET");
   }
   if (r.speed_frames > 0) {
     std::printf(

@@ -152,7 +152,7 @@ WallSums MeasureWall(const std::string& name, double z_m, const render::SurfaceT
   return sums;
 }
 
-FlyingPoints CountFlyingPoints(bool use_lr_check, const CameraBenchConfig& config) {
+FlyingPoints CountFlyingPoints(StereoDepthConfig::LrCheck lr_check, const CameraBenchConfig& config) {
   Scenario world = EmptyWorld();
   world.obstacles.push_back(Wall(config.wall_m, config.wall_texture));
   BoxObstacle box;
@@ -161,7 +161,7 @@ FlyingPoints CountFlyingPoints(bool use_lr_check, const CameraBenchConfig& confi
   box.texture = render::SurfaceTexture{render::SurfaceTexture::Pattern::kWood, 0.1, 3};
   world.obstacles.push_back(box);
   Zed2iSimulatorConfig simulator = config.simulator;
-  simulator.stereo.use_lr_check = use_lr_check;
+  simulator.stereo.lr_check = lr_check;
   Renders renders(world, simulator);
   const DepthFrame exact = renders.Exact();
   const int width = exact.width_px;
@@ -191,11 +191,11 @@ FlyingPoints CountFlyingPoints(bool use_lr_check, const CameraBenchConfig& confi
     }
   }
   FlyingPoints points;
-  points.use_lr_check = use_lr_check;
+  points.lr_check = lr_check;
   for (int k = 0; k < config.num_frames; ++k) {
     ColorFrame left;
     const DepthFrame stereo = renders.Stereo(k, &left);
-    if (k == 0) WriteImages(config, use_lr_check ? "box_lr_on" : "box_lr_off", left, stereo);
+    if (k == 0) WriteImages(config, "box_lr_" + LrCheckName(lr_check), left, stereo);
     for (std::size_t i = 0; i < band.size(); ++i) {
       const float truth = exact.depth_m[i];
       if (band[i] == 0 || !(Near(truth, config.box_m) || Near(truth, config.wall_m))) continue;
@@ -291,7 +291,10 @@ CameraBenchResult RunCameraBench(const CameraBenchConfig& config) {
   }
   const WallSums plain = MeasureWall("plain_wall", config.plain_wall_m, render::SurfaceTexture{}, config, fb);
   result.plain_wall_invalid_fraction = plain.pixels > 0 ? 1.0 - static_cast<double>(plain.valid) / plain.pixels : 0.0;
-  for (const bool lr : {false, true}) result.flying.push_back(CountFlyingPoints(lr, config));
+  using LrCheck = StereoDepthConfig::LrCheck;
+  for (const LrCheck lr : {LrCheck::kOff, LrCheck::kOpenCv, LrCheck::kTwoWay}) {
+    result.flying.push_back(CountFlyingPoints(lr, config));
+  }
   if (config.speed_frames > 0) MeasureSpeed(config, &result);
   return result;
 }

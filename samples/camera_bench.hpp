@@ -17,7 +17,8 @@
 /// - flying points: a textured box (front face at box_m) before a textured wall (wall_m).
 ///   Around the box's outline (pixels within edge_band_px of a depth jump of the exact render,
 ///   whose exact depth is the box's or the wall's) a depth farther than flying_margin_m from
-///   both surfaces is a flying point. Counted with the left-right check off and on;
+///   both surfaces is a flying point. Counted with each left-right check: off, opencv,
+///   two_way (stereo_depth.hpp);
 /// - speed: the built-in `comparison` scenario with the stereo model, the robot driving along
 ///   +x at 1 m/s, speed_frames frames of depth and colour: wall time per frame and the
 ///   multiple of real time at 15 Hz, with a hash of every output byte to show that runs on
@@ -65,7 +66,7 @@ struct WallErrorRow {
 
 /// Flying points with one setting of the left-right check.
 struct FlyingPoints {
-  bool use_lr_check = false;
+  StereoDepthConfig::LrCheck lr_check = StereoDepthConfig::LrCheck::kOff;
   std::int64_t band_pixels = 0;   ///< Band pixels on the box or the wall, over all frames.
   std::int64_t valid_pixels = 0;  ///< Those with depth.
   std::int64_t flying = 0;        ///< Those with a flying depth.
@@ -78,7 +79,7 @@ struct CameraBenchResult {
   double sigma_d_px = 0.0;  ///< Pooled RMS disparity error.
   std::vector<WallErrorRow> walls;
   double plain_wall_invalid_fraction = 0.0;
-  std::vector<FlyingPoints> flying;  ///< LR check off, then on.
+  std::vector<FlyingPoints> flying;  ///< LR check off, opencv, two_way.
   int speed_frames = 0;              ///< Frames timed (all but the first).
   double speed_ms_per_frame = 0.0;   ///< Wall time, render and match.
   double cpu_ms_per_frame = 0.0;     ///< CPU time of all the process's threads.

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "common/error.hpp"
@@ -24,13 +25,6 @@ cv::Mat Grey(const ColorFrame& image) {
   cv::Mat grey;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   return grey;
-}
-
-// `grey` padded on the left by `pad` replicated columns.
-cv::Mat PadLeft(const cv::Mat& grey, int pad) {
-  cv::Mat padded;
-  cv::copyMakeBorder(grey, padded, 0, 0, pad, 0, cv::BORDER_REPLICATE);
-  return padded;
 }
 
 // True (255) where the standard deviation of `grey` over a block x block window is at least
@@ -69,6 +63,18 @@ void StereoDepthConfig::Validate(const char* section) const {
                     "must be odd");
 }
 
+std::string LrCheckName(StereoDepthConfig::LrCheck check) {
+  switch (check) {
+    case StereoDepthConfig::LrCheck::kOff:
+      return "off";
+    case StereoDepthConfig::LrCheck::kOpenCv:
+      return "opencv";
+    case StereoDepthConfig::LrCheck::kTwoWay:
+      return "two_way";
+  }
+  return "";
+}
+
 void ApplyZedConfidence(int confidence, StereoDepthConfig* config) {
   PCCBF_THROW_UNLESS(confidence >= 1 && confidence <= 100, kConfig,
                      "ZED confidence threshold must be in 1..100, got " + std::to_string(confidence));
@@ -76,7 +82,7 @@ void ApplyZedConfidence(int confidence, StereoDepthConfig* config) {
   config->uniqueness_ratio = static_cast<int>(std::lround(15.0 * doubt / 100.0));
   config->speckle_window_px = 2 * doubt;
   config->speckle_range_px = 2;
-  config->use_lr_check = confidence < 100;
+  config->lr_check = confidence < 100 ? StereoDepthConfig::LrCheck::kOpenCv : StereoDepthConfig::LrCheck::kOff;
   config->lr_max_diff_px = confidence >= 50 ? 2 : 1;
 }
 
@@ -104,20 +110,27 @@ void ExposeAndAddNoise(const StereoDepthConfig& config, std::uint64_t seed, std:
 
 struct StereoMatcher::Impl {
   StereoDepthConfig config;
-  cv::Ptr<cv::StereoSGBM> sgbm;
-  cv::Mat disparity;  // CV_16S, 1/16 px, of the padded pair.
+  cv::Ptr<cv::StereoSGBM> left_matcher;   // The left image as reference.
+  cv::Ptr<cv::StereoSGBM> right_matcher;  // The mirrored pair: the right image as reference.
+  cv::Mat left_disparity;                 // CV_16S, 1/16 px, of the padded pair.
+  cv::Mat right_disparity;                // CV_16S, 1/16 px, of the padded mirrored pair.
 };
 
 StereoMatcher::StereoMatcher(const StereoDepthConfig& config) : impl_(std::make_unique<Impl>()) {
   config.Validate();
   impl_->config = config;
   const int block = config.block_size_px;
-  // Without the check, a tolerance wider than any disparity lets every pixel pass.
-  const int max_diff = config.use_lr_check ? config.lr_max_diff_px : config.num_disparities;
-  impl_->sgbm = cv::StereoSGBM::create(
-      /*minDisparity=*/0, config.num_disparities, block, /*P1=*/8 * block * block,
-      /*P2=*/32 * block * block, max_diff, /*preFilterCap=*/63, config.uniqueness_ratio, config.speckle_window_px,
-      config.speckle_range_px, cv::StereoSGBM::MODE_SGBM_3WAY);
+  // OpenCV's own check is off with a tolerance wider than any disparity.
+  const int max_diff =
+      config.lr_check == StereoDepthConfig::LrCheck::kOpenCv ? config.lr_max_diff_px : config.num_disparities;
+  const auto create = [&config, block, max_diff]() {
+    return cv::StereoSGBM::create(
+        /*minDisparity=*/0, config.num_disparities, block, /*P1=*/8 * block * block,
+        /*P2=*/32 * block * block, max_diff, /*preFilterCap=*/63, config.uniqueness_ratio, config.speckle_window_px,
+        config.speckle_range_px, cv::StereoSGBM::MODE_SGBM_3WAY);
+  };
+  impl_->left_matcher = create();
+  if (config.lr_check == StereoDepthConfig::LrCheck::kTwoWay) impl_->right_matcher = create();
 }
 
 StereoMatcher::~StereoMatcher() = default;
@@ -130,24 +143,48 @@ std::vector<float> StereoMatcher::ComputeDisparity(const ColorFrame& left, const
   PCCBF_DEMAND(left.width_px == right.width_px && left.height_px == right.height_px);
   PCCBF_DEMAND(left.bgr.size() == static_cast<std::size_t>(left.width_px) * left.height_px * 3);
   PCCBF_DEMAND(right.bgr.size() == left.bgr.size());
-  const StereoDepthConfig& config = impl_->config;
-  const int pad = config.num_disparities;
+  Impl& impl = *impl_;
+  const StereoDepthConfig& config = impl.config;
   const cv::Mat left_grey = Grey(left);
-  impl_->sgbm->compute(PadLeft(left_grey, pad), PadLeft(Grey(right), pad), impl_->disparity);
+  const cv::Mat right_grey = Grey(right);
+  // The mirrored pair runs on a second thread while this one matches the left image; the two
+  // matchers share nothing, so the result does not depend on which finishes first.
+  const bool two_way = config.lr_check == StereoDepthConfig::LrCheck::kTwoWay;
+  std::thread right_thread;
+  if (two_way) {
+    right_thread = std::thread([&impl, &left_grey, &right_grey]() {
+      cv::Mat left_mirrored;
+      cv::Mat right_mirrored;
+      cv::flip(left_grey, left_mirrored, 1);
+      cv::flip(right_grey, right_mirrored, 1);
+      impl.right_matcher->compute(right_mirrored, left_mirrored, impl.right_disparity);
+    });
+  }
+  impl.left_matcher->compute(left_grey, right_grey, impl.left_disparity);
   const cv::Mat textured = config.min_texture_dn > 0.0
                                ? TexturedMask(left_grey, config.block_size_px, config.min_texture_dn)
                                : cv::Mat(left_grey.size(), CV_8U, cv::Scalar(255));
+  if (right_thread.joinable()) right_thread.join();
   const int width = left.width_px;
   const int height = left.height_px;
+  const int max_diff = config.lr_max_diff_px * cv::StereoMatcher::DISP_SCALE;
   std::vector<float> out(static_cast<std::size_t>(width) * height);
   const float none = std::numeric_limits<float>::quiet_NaN();
   for (int v = 0; v < height; ++v) {
-    const std::int16_t* row = impl_->disparity.ptr<std::int16_t>(v) + pad;
+    const std::int16_t* row = impl.left_disparity.ptr<std::int16_t>(v);
     const std::uint8_t* textured_row = textured.ptr<std::uint8_t>(v);
     float* out_row = out.data() + static_cast<std::size_t>(v) * width;
     for (int u = 0; u < width; ++u) {
-      out_row[u] =
-          row[u] > 0 && textured_row[u] != 0 ? static_cast<float>(row[u]) / cv::StereoMatcher::DISP_SCALE : none;
+      const int d = row[u];
+      bool valid = d > 0 && textured_row[u] != 0;
+      if (valid && two_way) {
+        // The right pixel this one lands on, and its disparity (column width - 1 - u_right of
+        // the mirrored map).
+        const int u_right = u - ((d + cv::StereoMatcher::DISP_SCALE / 2) >> cv::StereoMatcher::DISP_SHIFT);
+        const int d_right = u_right >= 0 ? impl.right_disparity.ptr<std::int16_t>(v)[width - 1 - u_right] : 0;
+        valid = d_right > 0 && std::abs(d_right - d) <= max_diff;
+      }
+      out_row[u] = valid ? static_cast<float>(d) / cv::StereoMatcher::DISP_SCALE : none;
     }
   }
   return out;

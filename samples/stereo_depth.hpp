@@ -17,12 +17,17 @@
 /// 2. Matching (StereoMatcher): both images to grey, then OpenCV's StereoSGBM in
 ///    MODE_SGBM_3WAY on the left image, disparities 0 .. num_disparities - 1 with 1/16-pixel
 ///    sub-pixel steps (a parabola through the three costs around the best), a uniqueness
-///    test, OpenCV's 3x3 median, its speckle filter and its left-right check (disp12MaxDiff,
-///    the disparity a right-view match may differ by; a pixel failing it has none). Penalties
+///    test, OpenCV's 3x3 median, its speckle filter and a left-right consistency check
+///    (lr_check): `opencv` is OpenCV's own (disp12MaxDiff = lr_max_diff_px: in 3-way mode it
+///    compares each match with the best left match of the right pixel it lands on, from the
+///    same cost volume, so it costs nothing); `two_way` matches the mirrored pair too (the
+///    right image as reference), on a second thread while the first matches the left image,
+///    and keeps a left pixel u's disparity d only if the right pixel it lands on, u - round(d),
+///    has a disparity within lr_max_diff_px of d (twice the matching work; removes more
+///    mismatches); `off` keeps every match. Penalties
 ///    P1 = 8 * block^2, P2 = 32 * block^2 (OpenCV's recommendation for one channel). The
-///    matcher cannot search left of column num_disparities, so both images are first padded
-///    on the left by num_disparities replicated columns, and the padding cut off again:
-///    the left image's edge gets depth wherever its match lies inside the right image.
+///    matcher gives no disparity in the left num_disparities columns, where a match could lie
+///    outside the right image (a real ZED2i's depth also has a band on the left).
 ///    A texture test, like the SDK's texture confidence, then drops the disparity of a left
 ///    pixel whose grey values over the block_size_px window vary less than min_texture_dn
 ///    (standard deviation, 8-bit levels): pixel noise alone (image_noise_dn) is no texture,
@@ -43,7 +48,8 @@
 ///     uniqueness_ratio  = round(15 * (100 - c) / 100)   (0 at c = 100, 8 at 50, 15 at 1)
 ///     speckle_window_px = round(2 * (100 - c))          (0 = off at 100, 100 at 50)
 ///     speckle_range_px  = 2
-///     use_lr_check      = c < 100, lr_max_diff_px = 2 for c >= 50, else 1.
+///     lr_check          = opencv for c < 100 (off at 100), lr_max_diff_px = 2 for c >= 50,
+///                         else 1.
 /// Lower thresholds remove more doubtful depth, as the SDK's do; the numbers are this
 /// simulator's choice, not Stereolabs'.
 ///
@@ -57,6 +63,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "common/params/param_spec.hpp"
@@ -75,7 +82,9 @@ struct StereoDepthConfig {
   int uniqueness_ratio = 8;     ///< Best cost must beat the next by this %, [0, 99].
   int speckle_window_px = 100;  ///< Largest speckle removed, px, [0, 10000]; 0 = off.
   int speckle_range_px = 2;     ///< Disparity spread within a speckle, px, [1, 16].
-  bool use_lr_check = true;     ///< Left-right consistency check on (disp12MaxDiff).
+  /// The left-right consistency checks above.
+  enum class LrCheck { kOff, kOpenCv, kTwoWay };
+  LrCheck lr_check = LrCheck::kOpenCv;
   int lr_max_diff_px = 2;       ///< Its tolerance, px, [1, 16].
   double min_texture_dn = 2.5;  ///< Least grey std-dev in the window, 8-bit levels, [0, 50].
 
@@ -92,7 +101,9 @@ struct StereoDepthConfig {
     a->Visit("speckle_window_px", &speckle_window_px, Unit::kPixels, Range(0, 10000),
              "Largest speckle removed; 0 = off");
     a->Visit("speckle_range_px", &speckle_range_px, Unit::kPixels, Range(1, 16), "Disparity spread within a speckle");
-    a->Visit("use_lr_check", &use_lr_check, "Left-right consistency check");
+    a->Visit("lr_check", &lr_check,
+             {{"off", LrCheck::kOff}, {"opencv", LrCheck::kOpenCv}, {"two_way", LrCheck::kTwoWay}},
+             "Left-right consistency check: off|opencv|two_way");
     a->Visit("lr_max_diff_px", &lr_max_diff_px, Unit::kPixels, Range(1, 16), "Left-right check tolerance");
     a->Visit("min_texture_dn", &min_texture_dn, Unit::kNone, Range(0, 50), "Least grey std-dev in the window; 0 = off");
   }
@@ -102,6 +113,9 @@ struct StereoDepthConfig {
   /// @throws pccbf::Error (kConfig) naming the key, its value and the rule broken.
   void Validate(const char* section = kSection) const;
 };
+
+/// "off", "opencv" or "two_way".
+std::string LrCheckName(StereoDepthConfig::LrCheck check);
 
 /// Sets the uniqueness, speckle and left-right settings of `config` from a ZED SDK confidence
 /// threshold (the mapping in the file comment).
