@@ -1,6 +1,8 @@
 // `pccbf sample NAME|FILE.yaml --out FILE.bag [--seconds S] [--seed N] [--compressed]
-// [--driver scripted|pccbf] [--profile P]... [--config F]... [--set k=v]... [--quiet]`: a
-// synthetic field run written as a ZED2i robot's bag (samples/field_run.hpp). With
+// [--driver scripted|pccbf] [--depth-model exact_noise|stereo] [--profile P]... [--config F]...
+// [--set k=v]... [--quiet]`: a synthetic field run written as a ZED2i robot's bag
+// (samples/field_run.hpp). --depth-model replaces the scenario's camera.depth_model
+// (samples/zed2i_simulator.hpp). With
 // `--driver pccbf` the planner drives (samples/closed_loop.hpp) with the parameter layers
 // given, over the scenario's robot profile and goal; the summary prints the replay command
 // that repeats it. `pccbf sample --list` names the built-in scenarios.
@@ -40,6 +42,7 @@ struct SampleOptions {
   std::uint64_t seed = 1;
   bool compressed = false;
   std::string driver = "scripted";
+  std::string depth_model;  // Empty: the scenario's.
   analysis::ParameterRequest planner;
   bool list = false;
   bool quiet = false;
@@ -94,7 +97,11 @@ void Run(const SampleOptions& options) {
   PCCBF_THROW_UNLESS(!options.scenario.empty(), kConfig,
                      "sample: give a scenario name or FILE.yaml (see pccbf sample --list)");
   PCCBF_THROW_UNLESS(!options.out.empty(), kConfig, "sample: --out FILE.bag is required");
-  const samples::Scenario scenario = LoadScenario(options.scenario);
+  samples::Scenario scenario = LoadScenario(options.scenario);
+  if (!options.depth_model.empty()) {
+    PCCBF_THROW_UNLESS(samples::ParseDepthModel(options.depth_model, &scenario.camera.depth_model), kConfig,
+                       "sample: --depth-model must be exact_noise or stereo, got " + options.depth_model);
+  }
   samples::FieldRunConfig config;
   config.seconds = options.seconds;
   config.seed = options.seed;
@@ -165,6 +172,8 @@ void AddSampleCommand(CLI::App& app) {
   command->add_flag("--compressed", options->compressed,
                     "compressedDepth depth and jpeg colour instead of raw images");
   command->add_option("--driver", options->driver, "Who drives the robot")->check(OneOf(samples::DriverNames()));
+  command->add_option("--depth-model", options->depth_model,
+                      "How the camera makes depth: exact_noise or stereo (default: the scenario's)");
   command->add_flag("--list", options->list, "List the built-in scenarios and exit");
   AddParameterOptions(*command, &options->planner);
   command->add_flag("--quiet", options->quiet, "No progress or summary on stderr");

@@ -191,7 +191,7 @@ TEST(ScenarioLoader, EveryMistakeHasItsOwnMessage) {
   EXPECT_EQ(ErrorOf(base + "obstacles:\n  - {type: box, centre_m: [0, 0], size_m: [1, 1, 1], "
                            "radius_m: 2}\n"),
             "test.yaml:4: field 'obstacles[0].radius_m': unknown field (expected one of: type, "
-            "centre_m, size_m, yaw_rad, elevation_m, color_rgb)");
+            "centre_m, size_m, yaw_rad, elevation_m, color_rgb, texture)");
   EXPECT_EQ(ErrorOf(base + "obstacles:\n  - {type: wall, from_m: [1, 1], to_m: [1, 1]}\n"),
             "test.yaml:4: field 'obstacles[0].to_m': expected an end point other than from_m");
   EXPECT_EQ(ErrorOf(base + "obstacles:\n  - {type: table, centre_m: [0, 0], top_size_m: [1, 1], "
@@ -227,6 +227,60 @@ TEST(ScenarioLoader, EveryMistakeHasItsOwnMessage) {
   EXPECT_EQ(ErrorOf("name: bad name\nrobot: {profile: jackal, goal_m: [1, 1]}\n"),
             "test.yaml:1: field 'name': expected a name made of letters, digits, '_' and '-', "
             "got 'bad name'");
+}
+
+TEST(ScenarioLoader, ReadsTexturesAndTheDepthModel) {
+  const Scenario scenario = ParseScenario(
+      std::string(kMinimal) +
+          "camera: {depth_model: stereo}\n"
+          "floor: {texture: {pattern: checker, scale_m: 0.5}}\n"
+          "obstacles:\n"
+          "  - {type: box, centre_m: [1, 1], size_m: [1, 1, 1]}\n"
+          "  - {type: wall, from_m: [0, 3], to_m: [2, 3]}\n"
+          "  - {type: cylinder, centre_m: [5, 0], radius_m: 0.5, height_m: 1.0,\n"
+          "     texture: {pattern: fabric, scale_m: 0.25, seed: 77}}\n"
+          "pedestrians:\n"
+          "  - {waypoints_m: [[0, 0], [1, 0]], speed_mps: 1}\n",
+      "test.yaml");
+  using Pattern = render::SurfaceTexture::Pattern;
+  EXPECT_EQ(scenario.camera.depth_model, DepthModel::kStereo);
+  EXPECT_EQ(scenario.floor.texture.pattern, Pattern::kChecker);
+  EXPECT_EQ(scenario.floor.texture.scale_m, 0.5);
+  // Defaults: box wood, wall plain, each seeded with its index in the list.
+  const auto& box = std::get<BoxObstacle>(scenario.obstacles[0]);
+  EXPECT_EQ(box.texture.pattern, Pattern::kWood);
+  EXPECT_EQ(box.texture.scale_m, 0.1);
+  EXPECT_EQ(box.texture.seed, 0u);
+  const auto& wall = std::get<WallObstacle>(scenario.obstacles[1]);
+  EXPECT_EQ(wall.texture.pattern, Pattern::kPlain);
+  EXPECT_EQ(wall.texture.seed, 1u);
+  const auto& cylinder = std::get<CylinderObstacle>(scenario.obstacles[2]);
+  EXPECT_EQ(cylinder.texture.pattern, Pattern::kFabric);
+  EXPECT_EQ(cylinder.texture.scale_m, 0.25);
+  EXPECT_EQ(cylinder.texture.seed, 77u);
+  EXPECT_EQ(scenario.pedestrians[0].texture.pattern, Pattern::kFabric);
+  // Without the key, the camera keeps the exact depth with noise.
+  EXPECT_EQ(ParseScenario(kMinimal, "test.yaml").camera.depth_model, DepthModel::kExactNoise);
+}
+
+TEST(ScenarioLoader, BadTexturesAndDepthModelsNameFileLineAndField) {
+  const std::string base = kMinimal;
+  EXPECT_EQ(ErrorOf(base + "camera: {depth_model: lidar}\n"),
+            "test.yaml:3: field 'camera.depth_model': expected exact_noise or stereo, got lidar");
+  EXPECT_EQ(ErrorOf(base + "obstacles:\n  - {type: box, centre_m: [0, 0], size_m: [1, 1, 1], "
+                           "texture: {pattern: marble}}\n"),
+            "test.yaml:4: field 'obstacles[0].texture.pattern': expected plain, noise, wood, "
+            "fabric or checker, got marble");
+  EXPECT_EQ(ErrorOf(base + "obstacles:\n  - {type: box, centre_m: [0, 0], size_m: [1, 1, 1], "
+                           "texture: {scale_m: 0}}\n"),
+            "test.yaml:4: field 'obstacles[0].texture.scale_m': expected a number > 0, got 0");
+  EXPECT_EQ(ErrorOf(base + "pedestrians:\n  - {waypoints_m: [[0, 0], [1, 0]], speed_mps: 1, "
+                           "texture: {seed: 1.5}}\n"),
+            "test.yaml:4: field 'pedestrians[0].texture.seed': expected a whole number in "
+            "0..4294967295");
+  EXPECT_EQ(ErrorOf(base + "floor: {texture: {pattern: noise, size_m: 2}}\n"),
+            "test.yaml:3: field 'floor.texture.size_m': unknown field (expected one of: pattern, "
+            "scale_m, seed)");
 }
 
 TEST(ScenarioLoader, SyntaxErrorsAndMissingFilesNameTheFile) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -177,6 +178,87 @@ TEST(Zed2iSimulator, NoiseIsReproducibleFromSeedAndFrameIndex) {
   EXPECT_FALSE(SameBytes(a, RenderOnce(scene, config, 11).depth));
 }
 
+// The wall world with a depth model and the wall's texture.
+std::string StereoWallWorld(double wall_x_m, const std::string& texture,
+                            const std::string& model = "stereo") {
+  std::string world = WallWorld(wall_x_m);
+  world.insert(world.find("  mount:"), "  depth_model: " + model + "\n");
+  world.insert(world.rfind('}'), ", texture: " + texture);
+  return world;
+}
+
+// 32 disparities leave the columns 32..160 of the 161 px wide image to match.
+Zed2iSimulatorConfig StereoConfig() {
+  Zed2iSimulatorConfig config;
+  config.stereo.num_disparities = 32;
+  return config;
+}
+
+TEST(Zed2iSimulator, StereoDepthOfATexturedWallIsNearItsDistance) {
+  const Scene scene(ParseScenario(StereoWallWorld(2.0, "{pattern: noise, scale_m: 0.05}"), "wall.yaml"));
+  const Frames frames = RenderOnce(scene, StereoConfig(), 3);
+  // The front face is at 1.95 m: disparity 120 px * 0.12 m / 1.95 m = 7.4 px.
+  const double z = 1.95;
+  std::vector<float> depths;
+  int pixels = 0;
+  for (int v = 0; v < 47; ++v) {
+    for (int u = 0; u < 161; ++u) {
+      const float d = frames.depth.at(u, v);
+      if (u < 32) {
+        EXPECT_TRUE(std::isnan(d)) << u << "," << v;
+        continue;
+      }
+      ++pixels;
+      if (!std::isnan(d)) depths.push_back(d);
+    }
+  }
+  EXPECT_GT(depths.size(), 0.7 * pixels);
+  std::sort(depths.begin(), depths.end());
+  // The median disparity within 0.3 px (SGBM's sub-pixel fit pulls it towards the whole 7 px).
+  EXPECT_NEAR(14.4 / depths[depths.size() / 2], 14.4 / z, 0.3);
+  // Nearly all within 10 %: a disparity error under 0.7 px.
+  const auto close = std::count_if(depths.begin(), depths.end(), [z](float d) { return std::abs(d - z) < 0.1 * z; });
+  EXPECT_GT(close, 0.98 * depths.size());
+  // The colour is the left view with its noise (1.5 levels): near the exact model's
+  // noise-free render of the same camera, but not equal to it.
+  const Scene exact_scene(
+      ParseScenario(StereoWallWorld(2.0, "{pattern: noise, scale_m: 0.05}", "exact_noise"), "wall.yaml"));
+  const Frames exact = RenderOnce(exact_scene, StereoConfig(), 3);
+  ASSERT_EQ(frames.color.bgr.size(), exact.color.bgr.size());
+  double difference = 0.0;
+  for (std::size_t i = 0; i < exact.color.bgr.size(); ++i) {
+    difference += std::abs(static_cast<int>(frames.color.bgr[i]) - exact.color.bgr[i]);
+  }
+  difference /= static_cast<double>(exact.color.bgr.size());
+  EXPECT_GT(difference, 0.5);  // E|N(0, 1.5)| = 1.2 where nothing clips.
+  EXPECT_LT(difference, 2.0);
+  EXPECT_EQ(frames.depth.stamp_ns, 1250000000);
+}
+
+TEST(Zed2iSimulator, StereoFindsNoDepthOnAPlainWall) {
+  const Scene scene(ParseScenario(StereoWallWorld(2.0, "{pattern: plain}"), "wall.yaml"));
+  const Frames frames = RenderOnce(scene, StereoConfig(), 0);
+  int valid = 0;
+  for (int v = 0; v < 47; ++v) {
+    for (int u = 32; u < 161; ++u) valid += std::isnan(frames.depth.at(u, v)) ? 0 : 1;
+  }
+  EXPECT_LT(valid, 0.05 * 47 * 129) << valid;
+}
+
+TEST(Zed2iSimulator, StereoFramesAreReproducibleFromSeedAndFrameIndex) {
+  const Scene scene(ParseScenario(StereoWallWorld(2.0, "{pattern: wood}"), "wall.yaml"));
+  Zed2iSimulatorConfig config = StereoConfig();
+  const Frames a = RenderOnce(scene, config, 11);
+  const Frames b = RenderOnce(scene, config, 11);
+  EXPECT_TRUE(SameBytes(a.depth, b.depth));
+  EXPECT_EQ(a.color.bgr, b.color.bgr);
+  EXPECT_FALSE(SameBytes(a.depth, RenderOnce(scene, config, 12).depth));
+  config.seed = 2;
+  const Frames other_seed = RenderOnce(scene, config, 11);
+  EXPECT_FALSE(SameBytes(a.depth, other_seed.depth));
+  EXPECT_NE(a.color.bgr, other_seed.color.bgr);
+}
+
 TEST(Zed2iSimulator, CameraModelComesFromTheScenario) {
   const Scene scene(ParseScenario(WallWorld(3.0), "wall.yaml"));
   Zed2iSimulator zed(&scene, Zed2iSimulatorConfig{});
@@ -224,7 +306,12 @@ TEST(Zed2iSimulatorConfig, DefaultsAreValidAndListedOnceInTheParameterTree) {
             (std::vector<std::string>{"min_range_m", "max_range_m", "baseline_m",
                                       "disparity_noise_px", "edge_jump_ratio",
                                       "edge_dropout_probability", "use_noise", "frame_id",
-                                      "renderer.near_m", "renderer.far_m", "renderer.ambient"}));
+                                      "renderer.near_m", "renderer.far_m", "renderer.ambient",
+                                      "stereo.exposure", "stereo.image_noise_dn",
+                                      "stereo.num_disparities", "stereo.block_size_px",
+                                      "stereo.uniqueness_ratio", "stereo.speckle_window_px",
+                                      "stereo.speckle_range_px", "stereo.lr_check",
+                                      "stereo.lr_max_diff_px", "stereo.min_texture_dn"}));
 }
 
 }  // namespace
