@@ -78,6 +78,10 @@ json ResultJson(const samples::CameraBenchResult& r) {
            {{"frames", r.speed_frames},
             {"ms_per_frame", r.speed_ms_per_frame},
             {"cpu_ms_per_frame", r.cpu_ms_per_frame},
+            {"render_ms_per_frame", r.render_ms_per_frame},
+            {"render_cpu_ms_per_frame", r.render_cpu_ms_per_frame},
+            {"match_ms_per_frame", r.match_ms_per_frame},
+            {"match_cpu_ms_per_frame", r.match_cpu_ms_per_frame},
             {"x_realtime_15hz", r.x_realtime_15hz},
             {"output_hash", r.output_hash}}}};
 }
@@ -111,6 +115,8 @@ void PrintTable(const samples::CameraBenchResult& r) {
         "(goal >= %.1fx) %s; output hash %016llx\n",
         r.speed_ms_per_frame, r.cpu_ms_per_frame, r.speed_frames, r.x_realtime_15hz, kRealTimeGoal,
         r.x_realtime_15hz >= kRealTimeGoal ? "met" : "NOT MET", static_cast<unsigned long long>(r.output_hash));
+    std::printf("    of which two renders %.1f ms (CPU %.1f ms), image noise and matching %.1f ms (CPU %.1f ms)\n",
+                r.render_ms_per_frame, r.render_cpu_ms_per_frame, r.match_ms_per_frame, r.match_cpu_ms_per_frame);
   }
 }
 

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <tuple>
 #include <utility>
 
 #include "common/error.hpp"
+#include "render/egl_context.hpp"
 #include "render/png_writer.hpp"
+#include "render/scene_renderer.hpp"
 #include "samples/builtin_scenarios.hpp"
 #include "samples/scene.hpp"
 
@@ -217,6 +220,49 @@ std::uint64_t Fnv1a(std::uint64_t hash, const void* data, std::size_t size) {
   return hash;
 }
 
+// Wall and CPU time per frame of `work(k)` over frames 1..n-1 (frame 0 warms up), ms.
+template <typename Work>
+std::pair<double, double> TimePerFrame(int n, Work work) {
+  work(0);
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  for (int k = 1; k < n; ++k) work(k);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return {1e3 * seconds / (n - 1), 1e3 * cpu_seconds / (n - 1)};
+}
+
+// The speed run's parts apart: the two renders, then the image noise and the matching of the
+// last pair again and again.
+void MeasureParts(const CameraBenchConfig& config, const Scene& scene, const Zed2iSimulator& zed,
+                  CameraBenchResult* result) {
+  const CameraSetup& camera = scene.scenario().camera;
+  render::EglContext context;
+  render::SceneRenderer renderer(&context, config.simulator.renderer);
+  ColorFrame left;
+  ColorFrame right;
+  std::tie(result->render_ms_per_frame, result->render_cpu_ms_per_frame) =
+      TimePerFrame(config.speed_frames, [&](int k) {
+        const double t_s = k / 15.0;
+        Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+        X_WB.translation().x() = t_s;
+        const Eigen::Isometry3d X_WC = X_WB * camera.X_BC();
+        const std::vector<render::MeshInstance> meshes = scene.MeshesAt(t_s);
+        renderer.Render(camera.intrinsics, X_WC, meshes, nullptr, &left);
+        renderer.Render(camera.intrinsics, X_WC * zed.X_CR(), meshes, nullptr, &right);
+      });
+  StereoMatcher matcher(config.simulator.stereo);
+  DepthFrame depth;
+  std::tie(result->match_ms_per_frame, result->match_cpu_ms_per_frame) = TimePerFrame(config.speed_frames, [&](int k) {
+    ColorFrame noisy_left = left;
+    ColorFrame noisy_right = right;
+    ExposeAndAddNoise(config.simulator.stereo, 1, k, 0, &noisy_left);
+    ExposeAndAddNoise(config.simulator.stereo, 1, k, 1, &noisy_right);
+    matcher.ComputeDepth(noisy_left, noisy_right, camera.intrinsics.fx_px, config.simulator.baseline_m,
+                         config.simulator.min_range_m, config.simulator.max_range_m, &depth);
+  });
+}
+
 void MeasureSpeed(const CameraBenchConfig& config, CameraBenchResult* result) {
   Scenario world = LoadBuiltinScenario("comparison");
   world.camera.depth_model = DepthModel::kStereo;
@@ -248,6 +294,7 @@ void MeasureSpeed(const CameraBenchConfig& config, CameraBenchResult* result) {
   result->cpu_ms_per_frame = 1e3 * cpu_seconds / result->speed_frames;
   result->x_realtime_15hz = (1e3 / 15.0) / result->speed_ms_per_frame;
   result->output_hash = hash;
+  MeasureParts(config, scene, zed, result);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@
 /// - speed: the built-in `comparison` scenario with the stereo model, the robot driving along
 ///   +x at 1 m/s, speed_frames frames of depth and colour: wall time per frame and the
 ///   multiple of real time at 15 Hz, with a hash of every output byte to show that runs on
-///   one or two cores give the same frames.
+///   one or two cores give the same frames; then the two renders and the noise and matching
+///   apart, each over as many frames.
 
 #include <cstdint>
 #include <string>
@@ -83,8 +84,14 @@ struct CameraBenchResult {
   int speed_frames = 0;              ///< Frames timed (all but the first).
   double speed_ms_per_frame = 0.0;   ///< Wall time, render and match.
   double cpu_ms_per_frame = 0.0;     ///< CPU time of all the process's threads.
-  double x_realtime_15hz = 0.0;      ///< 15 Hz frame time / speed_ms_per_frame.
-  std::uint64_t output_hash = 0;     ///< FNV-1a over the speed run's depth and colour bytes.
+  /// The parts apart, wall and CPU ms per frame: the two renders (left and right colour), and
+  /// the image noise of both with the matching and depth.
+  double render_ms_per_frame = 0.0;
+  double render_cpu_ms_per_frame = 0.0;
+  double match_ms_per_frame = 0.0;
+  double match_cpu_ms_per_frame = 0.0;
+  double x_realtime_15hz = 0.0;   ///< 15 Hz frame time / speed_ms_per_frame.
+  std::uint64_t output_hash = 0;  ///< FNV-1a over the speed run's depth and colour bytes.
 };
 
 /// Runs the measurements above. Wall times are this machine's; everything else is

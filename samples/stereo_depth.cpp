@@ -27,6 +27,13 @@ cv::Mat Grey(const ColorFrame& image) {
   return grey;
 }
 
+// `grey` padded on the left by `pad` replicated columns.
+cv::Mat PadLeft(const cv::Mat& grey, int pad) {
+  cv::Mat padded;
+  cv::copyMakeBorder(grey, padded, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  return padded;
+}
+
 // True (255) where the standard deviation of `grey` over a block x block window is at least
 // min_dn.
 cv::Mat TexturedMask(const cv::Mat& grey, int block, double min_dn) {
@@ -149,18 +156,19 @@ std::vector<float> StereoMatcher::ComputeDisparity(const ColorFrame& left, const
   const cv::Mat right_grey = Grey(right);
   // The mirrored pair runs on a second thread while this one matches the left image; the two
   // matchers share nothing, so the result does not depend on which finishes first.
+  const int pad = config.num_disparities;
   const bool two_way = config.lr_check == StereoDepthConfig::LrCheck::kTwoWay;
   std::thread right_thread;
   if (two_way) {
-    right_thread = std::thread([&impl, &left_grey, &right_grey]() {
+    right_thread = std::thread([&impl, &left_grey, &right_grey, pad]() {
       cv::Mat left_mirrored;
       cv::Mat right_mirrored;
       cv::flip(left_grey, left_mirrored, 1);
       cv::flip(right_grey, right_mirrored, 1);
-      impl.right_matcher->compute(right_mirrored, left_mirrored, impl.right_disparity);
+      impl.right_matcher->compute(PadLeft(right_mirrored, pad), PadLeft(left_mirrored, pad), impl.right_disparity);
     });
   }
-  impl.left_matcher->compute(left_grey, right_grey, impl.left_disparity);
+  impl.left_matcher->compute(PadLeft(left_grey, pad), PadLeft(right_grey, pad), impl.left_disparity);
   const cv::Mat textured = config.min_texture_dn > 0.0
                                ? TexturedMask(left_grey, config.block_size_px, config.min_texture_dn)
                                : cv::Mat(left_grey.size(), CV_8U, cv::Scalar(255));
@@ -171,7 +179,7 @@ std::vector<float> StereoMatcher::ComputeDisparity(const ColorFrame& left, const
   std::vector<float> out(static_cast<std::size_t>(width) * height);
   const float none = std::numeric_limits<float>::quiet_NaN();
   for (int v = 0; v < height; ++v) {
-    const std::int16_t* row = impl.left_disparity.ptr<std::int16_t>(v);
+    const std::int16_t* row = impl.left_disparity.ptr<std::int16_t>(v) + pad;
     const std::uint8_t* textured_row = textured.ptr<std::uint8_t>(v);
     float* out_row = out.data() + static_cast<std::size_t>(v) * width;
     for (int u = 0; u < width; ++u) {
@@ -181,7 +189,7 @@ std::vector<float> StereoMatcher::ComputeDisparity(const ColorFrame& left, const
         // The right pixel this one lands on, and its disparity (column width - 1 - u_right of
         // the mirrored map).
         const int u_right = u - ((d + cv::StereoMatcher::DISP_SCALE / 2) >> cv::StereoMatcher::DISP_SHIFT);
-        const int d_right = u_right >= 0 ? impl.right_disparity.ptr<std::int16_t>(v)[width - 1 - u_right] : 0;
+        const int d_right = u_right >= 0 ? impl.right_disparity.ptr<std::int16_t>(v)[pad + width - 1 - u_right] : 0;
         valid = d_right > 0 && std::abs(d_right - d) <= max_diff;
       }
       out_row[u] = valid ? static_cast<float>(d) / cv::StereoMatcher::DISP_SCALE : none;

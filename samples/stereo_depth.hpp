@@ -26,8 +26,10 @@
 ///    has a disparity within lr_max_diff_px of d (twice the matching work; removes more
 ///    mismatches); `off` keeps every match. Penalties
 ///    P1 = 8 * block^2, P2 = 32 * block^2 (OpenCV's recommendation for one channel). The
-///    matcher gives no disparity in the left num_disparities columns, where a match could lie
-///    outside the right image (a real ZED2i's depth also has a band on the left).
+///    matcher cannot search left of column num_disparities, so both images are first padded
+///    on the left by num_disparities replicated columns, and the padding cut off again: the
+///    left image's edge gets depth wherever its match lies inside the right image, as on the
+///    real camera, whose band without depth on the left is as wide as the disparity there.
 ///    A texture test, like the SDK's texture confidence, then drops the disparity of a left
 ///    pixel whose grey values over the block_size_px window vary less than min_texture_dn
 ///    (standard deviation, 8-bit levels): pixel noise alone (image_noise_dn) is no texture,

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -74,6 +75,32 @@ TEST(SampleCommand, CompressedUsesTheCompressedVariants) {
       EXPECT_EQ(role.at("topic"), "/zed2i/zed_node/rgb/image_rect_color/compressed");
     }
   }
+}
+
+std::string FileBytes(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
+
+TEST(SampleCommand, StereoDepthModelGivesTheSameBytesForTheSameSeed) {
+  TempDir dir;
+  const auto sample = [&dir](const std::string& name, const std::string& model, const std::string& seed) {
+    const std::string bag = (dir / name).string();
+    const testing::ProcessResult run = RunPccbf(
+        {"sample", "crossing", "--out", bag, "--seconds", "0.3", "--seed", seed, "--depth-model", model, "--quiet"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return FileBytes(bag);
+  };
+  const std::string a = sample("a.bag", "stereo", "3");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(sample("b.bag", "stereo", "3"), a);
+  EXPECT_NE(sample("c.bag", "stereo", "4"), a);
+  EXPECT_NE(sample("d.bag", "exact_noise", "3"), a);
+  const testing::ProcessResult bad =
+      RunPccbf({"sample", "crossing", "--out", (dir / "x.bag").string(), "--depth-model", "lidar"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "pccbf: error: sample: --depth-model must be exact_noise or stereo, got lidar\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.bag"));
 }
 
 TEST(SampleCommand, UnknownScenarioListsTheKnownOnes) {

@@ -36,7 +36,6 @@ TEST(CameraBench, WallErrorsFollowTheStereoModelAndTheChecksRemoveFlyingPoints) 
   for (const WallErrorRow& row : r.walls) {
     const double z = row.distance_m;
     EXPECT_GT(row.num_wall_pixels, 100000) << z;
-    // The left 96 columns (15 %) have no depth; most of the rest has.
     EXPECT_GT(row.valid_fraction, 0.7) << z;
     EXPECT_LT(row.outlier_fraction, 0.01) << z;
     EXPECT_LT(std::abs(row.bias_m), 0.02 * z) << z;

@@ -15,7 +15,7 @@
 namespace pccbf::samples {
 namespace {
 
-// An atypical size; with 32 disparities the matcher sees columns 32..191.
+// An atypical size.
 constexpr int kWidth = 192;
 constexpr int kHeight = 97;
 
@@ -152,10 +152,7 @@ TEST(StereoMatcher, FindsTheDisparityOfAShiftedPairAndItsDepth) {
   for (int v = 3; v < kHeight - 3; ++v) {
     for (int u = 0; u < kWidth; ++u) {
       const float d = disparity[v * kWidth + u];
-      if (u < 32) {
-        EXPECT_TRUE(std::isnan(d)) << u << "," << v;  // No search space left of column 32.
-        continue;
-      }
+      if (u < 10) continue;  // Its match, or the window around it, lies left of the right image.
       if (u >= kWidth - 8) continue;  // The shifted image repeats its last column here.
       ++inside;
       if (std::isnan(d)) continue;

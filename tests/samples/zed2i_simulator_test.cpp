@@ -187,7 +187,7 @@ std::string StereoWallWorld(double wall_x_m, const std::string& texture,
   return world;
 }
 
-// 32 disparities leave the columns 32..160 of the 161 px wide image to match.
+// A disparity range for the small camera: depth from 0.45 m on.
 Zed2iSimulatorConfig StereoConfig() {
   Zed2iSimulatorConfig config;
   config.stereo.num_disparities = 32;
@@ -204,10 +204,7 @@ TEST(Zed2iSimulator, StereoDepthOfATexturedWallIsNearItsDistance) {
   for (int v = 0; v < 47; ++v) {
     for (int u = 0; u < 161; ++u) {
       const float d = frames.depth.at(u, v);
-      if (u < 32) {
-        EXPECT_TRUE(std::isnan(d)) << u << "," << v;
-        continue;
-      }
+      if (u < 8) continue;  // The right camera does not see this part of the wall.
       ++pixels;
       if (!std::isnan(d)) depths.push_back(d);
     }
@@ -240,9 +237,9 @@ TEST(Zed2iSimulator, StereoFindsNoDepthOnAPlainWall) {
   const Frames frames = RenderOnce(scene, StereoConfig(), 0);
   int valid = 0;
   for (int v = 0; v < 47; ++v) {
-    for (int u = 32; u < 161; ++u) valid += std::isnan(frames.depth.at(u, v)) ? 0 : 1;
+    for (int u = 0; u < 161; ++u) valid += std::isnan(frames.depth.at(u, v)) ? 0 : 1;
   }
-  EXPECT_LT(valid, 0.05 * 47 * 129) << valid;
+  EXPECT_LT(valid, 0.05 * 47 * 161) << valid;
 }
 
 TEST(Zed2iSimulator, StereoFramesAreReproducibleFromSeedAndFrameIndex) {
