@@ -24,9 +24,8 @@
 ///    right image as reference), on a second thread while the first matches the left image,
 ///    and keeps a left pixel u's disparity d only if the right pixel it lands on, u - round(d),
 ///    has a disparity within lr_max_diff_px of d (twice the matching work; removes more
-///    mismatches); `off` keeps every match. Penalties
-///    P1 = 8 * block^2, P2 = 32 * block^2 (OpenCV's recommendation for one channel). The
-///    matcher cannot search left of column num_disparities, so both images are first padded
+///    mismatches); `off` keeps every match. Penalties P1 = 8 * block^2, P2 = 32 * block^2
+///    (OpenCV's recommendation for one channel). The matcher cannot search left of column num_disparities, so both images are first padded
 ///    on the left by num_disparities replicated columns, and the padding cut off again: the
 ///    left image's edge gets depth wherever its match lies inside the right image, as on the
 ///    real camera, whose band without depth on the left is as wide as the disparity there.
