@@ -104,7 +104,11 @@ TEST_F(Sweep, AnItemKilledMidwayIsFinishedBySubmittingAgain) {
     execl(binary.c_str(), binary.c_str(), "sweep", "run-item", dir.c_str(), "0", static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  // Killed as soon as run-item opens the replay's log, just before it starts the replay: a
+  // fixed delay would race the replay of these 2 s bags, which can finish in well under 1 s.
+  const fs::path log = *dir_ / "killed" / "items" / "run1" / "baseline" / "replay.log";
+  for (int i = 0; i < 30000 && !fs::exists(log); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(fs::exists(log));
   // The whole group: run-item and the replay it started.
   kill(-child, SIGKILL);
   int status = 0;
