@@ -244,6 +244,12 @@ BlockLdltFactorisation FactorBlockLdlt(const BlockOrder& order, int nnz, const i
   const PositionRows m = ToPositions(order, nnz, rows, cols, values, index_base);
   const int n = order.n;
   BlockLdltFactorisation result;
+  // Storage ran out at `need` doubles: ask for room for the rest too.
+  const auto short_of_storage = [&](std::size_t need) {
+    result.status = BlockLdltStatus::kNeedsStorage;
+    result.storage_needed = std::max(2 * out.storage_capacity, need + BlockLdltStorageSize(order));
+    return result;
+  };
   std::vector<double> work;
   std::size_t offset = 0;
   // The block before: its start, size and where its C and X are.
@@ -258,11 +264,7 @@ BlockLdltFactorisation FactorBlockLdlt(const BlockOrder& order, int nnz, const i
     for (;;) {
       const int b = e - s;
       const std::size_t need = offset + FactorSize(b);
-      if (need > out.storage_capacity) {
-        result.status = BlockLdltStatus::kNeedsStorage;
-        result.storage_needed = std::max(2 * out.storage_capacity, need + BlockLdltStorageSize(order));
-        return result;
-      }
+      if (need > out.storage_capacity) return short_of_storage(need);
       MatrixMap block(out.storage + offset, b, b);
       AssembleBlock(m, s, e, &block);
       if (prev_size > 0) {
@@ -303,11 +305,7 @@ BlockLdltFactorisation FactorBlockLdlt(const BlockOrder& order, int nnz, const i
     const std::size_t c_offset = offset + FactorSize(b);
     const std::size_t x_offset = c_offset + static_cast<std::size_t>(coupled) * b;
     const std::size_t end = x_offset + static_cast<std::size_t>(b) * coupled;
-    if (end > out.storage_capacity) {
-      result.status = BlockLdltStatus::kNeedsStorage;
-      result.storage_needed = std::max(2 * out.storage_capacity, end + BlockLdltStorageSize(order));
-      return result;
-    }
+    if (end > out.storage_capacity) return short_of_storage(end);
     if (coupled > 0) {
       MatrixMap c(out.storage + c_offset, coupled, b);
       AssembleCoupling(m, s, e, e2, &c);
