@@ -19,6 +19,9 @@ void Parameters::Validate() const {
   cbf.Validate();
   solver.Validate();
   robot.Validate();
+  planner.Validate();
+  dcbf_nmpc.Validate();
+  depth_cbf_qp.Validate();
   scheduler.Validate();
   render.Validate();
   report.Validate();

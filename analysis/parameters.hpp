@@ -3,7 +3,8 @@
 /// @file
 /// The whole parameter tree of a replay: one member per stage config, each under its own
 /// top-level key (`camera`, `depth`, `map`, `detector`, `tracker`, `classifier`, `ftd`, `risk`,
-/// `mpc`, `cbf`, `solver`, `robot`, `scheduler`, `render`, `report`), and how it is resolved
+/// `mpc`, `cbf`, `solver`, `robot`, `planner`, `dcbf_nmpc`, `depth_cbf_qp`, `scheduler`, `render`,
+/// `report`), and how it is resolved
 /// from layers, later layers winning:
 ///
 ///   built-in defaults (the paper's values)
@@ -33,11 +34,14 @@
 #include "pipeline/camera_config.hpp"
 #include "pipeline/cbf_config.hpp"
 #include "pipeline/classifier_config.hpp"
+#include "pipeline/dcbf_nmpc_config.hpp"
+#include "pipeline/depth_cbf_qp_config.hpp"
 #include "pipeline/depth_projection_config.hpp"
 #include "pipeline/detector_config.hpp"
 #include "pipeline/ftd_config.hpp"
 #include "pipeline/mpc_config.hpp"
 #include "pipeline/occupancy_map_config.hpp"
+#include "pipeline/planner_config.hpp"
 #include "pipeline/risk_points_config.hpp"
 #include "pipeline/robot_config.hpp"
 #include "pipeline/solver_config.hpp"
@@ -61,6 +65,9 @@ struct Parameters {
   pipeline::CbfConfig cbf;
   pipeline::SolverConfig solver;
   pipeline::RobotConfig robot;
+  pipeline::PlannerConfig planner;
+  pipeline::DcbfNmpcConfig dcbf_nmpc;
+  pipeline::DepthCbfQpConfig depth_cbf_qp;
   replay::SchedulerConfig scheduler;
   render::RenderConfig render;
   ReportConfig report;
@@ -79,6 +86,9 @@ struct Parameters {
     a->Section(cbf.kSection, &cbf);
     a->Section(solver.kSection, &solver);
     a->Section(robot.kSection, &robot);
+    a->Section(planner.kSection, &planner);
+    a->Section(dcbf_nmpc.kSection, &dcbf_nmpc);
+    a->Section(depth_cbf_qp.kSection, &depth_cbf_qp);
     a->Section(scheduler.kSection, &scheduler);
     a->Section(render.kSection, &render);
     a->Section(report.kSection, &report);

@@ -4,7 +4,7 @@
 
 namespace pccbf::analysis {
 
-PlanFigures MeasurePlan(const pipeline::PlanResult& plan, const pipeline::PlanningStage& stage,
+PlanFigures MeasurePlan(const pipeline::PlanResult& plan, const pipeline::Planner& stage,
                         const OdometrySample& pose) {
   PlanFigures figures;
   for (const pipeline::RiskPoint& point : plan.risk_points) {

@@ -5,7 +5,8 @@
 /// see it (DESIGN.md §2, §5). The planner timer fires every scheduler.planner_period_s (or at
 /// the recorded /cmd_vel receive times with scheduler.timing recorded); at each tick the run
 /// takes the latest perception output, the static map's occupied centres and the pose at the
-/// tick (scheduler.pose_lookup), and runs pipeline::PlanningStage::Step. A tick that cannot
+/// tick (scheduler.pose_lookup), and runs the planner of planner.method
+/// (pipeline/planning/planner.hpp). A tick that cannot
 /// plan (no perception output yet, no pose) is still a tick: it commands zero and says why.
 ///
 /// Everything here is deterministic except PlanResult::solve_wall_s (reports only).
@@ -17,7 +18,7 @@
 #include "analysis/truth_clearance.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/perception/perception_stage.hpp"
-#include "pipeline/planning/planning_stage.hpp"
+#include "pipeline/planning/planner.hpp"
 #include "pipeline/planning/planning_types.hpp"
 
 namespace pccbf::analysis {
@@ -37,7 +38,7 @@ struct PlanFigures {
 };
 
 /// Counts the plan's risk points and rows, and measures its margins and distances.
-PlanFigures MeasurePlan(const pipeline::PlanResult& plan, const pipeline::PlanningStage& stage,
+PlanFigures MeasurePlan(const pipeline::PlanResult& plan, const pipeline::Planner& stage,
                         const OdometrySample& pose);
 
 /// One planner tick. References and pointers are valid during the hook call only.
@@ -50,7 +51,7 @@ struct PlannerTick {
   std::string skip_reason;               ///< "no perception output yet", "no pose at the tick", or "".
   const OdometrySample* pose = nullptr;  ///< The pose the plan started from; null when skipped.
   const pipeline::PlanResult& plan;
-  const pipeline::PlanningStage* stage = nullptr;  ///< The FTD map and history; null when skipped.
+  const pipeline::Planner* stage = nullptr;  ///< The planner, for its FTD map; null when skipped.
   PlanFigures figures;
   /// The command the tick gives (the plan's, or zero when skipped), stamped time_ns.
   VelocityCommand command;

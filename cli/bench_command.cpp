@@ -217,6 +217,7 @@ void AddBenchCommand(CLI::App& app) {
       "layers; with no --compare, --profile makes one run, and with neither, paper and upstream are compared.");
   perception->callback([options]() { Run(*options); });
   AddBenchPlannerCommand(*bench);
+  AddBenchTable1Command(*bench);
 }
 
 }  // namespace pccbf::cli

@@ -58,5 +58,9 @@ void AddBenchCommand(CLI::App& app);
 /// the planner's solve times, iterations, constraint counts and fallbacks over a replay, with
 /// the warm start on and off (cli/bench_planner_command.cpp). `bench` is the parent command.
 void AddBenchPlannerCommand(CLI::App& bench);
+/// `pccbf bench table1 --out DIR [--runs R] [--seed N] [--scenario FILE.yaml] ...`: the paper's
+/// Table I in closed loop against the two baselines, and `pccbf bench table1-run`, one of its
+/// runs (cli/bench_table1_command.cpp). `bench` is the parent command.
+void AddBenchTable1Command(CLI::App& bench);
 
 }  // namespace pccbf::cli

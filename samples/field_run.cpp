@@ -338,11 +338,22 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     ++summary.planner_ticks;
   };
   const TimeNs kNoCommands = std::numeric_limits<TimeNs>::max();
+  bool ended_early = false;
 
   while (true) {
     const TimeNs next_ns = std::min({closed_loop ? kNoCommands : cmd_stream.next_ns(), odom_stream.next_ns(),
                                      depth_stream.next_ns(), color_stream.next_ns()});
     if (next_ns >= end_ns) break;
+    if (config.end_after_outcome_s >= 0.0) {
+      double outcome_s = summary.goal_time_s;
+      if (!summary.collisions.empty() && (outcome_s < 0.0 || summary.collisions.front().t_s < outcome_s)) {
+        outcome_s = summary.collisions.front().t_s;
+      }
+      if (outcome_s >= 0.0 && static_cast<double>(next_ns) / kNsPerS > outcome_s + config.end_after_outcome_s) {
+        ended_early = true;
+        break;
+      }
+    }
     if (loop) {
       for (const ClosedLoopTick& tick : loop->AdvanceTo(epoch + next_ns)) apply_tick(tick, true);
     }
@@ -436,7 +447,7 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     summary.planner_fallbacks = static_cast<std::int64_t>(loop->summary().planner_fallbacks);
   }
   writer.Close();
-  summary.seconds = duration_s;
+  summary.seconds = ended_early ? static_cast<double>(t_ns) / kNsPerS : duration_s;
   summary.num_messages = writer.num_messages();
   summary.final_pose = pose;
   summary.reached_goal =

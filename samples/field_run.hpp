@@ -71,6 +71,9 @@ struct FieldRunConfig {
   double cmd_vel_rate_hz = 10.0;      ///< > 0.
   TimeNs epoch_ns = 1700000000LL * 1000000000LL;  ///< Bag time of t = 0.
   bool stop_on_collision = true;      ///< The robot stops at its first collision.
+  /// >= 0: the run ends this long after its outcome is known, the goal first reached (within
+  /// 0.2 m) or the first collision, s; < 0: the run lasts `seconds` whatever happens.
+  double end_after_outcome_s = -1.0;
   /// The simulated camera; its seed is replaced by one derived from `seed`.
   Zed2iSimulatorConfig simulator;
 
@@ -87,7 +90,7 @@ struct CollisionRecord {
 
 /// What a run did.
 struct FieldRunSummary {
-  double seconds = 0.0;                   ///< Simulated duration, s.
+  double seconds = 0.0;                   ///< Simulated duration, s (shorter with end_after_outcome_s).
   std::int64_t num_depth_frames = 0;
   std::int64_t num_color_frames = 0;
   std::int64_t num_messages = 0;

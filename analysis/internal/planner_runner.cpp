@@ -5,11 +5,14 @@
 #include <optional>
 #include <string>
 
+#include "pipeline/baselines/make_planner.hpp"
+
 namespace pccbf::analysis::internal {
 namespace {
 
-pipeline::PlanningConfigs PlanningConfigsOf(const Parameters& p) {
-  return pipeline::PlanningConfigs{p.ftd, p.risk, p.cbf, p.mpc, p.solver, p.robot, p.map};
+pipeline::PlannerConfigs PlannerConfigsOf(const Parameters& p) {
+  return pipeline::PlannerConfigs{p.planner, pipeline::PlanningConfigs{p.ftd, p.risk, p.cbf, p.mpc, p.solver, p.robot, p.map},
+                                  p.dcbf_nmpc, p.depth_cbf_qp};
 }
 
 }  // namespace
@@ -21,7 +24,7 @@ PlannerRunner::PlannerRunner(const Parameters& parameters, TicksCsvWriter* ticks
       summary_(summary),
       hooks_(hooks),
       truth_(truth),
-      planner_(PlanningConfigsOf(parameters)) {}
+      planner_(pipeline::MakePlanner(PlannerConfigsOf(parameters))) {}
 
 void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* latest,
                          const pipeline::PerceptionStage& perception, const replay::PoseBuffer& poses,
@@ -51,11 +54,11 @@ void PlannerRunner::Tick(TimeNs time_ns, const pipeline::PerceptionOutput* lates
   } else if (!pose) {
     tick.skip_reason = "no pose at the tick";
   } else {
-    plan = planner_.Step({time_ns, pose->sample, *inputs});
+    plan = planner_->Step({time_ns, pose->sample, *inputs});
     tick.planned = true;
     tick.pose = &pose->sample;
-    tick.stage = &planner_;
-    tick.figures = MeasurePlan(plan, planner_, pose->sample);
+    tick.stage = planner_.get();
+    tick.figures = MeasurePlan(plan, *planner_, pose->sample);
     tick.command.linear_mps = plan.command.v_mps;
     tick.command.angular_radps = plan.command.omega_radps;
     if (plan.fallback_used) ++summary_.planner_fallbacks;

@@ -4,13 +4,14 @@
 // latest perception output and the pose at the tick, compares with the bag's /cmd_vel, records
 // the tick in ticks.csv and the summary, and hands it to the planner hook.
 
+#include <memory>
 #include <vector>
 
 #include "analysis/parameters.hpp"
 #include "analysis/replay_run.hpp"
 #include "analysis/ticks_csv.hpp"
 #include "pipeline/perception/perception_stage.hpp"
-#include "pipeline/planning/planning_stage.hpp"
+#include "pipeline/planning/planner.hpp"
 #include "replay/decode_ground_truth.hpp"
 #include "replay/pose_buffer.hpp"
 
@@ -36,7 +37,7 @@ class PlannerRunner {
   ReplaySummary& summary_;
   const ReplayHooks& hooks_;
   const replay::GroundTruth* truth_;
-  pipeline::PlanningStage planner_;
+  std::unique_ptr<pipeline::Planner> planner_;  // Of planner.method.
 };
 
 }  // namespace pccbf::analysis::internal

@@ -201,6 +201,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
     out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
   }
   impl_->map.AddDynamicBoxes(dynamic_boxes);
+  out.frame_points_W = filtered_W;
   summary.classification_cost_s = classification_clock.Seconds();
   return out;
 }

@@ -71,6 +71,9 @@ struct PerceptionOutput {
   std::vector<Eigen::Vector3d> static_occupied_W;   ///< Centres of occupied static voxels (P_static).
   std::vector<DynamicObstacle> dynamic_obstacles;
   std::vector<Eigen::Vector3d> dynamic_points_W;    ///< P_dyn,0: all dynamic obstacles' points.
+  /// The frame's own points, as the detectors saw them (after the voxel filter: within
+  /// detector.range_half_m, floor removed), in W: the Depth-CBF-QP baseline's barriers.
+  std::vector<Eigen::Vector3d> frame_points_W;
 };
 
 }  // namespace pccbf::pipeline

@@ -77,16 +77,17 @@ bool IsFinite(const NmpcSolution& s) {
 }  // namespace
 
 double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen::Vector2d& o,
-                    double delta_m) {
-  const double d2 = (p - o).squaredNorm();
+                    double delta_m, const Eigen::Matrix2d& metric) {
+  const Eigen::Vector2d d = p - o;
+  const double d2 = d.dot(metric * d);
   if (cbf.barrier == BarrierForm::kSquared) return d2 - delta_m * delta_m;
   return std::sqrt(d2 + kLinearBarrierEpsilonM2) - delta_m;
 }
 
 double CbfRowLowerBound(const CbfConfig& cbf, const CbfRow& row, const Eigen::Vector2d& p0) {
   if (!cbf.use_inside_recovery) return 0.0;
-  const double held = BarrierValue(cbf, p0, row.next_point_m, row.delta_m) -
-                      (1.0 - cbf.gamma) * BarrierValue(cbf, p0, row.point_m, row.delta_m);
+  const double held = BarrierValue(cbf, p0, row.next_point_m, row.delta_m, row.metric) -
+                      (1.0 - cbf.gamma) * BarrierValue(cbf, p0, row.point_m, row.delta_m, row.metric);
   return std::min(0.0, held);
 }
 

@@ -81,9 +81,10 @@ struct NmpcSolution {
   std::vector<CbfRow> rows;           ///< The problem's rows, to map multipliers next tick.
 };
 
-/// h(p; o) of the configured barrier form, with delta in m.
+/// h(p; o) of the configured barrier form, with delta in m, and |p - o| measured in `metric`
+/// (CbfRow::metric; the identity for a point).
 double BarrierValue(const CbfConfig& cbf, const Eigen::Vector2d& p, const Eigen::Vector2d& o,
-                    double delta_m);
+                    double delta_m, const Eigen::Matrix2d& metric = Eigen::Matrix2d::Identity());
 
 /// The lower bound of a row's g = h(x_{k+1}; o') - (1 - gamma) h(x_k; o): 0 (eq. 4), or, with
 /// cbf.use_inside_recovery, min(0, g of the robot held at x_0 = `p0`), so that standing still

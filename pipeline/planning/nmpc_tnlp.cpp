@@ -10,7 +10,8 @@ namespace {
 
 constexpr double kInfinity = 1e19;  // Ipopt's default nlp_upper_bound_inf.
 
-// h(p; o), its gradient and Hessian (symmetric 2x2: xx, xy, yy) for one barrier form.
+// h(p; o), its gradient and Hessian (symmetric 2x2: xx, xy, yy) for one barrier form, with the
+// row's metric M (planning_types.hpp): d = p - o, |d|_M^2 = d^T M d.
 struct Barrier {
   double value = 0.0;
   Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
@@ -19,25 +20,30 @@ struct Barrier {
   double h_yy = 0.0;
 };
 
-Barrier EvaluateBarrier(BarrierForm form, double px, double py, const Eigen::Vector2d& o,
-                        double delta_m) {
+Barrier EvaluateBarrier(BarrierForm form, double px, double py, const CbfRow& row, bool next) {
+  const Eigen::Vector2d& o = next ? row.next_point_m : row.point_m;
+  const Eigen::Matrix2d& M = row.metric;
   const double dx = px - o.x();
   const double dy = py - o.y();
+  // M d; for the identity exactly (dx, dy).
+  const double mx = M(0, 0) * dx + M(0, 1) * dy;
+  const double my = M(1, 0) * dx + M(1, 1) * dy;
   Barrier b;
   if (form == BarrierForm::kSquared) {
-    b.value = dx * dx + dy * dy - delta_m * delta_m;
-    b.gradient = {2.0 * dx, 2.0 * dy};
-    b.h_xx = 2.0;
-    b.h_yy = 2.0;
+    b.value = dx * mx + dy * my - row.delta_m * row.delta_m;
+    b.gradient = {2.0 * mx, 2.0 * my};
+    b.h_xx = 2.0 * M(0, 0);
+    b.h_xy = 2.0 * M(0, 1);
+    b.h_yy = 2.0 * M(1, 1);
     return b;
   }
-  const double r = std::sqrt(dx * dx + dy * dy + kLinearBarrierEpsilonM2);
+  const double r = std::sqrt(dx * mx + dy * my + kLinearBarrierEpsilonM2);
   const double r3 = r * r * r;
-  b.value = r - delta_m;
-  b.gradient = {dx / r, dy / r};
-  b.h_xx = 1.0 / r - dx * dx / r3;
-  b.h_xy = -dx * dy / r3;
-  b.h_yy = 1.0 / r - dy * dy / r3;
+  b.value = r - row.delta_m;
+  b.gradient = {mx / r, my / r};
+  b.h_xx = M(0, 0) / r - mx * mx / r3;
+  b.h_xy = M(0, 1) / r - mx * my / r3;
+  b.h_yy = M(1, 1) / r - my * my / r3;
   return b;
 }
 
@@ -203,8 +209,8 @@ bool NmpcTnlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, 
   for (const CbfRow& r : problem_.rows) {
     const int s = StateIndex(r.step);
     const int s1 = StateIndex(r.step + 1);
-    const Barrier now = EvaluateBarrier(cbf_.barrier, x[s], x[s + 1], r.point_m, r.delta_m);
-    const Barrier next = EvaluateBarrier(cbf_.barrier, x[s1], x[s1 + 1], r.next_point_m, r.delta_m);
+    const Barrier now = EvaluateBarrier(cbf_.barrier, x[s], x[s + 1], r, false);
+    const Barrier next = EvaluateBarrier(cbf_.barrier, x[s1], x[s1 + 1], r, true);
     g[row++] = next.value - beta * now.value;
   }
   if (mpc_.use_terminal_set) {
@@ -265,8 +271,8 @@ bool NmpcTnlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Ind
   for (const CbfRow& r : problem_.rows) {
     const int s = StateIndex(r.step);
     const int s1 = StateIndex(r.step + 1);
-    const Barrier now = EvaluateBarrier(cbf_.barrier, x[s], x[s + 1], r.point_m, r.delta_m);
-    const Barrier next = EvaluateBarrier(cbf_.barrier, x[s1], x[s1 + 1], r.next_point_m, r.delta_m);
+    const Barrier now = EvaluateBarrier(cbf_.barrier, x[s], x[s + 1], r, false);
+    const Barrier next = EvaluateBarrier(cbf_.barrier, x[s1], x[s1 + 1], r, true);
     values[e++] = next.gradient.x();
     values[e++] = next.gradient.y();
     values[e++] = -beta * now.gradient.x();
@@ -344,8 +350,8 @@ bool NmpcTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number 
     const double l = lambda[row++];
     const int s = StateIndex(r.step);
     const int s1 = StateIndex(r.step + 1);
-    const Barrier now = EvaluateBarrier(cbf_.barrier, x[s], x[s + 1], r.point_m, r.delta_m);
-    const Barrier next = EvaluateBarrier(cbf_.barrier, x[s1], x[s1 + 1], r.next_point_m, r.delta_m);
+    const Barrier now = EvaluateBarrier(cbf_.barrier, x[s], x[s + 1], r, false);
+    const Barrier next = EvaluateBarrier(cbf_.barrier, x[s1], x[s1 + 1], r, true);
     const int e1 = HessStateEntry(r.step + 1);
     values[e1] += l * next.h_xx;
     values[e1 + 1] += l * next.h_xy;

@@ -35,6 +35,7 @@
 #include "pipeline/occupancy_map_config.hpp"
 #include "pipeline/perception/perception_types.hpp"
 #include "pipeline/planning/ftd_map.hpp"
+#include "pipeline/planning/planner.hpp"
 #include "pipeline/planning/planning_types.hpp"
 #include "pipeline/planning/risk_points.hpp"
 #include "pipeline/risk_points_config.hpp"
@@ -66,7 +67,8 @@ struct PlanningInputs {
 /// x_0 of the NMPC from an odometry pose: position and yaw (wrapped) of X_WB in the ground plane.
 UnicycleState StateFromPose(const Eigen::Isometry3d& X_WB);
 
-class PlanningStage {
+/// The paper's planner, `planner.method: pccbf` (planner.hpp).
+class PlanningStage final : public Planner {
  public:
   /// @throws pccbf::Error (kConfig) unless ftd.num_steps >= mpc.horizon and
   /// ftd.step_s == mpc.dt_s. The configs must have passed their Validate().
@@ -84,6 +86,9 @@ class PlanningStage {
   const RiskHistory& history() const;
 
  private:
+  PlanResult DoStep(const PlanningInputs& inputs) final { return Step(inputs); }
+  const FtdMap& DoFtdMap() const final { return ftd_map(); }
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -18,6 +18,10 @@ const char* RiskSourceName(RiskSource source) {
       return "dynamic_cloud";
     case RiskSource::kKfCentre:
       return "kf_centre";
+    case RiskSource::kEllipse:
+      return "ellipse";
+    case RiskSource::kDepthPoint:
+      return "depth_point";
   }
   return "unknown";
 }

@@ -47,6 +47,8 @@ enum class RiskSource {
   kHistory,          ///< Kept in the historical set from an earlier tick.
   kDynamicCloud,     ///< Eq. (11): a point of P_dyn,k too near predicted step k.
   kKfCentre,         ///< Upstream §6.3: a KF-predicted obstacle centre.
+  kEllipse,          ///< DCBF-NMPC baseline: the centre of an ellipse fitted to a cluster or a box.
+  kDepthPoint,       ///< Depth-CBF-QP baseline: a point of the current depth frame.
 };
 
 /// Short lower-case name of a source ("forward", "kf_centre", ...), for reports.
@@ -76,6 +78,10 @@ struct CbfRow {
   Eigen::Vector2d point_m = Eigen::Vector2d::Zero();       ///< o at step k.
   Eigen::Vector2d next_point_m = Eigen::Vector2d::Zero();  ///< o at step k + 1.
   double delta_m = 0.0;              ///< delta_s or delta_d, m.
+  /// The barrier's metric M, symmetric positive definite: h measures |p - o|_M^2 =
+  /// (p - o)^T M (p - o) in place of |p - o|^2. The identity for a point (the paper's rows); for
+  /// an ellipse (DCBF-NMPC baseline) R diag(1/a^2, 1/b^2) R^T with delta_m = 1, unitless.
+  Eigen::Matrix2d metric = Eigen::Matrix2d::Identity();
   int risk_index = -1;               ///< Index into PlanResult::risk_points.
   std::int64_t key = 0;              ///< RiskPoint::key, for warm-starting its multiplier.
 };
