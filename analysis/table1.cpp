@@ -71,6 +71,7 @@ void WriteTable1Outcome(const std::string& run_dir, const Table1Outcome& outcome
   for (const Eigen::Vector2d& p : outcome.path_m) path.push_back({p.x(), p.y()});
   const Json json = {{"seconds", outcome.seconds},
                      {"goal_time_s", outcome.goal_time_s >= 0.0 ? Json(outcome.goal_time_s) : Json(nullptr)},
+                     {"min_centre_clearance_m", outcome.min_centre_clearance_m},
                      {"contacts", contacts},
                      {"path_m", path}};
   AtomicFile file((fs::path(run_dir) / "outcome.json").string());
@@ -105,6 +106,7 @@ Table1Run ReadTable1Run(const std::string& out_dir, const std::string& dir, cons
   run.outcome.seconds = NumberAt(outcome, "seconds", outcome_path);
   const double goal_time_s = NumberAt(outcome, "goal_time_s", outcome_path);
   run.outcome.goal_time_s = std::isfinite(goal_time_s) ? goal_time_s : -1.0;
+  run.outcome.min_centre_clearance_m = NumberAt(outcome, "min_centre_clearance_m", outcome_path);
   PCCBF_THROW_UNLESS(outcome.contains("contacts") && outcome["contacts"].is_array() && outcome.contains("path_m") &&
                          outcome["path_m"].is_array(),
                      kInput, outcome_path + ": keys 'contacts' and 'path_m' must be arrays");
@@ -128,7 +130,7 @@ std::vector<Table1Row> SummarizeTable1(const std::vector<Table1Run>& runs) {
   for (const Table1Method& method : Table1Methods()) {
     Table1Row row;
     row.method = method;
-    std::vector<double> clearances, lengths, smoothness, times;
+    std::vector<double> clearances, centre_clearances, lengths, smoothness, times;
     row.min_clearance_m = kNan;
     for (const Table1Run& run : runs) {
       if (run.method != method.method) continue;
@@ -143,6 +145,7 @@ std::vector<Table1Row> SummarizeTable1(const std::vector<Table1Run>& runs) {
       if (!run.metrics.success) continue;
       ++row.successes;
       clearances.push_back(clearance);
+      centre_clearances.push_back(run.outcome.min_centre_clearance_m);
       lengths.push_back(run.metrics.path_length_m);
       smoothness.push_back(run.metrics.smoothness_per_m2);
       times.push_back(run.metrics.time_to_goal_s);
@@ -150,6 +153,7 @@ std::vector<Table1Row> SummarizeTable1(const std::vector<Table1Run>& runs) {
     if (row.runs == 0) continue;
     row.success_rate = static_cast<double>(row.successes) / row.runs;
     row.mu_d_m = MeanOf(clearances);
+    row.mu_d_centre_m = MeanOf(centre_clearances);
     row.mean_path_length_m = MeanOf(lengths);
     row.mean_smoothness_per_m2 = MeanOf(smoothness);
     row.mu_t_s = MeanOf(times);
@@ -173,6 +177,7 @@ Json Table1Json(const Table1Setup& setup, const std::vector<Table1Row>& rows, co
                        {"successes", r.successes},
                        {"success_rate", r.success_rate},
                        {"mu_d_m", NumberOrNull(r.mu_d_m)},
+                       {"mu_d_centre_m", NumberOrNull(r.mu_d_centre_m)},
                        {"mean_path_length_m", NumberOrNull(r.mean_path_length_m)},
                        {"mean_smoothness_per_m2", NumberOrNull(r.mean_smoothness_per_m2)},
                        {"relative_path_length", NumberOrNull(r.relative_path_length)},
@@ -199,6 +204,7 @@ Json Table1Json(const Table1Setup& setup, const std::vector<Table1Row>& rows, co
                     {"path_length_m", run.metrics.path_length_m},
                     {"smoothness_per_m2", run.metrics.smoothness_per_m2},
                     {"time_to_goal_s", NumberOrNull(run.metrics.time_to_goal_s)},
+                    {"min_centre_clearance_m", run.outcome.min_centre_clearance_m},
                     {"outcome", OutcomeName(run)},
                     {"contact", contact == nullptr ? Json(nullptr)
                                                    : Json{{"t_s", contact->t_s},

@@ -19,7 +19,8 @@
 ///   - relative path length mu_l^ and smoothness mu_s^: the mean over the method's successful
 ///     runs divided by the mean over ours (pccbf), so ours is 1 by definition; smoothness is
 ///     OMPL's (run_metrics.hpp);
-///   - mu_t: the mean time to goal over successful runs, s.
+///   - mu_t: the mean time to goal over successful runs, s;
+///   - mu_d centre: as mu_d, but from the robot's centre (Table1Outcome::min_centre_clearance_m).
 /// A figure with no successful run to average is null ("-" in table1.md).
 ///
 /// table1.json (deterministic: no wall time, no absolute path):
@@ -27,14 +28,15 @@
 /// { "schema_version": 1, "scenario": "comparison", "runs_per_method": R, "seed": N,
 ///   "time_limit_s": 60,
 ///   "methods": [ { "method": "pccbf", "label": "Ours", "runs": R, "successes", "success_rate",
-///                  "mu_d_m", "mean_path_length_m", "mean_smoothness_per_m2",
+///                  "mu_d_m", "mu_d_centre_m", "mean_path_length_m", "mean_smoothness_per_m2",
 ///                  "relative_path_length", "relative_smoothness", "mu_t_s",
 ///                  "min_clearance_m" (over all runs), "contacts" (runs with one),
 ///                  "goal_not_reached" (runs without contact that did not arrive),
 ///                  "paper": { "mu_d_m", "relative_path_length", "relative_smoothness",
 ///                             "mu_t_s", "success_rate" } } ],
 ///   "runs": [ { "method", "index", "dir", "success", "min_clearance_m", "path_length_m",
-///               "smoothness_per_m2", "time_to_goal_s", "outcome": "goal" | "contact" | "timeout",
+///               "smoothness_per_m2", "time_to_goal_s", "min_centre_clearance_m",
+///               "outcome": "goal" | "contact" | "timeout",
 ///               "contact": null | { "t_s", "x_m", "y_m", "what" } } ] }
 /// @endcode
 
@@ -74,6 +76,9 @@ struct Table1Contact {
 struct Table1Outcome {
   double seconds = 0.0;           ///< Simulated, s.
   double goal_time_s = -1.0;      ///< First time within 0.2 m of the goal, s; -1 if never.
+  /// The least ground-truth distance from the robot's centre (not its footprint) to any
+  /// obstacle or pedestrian part over the run, m (samples/field_run.hpp; to 1 cm, at most 2).
+  double min_centre_clearance_m = 2.0;
   std::vector<Table1Contact> contacts;
   /// The robot's base at every planner tick, in W, in time order (the paths plot).
   std::vector<Eigen::Vector2d> path_m;
@@ -111,6 +116,8 @@ struct Table1Row {
   double relative_smoothness = 0.0;
   double mu_t_s = 0.0;
   double min_clearance_m = 0.0;  ///< Over all runs, m.
+  /// Like mu_d, from the robot's centre instead of its footprint (Table1Outcome), m.
+  double mu_d_centre_m = 0.0;
 };
 
 /// The rows of `runs`, in Table1Methods() order (a method without runs is left out).

@@ -1,6 +1,7 @@
 // table1.md of the Table I bench (table1.hpp): the table, what came out, the notes.
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -24,8 +25,10 @@ std::string MuDCell(double mu_d_m, int successes, int contacts) {
   return Cell(mu_d_m, 3);
 }
 
-std::string TableRow(const std::string& name, const std::string& mu_d, double l, double s, double t, double rate) {
-  return fmt::format("| {} | {} | {} | {} | {} | {} |\n", name, mu_d, Cell(l, 3), Cell(s, 2), Cell(t, 2), Percent(rate));
+std::string TableRow(const std::string& name, const std::string& mu_d, double l, double s, double t, double rate,
+                     double mu_d_centre) {
+  return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, mu_d, Cell(l, 3), Cell(s, 2), Cell(t, 2),
+                     Percent(rate), Cell(mu_d_centre, 3));
 }
 
 const Table1Row* RowOf(const std::vector<Table1Row>& rows, const std::string& method) {
@@ -57,13 +60,15 @@ std::string Table1Markdown(const Table1Setup& setup, const std::vector<Table1Row
         "replayed with the simulator's ground truth (`runs/METHOD/NNN/report.json`, `video.mp4`). "
         "Run i varies the start pose and the pedestrians' start the same way for every method. "
         "Rows marked *paper* are the paper's Table I.\n\n";
-  md << "| Algorithms | μ_d [m] ↓ | μ̂_l ↓ | μ̂_s ↓ | μ_t [s] ↓ | μ ↑ |\n|---|---|---|---|---|---|\n";
+  md << "| Algorithms | μ_d [m] ↓ | μ̂_l ↓ | μ̂_s ↓ | μ_t [s] ↓ | μ ↑ | μ_d from the centre [m] |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const Table1Row& r : rows) {
     md << TableRow(r.method.label, MuDCell(r.mu_d_m, r.successes, r.contacts), r.relative_path_length,
-                   r.relative_smoothness, r.mu_t_s, r.success_rate);
+                   r.relative_smoothness, r.mu_t_s, r.success_rate, r.mu_d_centre_m);
     const Table1Method& p = r.method;
     md << TableRow(p.label + " *paper*", p.paper_mu_d_m == 0.0 ? "0 (collided)" : Cell(p.paper_mu_d_m, 3),
-                   p.paper_relative_path_length, p.paper_relative_smoothness, p.paper_mu_t_s, p.paper_success_rate);
+                   p.paper_relative_path_length, p.paper_relative_smoothness, p.paper_mu_t_s, p.paper_success_rate,
+                   std::numeric_limits<double>::quiet_NaN());
   }
   md << "\nμ_d: mean over successful runs of the least ground-truth clearance between the robot's footprint "
         "(the Jackal's 0.508 x 0.430 m rectangle) and any solid or pedestrian. μ̂_l, μ̂_s: the mean path "
@@ -71,7 +76,9 @@ std::string Table1Markdown(const Table1Setup& setup, const std::vector<Table1Row
         "resampled every report.smoothness_step_m; `ompl::geometric::PathGeometric::smoothness`) over "
         "successful runs, divided by ours. μ_t: mean time to goal over successful runs. μ: runs reaching "
         "the goal (within report.goal_tolerance_m) without contact within "
-     << fmt::format("{:.0f}", setup.time_limit_s) << " s.\n\n";
+     << fmt::format("{:.0f}", setup.time_limit_s)
+     << " s. The last column is μ_d measured from the robot's centre instead of its footprint (not in the "
+        "paper's table; see the notes).\n\n";
 
   md << "## What came out\n\n";
   for (const Table1Row& r : rows) {

@@ -129,6 +129,7 @@ void RunOne(const RunOptions& options) {
   analysis::RunReplay(request, parameters.values(), hooks);
   outcome.seconds = field.seconds;
   outcome.goal_time_s = field.goal_time_s;
+  outcome.min_centre_clearance_m = field.min_centre_clearance_m;
   for (const samples::CollisionRecord& c : field.collisions) {
     outcome.contacts.push_back({c.t_s, {c.pose.x_m, c.pose.y_m}, c.what});
   }

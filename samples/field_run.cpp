@@ -294,6 +294,10 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
   Stream color_stream{scenario.camera.color_rate_hz};
 
   Pose2D pose = scenario.robot.start;
+  // The robot's centre as a footprint: a disc of 1 mm.
+  RobotFootprint centre = footprint;
+  centre.shape = RobotFootprint::Shape::kDisc;
+  centre.radius_m = 0.001;
   VelocityCommand command;
   bool colliding = false;
   bool stopped = false;
@@ -373,6 +377,8 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
         summary.min_clearance_m = clearance_m;
         summary.min_clearance_t_s = t_s;
       }
+      summary.min_centre_clearance_m =
+          std::min(summary.min_centre_clearance_m, Clearance(scene, pose, centre, t_s));
       const bool at_goal =
           (Eigen::Vector2d(pose.x_m, pose.y_m) - scenario.robot.goal_m).norm() <= kGoalToleranceM;
       if (at_goal && summary.goal_time_s < 0.0) summary.goal_time_s = t_s;

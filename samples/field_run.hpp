@@ -105,6 +105,9 @@ struct FieldRunSummary {
   /// the run time it happened.
   double min_clearance_m = 2.0;
   double min_clearance_t_s = 0.0;
+  /// The same for the robot's centre alone (the base origin, as a point from the floor to the
+  /// footprint's height): the least distance from it to any obstacle or pedestrian part, m.
+  double min_centre_clearance_m = 2.0;
   /// The `pccbf` driver's parameter layers (a replay with them repeats the run's planner),
   /// and its planner ticks: all, those that could not plan and those that fell back.
   analysis::ParameterRequest planner_parameters;

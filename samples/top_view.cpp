@@ -36,9 +36,6 @@ ColorFrame DrawTopView(const Scene& scene, const std::vector<TopViewPaths>& grou
   for (const SolidPart& part : scene.static_parts()) {
     for (const Eigen::Vector2d& c : FootprintCorners(part)) extend(c);
   }
-  for (const Pedestrian& p : scenario.pedestrians) {
-    for (const Eigen::Vector2d& w : p.waypoints_m) extend(w);
-  }
   for (const TopViewPaths& g : groups) {
     for (const auto& path : g.paths_m) {
       for (const Eigen::Vector2d& p : path) extend(p);
@@ -71,7 +68,7 @@ ColorFrame DrawTopView(const Scene& scene, const std::vector<TopViewPaths>& grou
       const cv::Scalar color = Bgr(part.color);
       if (part.shape == SolidPart::Shape::kCylinder) {
         const cv::Point centre = px(part.X_WP.translation().head<2>());
-        const int radius = std::max(1, static_cast<int>(std::lround(0.5 * part.size_m.x() * s)));
+        const int radius = std::max(3, static_cast<int>(std::lround(0.5 * part.size_m.x() * s)));
         cv::circle(image, centre, radius, color, blocking ? cv::FILLED : 1, cv::LINE_AA);
         continue;
       }

@@ -7,7 +7,8 @@
 ///
 /// Static parts (scene.hpp) that reach into the robot's height are filled (a table's legs,
 /// boxes, cylinders); parts wholly above it (a table top, a blackboard's board) are outlined
-/// only, as the robot may pass under them. Pedestrians' walks are dashed lines, start and goal
+/// only, as the robot may pass under them; a thin leg is drawn at least 3 px wide.
+/// Pedestrians' walks are dashed lines (cut at the view's edge), start and goal
 /// a circle and a cross. Each path group has a colour and a legend entry; each contact a black
 /// ring.
 ///
@@ -42,7 +43,7 @@ struct TopViewConfig {
 };
 
 /// The picture (file comment). The view spans the start, the goal, every static part's
-/// footprint, every pedestrian waypoint and every path, plus the margin.
+/// footprint and every path, plus the margin.
 ColorFrame DrawTopView(const Scene& scene, const std::vector<TopViewPaths>& groups, const TopViewConfig& config);
 
 }  // namespace pccbf::samples

@@ -78,12 +78,12 @@ struct CbfRow {
   Eigen::Vector2d point_m = Eigen::Vector2d::Zero();       ///< o at step k.
   Eigen::Vector2d next_point_m = Eigen::Vector2d::Zero();  ///< o at step k + 1.
   double delta_m = 0.0;              ///< delta_s or delta_d, m.
+  int risk_index = -1;               ///< Index into PlanResult::risk_points.
+  std::int64_t key = 0;              ///< RiskPoint::key, for warm-starting its multiplier.
   /// The barrier's metric M, symmetric positive definite: h measures |p - o|_M^2 =
   /// (p - o)^T M (p - o) in place of |p - o|^2. The identity for a point (the paper's rows); for
   /// an ellipse (DCBF-NMPC baseline) R diag(1/a^2, 1/b^2) R^T with delta_m = 1, unitless.
   Eigen::Matrix2d metric = Eigen::Matrix2d::Identity();
-  int risk_index = -1;               ///< Index into PlanResult::risk_points.
-  std::int64_t key = 0;              ///< RiskPoint::key, for warm-starting its multiplier.
 };
 
 /// How a solve ended.
