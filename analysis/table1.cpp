@@ -86,13 +86,14 @@ Table1Run ReadTable1Run(const std::string& out_dir, const std::string& dir, cons
   run.dir = dir;
   const std::string report_path = (fs::path(out_dir) / dir / "report.json").string();
   const Json report = ReadJsonFile(report_path);
-  PCCBF_THROW_UNLESS(report.contains("summary") && report["summary"].contains("metrics") &&
-                         report["summary"]["metrics"].is_object(),
-                     kInput, report_path + ": key 'summary.metrics' missing");
+  PCCBF_THROW_UNLESS(
+      report.contains("summary") && report["summary"].contains("metrics") && report["summary"]["metrics"].is_object(),
+      kInput, report_path + ": key 'summary.metrics' missing");
   const Json& m = report["summary"]["metrics"];
   run.metrics.has_ground_truth = BoolAt(m, "ground_truth", report_path);
-  PCCBF_THROW_UNLESS(run.metrics.has_ground_truth, kInput,
-                     report_path + ": key 'summary.metrics.ground_truth' is false: the bench needs the simulator's ground truth");
+  PCCBF_THROW_UNLESS(
+      run.metrics.has_ground_truth, kInput,
+      report_path + ": key 'summary.metrics.ground_truth' is false: the bench needs the simulator's ground truth");
   run.metrics.min_obstacle_distance_m = NumberAt(m, "min_obstacle_distance_m", report_path);
   run.metrics.path_length_m = NumberAt(m, "path_length_m", report_path);
   run.metrics.smoothness_per_m2 = NumberAt(m, "smoothness_per_m2", report_path);
@@ -100,6 +101,21 @@ Table1Run ReadTable1Run(const std::string& out_dir, const std::string& dir, cons
   run.metrics.time_to_goal_s = NumberAt(m, "time_to_goal_s", report_path);
   run.metrics.num_contacts = static_cast<int>(NumberAt(m, "contacts", report_path));
   run.metrics.success = BoolAt(m, "success", report_path);
+  PCCBF_THROW_UNLESS(report.contains("events") && report["events"].is_array(), kInput,
+                     report_path + ": key 'events' missing or not an array");
+  const Json* worst = nullptr;
+  for (const Json& event : report["events"]) {
+    const double clearance = NumberAt(event, "min_clearance_m", report_path);
+    if (worst == nullptr || clearance < (*worst)["min_clearance_m"].get<double>()) worst = &event;
+  }
+  if (worst != nullptr && worst->contains("causes") && (*worst)["causes"].is_array()) {
+    for (const Json& cause : (*worst)["causes"]) {
+      PCCBF_THROW_UNLESS(cause.is_object() && cause.contains("code") && cause["code"].is_string() &&
+                             cause.contains("evidence") && cause["evidence"].is_string(),
+                         kInput, report_path + ": key 'events[].causes[]' must hold a code and evidence");
+      run.worst_event_causes.push_back(cause["code"].get<std::string>() + ": " + cause["evidence"].get<std::string>());
+    }
+  }
 
   const std::string outcome_path = (fs::path(out_dir) / dir / "outcome.json").string();
   const Json outcome = ReadJsonFile(outcome_path);
@@ -212,12 +228,8 @@ Json Table1Json(const Table1Setup& setup, const std::vector<Table1Row>& rows, co
                                                           {"y_m", contact->position_m.y()},
                                                           {"what", contact->what}}}});
   }
-  return {{"schema_version", 1},
-          {"scenario", setup.scenario},
-          {"runs_per_method", setup.runs_per_method},
-          {"seed", setup.seed},
-          {"time_limit_s", setup.time_limit_s},
-          {"methods", methods},
+  return {{"schema_version", 1}, {"scenario", setup.scenario},         {"runs_per_method", setup.runs_per_method},
+          {"seed", setup.seed},  {"time_limit_s", setup.time_limit_s}, {"methods", methods},
           {"runs", list}};
 }
 

@@ -40,11 +40,10 @@
 ///               "contact": null | { "t_s", "x_m", "y_m", "what" } } ] }
 /// @endcode
 
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "analysis/run_metrics.hpp"
 
@@ -67,15 +66,15 @@ const std::vector<Table1Method>& Table1Methods();
 
 /// One contact, as the simulator recorded it.
 struct Table1Contact {
-  double t_s = 0.0;      ///< Run time of the first step in contact, s.
+  double t_s = 0.0;                                      ///< Run time of the first step in contact, s.
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< The robot's base then, in W.
-  std::string what;      ///< What was hit, e.g. "table 0", "pedestrian actor2".
+  std::string what;                                      ///< What was hit, e.g. "table 0", "pedestrian actor2".
 };
 
 /// The field run's own account of a run (outcome.json).
 struct Table1Outcome {
-  double seconds = 0.0;           ///< Simulated, s.
-  double goal_time_s = -1.0;      ///< First time within 0.2 m of the goal, s; -1 if never.
+  double seconds = 0.0;       ///< Simulated, s.
+  double goal_time_s = -1.0;  ///< First time within 0.2 m of the goal, s; -1 if never.
   /// The least ground-truth distance from the robot's centre (not its footprint) to any
   /// obstacle or pedestrian part over the run, m (samples/field_run.hpp; to 1 cm, at most 2).
   double min_centre_clearance_m = 2.0;
@@ -88,8 +87,8 @@ struct Table1Outcome {
 struct Table1Run {
   std::string method;
   int index = 0;
-  std::string dir;      ///< Relative to the bench's folder: runs/METHOD/NNN.
-  RunMetrics metrics;   ///< From its report.json.
+  std::string dir;     ///< Relative to the bench's folder: runs/METHOD/NNN.
+  RunMetrics metrics;  ///< From its report.json.
   Table1Outcome outcome;
 };
 
@@ -106,8 +105,8 @@ struct Table1Row {
   Table1Method method;
   int runs = 0;
   int successes = 0;
-  int contacts = 0;           ///< Runs with a contact.
-  int goal_not_reached = 0;   ///< Runs without contact that did not arrive in time.
+  int contacts = 0;          ///< Runs with a contact.
+  int goal_not_reached = 0;  ///< Runs without contact that did not arrive in time.
   double success_rate = 0.0;
   double mu_d_m = 0.0;
   double mean_path_length_m = 0.0;
@@ -125,7 +124,7 @@ std::vector<Table1Row> SummarizeTable1(const std::vector<Table1Run>& runs);
 
 /// What the bench ran, for the files.
 struct Table1Setup {
-  std::string scenario;     ///< Its name.
+  std::string scenario;  ///< Its name.
   int runs_per_method = 0;
   std::uint64_t seed = 0;
   double time_limit_s = 60.0;

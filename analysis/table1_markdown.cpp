@@ -1,10 +1,10 @@
 // table1.md of the Table I bench (table1.hpp): the table, what came out, the notes.
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "analysis/table1.hpp"
 
@@ -40,12 +40,48 @@ const Table1Row* RowOf(const std::vector<Table1Row>& rows, const std::string& me
 
 std::string YesNo(bool met) { return met ? "**met**" : "**not met**"; }
 
-// Where this comparison differs from the paper's, and why (issue 16's investigation).
+// Where this comparison differs from the paper's, and why: what issue 16's runs in the
+// comparison world found (seed 1, 20 runs per method), as mechanisms that hold in any world.
 const char* Table1Notes() {
   return R"(
 ## Where this differs from the paper
 
-TODO
+- **μ_d is the footprint's clearance here.** Every planner keeps the robot's *centre* δ_s (Jackal
+  profile: 0.333 m) from the map's voxel centres. The Jackal's half diagonal is 0.333 m, and a voxel
+  centre lies up to half a voxel (0.05 m) inside the surface, so a planner that uses its barriers
+  fully has a footprint clearance of a few centimetres, and a centre clearance a little under δ_s.
+  The paper's 0.327 m is close to δ_s, as the last column is for ours: it was most likely measured
+  from the robot's centre.
+- **DCBF-NMPC sees a table as its legs.** Its DBSCAN runs on the static map inside the height band,
+  as the issue asks and as ours uses it, so the table's top (1.0 m, above the robot) is not an
+  obstacle and each leg is a small ellipse of its own. The conservatism the paper reports for
+  ellipses (hollow obstacles, μ̂_l 1.086, μ_d 0.609 m) comes from ellipses around whole objects;
+  here DCBF-NMPC's path is as long as ours and its μ_d only somewhat larger. Raise
+  `risk.band_max_z_m` above the table's top to give it the whole table.
+- **DCBF-NMPC's collisions with the table** are the other failure the paper names: the straight line
+  to the goal runs between two legs 0.76 m apart, and their inflated ellipses (δ_s plus the leg and
+  half a voxel on each side) close the gap. The warm start leads the NMPC into it, Ipopt reports the
+  problem infeasible tick after tick, and the fallback of §III-D (the same for both NMPCs) keeps
+  driving the last plan into the leg: see the run's ticks.csv (`fallback` before the contact).
+- **Both NMPCs use the same cbf.gamma, delta and fallback** and the same Ipopt settings, so that they
+  differ only in the obstacle model; Zeng et al. tune their own gamma (`--set cbf.gamma=...`).
+- **Ours touches the pedestrian in some runs.** In those runs the pedestrian crosses the robot's
+  path from its left just as it arrives (the variation delays the walk by up to 3 s). The report's
+  cause is `not_tracked`: the tracker loses the pedestrian at the image's edge about 2 m away and
+  again within 0.7 m, the new track starts with a fresh velocity estimate, and with δ_d = 0.533 m
+  (0.2 m more than the robot's half diagonal) the plan passes in front of the predicted pedestrian
+  with no margin for that error. A 110° camera (the upstream Gazebo camera) or the `upstream`
+  profile did not change it; δ_d = 0.8 m saved one of two such runs. The paper's single timing of
+  the pedestrian cannot show this.
+- **Depth-CBF-QP does not fail in this world.** Its barriers slow it near every obstacle (μ_t about
+  20 s against ours' 14 s), so it reaches the pedestrian's crossing after the pedestrian has passed,
+  and the static part (a table, a cylinder, a 3 m gap) is not dense enough for a one-step filter
+  with a 0.333 m margin on a noise-free depth camera: its least clearance is a few centimetres, not
+  a contact. The paper's failure "in extremely dense environments" was not reproduced: in the
+  `dense` scenario (one run, seed 1) Depth-CBF-QP and ours both stopped short of the first small
+  table (x ≈ 0.9 m) without contact and did not arrive in 60 s.
+- **Time to goal** is shorter than the paper's (16.10 s): both NMPCs drive at the Jackal's 1.2 m/s
+  almost the whole way.
 )";
 }
 
@@ -82,16 +118,18 @@ std::string Table1Markdown(const Table1Setup& setup, const std::vector<Table1Row
 
   md << "## What came out\n\n";
   for (const Table1Row& r : rows) {
-    md << fmt::format("- **{}**: {} of {} runs reached the goal; {} touched something, {} did not arrive in time. "
-                      "Mean path {} m, least clearance over all runs {} m.\n",
-                      r.method.label, r.successes, r.runs, r.contacts, r.goal_not_reached,
-                      Cell(r.mean_path_length_m, 2), Cell(r.min_clearance_m, 3));
+    md << fmt::format(
+        "- **{}**: {} of {} runs reached the goal; {} touched something, {} did not arrive in time. "
+        "Mean path {} m, least clearance over all runs {} m.\n",
+        r.method.label, r.successes, r.runs, r.contacts, r.goal_not_reached, Cell(r.mean_path_length_m, 2),
+        Cell(r.min_clearance_m, 3));
     for (const Table1Run& run : runs) {
       if (run.method != r.method.method || run.metrics.success) continue;
       if (!run.outcome.contacts.empty()) {
         const Table1Contact& c = run.outcome.contacts.front();
         md << fmt::format("  - run {:03d}: contact with {} at t = {:.2f} s, robot at ({:.2f}, {:.2f}) m\n", run.index,
                           c.what, c.t_s, c.position_m.x(), c.position_m.y());
+        for (const std::string& cause : run.worst_event_causes) md << "    - report: " << cause << "\n";
       } else {
         const Eigen::Vector2d last = run.outcome.path_m.empty() ? Eigen::Vector2d::Zero() : run.outcome.path_m.back();
         md << fmt::format("  - run {:03d}: no contact, goal not reached in {:.1f} s; last at ({:.2f}, {:.2f}) m\n",
@@ -104,13 +142,13 @@ std::string Table1Markdown(const Table1Setup& setup, const std::vector<Table1Row
   const Table1Row* depth = RowOf(rows, "depth_cbf_qp");
   if (ours != nullptr && dcbf != nullptr && depth != nullptr) {
     md << "\nThe paper's ordering:\n\n";
-    md << fmt::format("- ours 100% success: {} ({})\n", YesNo(ours->successes == ours->runs), Percent(ours->success_rate));
+    md << fmt::format("- ours 100% success: {} ({})\n", YesNo(ours->successes == ours->runs),
+                      Percent(ours->success_rate));
     md << fmt::format("- ours shorter than DCBF-NMPC (μ̂_l {} < {}): {}\n", Cell(ours->relative_path_length, 3),
                       Cell(dcbf->relative_path_length, 3),
                       YesNo(ours->relative_path_length < dcbf->relative_path_length));
     md << fmt::format("- ours smoother than DCBF-NMPC (μ̂_s {} < {}): {}\n", Cell(ours->relative_smoothness, 2),
-                      Cell(dcbf->relative_smoothness, 2),
-                      YesNo(ours->relative_smoothness < dcbf->relative_smoothness));
+                      Cell(dcbf->relative_smoothness, 2), YesNo(ours->relative_smoothness < dcbf->relative_smoothness));
     md << fmt::format("- Depth-CBF-QP fails: {} ({} of {} runs failed)\n", YesNo(depth->successes < depth->runs),
                       depth->runs - depth->successes, depth->runs);
   }

@@ -18,16 +18,15 @@
 // Every method's parameters are resolved before any run starts, so a bad key or value is a
 // usage error (exit 2) naming it. A run that fails is an error naming the run and its log.
 
-#include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "analysis/replay_run.hpp"
 #include "analysis/table1.hpp"
@@ -52,8 +51,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTimeLimitS = 60.0;       // Table I's success: the goal within 60 s.
-constexpr double kEndAfterOutcomeS = 1.0;  // A run goes on this long after its outcome.
+constexpr double kTimeLimitS = 60.0;                          // Table I's success: the goal within 60 s.
+constexpr double kEndAfterOutcomeS = 1.0;                     // A run goes on this long after its outcome.
 constexpr std::uint64_t kSensorSeedPurpose = 0x73656e736f72;  // "sensor"
 
 struct Table1Options {
@@ -101,8 +100,8 @@ analysis::ParameterRequest MethodLayers(const analysis::ParameterRequest& layers
 }
 
 void RunOne(const RunOptions& options) {
-  const samples::Scenario scenario =
-      samples::VaryScenario(LoadScenario(options.scenario), {}, options.seed, static_cast<std::uint64_t>(options.index));
+  const samples::Scenario scenario = samples::VaryScenario(LoadScenario(options.scenario), {}, options.seed,
+                                                           static_cast<std::uint64_t>(options.index));
   samples::FieldRunConfig config;
   config.seconds = kTimeLimitS;
   config.seed = samples::DeriveSeed(options.seed, kSensorSeedPurpose, static_cast<std::uint64_t>(options.index));
@@ -175,9 +174,19 @@ void Run(const Table1Options& options) {
   for (int i = 0; i < options.runs; ++i) {
     for (const std::string& method : MethodNames()) {
       const std::string dir = (fs::path(options.out_dir) / RunDir(method, i)).string();
-      std::vector<std::string> args = {SelfExecutable(), "bench", "table1-run", "--out", dir,
-                                       "--scenario", options.scenario, "--method", method,
-                                       "--seed", std::to_string(options.seed), "--index", std::to_string(i)};
+      std::vector<std::string> args = {SelfExecutable(),
+                                       "bench",
+                                       "table1-run",
+                                       "--out",
+                                       dir,
+                                       "--scenario",
+                                       options.scenario,
+                                       "--method",
+                                       method,
+                                       "--seed",
+                                       std::to_string(options.seed),
+                                       "--index",
+                                       std::to_string(i)};
       if (options.no_video) args.push_back("--no-video");
       const std::vector<std::string> layers = analysis::LayerArguments(options.layers, "", {});
       args.insert(args.end(), layers.begin(), layers.end());
@@ -220,10 +229,12 @@ void Run(const Table1Options& options) {
 
 void AddBenchTable1Command(CLI::App& bench) {
   auto options = std::make_shared<Table1Options>();
-  CLI::App* table1 = bench.add_subcommand("table1", "The paper's Table I in closed loop: ours against DCBF-NMPC and Depth-CBF-QP");
+  CLI::App* table1 =
+      bench.add_subcommand("table1", "The paper's Table I in closed loop: ours against DCBF-NMPC and Depth-CBF-QP");
   table1->add_option("--out", options->out_dir, "Output folder (table1.md, table1.json, paths.png, runs/)")->required();
   table1->add_option("--runs", options->runs, "Closed-loop runs per method (default 20)")->check(CLI::Range(1, 1000));
-  table1->add_option("--seed", options->seed, "Seed of the runs' variations and sensors (default 1)")->check(NonNegativeInteger());
+  table1->add_option("--seed", options->seed, "Seed of the runs' variations and sensors (default 1)")
+      ->check(NonNegativeInteger());
   table1->add_option("--scenario", options->scenario, "A built-in scenario name or a FILE.yaml (default comparison)");
   table1->add_option("--jobs", options->jobs, "Runs at a time (default: one per core)")->check(CLI::Range(0, 1024));
   table1->add_flag("--no-video", options->no_video, "Write no video.mp4 per run");

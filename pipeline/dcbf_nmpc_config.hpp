@@ -33,11 +33,15 @@ struct DcbfNmpcConfig {
   void Serialize(Archive* a) {
     using params::Range;
     using params::Unit;
-    a->Visit("cluster_radius_m", &cluster_radius_m, Unit::kMeters, Range::AboveTo(0, 5), "DBSCAN radius on the static map in the height band");
+    a->Visit("cluster_radius_m", &cluster_radius_m, Unit::kMeters, Range::AboveTo(0, 5),
+             "DBSCAN radius on the static map in the height band");
     a->Visit("cluster_min_points", &cluster_min_points, Unit::kCount, Range(1, 1000), "DBSCAN core-point count");
-    a->Visit("max_range_m", &max_range_m, Unit::kMeters, Range::AboveTo(0, 100), "Static points beyond this range are not clustered");
-    a->Visit("min_semi_axis_m", &min_semi_axis_m, Unit::kMeters, Range::AboveTo(0, 10), "Smallest ellipse semi-axis before inflation");
-    a->Visit("max_ellipses", &max_ellipses, Unit::kCount, Range(1, 1000), "Most static ellipses constrained, nearest first");
+    a->Visit("max_range_m", &max_range_m, Unit::kMeters, Range::AboveTo(0, 100),
+             "Static points beyond this range are not clustered");
+    a->Visit("min_semi_axis_m", &min_semi_axis_m, Unit::kMeters, Range::AboveTo(0, 10),
+             "Smallest ellipse semi-axis before inflation");
+    a->Visit("max_ellipses", &max_ellipses, Unit::kCount, Range(1, 1000),
+             "Most static ellipses constrained, nearest first");
   }
 
   /// No cross-field rule.

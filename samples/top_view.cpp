@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace pccbf::samples {
@@ -106,7 +105,8 @@ ColorFrame DrawTopView(const Scene& scene, const std::vector<TopViewPaths>& grou
       cv::circle(image, px(c), 4, Bgr(g.color), cv::FILLED, cv::LINE_AA);
     }
   }
-  cv::circle(image, px({scenario.robot.start.x_m, scenario.robot.start.y_m}), 8, cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
+  cv::circle(image, px({scenario.robot.start.x_m, scenario.robot.start.y_m}), 8, cv::Scalar(40, 40, 40), 2,
+             cv::LINE_AA);
   const cv::Point goal = px(scenario.robot.goal_m);
   cv::drawMarker(image, goal, cv::Scalar(40, 40, 40), cv::MARKER_CROSS, 18, 3, cv::LINE_AA);
   // Legend.

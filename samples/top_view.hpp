@@ -16,10 +16,9 @@
 ///   ColorFrame image = DrawTopView(scene, {{"Ours", {0, 160, 0}, paths, contacts}}, {});
 ///   render::WritePng("paths.png", image, 6);
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "pipeline/inputs.hpp"
 #include "render/mesh.hpp"
@@ -29,7 +28,7 @@ namespace pccbf::samples {
 
 /// The paths of one method.
 struct TopViewPaths {
-  std::string label;                                  ///< Legend text.
+  std::string label;  ///< Legend text.
   render::ColorRgb color;
   std::vector<std::vector<Eigen::Vector2d>> paths_m;  ///< Polylines in W.
   std::vector<Eigen::Vector2d> contacts_m;            ///< Where a run touched something.
@@ -37,9 +36,9 @@ struct TopViewPaths {
 
 /// How to draw.
 struct TopViewConfig {
-  double pixels_per_m = 60.0;   ///< Scale, > 0.
-  double margin_m = 0.8;        ///< Around the start, goal, static parts and paths, m, >= 0.
-  double robot_height_m = 0.25; ///< Parts above this are outlined only, m.
+  double pixels_per_m = 60.0;    ///< Scale, > 0.
+  double margin_m = 0.8;         ///< Around the start, goal, static parts and paths, m, >= 0.
+  double robot_height_m = 0.25;  ///< Parts above this are outlined only, m.
 };
 
 /// The picture (file comment). The view spans the start, the goal, every static part's

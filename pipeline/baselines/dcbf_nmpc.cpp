@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 
 #include "common/error.hpp"
 #include "pipeline/perception/dbscan.hpp"
 #include "pipeline/planning/cbf_nmpc.hpp"
+#include "pipeline/planning/receding_horizon.hpp"
 
 namespace pccbf::pipeline {
 namespace {
@@ -23,26 +23,16 @@ std::int64_t CellKey(const Eigen::Vector2d& p) {
   return (ix + (1 << 19)) * (std::int64_t{1} << 20) + (iy + (1 << 19));
 }
 
-// The states of `states` read m steps later, the last one repeated.
-std::vector<UnicycleState> Shifted(const std::vector<UnicycleState>& states, int m) {
-  const int N = static_cast<int>(states.size()) - 1;
-  std::vector<UnicycleState> out(N + 1);
-  for (int k = 0; k <= N; ++k) out[k] = states[std::min(k + m, N)];
-  return out;
-}
-
 }  // namespace
 
-std::vector<Ellipse> StaticEllipses(const std::vector<Eigen::Vector3d>& points_m,
-                                    const Eigen::Vector2d& robot_m, const DcbfNmpcConfig& config,
-                                    double pad_m) {
+std::vector<Ellipse> StaticEllipses(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector2d& robot_m,
+                                    const DcbfNmpcConfig& config, double pad_m) {
   std::vector<Eigen::Vector3d> near;
   for (const Eigen::Vector3d& p : points_m) {
     if ((p.head<2>() - robot_m).norm() <= config.max_range_m) near.push_back(p);
   }
   std::vector<Ellipse> ellipses;
-  for (const std::vector<int>& cluster :
-       DbscanClusters(near, config.cluster_radius_m, config.cluster_min_points)) {
+  for (const std::vector<int>& cluster : DbscanClusters(near, config.cluster_radius_m, config.cluster_min_points)) {
     std::vector<Eigen::Vector2d> points;
     for (const int i : cluster) points.push_back(near[i].head<2>());
     ellipses.push_back(FitEllipse(points, pad_m));
@@ -63,8 +53,7 @@ struct DcbfNmpc::Impl {
   FtdMap ftd;
   NmpcSolver solver;
   std::vector<Ellipse> static_ellipses;
-  std::optional<NmpcSolution> last_success;
-  TimeNs last_success_ns = 0;
+  RecedingHorizon horizon;
 };
 
 DcbfNmpc::DcbfNmpc(const PlanningConfigs& planning, const DcbfNmpcConfig& config) {
@@ -129,56 +118,10 @@ PlanResult DcbfNmpc::DoStep(const PlanningInputs& in) {
   }
 
   // The last success aligned to now (m steps later): the W term's reference and the warm start.
-  int m = 0;
-  NmpcWarmStart start;
-  if (s.last_success) {
-    m = std::max(0, static_cast<int>(std::lround((in.now_ns - s.last_success_ns) * 1e-9 / c.mpc.dt_s)));
-    for (const UnicycleState& x : Shifted(s.last_success->states, m)) problem.reference_m.push_back(x.position_m());
-    problem.reference_m.pop_back();
-    start = ShiftSolution(*s.last_success, m, problem, c.mpc.dt_s);
-  } else {
-    start.states.assign(N + 1, x0);
-    start.inputs.assign(N, UnicycleInput{});
-  }
-  NmpcSolution solution = s.solver.Solve(problem, &start);
-  result.status = solution.status;
-  result.iterations = solution.iterations;
-  result.objective = solution.objective;
-  result.warm_started = solution.warm_started;
-  result.solve_wall_s = solution.wall_s;
-  result.solve_linear_solver_wall_s = solution.linear_solver_wall_s;
-  for (const CbfRow& row : problem.rows) {
-    CbfValue v;
-    v.risk_index = row.risk_index;
-    v.step = row.step;
-    if (!solution.states.empty()) {
-      v.h = BarrierValue(c.cbf, solution.states[row.step].position_m(), row.point_m, 1.0, row.metric);
-      v.h_next = BarrierValue(c.cbf, solution.states[row.step + 1].position_m(), row.next_point_m, 1.0, row.metric);
-      v.margin = v.h_next - (1.0 - c.cbf.gamma) * v.h - CbfRowLowerBound(c.cbf, row, x0.position_m());
-    }
-    result.cbf_values.push_back(v);
-  }
-
-  if (solution.success) {
-    result.states = solution.states;
-    result.inputs = solution.inputs;
-    result.command = solution.inputs.front();
-    result.command_source = CommandSource::kSolution;
-    s.last_success = std::move(solution);
-    s.last_success_ns = in.now_ns;
-  } else {
-    result.fallback_used = true;
-    result.command_source = s.last_success ? CommandSource::kFallback : CommandSource::kNoSolution;
-    result.states = s.last_success ? Shifted(s.last_success->states, m) : std::vector<UnicycleState>(N + 1, x0);
-    result.inputs.assign(N, UnicycleInput{});
-    for (int k = 0; s.last_success && k < N; ++k) result.inputs[k] = s.last_success->inputs[std::min(k + m, N - 1)];
-    result.command = result.inputs.front();
-  }
-  if (std::abs(x0.x_m - c.mpc.goal_x_m) < c.mpc.goal_tolerance_m &&
-      std::abs(x0.y_m - c.mpc.goal_y_m) < c.mpc.goal_tolerance_m) {
-    result.command = UnicycleInput{};
-    result.command_source = CommandSource::kGoalReached;
-  }
+  const int m = s.horizon.ShiftAt(in.now_ns, c.mpc.dt_s);
+  problem.reference_m = s.horizon.Reference(s.horizon.Aligned(m, x0, N));
+  const NmpcWarmStart start = s.horizon.WarmStart(problem, m, c.mpc);
+  s.horizon.Finish(s.solver.Solve(problem, &start), problem, in.now_ns, m, c.cbf, c.mpc, &result);
   return result;
 }
 

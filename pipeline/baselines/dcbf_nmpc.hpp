@@ -34,8 +34,8 @@
 #include <memory>
 #include <vector>
 
-#include "pipeline/dcbf_nmpc_config.hpp"
 #include "pipeline/baselines/ellipse.hpp"
+#include "pipeline/dcbf_nmpc_config.hpp"
 #include "pipeline/planning/planner.hpp"
 #include "pipeline/planning/planning_stage.hpp"
 
@@ -44,9 +44,8 @@ namespace pccbf::pipeline {
 /// The DBSCAN clusters of `points_m` ((x, y, 0) in W) within `config.max_range_m` of
 /// `robot_m`, as fitted ellipses (padded by `pad_m`), nearest centre first, at most
 /// config.max_ellipses.
-std::vector<Ellipse> StaticEllipses(const std::vector<Eigen::Vector3d>& points_m,
-                                    const Eigen::Vector2d& robot_m, const DcbfNmpcConfig& config,
-                                    double pad_m);
+std::vector<Ellipse> StaticEllipses(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector2d& robot_m,
+                                    const DcbfNmpcConfig& config, double pad_m);
 
 /// The planner. Move-only (it holds the Ipopt application and the FTD map).
 class DcbfNmpc final : public Planner {

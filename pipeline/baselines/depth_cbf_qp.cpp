@@ -8,8 +8,8 @@
 
 namespace pccbf::pipeline {
 
-UnicycleInput NominalCommand(const UnicycleState& x, const Eigen::Vector2d& goal_m,
-                             const DepthCbfQpConfig& config, const RobotConfig& robot) {
+UnicycleInput NominalCommand(const UnicycleState& x, const Eigen::Vector2d& goal_m, const DepthCbfQpConfig& config,
+                             const RobotConfig& robot) {
   const Eigen::Vector2d to_goal = goal_m - x.position_m();
   const double e = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - x.theta_rad);
   UnicycleInput u;
@@ -110,7 +110,9 @@ PlanResult DepthCbfQp::DoStep(const PlanningInputs& in) {
     v.margin = rows[i].a.dot(u) - rows[i].b;
     result.cbf_values.push_back(v);
   }
-  result.objective = (u - Eigen::Vector2d(nominal.v_mps, nominal.omega_radps)).cwiseAbs2().dot(Eigen::Vector2d(1.0, s.qp.weight_omega));
+  result.objective = (u - Eigen::Vector2d(nominal.v_mps, nominal.omega_radps))
+                         .cwiseAbs2()
+                         .dot(Eigen::Vector2d(1.0, s.qp.weight_omega));
 
   // The command held over the horizon, for pictures.
   const int N = c.mpc.horizon;

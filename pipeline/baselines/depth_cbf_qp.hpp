@@ -42,8 +42,8 @@ namespace pccbf::pipeline {
 
 /// The nominal go-to-goal command of step 1 (file comment) for the robot at `x` and the goal
 /// `goal_m`, within the limits of `robot`.
-UnicycleInput NominalCommand(const UnicycleState& x, const Eigen::Vector2d& goal_m,
-                             const DepthCbfQpConfig& config, const RobotConfig& robot);
+UnicycleInput NominalCommand(const UnicycleState& x, const Eigen::Vector2d& goal_m, const DepthCbfQpConfig& config,
+                             const RobotConfig& robot);
 
 /// The CBF row of step 3 for point `o` ((x, y) in W) and the robot at `x`, with delta in m.
 HalfPlane DepthBarrierRow(const UnicycleState& x, const Eigen::Vector2d& o, double delta_m,

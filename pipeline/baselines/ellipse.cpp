@@ -1,9 +1,8 @@
 #include "pipeline/baselines/ellipse.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Eigenvalues>
 
 #include "common/error.hpp"
 
@@ -38,8 +37,7 @@ Ellipse FitEllipse(const std::vector<Eigen::Vector2d>& points_m, double pad_m) {
   return e;
 }
 
-Ellipse EllipseAroundRectangle(const Eigen::Vector2d& centre_m, const Eigen::Vector2d& size_m,
-                               double pad_m) {
+Ellipse EllipseAroundRectangle(const Eigen::Vector2d& centre_m, const Eigen::Vector2d& size_m, double pad_m) {
   PCCBF_DEMAND(pad_m > 0.0);
   const double sx = std::max(std::sqrt(0.5) * size_m.x(), pad_m);
   const double sy = std::max(std::sqrt(0.5) * size_m.y(), pad_m);

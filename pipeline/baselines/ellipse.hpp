@@ -13,9 +13,8 @@
 ///   Ellipse e = FitEllipse(cluster_points_m, 0.05);
 ///   CbfRow row; row.point_m = e.centre_m; row.metric = EllipseMetric(e, delta_s_m); row.delta_m = 1;
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace pccbf::pipeline {
 
@@ -36,8 +35,7 @@ Ellipse FitEllipse(const std::vector<Eigen::Vector2d>& points_m, double pad_m);
 /// The ellipse through the corners of an axis-aligned rectangle of full sides `size_m` (x, y)
 /// centred at `centre_m`, with the rectangle's aspect: semi-axes sqrt(2) times the half sides,
 /// each at least `pad_m` (> 0).
-Ellipse EllipseAroundRectangle(const Eigen::Vector2d& centre_m, const Eigen::Vector2d& size_m,
-                               double pad_m);
+Ellipse EllipseAroundRectangle(const Eigen::Vector2d& centre_m, const Eigen::Vector2d& size_m, double pad_m);
 
 /// M of `ellipse` inflated by `inflation_m` (>= 0): (p - c)^T M (p - c) >= 1 outside.
 Eigen::Matrix2d EllipseMetric(const Ellipse& ellipse, double inflation_m);

@@ -20,8 +20,8 @@ namespace pccbf::pipeline {
 /// The config sections of every planner.
 struct PlannerConfigs {
   PlannerConfig planner;
-  PlanningConfigs planning;   ///< The NMPC's, the FTD map's and the robot's: every method reads these.
-  DcbfNmpcConfig dcbf_nmpc;   ///< planner.method dcbf_nmpc only.
+  PlanningConfigs planning;       ///< The NMPC's, the FTD map's and the robot's: every method reads these.
+  DcbfNmpcConfig dcbf_nmpc;       ///< planner.method dcbf_nmpc only.
   DepthCbfQpConfig depth_cbf_qp;  ///< planner.method depth_cbf_qp only.
 };
 

@@ -1,9 +1,8 @@
 #include "pipeline/baselines/qp_2d.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Dense>
 
 #include "common/error.hpp"
 

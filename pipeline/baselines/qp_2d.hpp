@@ -17,9 +17,8 @@
 /// microseconds. No candidate feasible means the constraints have no common point (m rows of
 /// rank 2 in the plane): the programme is infeasible.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace pccbf::pipeline {
 

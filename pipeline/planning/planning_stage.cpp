@@ -2,23 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 
 #include "common/error.hpp"
 #include "pipeline/planning/cbf_nmpc.hpp"
 #include "pipeline/planning/heading.hpp"
+#include "pipeline/planning/receding_horizon.hpp"
 
 namespace pccbf::pipeline {
 namespace {
-
-// The plan of `solution` read m steps later: state k is state k + m (the last one repeated).
-std::vector<UnicycleState> ShiftedStates(const std::vector<UnicycleState>& states, int m) {
-  const int N = static_cast<int>(states.size()) - 1;
-  std::vector<UnicycleState> out(N + 1);
-  for (int k = 0; k <= N; ++k) out[k] = states[std::min(k + m, N)];
-  return out;
-}
 
 // One row per dynamic point, and one per static point and step unless it cannot bind
 // (MinBindingDistance: the robot, at most k steps from x_0, is still too far away).
@@ -73,8 +65,7 @@ struct PlanningStage::Impl {
   FtdMap ftd;
   RiskHistory history;
   NmpcSolver solver;
-  std::optional<NmpcSolution> last_success;
-  TimeNs last_success_ns = 0;
+  RecedingHorizon horizon;
 };
 
 PlanningStage::PlanningStage(const PlanningConfigs& configs) {
@@ -104,12 +95,8 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   s.ftd.Update(in.now_ns, in.perception);
 
   // The last success aligned to now: m steps later.
-  int m = 0;
-  std::vector<UnicycleState> aligned(N + 1, x0);
-  if (s.last_success) {
-    m = std::max(0, static_cast<int>(std::lround((in.now_ns - s.last_success_ns) * 1e-9 / c.mpc.dt_s)));
-    aligned = ShiftedStates(s.last_success->states, m);
-  }
+  const int m = s.horizon.ShiftAt(in.now_ns, c.mpc.dt_s);
+  const std::vector<UnicycleState> aligned = s.horizon.Aligned(m, x0, N);
   std::vector<Eigen::Vector2d> previous(N + 1);
   for (int k = 0; k <= N; ++k) previous[k] = aligned[k].position_m();
 
@@ -132,65 +119,10 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   NmpcProblem problem;
   problem.initial = x0;
   problem.goal = {c.mpc.goal_x_m, c.mpc.goal_y_m, c.mpc.goal_yaw_rad};
-  if (s.last_success) {
-    problem.reference_m.assign(previous.begin(), previous.end() - 1);
-  }
+  problem.reference_m = s.horizon.Reference(aligned);
   problem.rows = MakeRows(result.risk_points, x0, c);
-
-  NmpcWarmStart start;
-  if (s.last_success) {
-    start = ShiftSolution(*s.last_success, m, problem, c.mpc.dt_s);
-  } else {
-    start.states.assign(N + 1, x0);  // First tick: the robot held still.
-    start.inputs.assign(N, UnicycleInput{});
-  }
-  NmpcSolution solution = s.solver.Solve(problem, &start);
-
-  result.status = solution.status;
-  result.iterations = solution.iterations;
-  result.objective = solution.objective;
-  result.warm_started = solution.warm_started;
-  result.solve_wall_s = solution.wall_s;
-  result.solve_linear_solver_wall_s = solution.linear_solver_wall_s;
-  for (const CbfRow& row : problem.rows) {
-    CbfValue v;
-    v.risk_index = row.risk_index;
-    v.step = row.step;
-    if (!solution.states.empty()) {
-      v.h = BarrierValue(c.cbf, solution.states[row.step].position_m(), row.point_m, row.delta_m);
-      v.h_next = BarrierValue(c.cbf, solution.states[row.step + 1].position_m(), row.next_point_m,
-                              row.delta_m);
-      v.margin = v.h_next - (1.0 - c.cbf.gamma) * v.h - CbfRowLowerBound(c.cbf, row, problem.initial.position_m());
-    }
-    result.cbf_values.push_back(v);
-  }
-
-  if (solution.success) {
-    result.states = solution.states;
-    result.inputs = solution.inputs;
-    result.command = solution.inputs.front();
-    result.command_source = CommandSource::kSolution;
-    s.last_success = std::move(solution);
-    s.last_success_ns = in.now_ns;
-  } else if (s.last_success) {
-    // §III-D: the input planned for now by the last success.
-    result.states = ShiftedStates(s.last_success->states, m);
-    result.inputs.resize(N);
-    for (int k = 0; k < N; ++k) result.inputs[k] = s.last_success->inputs[std::min(k + m, N - 1)];
-    result.command = result.inputs.front();
-    result.command_source = CommandSource::kFallback;
-    result.fallback_used = true;
-  } else {
-    result.states.assign(N + 1, x0);
-    result.inputs.assign(N, UnicycleInput{});
-    result.command_source = CommandSource::kNoSolution;
-    result.fallback_used = true;
-  }
-  if (std::abs(x0.x_m - c.mpc.goal_x_m) < c.mpc.goal_tolerance_m &&
-      std::abs(x0.y_m - c.mpc.goal_y_m) < c.mpc.goal_tolerance_m) {
-    result.command = UnicycleInput{};
-    result.command_source = CommandSource::kGoalReached;
-  }
+  const NmpcWarmStart start = s.horizon.WarmStart(problem, m, c.mpc);
+  s.horizon.Finish(s.solver.Solve(problem, &start), problem, in.now_ns, m, c.cbf, c.mpc, &result);
   return result;
 }
 

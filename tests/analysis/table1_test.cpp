@@ -1,10 +1,10 @@
 #include "analysis/table1.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "common/error.hpp"
 #include "tests/support/test_support.hpp"
@@ -34,9 +34,12 @@ Table1Run Run(const std::string& method, int index, bool success, double clearan
 }
 
 std::vector<Table1Run> Runs() {
-  return {Run("pccbf", 0, true, 0.1, 15.0, 10.0, 14.0, false), Run("pccbf", 1, true, 0.3, 16.0, 30.0, 16.0, false),
-          Run("dcbf_nmpc", 0, true, 0.5, 17.0, 40.0, 20.0, false), Run("dcbf_nmpc", 1, false, 0.0, 3.0, 1.0, 0.0, true),
-          Run("depth_cbf_qp", 0, false, 0.0, 2.0, 1.0, 0.0, true), Run("depth_cbf_qp", 1, false, 0.2, 9.0, 1.0, 0.0, false)};
+  return {Run("pccbf", 0, true, 0.1, 15.0, 10.0, 14.0, false),
+          Run("pccbf", 1, true, 0.3, 16.0, 30.0, 16.0, false),
+          Run("dcbf_nmpc", 0, true, 0.5, 17.0, 40.0, 20.0, false),
+          Run("dcbf_nmpc", 1, false, 0.0, 3.0, 1.0, 0.0, true),
+          Run("depth_cbf_qp", 0, false, 0.0, 2.0, 1.0, 0.0, true),
+          Run("depth_cbf_qp", 1, false, 0.2, 9.0, 1.0, 0.0, false)};
 }
 
 TEST(Table1, RowsAverageSuccessfulRunsAndAreRelativeToOurs) {
@@ -101,7 +104,9 @@ TEST(Table1, OutcomeAndReportReadBack) {
   WriteTable1Outcome(run_dir.string(), outcome);
   std::ofstream((run_dir / "report.json").string())
       << R"({"summary": {"metrics": {"ground_truth": true, "min_obstacle_distance_m": 0.07, "path_length_m": 15.2,
-            "smoothness_per_m2": 17.5, "goal_reached": true, "time_to_goal_s": 14.2, "contacts": 0, "success": true}}})";
+            "smoothness_per_m2": 17.5, "goal_reached": true, "time_to_goal_s": 14.2, "contacts": 0, "success": true}},
+            "events": [{"min_clearance_m": 0.3, "causes": []},
+                       {"min_clearance_m": 0.0, "causes": [{"code": "not_tracked", "evidence": "no track"}]}]})";
   const Table1Run run = ReadTable1Run(dir.path().string(), "runs/pccbf/000", "pccbf", 0);
   EXPECT_DOUBLE_EQ(run.metrics.min_obstacle_distance_m, 0.07);
   EXPECT_TRUE(run.metrics.success);
@@ -110,13 +115,14 @@ TEST(Table1, OutcomeAndReportReadBack) {
   ASSERT_EQ(run.outcome.contacts.size(), 1u);
   EXPECT_EQ(run.outcome.contacts[0].what, "pedestrian actor2");
   EXPECT_EQ(run.outcome.path_m.size(), 2u);
+  EXPECT_EQ(run.worst_event_causes, std::vector<std::string>{"not_tracked: no track"});
 }
 
 TEST(Table1, AMissingKeyNamesTheFileAndTheKey) {
   testing::TempDir dir;
   const fs::path run_dir = dir / "r";
   fs::create_directories(run_dir);
-  std::ofstream((run_dir / "report.json").string()) << R"({"summary": {"metrics": {"ground_truth": true}}})";
+  std::ofstream((run_dir / "report.json").string()) << R"({"summary": {"metrics": {"ground_truth": true}}, "events": []})";
   try {
     ReadTable1Run(dir.path().string(), "r", "pccbf", 0);
     FAIL() << "read a report without min_obstacle_distance_m";

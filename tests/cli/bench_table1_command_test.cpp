@@ -2,10 +2,10 @@
 // comparison world, and the errors for bad input.
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -52,7 +52,9 @@ TEST(BenchTable1Command, ThreeRunsPerMethodGiveTheTableItsJsonAndThePathsPlot) {
   EXPECT_NE(md.find("## What came out"), std::string::npos) << md;
   // The same seed gives the same table.
   const fs::path again = dir / "again";
-  ASSERT_EQ(RunPccbf({"bench", "table1", "--out", again.string(), "--runs", "3", "--no-video", "--quiet"}, 900.0).exit_code, 0);
+  ASSERT_EQ(
+      RunPccbf({"bench", "table1", "--out", again.string(), "--runs", "3", "--no-video", "--quiet"}, 900.0).exit_code,
+      0);
   EXPECT_EQ(ReadText(again / "table1.json"), ReadText(out / "table1.json"));
 }
 
@@ -69,8 +71,8 @@ TEST(BenchTable1Command, ABadScenarioFileIsAUsageErrorNamingTheFileAndField) {
 
 TEST(BenchTable1Command, ABadParameterIsAUsageErrorBeforeAnyRun) {
   TempDir dir;
-  const testing::ProcessResult result = RunPccbf(
-      {"bench", "table1", "--out", (dir / "out").string(), "--set", "dcbf_nmpc.cluster_radius_m=-1"});
+  const testing::ProcessResult result =
+      RunPccbf({"bench", "table1", "--out", (dir / "out").string(), "--set", "dcbf_nmpc.cluster_radius_m=-1"});
   EXPECT_EQ(result.exit_code, 2) << result.err;
   EXPECT_NE(result.err.find("dcbf_nmpc.cluster_radius_m"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(dir / "out"));

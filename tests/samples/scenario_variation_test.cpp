@@ -1,8 +1,8 @@
 #include "samples/scenario_variation.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "samples/builtin_scenarios.hpp"
 

@@ -1,22 +1,18 @@
 #include "pipeline/baselines/dcbf_nmpc.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/error.hpp"
+#include "tests/support/planner_inputs.hpp"
 
 namespace pccbf::pipeline {
 namespace {
 
-constexpr TimeNs kTick = 100'000'000;  // 10 Hz
+using testing::OdometryAt;
 
-OdometrySample Odometry(TimeNs t, const UnicycleState& x) {
-  OdometrySample odom;
-  odom.stamp_ns = t;
-  odom.X_WB = Eigen::Translation3d(x.x_m, x.y_m, 0.0) * Eigen::AngleAxisd(x.theta_rad, Eigen::Vector3d::UnitZ());
-  return odom;
-}
+constexpr TimeNs kTick = 100'000'000;  // 10 Hz
 
 // A 0.6 m wide slab of voxel centres 1.5 m ahead across the line, 0.2 m more on its left, in
 // the height band (off-centre, so that the way round is to the right).
@@ -38,7 +34,8 @@ PlanningConfigs Configs() {
 
 TEST(BaselinesDcbfNmpc, StaticEllipsesAreOnePerClusterNearestFirst) {
   // Two clusters 2 m apart and one beyond max_range_m: two ellipses, the nearer first.
-  std::vector<Eigen::Vector3d> points = {{3.0, 0.0, 0.0}, {3.1, 0.0, 0.0}, {1.0, 0.5, 0.0}, {1.0, 0.6, 0.0}, {9.0, 0.0, 0.0}};
+  std::vector<Eigen::Vector3d> points = {
+      {3.0, 0.0, 0.0}, {3.1, 0.0, 0.0}, {1.0, 0.5, 0.0}, {1.0, 0.6, 0.0}, {9.0, 0.0, 0.0}};
   DcbfNmpcConfig config;
   const std::vector<Ellipse> ellipses = StaticEllipses(points, {0.0, 0.0}, config, 0.05);
   ASSERT_EQ(ellipses.size(), 2u);
@@ -58,7 +55,7 @@ TEST(BaselinesDcbfNmpc, PlansAroundTheInflatedEllipseWithIpopt) {
   UnicycleState x;
   for (int i = 0; i < 5; ++i) {
     const TimeNs t = i * kTick;
-    const PlanResult plan = planner.Step({t, Odometry(t, x), Slab(t)});
+    const PlanResult plan = planner.Step({t, OdometryAt(t, x), Slab(t)});
     ASSERT_EQ(plan.status, SolveStatus::kSucceeded) << "tick " << i;
     ASSERT_EQ(planner.static_ellipses().size(), 1u);
     const Ellipse& e = planner.static_ellipses().front();
@@ -73,9 +70,7 @@ TEST(BaselinesDcbfNmpc, PlansAroundTheInflatedEllipseWithIpopt) {
     for (const CbfValue& v : plan.cbf_values) EXPECT_GE(v.margin, -1e-6) << "tick " << i << " step " << v.step;
     EXPECT_EQ(plan.risk_points.size(), 1u);
     EXPECT_EQ(plan.risk_points.front().source, RiskSource::kEllipse);
-    const double dt = kTick * 1e-9;
-    x = {x.x_m + dt * plan.command.v_mps * std::cos(x.theta_rad), x.y_m + dt * plan.command.v_mps * std::sin(x.theta_rad),
-         x.theta_rad + dt * plan.command.omega_radps};
+    x = testing::EulerStep(x, plan.command, kTick * 1e-9);
   }
 }
 
@@ -86,7 +81,8 @@ TEST(BaselinesDcbfNmpc, RefusesAnFtdMapThatCannotPredictTheHorizon) {
     DcbfNmpc planner(c, DcbfNmpcConfig{});
     FAIL() << "accepted ftd.num_steps < mpc.horizon";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("ftd.num_steps (29) must be >= mpc.horizon (30)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ftd.num_steps (29) must be >= mpc.horizon (30)"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,19 +1,18 @@
 #include "pipeline/baselines/depth_cbf_qp.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "tests/support/planner_inputs.hpp"
 
 namespace pccbf::pipeline {
 namespace {
 
-OdometrySample Odometry(const UnicycleState& x) {
-  OdometrySample odom;
-  odom.X_WB = Eigen::Translation3d(x.x_m, x.y_m, 0.0) * Eigen::AngleAxisd(x.theta_rad, Eigen::Vector3d::UnitZ());
-  return odom;
-}
+using testing::OdometryAt;
 
-PlanningConfigs Configs() {
+// The goal 5 m ahead.
+PlanningConfigs GoalAhead() {
   PlanningConfigs c;
   c.mpc.goal_x_m = 5.0;
   return c;
@@ -27,11 +26,11 @@ TEST(BaselinesDepthCbfQp, NominalCommandTurnsTowardTheGoal) {
 }
 
 TEST(BaselinesDepthCbfQp, WithoutPointsTheCommandIsNominal) {
-  const PlanningConfigs c = Configs();
+  const PlanningConfigs c = GoalAhead();
   DepthCbfQp planner(c, DepthCbfQpConfig{});
   PerceptionOutput frame;
   frame.frame_points_W = {{0.8, 0.0, 1.2}};  // Above the height band: not a barrier.
-  const PlanResult plan = planner.Step({0, Odometry({}), frame});
+  const PlanResult plan = planner.Step({0, OdometryAt(0, {}), frame});
   EXPECT_EQ(plan.status, SolveStatus::kSucceeded);
   EXPECT_TRUE(plan.risk_points.empty());
   EXPECT_DOUBLE_EQ(plan.command.v_mps, 1.2);
@@ -41,11 +40,11 @@ TEST(BaselinesDepthCbfQp, WithoutPointsTheCommandIsNominal) {
 TEST(BaselinesDepthCbfQp, APointAheadSlowsTheRobotAndItsBarrierHolds) {
   // A point 0.7 m ahead, 5 cm left: the filtered command is slower than the nominal 1.2 m/s,
   // every barrier row holds at it, and the active one binds.
-  const PlanningConfigs c = Configs();
+  const PlanningConfigs c = GoalAhead();
   DepthCbfQp planner(c, DepthCbfQpConfig{});
   PerceptionOutput frame;
   frame.frame_points_W = {{0.7, 0.05, 0.2}, {0.7, 0.05, 0.3}};
-  const PlanResult plan = planner.Step({0, Odometry({}), frame});
+  const PlanResult plan = planner.Step({0, OdometryAt(0, {}), frame});
   ASSERT_EQ(plan.status, SolveStatus::kSucceeded);
   ASSERT_EQ(plan.cbf_values.size(), 2u);
   EXPECT_LT(plan.command.v_mps, 1.0);

@@ -1,8 +1,8 @@
 #include "pipeline/baselines/ellipse.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace pccbf::pipeline {
 namespace {
@@ -19,7 +19,8 @@ TEST(BaselinesEllipse, FitContainsEveryPointAndFollowsTheClusterAxis) {
   const Eigen::Vector2d across(-along.y(), along.x());
   std::vector<Eigen::Vector2d> points;
   for (int i = 0; i <= 14; ++i) {
-    for (const double w : {-0.03, 0.03}) points.push_back(Eigen::Vector2d(2.0, -1.0) + (0.1 * i - 0.7) * along + w * across);
+    for (const double w : {-0.03, 0.03})
+      points.push_back(Eigen::Vector2d(2.0, -1.0) + (0.1 * i - 0.7) * along + w * across);
   }
   const Ellipse e = FitEllipse(points, 0.05);
   EXPECT_NEAR(std::abs(std::cos(e.yaw_rad - yaw)), 1.0, 1e-9);

@@ -24,7 +24,8 @@ TEST(BaselinesQp2d, OneActiveConstraintIsTheWeightedProjection) {
 
 TEST(BaselinesQp2d, TwoActiveConstraintsMeetAtTheCorner) {
   // The reference (1, 1) lies beyond v <= 0.3 and w <= -0.2: the corner (0.3, -0.2).
-  const Qp2dSolution s = SolveQp2d({1.0, 1.0}, {1.0, 1.0}, {{{-1.0, 0.0}, -0.3}, {{0.0, -1.0}, 0.2}, {{1.0, 0.0}, -5.0}});
+  const Qp2dSolution s =
+      SolveQp2d({1.0, 1.0}, {1.0, 1.0}, {{{-1.0, 0.0}, -0.3}, {{0.0, -1.0}, 0.2}, {{1.0, 0.0}, -5.0}});
   ASSERT_TRUE(s.feasible);
   EXPECT_NEAR(s.u.x(), 0.3, 1e-12);
   EXPECT_NEAR(s.u.y(), -0.2, 1e-12);
