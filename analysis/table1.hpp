@@ -90,6 +90,9 @@ struct Table1Run {
   std::string dir;     ///< Relative to the bench's folder: runs/METHOD/NNN.
   RunMetrics metrics;  ///< From its report.json.
   Table1Outcome outcome;
+  /// The likely causes ("code: evidence", near_collision.hpp) of the report's near-collision
+  /// event with the least clearance, in the report's order; empty when it has no event.
+  std::vector<std::string> worst_event_causes;
 };
 
 /// Writes `outcome` to RUN/outcome.json through an AtomicFile.
