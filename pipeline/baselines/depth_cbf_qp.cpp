@@ -13,8 +13,8 @@ UnicycleInput NominalCommand(const UnicycleState& x, const Eigen::Vector2d& goal
   const Eigen::Vector2d to_goal = goal_m - x.position_m();
   const double e = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - x.theta_rad);
   UnicycleInput u;
-  u.omega_radps = std::clamp(config.k_omega_per_s * e, -robot.max_angular_radps, robot.max_angular_radps);
-  u.v_mps = std::min(robot.max_linear_mps, config.k_v_per_s * to_goal.norm()) * std::max(0.0, std::cos(e));
+  u.omega_radps = std::clamp(config.k_omega_hz * e, -robot.max_angular_radps, robot.max_angular_radps);
+  u.v_mps = std::min(robot.max_linear_mps, config.k_v_hz * to_goal.norm()) * std::max(0.0, std::cos(e));
   u.v_mps = std::clamp(u.v_mps, robot.min_linear_mps, robot.max_linear_mps);
   return u;
 }
@@ -29,7 +29,7 @@ HalfPlane DepthBarrierRow(const UnicycleState& x, const Eigen::Vector2d& o, doub
   J << c, -l * s, s, l * c;
   HalfPlane row;
   row.a = 2.0 * J.transpose() * d;
-  row.b = -config.alpha_per_s * (d.squaredNorm() - delta_m * delta_m);
+  row.b = -config.alpha_hz * (d.squaredNorm() - delta_m * delta_m);
   return row;
 }
 

@@ -8,7 +8,7 @@
 /// nearest points of the current depth frame.
 ///
 /// Each tick, with the robot at (p, theta) and the goal g:
-///   1. nominal command (depth_cbf_qp.k_v_per_s, k_omega_per_s): e = wrap(angle(g - p) - theta),
+///   1. nominal command (depth_cbf_qp.k_v_hz, k_omega_hz): e = wrap(angle(g - p) - theta),
 ///      omega_nom = k_omega e, v_nom = min(v_max, k_v |g - p|) max(0, cos e), within the limits;
 ///   2. barriers: the perception output's frame points (PerceptionOutput::frame_points_W: the
 ///      current frame after the detectors' voxel filter) in the height band

@@ -27,7 +27,8 @@ TEST(ParseErrors, AnUnknownCommandListsTheCommands) {
             "pccbf: error: unknown command 'play' for pccbf; the commands are info, replay, render, regress, whatif, sweep, config, sample, bench "
             "(see pccbf --help)\n");
   EXPECT_EQ(UsageError({"bench", "tracking", "x.bag"}),
-            "pccbf: error: unknown command 'tracking' for pccbf bench; the commands are perception, planner (see "
+            "pccbf: error: unknown command 'tracking' for pccbf bench; the commands are perception, planner, table1, "
+            "table1-run (see "
             "pccbf bench --help)\n");
   EXPECT_EQ(UsageError({}), "pccbf: error: pccbf: give a command: info, replay, render, regress, whatif, sweep, config, sample, bench (see pccbf --help)\n");
   EXPECT_EQ(UsageError({"config"}), "pccbf: error: pccbf config: give a command: show (see pccbf config --help)\n");

@@ -76,7 +76,7 @@ TEST(BaselinesDepthCbfQp, TheRowIsTheLookAheadBarrierDerivative) {
   };
   const double dh_dt = (h(1e-3) - h(-1e-3)) / 2e-3;
   EXPECT_NEAR(row.a.dot(Eigen::Vector2d(u.v_mps, u.omega_radps)), dh_dt, 1e-6);
-  EXPECT_NEAR(row.b, -config.alpha_per_s * h(0.0), 1e-12);
+  EXPECT_NEAR(row.b, -config.alpha_hz * h(0.0), 1e-12);
 }
 
 }  // namespace
