@@ -218,6 +218,7 @@ void AddBenchCommand(CLI::App& app) {
   perception->callback([options]() { Run(*options); });
   AddBenchPlannerCommand(*bench);
   AddBenchCameraCommand(*bench);
+  AddBenchTable1Command(*bench);
 }
 
 }  // namespace pccbf::cli

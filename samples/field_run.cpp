@@ -294,6 +294,10 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
   Stream color_stream{scenario.camera.color_rate_hz};
 
   Pose2D pose = scenario.robot.start;
+  // The robot's centre as a footprint: a disc of 1 mm.
+  RobotFootprint centre = footprint;
+  centre.shape = RobotFootprint::Shape::kDisc;
+  centre.radius_m = 0.001;
   VelocityCommand command;
   bool colliding = false;
   bool stopped = false;
@@ -338,11 +342,22 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     ++summary.planner_ticks;
   };
   const TimeNs kNoCommands = std::numeric_limits<TimeNs>::max();
+  bool ended_early = false;
 
   while (true) {
     const TimeNs next_ns = std::min({closed_loop ? kNoCommands : cmd_stream.next_ns(), odom_stream.next_ns(),
                                      depth_stream.next_ns(), color_stream.next_ns()});
     if (next_ns >= end_ns) break;
+    if (config.end_after_outcome_s >= 0.0) {
+      double outcome_s = summary.goal_time_s;
+      if (!summary.collisions.empty() && (outcome_s < 0.0 || summary.collisions.front().t_s < outcome_s)) {
+        outcome_s = summary.collisions.front().t_s;
+      }
+      if (outcome_s >= 0.0 && static_cast<double>(next_ns) / kNsPerS > outcome_s + config.end_after_outcome_s) {
+        ended_early = true;
+        break;
+      }
+    }
     if (loop) {
       for (const ClosedLoopTick& tick : loop->AdvanceTo(epoch + next_ns)) apply_tick(tick, true);
     }
@@ -362,6 +377,8 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
         summary.min_clearance_m = clearance_m;
         summary.min_clearance_t_s = t_s;
       }
+      summary.min_centre_clearance_m =
+          std::min(summary.min_centre_clearance_m, Clearance(scene, pose, centre, t_s));
       const bool at_goal =
           (Eigen::Vector2d(pose.x_m, pose.y_m) - scenario.robot.goal_m).norm() <= kGoalToleranceM;
       if (at_goal && summary.goal_time_s < 0.0) summary.goal_time_s = t_s;
@@ -436,7 +453,7 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     summary.planner_fallbacks = static_cast<std::int64_t>(loop->summary().planner_fallbacks);
   }
   writer.Close();
-  summary.seconds = duration_s;
+  summary.seconds = ended_early ? static_cast<double>(t_ns) / kNsPerS : duration_s;
   summary.num_messages = writer.num_messages();
   summary.final_pose = pose;
   summary.reached_goal =
