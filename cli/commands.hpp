@@ -62,5 +62,9 @@ void AddBenchPlannerCommand(CLI::App& bench);
 /// the simulated ZED2i's stereo depth against the stereo error model, flying points with the
 /// left-right check off and on, and generation speed (cli/bench_camera_command.cpp).
 void AddBenchCameraCommand(CLI::App& bench);
+/// `pccbf bench table1 --out DIR [--runs R] [--seed N] [--scenario FILE.yaml] ...`: the paper's
+/// Table I in closed loop against the two baselines, and `pccbf bench table1-run`, one of its
+/// runs (cli/bench_table1_command.cpp). `bench` is the parent command.
+void AddBenchTable1Command(CLI::App& bench);
 
 }  // namespace pccbf::cli
