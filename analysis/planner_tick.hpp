@@ -52,9 +52,9 @@ struct PlannerTick {
   const OdometrySample* pose = nullptr;  ///< The pose the plan started from; null when skipped.
   const pipeline::PlanResult& plan;
   const pipeline::Planner* stage = nullptr;  ///< The planner, for its FTD map; null when skipped.
-  PlanFigures figures;
+  PlanFigures figures{};
   /// The command the tick gives (the plan's, or zero when skipped), stamped time_ns.
-  VelocityCommand command;
+  VelocityCommand command{};
   /// The bag's /cmd_vel received last at or before the tick (with --timing recorded: the one at
   /// the tick), or null when the bag has none yet.
   const VelocityCommand* field_command = nullptr;

@@ -44,17 +44,22 @@ obstacles:
 
 // The robot reaches x = 2.5 at about 8.3 s; the pedestrian needs 2.5 s from y = 3 to y = 0.
 constexpr const char* kCrossing = R"(name: crossing
-description: "A pedestrian crossing at 1.2 m/s in front of a TurtleBot4 at 0.3 m/s, a table beside the path"
-duration_s: 20
+description: "A pedestrian crossing diagonally at 1.2 m/s, on a collision course with a TurtleBot4 at 0.3 m/s"
+duration_s: 30
 floor: {size_m: [20, 20], centre_m: [3, 0]}
-# The scripted route creeps up to 2.0 m and lets the pedestrian pass 0.15 m ahead of it.
-robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [6, 0], route: [[1.2, 0, 0.3], [2.0, 0, 0.1]]}
+# The pedestrian waits until the robot is 1.05 m short of (2.5, 0), whatever drives the robot,
+# then walks from 5 m away, 36 deg to the right (in the camera's view), and reaches that point
+# 3.5 s later: with the robot there too if it kept going at 0.3 m/s. (A perpendicular crosser
+# on a collision course would stay at a bearing of atan(1.2 / 0.3) = 76 deg, outside the
+# camera's half-angle of 50 deg, until it hit.) The scripted route creeps at 0.05 m/s from
+# 1 m on, so the pedestrian passes ahead of it, 0.23 m from its body at the closest.
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [6, 0], route: [[1.2, 0, 0.3], [2.0, 0, 0.05]]}
 obstacles:
   - {type: table, centre_m: [3.5, 1.1], yaw_rad: 0, top_size_m: [1.2, 0.7], top_height_m: 0.75,
      leg_radius_m: 0.025, leg_inset_m: [0.06, 0.05]}
 pedestrians:
-  - {name: crosser, waypoints_m: [[2.5, 3.0], [2.5, -3.0]], speed_mps: 1.2, start_time_s: 5.8,
-     size_m: [0.5, 0.35, 1.75]}
+  - {name: crosser, waypoints_m: [[5.47, -2.97], [1.0, 1.5]], speed_mps: 1.2,
+     start_when: {robot_within_m: 1.05, of_m: [2.5, 0]}, size_m: [0.5, 0.35, 1.75]}
 )";
 
 // Tables (1.2 x 0.7) and chairs (a 0.42 m seat on four legs) in a 10 x 5 m room.

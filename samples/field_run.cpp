@@ -266,7 +266,7 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
   config.Validate();
   const bool closed_loop = config.driver == kPlannerDriver;
   std::unique_ptr<Driver> driver = closed_loop ? nullptr : MakeDriver(config.driver, scenario);
-  const Scene scene(scenario);
+  Scene scene(scenario);
   const std::vector<SceneItem> items = SplitScene(scenario);
   const std::vector<GroundTruthSolid> static_solids = StaticSolids(items);
   Zed2iSimulatorConfig simulator_config = config.simulator;
@@ -309,6 +309,12 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
                          delays.Receive(kDelayTfStatic, epoch));
   writer.WriteObjects(static_solids, epoch, delays.Receive(kDelayObjects, epoch));
 
+  // The pedestrians that wait for the robot see it in the whole scene and in the parts.
+  const auto update_triggers = [&](double t_s) {
+    scene.UpdateTriggers(pose, t_s);
+    for (const SceneItem& item : items) item.scene->UpdateTriggers(pose, t_s);
+  };
+  update_triggers(0.0);
   // Advances the robot to run time `to_ns`, checking for collisions after each step.
   const auto advance_robot = [&](TimeNs to_ns) {
     while (t_ns < to_ns) {
@@ -316,6 +322,7 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
       if (!stopped) pose = IntegrateUnicycle(pose, command, static_cast<double>(step_ns) / kNsPerS);
       t_ns += step_ns;
       const double t_s = static_cast<double>(t_ns) / kNsPerS;
+      update_triggers(t_s);
       const bool collides = scene.FootprintCollides(pose, footprint, t_s);
       if (collides && !colliding) {
         const CollisionRecord record{t_s, pose, WhatWasHit(items, pose, footprint, t_s)};

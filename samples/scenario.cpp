@@ -147,8 +147,8 @@ Obstacle ReadObstacle(const YamlField& f, std::size_t index) {
 }
 
 Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
-  f.RejectUnknown({"name", "waypoints_m", "speed_mps", "start_time_s", "loop", "size_m",
-                   "color_rgb", "texture"});
+  f.RejectUnknown({"name", "waypoints_m", "speed_mps", "start_time_s", "start_when", "loop",
+                   "size_m", "color_rgb", "texture"});
   Pedestrian person;
   person.name = f.Text("name", "pedestrian" + std::to_string(index));
   const YamlField waypoints = f.Child("waypoints_m", "a list of >= 2 points [x, y]");
@@ -162,6 +162,15 @@ Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
   if (person.waypoints_m.size() < 2) waypoints.Fail("a list of >= 2 points [x, y]");
   person.speed_mps = f.Child("speed_mps", "a number > 0").Number(Range::kPositive);
   person.start_time_s = f.Number("start_time_s", person.start_time_s, Range::kNonNegative);
+  if (f.Has("start_when")) {
+    const YamlField trigger = f.Child("start_when", "{robot_within_m: D, of_m: [x, y]}");
+    trigger.RequireMap();
+    trigger.RejectUnknown({"robot_within_m", "of_m"});
+    PedestrianTrigger when;
+    when.robot_within_m = trigger.Child("robot_within_m", "a number > 0").Number(Range::kPositive);
+    when.point_m = trigger.Child("of_m", "2 numbers").Vector2(Range::kAny);
+    person.start_when = when;
+  }
   person.loop = f.Flag("loop", person.loop);
   person.size_m = f.Vector3("size_m", person.size_m, Range::kPositive);
   person.color = ReadColor(f, person.color);

@@ -53,6 +53,9 @@
 ///       waypoints_m: [[13, 12.5], [13, -2.5]]   # >= 2 points, no two in a row equal
 ///       speed_mps: 1.0               # > 0, required
 ///       start_time_s: 0              # >= 0, default 0: stands at the first point until then
+///       start_when: {robot_within_m: 2.0, of_m: [2.5, 0]}  # optional: waits for the robot,
+///                                    # then walks start_time_s after its centre first comes
+///                                    # within robot_within_m (> 0) of of_m
 ///       loop: true                   # default false: restarts from the first point at the end
 ///       size_m: [0.5, 0.4, 1.7]      # width across the walk, depth along it, height
 /// @endcode
@@ -60,6 +63,7 @@
 /// and heights above the floor >= 0.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -133,14 +137,24 @@ struct BlackboardObstacle {
 using Obstacle =
     std::variant<BoxObstacle, CylinderObstacle, WallObstacle, TableObstacle, BlackboardObstacle>;
 
+/// What a pedestrian waits for before walking: the robot's centre within robot_within_m of
+/// point_m. It makes an encounter happen where it is meant to whatever the robot's speed, as a
+/// scripted actor in a simulator is triggered by the robot, not by the clock.
+struct PedestrianTrigger {
+  Eigen::Vector2d point_m = Eigen::Vector2d::Zero();  ///< In W.
+  double robot_within_m = 1.0;                        ///< > 0.
+};
+
 /// A person walking a polyline at constant speed. Before start_time_s they stand at the first
 /// waypoint; after the last one they stand there, or, with `loop`, start again from the first
-/// (as a Gazebo actor does). To walk back and forth, list the way back as waypoints.
+/// (as a Gazebo actor does). To walk back and forth, list the way back as waypoints. With a
+/// trigger, start_time_s counts from the moment it fires instead of from t = 0.
 struct Pedestrian {
   std::string name;
   std::vector<Eigen::Vector2d> waypoints_m;      ///< >= 2 points in W, no two in a row equal.
   double speed_mps = 1.0;                        ///< > 0.
   double start_time_s = 0.0;                     ///< >= 0.
+  std::optional<PedestrianTrigger> start_when;   ///< None: start_time_s counts from t = 0.
   bool loop = false;
   Eigen::Vector3d size_m{0.5, 0.4, 1.7};         ///< Width across the walk, depth along it, height.
   render::ColorRgb color{200, 80, 60};

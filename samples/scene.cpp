@@ -171,6 +171,22 @@ Scene::Scene(Scenario scenario) : scenario_(std::move(scenario)) {
     }
     path_lengths_m_.push_back(length);
   }
+  trigger_fired_s_.assign(scenario_.pedestrians.size(), std::numeric_limits<double>::infinity());
+}
+
+void Scene::UpdateTriggers(const Pose2D& robot_pose, double t_s) {
+  const Eigen::Vector2d robot_m(robot_pose.x_m, robot_pose.y_m);
+  for (std::size_t i = 0; i < scenario_.pedestrians.size(); ++i) {
+    const std::optional<PedestrianTrigger>& when = scenario_.pedestrians[i].start_when;
+    if (!when || std::isfinite(trigger_fired_s_[i])) continue;
+    if ((robot_m - when->point_m).norm() <= when->robot_within_m) trigger_fired_s_[i] = t_s;
+  }
+}
+
+double Scene::PedestrianStartS(std::size_t index) const {
+  PCCBF_DEMAND(index < scenario_.pedestrians.size());
+  const Pedestrian& person = scenario_.pedestrians[index];
+  return person.start_when ? trigger_fired_s_[index] + person.start_time_s : person.start_time_s;
 }
 
 PedestrianState Scene::PedestrianAt(std::size_t index, double t_s) const {
@@ -183,12 +199,13 @@ PedestrianState Scene::PedestrianAt(std::size_t index, double t_s) const {
     return std::atan2(d.y(), d.x());
   };
   PedestrianState state;
-  double s = (t_s - person.start_time_s) * person.speed_mps;  // Distance walked.
-  if (s < 0.0) {
+  const double start_s = PedestrianStartS(index);
+  if (!(t_s >= start_s)) {
     state.position_m = points.front();
     state.yaw_rad = heading(0);
     return state;
   }
+  double s = (t_s - start_s) * person.speed_mps;  // Distance walked.
   if (person.loop) {
     s = std::fmod(s, length);
   } else if (s >= length) {

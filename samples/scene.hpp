@@ -72,7 +72,8 @@ RobotFootprint DefaultFootprint(RobotProfile profile);
 
 /// The scene of one scenario. Holds the scenario and the meshes of its parts; a MeshInstance
 /// it returns points into the scene and stays valid while the scene lives (moving the scene
-/// keeps it valid). Cheap queries; no state changes after construction.
+/// keeps it valid). Cheap queries. Its one state is which pedestrian triggers have fired
+/// (Pedestrian::start_when), set by UpdateTriggers as the robot moves.
 class Scene {
  public:
   /// Builds the parts and meshes. The scenario is trusted as loaded by ParseScenario.
@@ -85,6 +86,15 @@ class Scene {
 
   /// Number of pedestrians.
   std::size_t num_pedestrians() const { return scenario_.pedestrians.size(); }
+
+  /// Fires the start trigger of every waiting pedestrian whose condition the robot at
+  /// `robot_pose` meets at t_s; each fires once, at the first such call. Call it at each
+  /// robot step, in time order. A pedestrian whose trigger has not fired stands still.
+  void UpdateTriggers(const Pose2D& robot_pose, double t_s);
+
+  /// When pedestrian `index` starts (or started) walking: start_time_s, counted from its
+  /// trigger's firing when it has one; +infinity while that trigger waits.
+  double PedestrianStartS(std::size_t index) const;
 
   /// Where pedestrian `index` (< num_pedestrians()) is at time t_s, and how fast it moves.
   PedestrianState PedestrianAt(std::size_t index, double t_s) const;
@@ -134,6 +144,7 @@ class Scene {
   render::Mesh floor_mesh_;
   std::vector<PedestrianModel> pedestrian_models_;
   std::vector<double> path_lengths_m_;
+  std::vector<double> trigger_fired_s_;  // Per pedestrian; +infinity until it fires.
 };
 
 }  // namespace pccbf::samples

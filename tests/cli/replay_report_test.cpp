@@ -1,7 +1,7 @@
 // The report of `pccbf replay` finding a near-collision where it happened: on a bag written by
 // Debian's python3-rosbag (tests/cli/crossing_pedestrian_bag.py, not `pccbf sample`) with a
-// pedestrian's closest approach at a known time, and on a `crossing` closed-loop run whose
-// pedestrian hits the robot, judged by the bag's ground truth.
+// pedestrian's closest approach at a known time, and on a closed-loop run whose pedestrian hits
+// the robot from beside the camera's view, judged by the bag's ground truth.
 
 #include <gtest/gtest.h>
 
@@ -100,11 +100,29 @@ std::string Match(const std::string& text, const std::string& pattern) {
   return std::regex_search(text, match, std::regex(pattern)) ? match[1].str() : std::string();
 }
 
-TEST(ReplayReport, ACrossingRunsPedestrianHitIsFoundAtItsContactFromGroundTruthAndNotTrackedIsTheCause) {
+// Once the robot passes x = 0.4 m at its top speed of 0.3 m/s, the crosser walks at 1.2 m/s
+// from 0.65 m ahead and 2.4 m to the left: on a collision course at a constant bearing of
+// 76 deg, outside the camera's half-angle of 50 deg, until it hits 2 s later.
+constexpr const char* kBlindSideWorld = R"(name: blind_side
+description: "A pedestrian on a collision course from beside the camera's view"
+duration_s: 10
+floor: {size_m: [20, 20], centre_m: [3, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [6, 0]}
+obstacles:
+  - {type: table, centre_m: [3.5, 1.1], yaw_rad: 0, top_size_m: [1.2, 0.7], top_height_m: 0.75,
+     leg_radius_m: 0.025, leg_inset_m: [0.06, 0.05]}
+pedestrians:
+  - {name: crosser, waypoints_m: [[1.05, 2.4], [1.05, -3.0]], speed_mps: 1.2,
+     start_when: {robot_within_m: 0.3, of_m: [0.7, 0]}, size_m: [0.5, 0.35, 1.75]}
+)";
+
+TEST(ReplayReport, ABlindSidePedestrianHitIsFoundAtItsContactFromGroundTruthAndNotTrackedIsTheCause) {
   TempDir dir;
-  const std::string bag = (dir / "crossing.bag").string();
+  const std::string world = (dir / "blind_side.yaml").string();
+  std::ofstream(world) << kBlindSideWorld;
+  const std::string bag = (dir / "blind_side.bag").string();
   const ProcessResult sample =
-      RunPccbf({"sample", "crossing", "--driver", "pccbf", "--seconds", "9", "--out", bag, "--seed", "1"}, 300);
+      RunPccbf({"sample", world, "--driver", "pccbf", "--seconds", "6", "--out", bag, "--seed", "1"}, 300);
   ASSERT_EQ(sample.exit_code, 0) << sample.err;
   // The simulator's own contact test says when the crosser hit the robot.
   const std::string contact = Match(sample.err, "collision at t = ([0-9.]+) s, \\([^)]*\\): pedestrian crosser");
@@ -128,9 +146,10 @@ TEST(ReplayReport, ACrossingRunsPedestrianHitIsFoundAtItsContactFromGroundTruthA
   EXPECT_EQ(event["obstacle"]["kind"], "dynamic");
   EXPECT_EQ(event["obstacle"]["name"], "crosser");
   EXPECT_EQ(event["min_clearance_m"], 0.0);  // In contact.
-  // The first tick in contact follows the contact by less than a tick.
+  // The report judges the pedestrian's body box, the simulator the legs, torso and head inside
+  // it: the box may touch first. At 1.2 m/s the two are within a tick of each other.
   const double worst_s = event["worst_s"].get<double>();
-  EXPECT_GE(worst_s, contact_s) << event.dump(2);
+  EXPECT_GT(worst_s, contact_s - kPlannerPeriodS) << event.dump(2);
   EXPECT_LT(worst_s, contact_s + kPlannerPeriodS) << event.dump(2);
   // It walked in from beside the camera's view: no track ever matched it.
   ASSERT_FALSE(event["causes"].empty());
@@ -142,7 +161,7 @@ TEST(ReplayReport, ACrossingRunsPedestrianHitIsFoundAtItsContactFromGroundTruthA
   EXPECT_EQ(metrics["contacts"], 1);
   EXPECT_EQ(metrics["goal_reached"], false);
   EXPECT_EQ(metrics["success"], false);
-  EXPECT_GT(metrics["path_length_m"].get<double>(), 1.5);  // 0.3 m/s until the hit at 8 s.
+  EXPECT_GT(metrics["path_length_m"].get<double>(), 0.8);  // Up to x = 1 m at the hit.
 
   // ticks.csv has the table as the nearest static solid at every tick, and the crosser at
   // every tick its ground-truth samples span (all but perhaps the first and the last).
@@ -157,7 +176,7 @@ TEST(ReplayReport, ACrossingRunsPedestrianHitIsFoundAtItsContactFromGroundTruthA
     ++with_pedestrian;
   }
   EXPECT_GE(with_pedestrian + 2, truth.size());
-  EXPECT_GT(truth.size(), 80u);
+  EXPECT_GT(truth.size(), 50u);  // 6 s at 10 Hz.
 
   // Ground truth keeps the replay deterministic: a second run writes the same bytes.
   args[3] = (dir / "again").string();

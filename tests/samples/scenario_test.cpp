@@ -49,6 +49,7 @@ pedestrians:
     loop: yes
   - waypoints_m: [[0, 0], [1, 0], [1, 1]]
     speed_mps: 0.75
+    start_when: {robot_within_m: 1.5, of_m: [0.5, -0.25]}
     size_m: [0.45, 0.3, 1.8]
 )";
 
@@ -122,6 +123,10 @@ TEST(ScenarioLoader, ReadsEveryFieldFromAFile) {
   EXPECT_FALSE(s.pedestrians[1].loop);
   EXPECT_EQ(s.pedestrians[1].waypoints_m.size(), 3u);
   EXPECT_EQ(s.pedestrians[1].size_m, Eigen::Vector3d(0.45, 0.3, 1.8));
+  EXPECT_FALSE(s.pedestrians[0].start_when.has_value());
+  ASSERT_TRUE(s.pedestrians[1].start_when.has_value());
+  EXPECT_EQ(s.pedestrians[1].start_when->point_m, Eigen::Vector2d(0.5, -0.25));
+  EXPECT_DOUBLE_EQ(s.pedestrians[1].start_when->robot_within_m, 1.5);
 }
 
 TEST(ScenarioLoader, MinimalScenarioGetsTheZed2iOnAJackalMount) {
@@ -214,6 +219,14 @@ TEST(ScenarioLoader, EveryMistakeHasItsOwnMessage) {
   EXPECT_EQ(ErrorOf(base + "pedestrians:\n  - {waypoints_m: [[0, 0], [1, 0]], speed_mps: 1, "
                            "loop: maybe}\n"),
             "test.yaml:4: field 'pedestrians[0].loop': expected true or false");
+  EXPECT_EQ(ErrorOf(base + "pedestrians:\n  - {waypoints_m: [[0, 0], [1, 0]], speed_mps: 1, "
+                           "start_when: {robot_within_m: 0, of_m: [1, 0]}}\n"),
+            "test.yaml:4: field 'pedestrians[0].start_when.robot_within_m': expected a number > 0, "
+            "got 0");
+  EXPECT_EQ(ErrorOf(base + "pedestrians:\n  - {waypoints_m: [[0, 0], [1, 0]], speed_mps: 1, "
+                           "start_when: {robot_within_m: 1, at_m: [1, 0]}}\n"),
+            "test.yaml:4: field 'pedestrians[0].start_when.at_m': unknown field (expected one of: "
+            "robot_within_m, of_m)");
   EXPECT_EQ(ErrorOf(base + "camera:\n  preset: zed2i_640x360\n  intrinsics: {width_px: 4, "
                            "height_px: 4, fx_px: 1, fy_px: 1, cx_px: 2, cy_px: 2}\n"),
             "test.yaml:4: field 'camera.preset': expected either preset or intrinsics, not both");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "samples/scenario.hpp"
@@ -74,6 +75,30 @@ TEST(Scene, LoopingPedestrianRestartsFromTheFirstPoint) {
     EXPECT_TRUE(s.velocity_mps.isApprox(Eigen::Vector2d(0, -1))) << t;
     EXPECT_TRUE(s.walking);
   }
+}
+
+TEST(Scene, TriggeredPedestrianWaitsForTheRobotAndThenKeepsItsOwnClock) {
+  const Scene untriggered = MakeScene();
+  Scenario scenario = untriggered.scenario();
+  scenario.pedestrians[0].start_when = PedestrianTrigger{Eigen::Vector2d(5, 0), 1.0};
+  scenario.pedestrians[0].start_time_s = 0.5;
+  Scene scene(scenario);
+  EXPECT_EQ(scene.PedestrianStartS(0), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(scene.PedestrianStartS(1), 0.0);  // Not triggered: the clock as before.
+  // Far from the point, for a long time: it stands at its first waypoint.
+  for (double t = 0.0; t < 20.0; t += 1.0) scene.UpdateTriggers(Pose2D{0.0, 0.0, 0.0}, t);
+  EXPECT_FALSE(scene.PedestrianAt(0, 30.0).walking);
+  EXPECT_TRUE(scene.PedestrianAt(0, 30.0).position_m.isApprox(Eigen::Vector2d(1, 1)));
+  // The robot reaches 1 m from (5, 0) at t = 21 s: it walks from 21.5 s, and later robot
+  // positions, near or far, change nothing.
+  scene.UpdateTriggers(Pose2D{4.0, 0.0, 0.0}, 21.0);
+  scene.UpdateTriggers(Pose2D{5.0, 0.0, 0.0}, 22.0);
+  scene.UpdateTriggers(Pose2D{0.0, 0.0, 0.0}, 23.0);
+  EXPECT_DOUBLE_EQ(scene.PedestrianStartS(0), 21.5);
+  EXPECT_FALSE(scene.PedestrianAt(0, 21.4).walking);
+  const PedestrianState s = scene.PedestrianAt(0, 25.5);  // 4 s at 0.5 m/s: 2 m along +x.
+  EXPECT_TRUE(s.walking);
+  EXPECT_TRUE(s.position_m.isApprox(Eigen::Vector2d(3, 1)));
 }
 
 TEST(Scene, TableLegsStandWhereTheUpstreamWorldHasThem) {
