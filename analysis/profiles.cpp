@@ -97,6 +97,7 @@ tracker:
   time_base: fixed             # §3.8: dt = 0.033 s whatever the real interval
   fixed_dt_s: 0.033
   clear_on_missed_tick: true   # §3.7
+  coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic

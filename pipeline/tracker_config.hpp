@@ -51,6 +51,11 @@ struct TrackerConfig {
   double fix_size_ratio = 0.4;  ///< Keep the old size if every dimension changed <= this ratio.
   /// Upstream bug (§3.7, §7.2.12): a tracking tick without a fresh detection wipes all tracks.
   bool clear_on_missed_tick = false;
+  /// A dynamic track that no box continued lives on for up to this long after its last
+  /// detection while its predicted box is not wholly in the detector's view, s; 0 = it ends at
+  /// once (paper, upstream). Beside the view, not being seen is no evidence of absence: a
+  /// person the robot drives past leaves the image before the robot has passed them.
+  double coast_out_of_view_s = 1.0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -79,6 +84,8 @@ struct TrackerConfig {
     a->Visit("fix_size_history", &fix_size_history, Unit::kCount, Range(0, 100000), "Sticky box size after this many frames");
     a->Visit("fix_size_ratio", &fix_size_ratio, Unit::kRatio, Range(0, 10), "Sticky size if every dimension changed <= this");
     a->Visit("clear_on_missed_tick", &clear_on_missed_tick, "Upstream bug: a tick with no fresh detection wipes tracks");
+    a->Visit("coast_out_of_view_s", &coast_out_of_view_s, Unit::kSeconds, Range(0, 10),
+             "A dynamic track not wholly in view lives on, predicted, this long; 0 = ends at once");
   }
 
   /// Rule: averaging_frames <= history_size (the history must hold the averaging window).

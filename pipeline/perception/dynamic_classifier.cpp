@@ -111,7 +111,7 @@ std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
   std::vector<DynamicObstacle> obstacles;
   for (Track& track : *tracks) {
     TrackEntry& now = track.history.front();
-    now.is_dynamic = IsDynamic(track, config, tracker);
+    now.is_dynamic = now.coasting || IsDynamic(track, config, tracker);  // Only dynamic tracks coast.
     if (!now.is_dynamic) continue;
     DynamicObstacle o;
     o.track_id = track.id;
@@ -121,10 +121,16 @@ std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
     o.velocity_covariance = track.filter.velocity_covariance();
     o.detectors = now.detection.detectors;
     o.is_human = now.detection.is_human;
+    o.coasting = now.coasting;
     // Upstream collects the points inside the tracked box; the paper profile inside the
-    // detected box, where this frame's points are (the filter position lags a walker).
-    o.points_W = PointsInside(config.reshape_first_box_only ? now.box : now.detection.box,
-                              filtered_W);
+    // detected box, where this frame's points are (the filter position lags a walker). Out of
+    // view, the last points seen, moved along.
+    if (now.coasting) {
+      o.points_W = now.dynamic_points_W;
+    } else {
+      o.points_W = PointsInside(config.reshape_first_box_only ? now.box : now.detection.box, filtered_W);
+      now.dynamic_points_W = o.points_W;
+    }
     obstacles.push_back(std::move(o));
   }
   if (config.reshape_first_box_only) {

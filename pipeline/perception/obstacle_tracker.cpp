@@ -5,6 +5,31 @@
 #include "pipeline/perception/data_association.hpp"
 
 namespace pccbf::pipeline {
+namespace {
+
+// The stamp of the track's newest detected (not coasted) entry.
+TimeNs LastSeenNs(const Track& track) {
+  for (const TrackEntry& e : track.history) {
+    if (!e.coasting) return e.stamp_ns;
+  }
+  return track.history.back().stamp_ns;
+}
+
+// True when the box's footprint corners, at the camera's height, all lie in the view: then a
+// detector could have seen what the box holds. Heights are left out, as a standing person is
+// taller than the view up close.
+bool FootprintInView(const Box3& box, const ImageView& view, double camera_z_m) {
+  const Eigen::Vector3d half = 0.5 * box.size_m;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      const Eigen::Vector3d corner(box.center_m.x() + sx * half.x(), box.center_m.y() + sy * half.y(), camera_z_m);
+      if (!view.Contains(corner)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 Track ObstacleTracker::StartTrack(TimeNs stamp_ns, const DetectedBox& detection,
                                   const Eigen::Isometry3d& X_WC) {
@@ -22,8 +47,28 @@ void ObstacleTracker::MissedTick() {
   if (config_.clear_on_missed_tick) tracks_.clear();
 }
 
+void ObstacleTracker::Coast(TimeNs stamp_ns, const Eigen::Isometry3d& X_WC, Track* track) const {
+  const TrackEntry& last = track->history.front();
+  track->filter.Predict(KalmanStep(last.stamp_ns, stamp_ns, config_));
+  TrackEntry entry = last;
+  const Eigen::Vector2d moved = track->filter.position_m() - last.box.center_m.head<2>();
+  entry.stamp_ns = stamp_ns;
+  entry.coasting = true;
+  entry.X_WC = X_WC;
+  entry.box.center_m.head<2>() = track->filter.position_m();
+  entry.velocity_mps = track->filter.velocity_mps();
+  entry.detection.box.center_m.head<2>() += moved;
+  entry.detection.point_mean_m.head<2>() += moved;
+  for (Eigen::Vector3d& p : entry.detection.points_W) p.head<2>() += moved;
+  for (Eigen::Vector3d& p : entry.dynamic_points_W) p.head<2>() += moved;
+  entry.detection.is_human = false;  // Nothing confirmed it this frame.
+  track->history.front().dynamic_points_W.clear();
+  track->history.push_front(std::move(entry));
+  while (static_cast<int>(track->history.size()) > config_.history_size) track->history.pop_back();
+}
+
 void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& detections,
-                             const Eigen::Isometry3d& X_WC) {
+                             const Eigen::Isometry3d& X_WC, const ImageView& view) {
   const Eigen::Vector3d camera_W = X_WC.translation();
   // Each track's last box moved by its velocity over the frame step.
   std::vector<DetectedBox> propagated;
@@ -78,8 +123,19 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
         entry.box.size_m = old_size;
       }
     }
+    track.history.front().dynamic_points_W.clear();
     track.history.push_front(std::move(entry));
     while (static_cast<int>(track.history.size()) > config_.history_size) track.history.pop_back();
+    next.push_back(std::move(track));
+  }
+  const TimeNs coast_ns = static_cast<TimeNs>(config_.coast_out_of_view_s * 1e9);
+  for (std::size_t t = 0; t < tracks_.size() && coast_ns > 0; ++t) {
+    Track& track = tracks_[t];
+    if (taken[t] || !track.history.front().is_dynamic || stamp_ns - LastSeenNs(track) > coast_ns ||
+        FootprintInView(propagated[t].box, view, camera_W.z())) {
+      continue;
+    }
+    Coast(stamp_ns, X_WC, &track);
     next.push_back(std::move(track));
   }
   tracks_ = std::move(next);

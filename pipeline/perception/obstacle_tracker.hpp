@@ -8,7 +8,10 @@
 /// Per detection frame: each track's last box is propagated by its filter velocity over the
 /// frame step; the frame's fused boxes are associated; a matched box continues its track
 /// (history pushed front, filter stepped with a pseudo-measurement), an unmatched one starts a
-/// new track, and tracks no box continued end (as upstream). The tracked box takes x, y from
+/// new track, and tracks no box continued end (as upstream), except a dynamic one whose box is
+/// not wholly in the view: it coasts (tracker.coast_out_of_view_s), its filter predicting
+/// and its last box and points moved along, until a box continues it or the time is up.
+/// The tracked box takes x, y from
 /// the filter and z and size from the detection; after tracker.fix_size_history frames, a
 /// size that changed by at most tracker.fix_size_ratio per dimension keeps the previous size.
 ///
@@ -19,6 +22,7 @@
 
 #include <Eigen/Geometry>
 
+#include "pipeline/perception/depth_projection.hpp"
 #include "pipeline/perception/perception_types.hpp"
 #include "pipeline/perception/track_kalman_filter.hpp"
 #include "pipeline/tracker_config.hpp"
@@ -33,6 +37,12 @@ struct TrackEntry {
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< Filter velocity after this frame.
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< Camera pose of this frame.
   bool is_dynamic = false;   ///< Set by the classifier for this frame.
+  /// Predicted, not detected: the track coasted through this frame out of view; `detection`
+  /// is the last one seen, moved with the filter.
+  bool coasting = false;
+  /// The dynamic obstacle's points this frame (set by the classifier; kept on the newest
+  /// entry only): what a coasting track carries on.
+  std::vector<Eigen::Vector3d> dynamic_points_W;
 };
 
 /// One tracked obstacle.
@@ -46,9 +56,10 @@ class ObstacleTracker {
  public:
   explicit ObstacleTracker(const TrackerConfig& config) : config_(config) {}
 
-  /// Integrates one frame's fused detections, seen from camera pose X_WC at stamp_ns.
+  /// Integrates one frame's fused detections, seen from camera pose X_WC at stamp_ns by a
+  /// detector that looked at `view` (what a track must be wholly inside to end unseen).
   void Update(TimeNs stamp_ns, const std::vector<DetectedBox>& detections,
-              const Eigen::Isometry3d& X_WC);
+              const Eigen::Isometry3d& X_WC, const ImageView& view);
 
   /// A tracking tick that found no fresh detection: upstream (tracker.clear_on_missed_tick)
   /// forgets every track; otherwise nothing happens.
@@ -60,6 +71,8 @@ class ObstacleTracker {
 
  private:
   Track StartTrack(TimeNs stamp_ns, const DetectedBox& detection, const Eigen::Isometry3d& X_WC);
+  // Moves `track` on to stamp_ns without a detection, as seen from X_WC.
+  void Coast(TimeNs stamp_ns, const Eigen::Isometry3d& X_WC, Track* track) const;
 
   TrackerConfig config_;
   std::vector<Track> tracks_;

@@ -186,7 +186,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   if (impl_->fused.empty()) {
     impl_->tracker.MissedTick();
   }
-  impl_->tracker.Update(in.depth.stamp_ns, impl_->fused, X_WC);
+  impl_->tracker.Update(in.depth.stamp_ns, impl_->fused, X_WC, points.view);
   summary.num_tracks = static_cast<int>(impl_->tracker.tracks().size());
   summary.tracking_cost_s = tracking_clock.Seconds();
   const SectionClock classification_clock;
@@ -197,7 +197,8 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
       ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker);
   std::vector<Box3> dynamic_boxes;
   for (const DynamicObstacle& o : out.dynamic_obstacles) {
-    dynamic_boxes.push_back(o.box);
+    // A coasting box is out of view: no point of it reaches the map to be kept out.
+    if (!o.coasting) dynamic_boxes.push_back(o.box);
     out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
   }
   impl_->map.AddDynamicBoxes(dynamic_boxes);

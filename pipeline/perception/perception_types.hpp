@@ -62,6 +62,9 @@ struct DynamicObstacle {
   Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< Of velocity_mps, (m/s)^2.
   std::uint8_t detectors = kDetectorNone;  ///< DetectorFlags that saw it this frame.
   bool is_human = false;
+  /// Out of view and predicted (tracker.coast_out_of_view_s): box and points are the last
+  /// ones seen, moved with the Kalman filter.
+  bool coasting = false;
   std::vector<Eigen::Vector3d> points_W;   ///< Its share of P_dyn,0, in W.
 };
 

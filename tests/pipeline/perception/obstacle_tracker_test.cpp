@@ -17,10 +17,23 @@ DetectedBox BoxAt(double x, double y, double width_m = 0.4) {
   return d;
 }
 
+// A 640 x 360 camera (fx 264, half-angle 50.5 deg) 0.3 m up at the origin, looking along +x.
 Eigen::Isometry3d Camera() {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // Optical axes: z along x_W, x along -y_W.
   X.translation().z() = 0.3;
   return X;
+}
+
+ImageView View() {
+  ImageView view;
+  view.X_CW = Camera().inverse();
+  view.fx_px = view.fy_px = 264.0;
+  view.cx_px = 320.0;
+  view.cy_px = 180.0;
+  view.u_max_px = 639.0;
+  view.v_max_px = 359.0;
+  return view;
 }
 
 TEST(DataAssociation, FeatureAndCosineSimilarity) {
@@ -65,7 +78,7 @@ TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {
   const TimeNs period = 66'666'667;
   for (int f = 0; f < 45; ++f) {
     const double t = f * period * 1e-9;
-    tracker.Update(f * period, {BoxAt(2.0 + 0.6 * t, 0.0), BoxAt(3.0 - 0.3 * t, 1.5)}, Camera());
+    tracker.Update(f * period, {BoxAt(2.0 + 0.6 * t, 0.0), BoxAt(3.0 - 0.3 * t, 1.5)}, Camera(), View());
   }
   ASSERT_EQ(tracker.tracks().size(), 2u);
   EXPECT_EQ(tracker.tracks()[0].id, 0);
@@ -75,7 +88,7 @@ TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {
   EXPECT_NEAR(tracker.tracks()[1].filter.velocity_mps().x(), -0.3, 0.03);
   EXPECT_NEAR(tracker.tracks()[0].history.front().box.center_m.x(), 2.0 + 0.6 * 44 / 15.0, 0.03);
   // A box far from both starts a third track; tracks nobody continued end.
-  tracker.Update(45 * period, {BoxAt(6.0, -2.0)}, Camera());
+  tracker.Update(45 * period, {BoxAt(6.0, -2.0)}, Camera(), View());
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].id, 2);
 }
@@ -84,23 +97,87 @@ TEST(ObstacleTracker, StickySizeAfterEnoughFrames) {
   TrackerConfig config;
   config.fix_size_history = 3;
   ObstacleTracker tracker(config);
-  for (int f = 0; f < 4; ++f) tracker.Update(f * 50'000'000, {BoxAt(2.0, 0.0, 0.4)}, Camera());
+  for (int f = 0; f < 4; ++f) tracker.Update(f * 50'000'000, {BoxAt(2.0, 0.0, 0.4)}, Camera(), View());
   // 0.4 -> 0.5 is a 25 % change (<= 40 %): the old size stays. 0.4 -> 0.7 (75 %) is taken.
-  tracker.Update(4 * 50'000'000, {BoxAt(2.0, 0.0, 0.5)}, Camera());
+  tracker.Update(4 * 50'000'000, {BoxAt(2.0, 0.0, 0.5)}, Camera(), View());
   EXPECT_NEAR(tracker.tracks()[0].history.front().box.size_m.x(), 0.4, 1e-12);
-  tracker.Update(5 * 50'000'000, {BoxAt(2.0, 0.0, 0.7)}, Camera());
+  tracker.Update(5 * 50'000'000, {BoxAt(2.0, 0.0, 0.7)}, Camera(), View());
   EXPECT_NEAR(tracker.tracks()[0].history.front().box.size_m.x(), 0.7, 1e-12);
+}
+
+// A dynamic walker crossing at 1 m/s, 1 m ahead, from y = 0 toward +y, last seen at y = 1.07
+// (47 deg: its centre in view, its box cut by the edge of the view at 50.5 deg).
+ObstacleTracker TrackerWithAWalkerLeavingTheView(const TrackerConfig& config, TimeNs period) {
+  ObstacleTracker tracker(config);
+  for (int f = 0; f <= 16; ++f) {
+    tracker.Update(f * period, {BoxAt(1.0, f * period * 1e-9, 0.4)}, Camera(), View());
+    tracker.mutable_tracks().front().history.front().is_dynamic = true;  // As the classifier would.
+  }
+  return tracker;
+}
+
+TEST(ObstacleTracker, ADynamicTrackOutOfViewCoastsAndEnds) {
+  const TimeNs period = 66'666'667;
+  TrackerConfig config;
+  config.coast_out_of_view_s = 0.5;
+  ObstacleTracker tracker = TrackerWithAWalkerLeavingTheView(config, period);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const double y_seen = tracker.tracks()[0].history.front().box.center_m.y();
+  // No box for 7 frames (0.47 s): it walks on, out of view, as its filter predicts.
+  for (int f = 17; f < 24; ++f) {
+    tracker.Update(f * period, {}, Camera(), View());
+    ASSERT_EQ(tracker.tracks().size(), 1u) << f;
+    const TrackEntry& now = tracker.tracks()[0].history.front();
+    EXPECT_TRUE(now.coasting);
+    EXPECT_EQ(now.stamp_ns, f * period);
+    EXPECT_NEAR(now.box.center_m.y(), y_seen + (f - 16) * period * 1e-9, 0.05) << f;
+    EXPECT_NEAR(now.detection.points_W.front().y(), now.box.center_m.y(), 0.05);
+  }
+  EXPECT_EQ(tracker.tracks()[0].id, 0);
+  // Past 0.5 s since it was last seen, it ends.
+  tracker.Update(24 * period, {}, Camera(), View());
+  EXPECT_TRUE(tracker.tracks().empty());
+
+  // A box where the prediction put it continues the track under its id.
+  ObstacleTracker found = TrackerWithAWalkerLeavingTheView(config, period);
+  found.Update(17 * period, {}, Camera(), View());
+  found.Update(18 * period, {BoxAt(1.0, 18 * period * 1e-9, 0.4)}, Camera(), View());
+  ASSERT_EQ(found.tracks().size(), 1u);
+  EXPECT_EQ(found.tracks()[0].id, 0);
+  EXPECT_FALSE(found.tracks()[0].history.front().coasting);
+}
+
+TEST(ObstacleTracker, ATrackUnseenInsideTheViewOrNotDynamicOrUpstreamEndsAtOnce) {
+  const TimeNs period = 66'666'667;
+  TrackerConfig config;
+  // Wholly in view at y = 0: not seen there means not there.
+  ObstacleTracker in_view(config);
+  in_view.Update(0, {BoxAt(2.0, 0.0)}, Camera(), View());
+  in_view.mutable_tracks().front().history.front().is_dynamic = true;
+  in_view.Update(period, {}, Camera(), View());
+  EXPECT_TRUE(in_view.tracks().empty());
+  // Static tracks never coast.
+  ObstacleTracker still(config);
+  still.Update(0, {BoxAt(1.0, 1.5)}, Camera(), View());
+  still.Update(period, {}, Camera(), View());
+  EXPECT_TRUE(still.tracks().empty());
+  // Upstream: every track no box continued ends.
+  config.coast_out_of_view_s = 0.0;
+  EXPECT_TRUE(TrackerWithAWalkerLeavingTheView(config, period).tracks().size() == 1u);
+  ObstacleTracker upstream = TrackerWithAWalkerLeavingTheView(config, period);
+  upstream.Update(17 * period, {}, Camera(), View());
+  EXPECT_TRUE(upstream.tracks().empty());
 }
 
 TEST(ObstacleTracker, UpstreamClearsOnMissedTick) {
   TrackerConfig config;
   ObstacleTracker keep(config);
-  keep.Update(0, {BoxAt(2.0, 0.0)}, Camera());
+  keep.Update(0, {BoxAt(2.0, 0.0)}, Camera(), View());
   keep.MissedTick();
   EXPECT_EQ(keep.tracks().size(), 1u);
   config.clear_on_missed_tick = true;
   ObstacleTracker upstream(config);
-  upstream.Update(0, {BoxAt(2.0, 0.0)}, Camera());
+  upstream.Update(0, {BoxAt(2.0, 0.0)}, Camera(), View());
   upstream.MissedTick();
   EXPECT_TRUE(upstream.tracks().empty());
 }
