@@ -75,6 +75,26 @@ TEST(ReplayCommand, WritesTheSameTimelineOnEveryRun) {
   EXPECT_NE(first.err.find("extrinsic from tf"), std::string::npos) << first.err;
 }
 
+TEST(ReplayCommand, ReadingAheadOnASecondThreadChangesNoByteOfTheOutputs) {
+  TempDir dir;
+  const std::string bag = (dir / "crossing.bag").string();
+  const ProcessResult sample =
+      RunPccbf({"sample", "crossing", "--seconds", "3", "--compressed", "--out", bag, "--quiet"});
+  ASSERT_EQ(sample.exit_code, 0) << sample.err;
+  const ProcessResult threaded = RunPccbf({"replay", bag, "--out", (dir / "threaded").string(), "--quiet"});
+  ASSERT_EQ(threaded.exit_code, 0) << threaded.err;
+  const ProcessResult alone =
+      RunPccbf({"replay", bag, "--out", (dir / "alone").string(), "--no-read-ahead", "--quiet"});
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  // Everything but solve_times.csv, which holds wall times.
+  for (const char* file : {"report.json", "ticks.csv", "timeline.csv", "plans.csv", "cbf_rows.csv", "risk_points.csv"}) {
+    const std::string bytes = ReadBytes(dir / "threaded" / file);
+    EXPECT_FALSE(bytes.empty()) << file;
+    EXPECT_EQ(bytes, ReadBytes(dir / "alone" / file)) << file;
+  }
+  EXPECT_GT(SplitLines(ReadBytes(dir / "threaded" / "ticks.csv")).size(), 25u);  // 10 Hz for 3 s.
+}
+
 TEST(ReplayCommand, AWindowStartingMidBagKeepsTheTfStaticExtrinsic) {
   TempDir dir;
   const fs::path bag = WriteBagWithABadDepthFrame(dir);
