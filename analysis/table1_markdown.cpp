@@ -65,14 +65,13 @@ const char* Table1Notes() {
   driving the last plan into the leg: see the run's ticks.csv (`fallback` before the contact).
 - **Both NMPCs use the same cbf.gamma, delta and fallback** and the same Ipopt settings, so that they
   differ only in the obstacle model; Zeng et al. tune their own gamma (`--set cbf.gamma=...`).
-- **Ours touches the pedestrian in some runs.** In those runs the pedestrian crosses the robot's
-  path from its left just as it arrives (the variation delays the walk by up to 3 s). The report's
-  cause is `not_tracked`: the tracker loses the pedestrian at the image's edge about 2 m away and
-  again within 0.7 m, the new track starts with a fresh velocity estimate, and with δ_d = 0.533 m
-  (0.2 m more than the robot's half diagonal) the plan passes in front of the predicted pedestrian
-  with no margin for that error. A 110° camera (the upstream Gazebo camera) or the `upstream`
-  profile did not change it; δ_d = 0.8 m saved one of two such runs. The paper's single timing of
-  the pedestrian cannot show this.
+- **The pedestrian leaves the camera's view before the robot has passed.** It crosses the robot's
+  path from its left just as the robot arrives (the variation delays the walk by up to 3 s), and
+  at the end it is beside the robot, outside the image. Under the paper's and upstream's rule, a
+  track that no box continues ends; ours then touched the pedestrian in 2 of 20 runs (report:
+  `not_tracked`). Both NMPCs here keep such a dynamic track on its Kalman prediction while it is
+  out of view (`tracker.coast_out_of_view_s`, 1 s; 0 restores the rule), which kept ours clear in
+  all 20. A track that is lost inside the view still ends, and so does its velocity estimate.
 - **Depth-CBF-QP does not fail in this world.** Its barriers slow it near every obstacle (μ_t about
   20 s against ours' 14 s), so it reaches the pedestrian's crossing after the pedestrian has passed,
   and the static part (a table, a cylinder, a 3 m gap) is not dense enough for a one-step filter
