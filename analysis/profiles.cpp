@@ -78,6 +78,7 @@ map:
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
 detector:
+  too_far: clamp               # §3.1: d > 5.0 becomes 5.0 and counts
   ground_height_m: 0.0         # §3 ground_height
   dbscan_metric: squared       # §3.3: epsilon compared with the squared distance
   voxel_representative: filling_point  # §3.2: the point that reaches 15, camera-centred grid

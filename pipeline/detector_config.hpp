@@ -62,8 +62,10 @@ struct DetectorConfig {
 
   int margin_px = 2;    ///< Image border skipped, px (upstream depth_filter_margin 2).
   int skip_px = 2;      ///< Sample every n-th row and column (upstream depth_skip_pixel 2).
-  /// Pixels beyond camera.max_depth_m: upstream clamps them to max (they still count).
-  DepthPixelRule too_far = DepthPixelRule::kClamp;
+  /// Pixels beyond camera.max_depth_m: skipped (paper); upstream clamps them to the maximum,
+  /// where they still count. Clamped returns of a wall at 8 m pile up at 5 m, and the
+  /// range-normalised voxel filter (voxel_range_fraction) lets them through as a phantom box.
+  DepthPixelRule too_far = DepthPixelRule::kSkip;
   double range_half_m = 5.0;      ///< Half-size of the sensing cube around the camera, m (±5 m).
   /// Points below this height are dropped as floor, m. Upstream 0.0 with a too-low extrinsic;
   /// with the true camera height the floor needs 0.1 (upstream §7.3).

@@ -156,15 +156,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   }
   const DepthPoints points = ProjectDepth(*depth, in.camera.intrinsics, X_WC,
                                           DetectorDepthSampling(c.detector, c.camera));
-  VoxelFilterSettings filter;
-  filter.range_half_m = c.detector.range_half_m;
-  filter.ground_height_m = c.detector.ground_height_m;
-  filter.voxel_size_m = c.detector.voxel_size_m;
-  filter.min_points = c.detector.voxel_min_points;
-  filter.max_depth_m = c.camera.max_depth_m;
-  filter.representative = c.detector.voxel_representative;
-  filter.range_fraction = c.detector.voxel_range_fraction;
-  const FilteredPoints kept = FilterVoxels(points, filter);
+  const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(c.detector, c.camera));
   const std::vector<Eigen::Vector3d>& filtered_W = kept.points_W;
 
   const std::vector<DetectedBox> dbscan = DetectDbscanBoxes(filtered_W, c.detector);

@@ -8,6 +8,18 @@
 
 namespace pccbf::pipeline {
 
+VoxelFilterSettings DetectorVoxelFilterSettings(const DetectorConfig& detector, const CameraConfig& camera) {
+  VoxelFilterSettings filter;
+  filter.range_half_m = detector.range_half_m;
+  filter.ground_height_m = detector.ground_height_m;
+  filter.voxel_size_m = detector.voxel_size_m;
+  filter.min_points = detector.voxel_min_points;
+  filter.max_depth_m = camera.max_depth_m;
+  filter.representative = detector.voxel_representative;
+  filter.range_fraction = detector.voxel_range_fraction;
+  return filter;
+}
+
 int VoxelCountThreshold(int min_points, double range_fraction, double voxel_m, double distance_m,
                         double samples_per_radian) {
   if (range_fraction <= 0.0 || distance_m <= 0.0) return min_points;

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "pipeline/camera_config.hpp"
 #include "pipeline/detector_config.hpp"
 #include "pipeline/perception/depth_projection.hpp"
 
@@ -32,6 +33,9 @@ struct VoxelFilterSettings {
   /// Range-normalised count, [0, 1]; 0 = min_points everywhere (upstream). See VoxelCountThreshold.
   double range_fraction = 0.0;
 };
+
+/// The detector's settings: detector.* and camera.max_depth_m.
+VoxelFilterSettings DetectorVoxelFilterSettings(const DetectorConfig& detector, const CameraConfig& camera);
 
 /// The points a voxel of edge `voxel_m` at `distance_m` from the camera needs to count as a
 /// surface: min_points, or, where a face of it squarely in view gives fewer than that, the

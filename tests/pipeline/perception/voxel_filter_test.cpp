@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "pipeline/perception/dbscan_detector.hpp"
+#include "tests/pipeline/perception/synthetic_depth.hpp"
+
 namespace pccbf::pipeline {
 namespace {
 
@@ -75,6 +78,36 @@ TEST(VoxelFilter, TheRangeFractionKeepsAFarFaceAndDropsAStrayPoint) {
   EXPECT_EQ(FilterVoxels(pts, s).size(), 0u);
   s.range_fraction = 0.3;  // ceil(0.3 x 6.25) = 2 points.
   EXPECT_EQ(FilterVoxels(pts, s).indices, (std::vector<int>{1}));
+}
+
+// A wall 8 m ahead, beyond the detector's 5 m: the paper skips its returns. Clamped to 5 m (upstream's
+// rule), they pile up on a plane, and the range-normalised count lets them through as a wall
+// that is not there, which DBSCAN then boxes. Upstream's fixed 15 points per voxel drops them.
+TEST(VoxelFilter, ReturnsBeyondTheDetectorsRangeMakeNoPhantomWallAtItsEdge) {
+  const CameraModel camera = testing::TestCamera(640, 360, 264.0, 0.3);
+  const Box3 wall{Eigen::Vector3d(8.0, 0.0, 1.5), Eigen::Vector3d(0.2, 20.0, 3.0)};
+  // Turned 0.5 rad, so that the clamped returns lie inside the detector's cube, not on its face.
+  const Eigen::Isometry3d X_WC = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) * camera.X_BC;
+  const DepthFrame frame = testing::RenderDepth(camera, X_WC, {wall});
+  const CameraConfig camera_config;
+  const auto kept = [&](const DetectorConfig& detector) {
+    const DepthPoints points =
+        ProjectDepth(frame, camera.intrinsics, X_WC, DetectorDepthSampling(detector, camera_config));
+    return FilterVoxels(points, DetectorVoxelFilterSettings(detector, camera_config));
+  };
+  const DetectorConfig paper;
+  EXPECT_EQ(kept(paper).size(), 0u);
+
+  DetectorConfig clamped = paper;
+  clamped.too_far = DepthPixelRule::kClamp;
+  const FilteredPoints phantom = kept(clamped);
+  ASSERT_GT(phantom.size(), 50u);
+  for (const Eigen::Vector3d& p : phantom.points_W) EXPECT_NEAR((X_WC.inverse() * p).z(), 5.0, 0.1);
+  EXPECT_FALSE(DetectDbscanBoxes(phantom.points_W, clamped).empty());
+
+  DetectorConfig upstream = clamped;
+  upstream.voxel_range_fraction = 0.0;
+  EXPECT_EQ(kept(upstream).size(), 0u);
 }
 
 }  // namespace
