@@ -18,9 +18,9 @@ Vector6d TrackPseudoMeasurement(const Eigen::Vector2d& center_m, TimeNs stamp_ns
                                 const TrackerConfig& config) {
   Vector6d z = Vector6d::Zero();
   z.head<2>() = center_m;
-  const int k = std::min<int>(config.averaging_frames, static_cast<int>(previous.size()) + 1);
-  if (k < 2) return z;
-  const TrackSample& old = previous[k - 2];  // k - 1 frames back.
+  const int k = std::min<int>(config.averaging_frames, static_cast<int>(previous.size()));
+  if (k < 1) return z;
+  const TrackSample& old = previous[k - 1];  // k frames back.
   double interval_s = 0.0;
   if (config.time_base == KalmanTimeBase::kFixed) {
     interval_s = config.fixed_dt_s * k;

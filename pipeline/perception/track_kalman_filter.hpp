@@ -38,10 +38,10 @@ double KalmanStep(TimeNs previous_ns, TimeNs current_ns, const TrackerConfig& co
 
 /// The measurement z = (x, y, vx, vy, ax, ay) for a detection centred at `center_m` at
 /// `stamp_ns`, given the track's previous samples, newest first. With k = min(averaging_frames,
-/// previous.size() + 1) and `old` the sample k - 1 frames back:
+/// previous.size()) and `old` the sample k frames back (upstream takes its observation before
+/// the current box enters the history, so its entry k - 1 is k frames back):
 /// - kStamps (paper): v = (c - c_old) / (t - t_old), a = (v - v_old) / (t - t_old);
-/// - kFixed (upstream): the same differences divided by fixed_dt_s * k (upstream's off-by-one:
-///   k - 1 frames of motion over k intervals).
+/// - kFixed (upstream): the same differences divided by fixed_dt_s * k.
 /// With no previous sample, v = a = 0.
 Vector6d TrackPseudoMeasurement(const Eigen::Vector2d& center_m, TimeNs stamp_ns,
                                 const std::vector<TrackSample>& previous,

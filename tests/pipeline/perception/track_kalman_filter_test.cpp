@@ -58,25 +58,39 @@ TEST(TrackKalmanFilter, ConstantVelocityDoesNotOvershootAWalkerItPicksUp) {
 }
 
 TEST(TrackKalmanFilter, FixedStepMisjudgesSpeedAtOtherFrameRates) {
-  // upstream assumes 0.033 s per frame and divides k - 1 frames of motion by k intervals; at
-  // 15 Hz the pseudo-measurement reads (9 / 15 m) / (10 x 0.033 s) = 1.818 m/s for 1 m/s.
+  // upstream assumes 0.033 s per frame; at 15 Hz the pseudo-measurement reads 10 frames of
+  // motion over 10 x 0.033 s: (10 / 15 m) / 0.33 s = 2.02 m/s for 1 m/s.
   TrackerConfig config;
   config.time_base = KalmanTimeBase::kFixed;
   const TrackKalmanFilter kf = Follow({0.0, 0.0}, {1.0, 0.0}, 66'666'667, 80, config);
-  EXPECT_NEAR(kf.velocity_mps().x(), (9.0 / 15.0) / (10 * 0.033), 0.05);
+  EXPECT_NEAR(kf.velocity_mps().x(), (10.0 / 15.0) / (10 * 0.033), 0.05);
+}
+
+TEST(TrackKalmanFilter, FixedStepReadsTheTrueSpeedAtItsOwnRateFromTheSecondFrame) {
+  // Frames every 0.033 s of a 1 m/s walker: k frames of motion over k steps, from k = 1 on
+  // (not 0.50, 0.67, ... 0.90 m/s, which k - 1 frames over k steps would read).
+  TrackerConfig config;
+  config.time_base = KalmanTimeBase::kFixed;
+  std::vector<TrackSample> previous;
+  for (int f = 0; f < 12; ++f) {
+    const TimeNs t = f * 33'000'000;
+    const Eigen::Vector2d c(0.033 * f, 0.0);
+    if (f > 0) EXPECT_NEAR(TrackPseudoMeasurement(c, t, previous, config)[2], 1.0, 1e-9) << f;
+    previous.insert(previous.begin(), {t, c, {1.0, 0.0}});
+  }
 }
 
 TEST(TrackKalmanFilter, PseudoMeasurementUsesTheAveragingWindow) {
   TrackerConfig config;
   config.averaging_frames = 3;
-  // Samples 1, 2, 3 frames back at 0.1 s steps; k = 3 reaches the sample 2 frames back.
+  // Samples 1, 2, 3 frames back at 0.1 s steps; k = 3 reaches the sample 3 frames back.
   const std::vector<TrackSample> previous = {{200'000'000, {0.2, 0.0}, {1.0, 0.0}},
                                              {100'000'000, {0.1, 0.0}, {0.5, 0.0}},
                                              {0, {0.0, 0.0}, {0.0, 0.0}}};
   const Vector6d z = TrackPseudoMeasurement({0.5, 0.1}, 300'000'000, previous, config);
-  EXPECT_NEAR(z[2], (0.5 - 0.1) / 0.2, 1e-9);
-  EXPECT_NEAR(z[3], 0.1 / 0.2, 1e-9);
-  EXPECT_NEAR(z[4], (2.0 - 0.5) / 0.2, 1e-9);
+  EXPECT_NEAR(z[2], 0.5 / 0.3, 1e-9);
+  EXPECT_NEAR(z[3], 0.1 / 0.3, 1e-9);
+  EXPECT_NEAR(z[4], (0.5 / 0.3 - 0.0) / 0.3, 1e-9);
   const Vector6d first = TrackPseudoMeasurement({0.5, 0.1}, 0, {}, config);
   EXPECT_EQ(first.tail<4>(), Eigen::Vector4d::Zero());
   EXPECT_DOUBLE_EQ(KalmanStep(0, 50'000'000, config), 0.05);
