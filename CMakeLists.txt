@@ -11,6 +11,23 @@ endif()
 
 option(PCCBF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCCBF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Sanitizers for every target, e.g. -DPCCBF_SANITIZE=address,undefined (scripts/sanitize runs
+# the suite so); a sanitizer's report ends the program instead of being printed and passed over.
+set(PCCBF_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+# The libFuzzer targets of tests/fuzz/ (scripts/fuzz), with clang only.
+option(PCCBF_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+
+if(PCCBF_SANITIZE)
+  add_compile_options(-fsanitize=${PCCBF_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${PCCBF_SANITIZE})
+endif()
+if(PCCBF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PCCBF_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback in every library; each fuzz target links libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
@@ -59,6 +76,9 @@ include(cmake/Package.cmake)
 if(PCCBF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PCCBF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(PCCBF_BUILD_BENCHMARKS AND benchmark_FOUND)
   add_subdirectory(benchmarks)

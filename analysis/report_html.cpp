@@ -164,7 +164,7 @@ void WriteReportHtml(const std::string& path, const std::string& bag_path, const
                      {"series", Series(summary, records)},
                      {"frames", !summary.pictures.frames_dir.empty()}};
   AtomicFile file(path);
-  std::ofstream& out = file.stream();
+  std::ostream& out = file.stream();
   out << head
       << "<h1>pccbf replay report: " << bag << "</h1>\n<table class=\"summary\" id=\"summary\"></table>\n"
       << "<h2>Near-collision events</h2>\n<div id=\"events\"></div>\n"

@@ -1,7 +1,6 @@
 #include "analysis/results_bag.hpp"
 
 #include <nav_msgs/Path.h>
-#include <rosbag/bag.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -10,8 +9,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
-#include "common/temporary_files.hpp"
+#include "replay/bag_output.hpp"
 #include "replay/point_field.hpp"
 
 namespace pccbf::analysis {
@@ -129,38 +129,13 @@ sensor_msgs::PointCloud2 CloudsOf(const pipeline::FtdMap& ftd, const std_msgs::H
 }  // namespace
 
 struct ResultsBagWriter::Impl {
-  std::string path;
-  std::string temporary;
-  std::optional<RegisteredTemporary> registration;
-  rosbag::Bag bag;
-  bool open = false;
+  explicit Impl(std::string path) : partial(std::move(path)), bag(partial.path(), partial.target(), false) {}
+  PartialFile partial;  // Declared first: removed, unless committed, after the bag is closed.
+  replay::BagOutput bag;
   std::uint32_t seq = 0;
-
-  ~Impl() {
-    if (!open) return;
-    try {
-      bag.close();
-    } catch (const std::exception&) {
-      // Removed below either way.
-    }
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-  }
 };
 
-ResultsBagWriter::ResultsBagWriter(std::string path) : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  s.path = std::move(path);
-  const std::filesystem::path target(s.path);
-  s.temporary = (target.parent_path() / ("." + target.filename().string() + ".partial")).string();
-  s.registration.emplace(s.temporary);
-  try {
-    s.bag.open(s.temporary, rosbag::bagmode::Write);
-  } catch (const std::exception& e) {
-    ThrowInputError(s.path + ": cannot create the results bag: " + e.what());
-  }
-  s.open = true;
-}
+ResultsBagWriter::ResultsBagWriter(std::string path) : impl_(std::make_unique<Impl>(std::move(path))) {}
 
 ResultsBagWriter::~ResultsBagWriter() = default;
 
@@ -168,19 +143,14 @@ void ResultsBagWriter::Write(const PlannerTick& tick) {
   if (!tick.planned) return;
   Impl& s = *impl_;
   const std_msgs::Header header = Header(tick.time_ns, s.seq++);
-  const ros::Time at = RosTime(tick.time_ns);
-  s.bag.write("/pccbf/path_predict", at, PathOf(tick.plan, header));
-  s.bag.write("/pccbf/markers", at, MarkersOf(tick, header));
-  s.bag.write("/pccbf/ftd_clouds", at, CloudsOf(tick.stage->ftd_map(), header));
+  s.bag.Write("/pccbf/path_predict", tick.time_ns, PathOf(tick.plan, header));
+  s.bag.Write("/pccbf/markers", tick.time_ns, MarkersOf(tick, header));
+  s.bag.Write("/pccbf/ftd_clouds", tick.time_ns, CloudsOf(tick.stage->ftd_map(), header));
 }
 
 void ResultsBagWriter::Close() {
-  Impl& s = *impl_;
-  s.bag.close();
-  s.open = false;
-  std::error_code error;
-  std::filesystem::rename(s.temporary, s.path, error);
-  PCCBF_THROW_UNLESS(!error, kInput, s.path + ": cannot move the results bag into place: " + error.message());
+  impl_->bag.Close();
+  impl_->partial.Commit();
 }
 
 }  // namespace pccbf::analysis

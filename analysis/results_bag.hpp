@@ -22,7 +22,7 @@ namespace pccbf::analysis {
 
 class ResultsBagWriter {
  public:
-  /// @throws pccbf::Error (kInput) when the bag cannot be created.
+  /// @throws pccbf::Error (kOutput) when the bag cannot be created.
   explicit ResultsBagWriter(std::string path);
   ~ResultsBagWriter();
   ResultsBagWriter(const ResultsBagWriter&) = delete;
@@ -32,7 +32,7 @@ class ResultsBagWriter {
   void Write(const PlannerTick& tick);
 
   /// Closes the bag and moves it into place.
-  /// @throws pccbf::Error (kInput) when it cannot be moved.
+  /// @throws pccbf::Error (kOutput) when it cannot be written (a full disk) or moved.
   void Close();
 
  private:

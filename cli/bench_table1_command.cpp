@@ -33,6 +33,7 @@
 #include "analysis/whatif.hpp"
 #include "cli/child_runs.hpp"
 #include "cli/commands.hpp"
+#include "cli/force_option.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "common/error.hpp"
@@ -64,6 +65,7 @@ struct Table1Options {
   bool no_video = false;
   analysis::ParameterRequest layers;
   bool quiet = false;
+  EarlierRun earlier_run = EarlierRun::kRefuse;
 };
 
 struct RunOptions {
@@ -167,7 +169,8 @@ void Run(const Table1Options& options) {
   for (const std::string& method : MethodNames()) {
     analysis::ResolveParameters(samples::ClosedLoopParameters(scenario, MethodLayers(options.layers, method)));
   }
-  PrepareOutputFolder("--out", options.out_dir, {"table1.json", "table1.md", "paths.png", "runs"});
+  PrepareOutputFolder("--out", options.out_dir, {"table1.json", "table1.md", "paths.png", "runs"},
+                      options.earlier_run);
   // Run-major order, so that every method has its first runs done early.
   std::vector<ChildRun> children;
   std::vector<std::pair<std::string, int>> which;
@@ -232,6 +235,7 @@ void AddBenchTable1Command(CLI::App& bench) {
   CLI::App* table1 =
       bench.add_subcommand("table1", "The paper's Table I in closed loop: ours against DCBF-NMPC and Depth-CBF-QP");
   table1->add_option("--out", options->out_dir, "Output folder (table1.md, table1.json, paths.png, runs/)")->required();
+  AddForceOption(*table1, &options->earlier_run);
   table1->add_option("--runs", options->runs, "Closed-loop runs per method (default 20)")->check(CLI::Range(1, 1000));
   table1->add_option("--seed", options->seed, "Seed of the runs' variations and sensors (default 1)")
       ->check(NonNegativeInteger());

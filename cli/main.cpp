@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -11,9 +12,23 @@
 
 namespace {
 
-// Exit codes: 0 success, 1 unusable input data, 2 a usage or configuration mistake.
+// Exit codes (README.md): 0 success, 1 unusable input data, 2 a usage or configuration
+// mistake, 3 an output that cannot be written.
 constexpr int kExitInput = 1;
 constexpr int kExitUsage = 2;
+constexpr int kExitOutput = 3;
+
+int ExitCodeOf(pccbf::ErrorKind kind) {
+  switch (kind) {
+    case pccbf::ErrorKind::kConfig:
+      return kExitUsage;
+    case pccbf::ErrorKind::kOutput:
+      return kExitOutput;
+    case pccbf::ErrorKind::kInput:
+      break;
+  }
+  return kExitInput;
+}
 
 }  // namespace
 
@@ -29,6 +44,9 @@ int& CommandExitCode() {
 int main(int argc, char** argv) {
   pccbf::ReuseLargeBuffers();
   pccbf::RemoveTemporariesOnSignals();
+  // A file that outgrows `ulimit -f` then fails its write with EFBIG, which is reported with the
+  // file's name and its temporary removed, instead of SIGXFSZ ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"pccbf: re-runs the PCCBF-MPC pipeline offline on recorded ROS 1 bags", "pccbf"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("pccbf ") + pccbf::cli::kPccbfVersion);
@@ -49,7 +67,7 @@ int main(int argc, char** argv) {
     return kExitUsage;
   } catch (const pccbf::Error& e) {
     std::fprintf(stderr, "pccbf: error: %s\n", e.what());
-    return e.kind() == pccbf::ErrorKind::kConfig ? kExitUsage : kExitInput;
+    return ExitCodeOf(e.kind());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pccbf: error: %s\n", e.what());
     return kExitInput;

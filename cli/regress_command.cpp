@@ -75,7 +75,7 @@ void WriteJunit(const std::string& path, const std::vector<BagOutcome>& outcomes
     total_s += o.seconds;
   }
   AtomicFile file(path);
-  std::ofstream& out = file.stream();
+  std::ostream& out = file.stream();
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << fmt::format("<testsuites name=\"pccbf regress\" tests=\"{}\" failures=\"{}\" time=\"{:.3f}\">\n",
                      outcomes.size(), failures, total_s);

@@ -4,8 +4,9 @@
 // and with --video DIR/video.mp4 (analysis/panel_recorder.hpp), and prints a summary on stderr
 // (with the largest difference from the bag's /cmd_vel when it has one).
 //
-// Before the run, DIR is emptied of pccbf's own outputs of an earlier run (DESIGN.md §5), so
-// that a reused folder never mixes two runs; other files in it are left alone.
+// A DIR that holds pccbf's outputs of an earlier run is refused unless --force, which removes
+// them first (DESIGN.md §5), so that a reused folder never mixes two runs; other files in it
+// are left alone.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "analysis/golden.hpp"
 #include "analysis/replay_run.hpp"
 #include "cli/commands.hpp"
+#include "cli/force_option.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
@@ -41,6 +43,7 @@ struct ReplayOptions {
   analysis::ParameterRequest parameters;
   std::string timing;
   bool quiet = false;
+  EarlierRun earlier_run = EarlierRun::kRefuse;
 };
 
 void PrintSummary(const analysis::ReplaySummary& summary) {
@@ -138,7 +141,7 @@ void Run(ReplayOptions& options) {
     PCCBF_THROW_UNLESS(options.update_golden || !std::filesystem::exists(options.save_golden), kConfig,
                        "--save-golden " + options.save_golden + " exists; pass --update to overwrite the golden");
   }
-  PrepareOutputFolder("--out", options.request.out_dir, kReplayOutputs);
+  PrepareOutputFolder("--out", options.request.out_dir, kReplayOutputs, options.earlier_run);
   auto progress = std::make_shared<ProgressReporter>("replay", 0.0, "s of bag", options.quiet);
   analysis::ReplayHooks hooks;
   hooks.progress = [progress](double done_s, double total_s) {
@@ -173,8 +176,9 @@ void AddReplayCommand(CLI::App& app) {
   command->add_option("bag", options->request.bag_path, "The ROS 1 bag to replay")->required();
   command
       ->add_option("--out", options->request.out_dir,
-                   "Output folder (created if missing; pccbf's outputs of an earlier run are removed)")
+                   "Output folder (created if missing)")
       ->required();
+  AddForceOption(*command, &options->earlier_run);
   command->add_option("--start", options->request.start_s, "Start of the window, s after the bag's first message")
       ->check(NonNegativeNumber("seconds"));
   command->add_option("--duration", options->request.duration_s, "Length of the window, s (0: to the end)")

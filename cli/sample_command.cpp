@@ -8,7 +8,7 @@
 // that repeats it. `pccbf sample --list` names the built-in scenarios.
 //
 // The output path is checked before the run. The bag is written under a hidden temporary name
-// beside the target, registered for removal on SIGINT and SIGTERM (common/temporary_files.hpp),
+// beside the target, registered for removal on SIGINT and SIGTERM (common/atomic_file.hpp),
 // and renamed onto the target at the end, so a half-written bag never carries the final name
 // and an interrupted run leaves nothing behind.
 
@@ -24,9 +24,9 @@
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "cli/progress.hpp"
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/output_paths.hpp"
-#include "common/temporary_files.hpp"
 #include "samples/builtin_scenarios.hpp"
 #include "samples/closed_loop.hpp"
 #include "samples/driver.hpp"
@@ -54,31 +54,6 @@ void ListScenarios() {
     std::printf("%-12s %s\n", name.c_str(), scenario.description.c_str());
   }
 }
-
-// Removes the temporary bag unless it was renamed onto the target.
-class TemporaryBag {
- public:
-  explicit TemporaryBag(const std::filesystem::path& target)
-      : path_(target.parent_path() / ("." + target.filename().string() + ".partial")), registration_(path_.string()) {}
-  ~TemporaryBag() {
-    std::error_code ignored;
-    if (!committed_) std::filesystem::remove(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  void CommitTo(const std::filesystem::path& target) {
-    std::error_code error;
-    std::filesystem::rename(path_, target, error);
-    PCCBF_THROW_UNLESS(!error, kInput,
-                       target.string() + ": cannot rename the finished bag onto it (" +
-                           error.message() + ")");
-    committed_ = true;
-  }
-
- private:
-  std::filesystem::path path_;
-  RegisteredTemporary registration_;
-  bool committed_ = false;
-};
 
 // A scenario the user named: a mistake in it is a usage mistake (exit 2), like a bad option.
 samples::Scenario LoadScenario(const std::string& spec) {
@@ -123,10 +98,18 @@ void Run(const SampleOptions& options) {
   const std::filesystem::path target = std::filesystem::absolute(options.out);
   const double seconds = options.seconds > 0.0 ? options.seconds : scenario.duration_s;
   ProgressReporter progress("sample " + scenario.name, seconds, "s of run", options.quiet);
-  TemporaryBag temporary(target);
-  const samples::FieldRunSummary summary = samples::RunFieldRun(
-      scenario, config, temporary.path().string(), [&](double t_s) { progress.Update(t_s); });
-  temporary.CommitTo(target);
+  PartialFile partial(target.string());
+  samples::FieldRunSummary summary;
+  try {
+    summary = samples::RunFieldRun(scenario, config, partial.path(), [&](double t_s) { progress.Update(t_s); });
+  } catch (const Error& e) {
+    // The bag writer names the hidden file it writes into; the user knows the target.
+    std::string message = e.what();
+    const std::size_t at = message.find(partial.path());
+    if (at != std::string::npos) message.replace(at, partial.path().size(), target.string());
+    throw Error(e.kind(), message);
+  }
+  partial.Commit();
   progress.Finish(seconds);
   if (options.quiet) return;
   std::fprintf(stderr,

@@ -30,6 +30,7 @@
 #include "analysis/sweep_merge.hpp"
 #include "cli/child_runs.hpp"
 #include "cli/commands.hpp"
+#include "cli/force_option.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "common/atomic_file.hpp"
@@ -58,6 +59,7 @@ struct PlanOptions {
   std::string out_dir;
   int mem_mb = 2048;
   int array_limit = 0;
+  EarlierRun earlier_run = EarlierRun::kRefuse;
 };
 
 struct ItemOptions {
@@ -135,7 +137,7 @@ void Plan(const PlanOptions& options) {
       analysis::PlanSweep(bags, starts, options.baseline, options.timing, options.sets, options.sweeps,
                           options.golden_dir, options.mem_mb, kPccbfVersion);
   analysis::CheckRunParameters(options.baseline, options.timing, manifest.variants);
-  PrepareOutputFolder("--out", sweep_dir, kSweepOutputs);
+  PrepareOutputFolder("--out", sweep_dir, kSweepOutputs, options.earlier_run);
   fs::create_directories(fs::path(sweep_dir) / "logs");
   analysis::WriteSweepManifest(sweep_dir, manifest);
   const int limit = options.array_limit > 0 ? options.array_limit
@@ -171,7 +173,8 @@ void RunItem(const ItemOptions& options) {
   }
   const fs::path dir = fs::path(options.sweep_dir) / item.out;
   const std::vector<std::string> layers = analysis::LayerArgumentsOf(manifest, item);
-  std::vector<std::string> replay = {"replay", item.bag, "--out", dir.string(), "--quiet"};
+  // The item's folder is its own: what a failed attempt left there is replaced.
+  std::vector<std::string> replay = {"replay", item.bag, "--out", dir.string(), "--quiet", "--force"};
   replay.insert(replay.end(), layers.begin(), layers.end());
   const std::string replay_log = (dir / "replay.log").string();
   const int replayed = RunOne(label, replay, replay_log);
@@ -275,6 +278,7 @@ void AddSweepCommand(CLI::App& app) {
   p->add_option("--array-limit", plan->array_limit, "Slurm array tasks at once (default: this machine's cores)")
       ->check(CLI::PositiveNumber);
   p->add_option("--out", plan->out_dir, "The sweep's folder")->required();
+  AddForceOption(*p, &plan->earlier_run);
   AddParameterOptions(*p, &plan->baseline, "--base");
   p->callback([plan]() { Plan(*plan); });
 

@@ -19,6 +19,7 @@
 #include "analysis/whatif.hpp"
 #include "cli/child_runs.hpp"
 #include "cli/commands.hpp"
+#include "cli/force_option.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/parameter_options.hpp"
 #include "common/error.hpp"
@@ -43,6 +44,7 @@ struct WhatIfOptions {
   double duration_s = 0.0;
   int jobs = 0;
   bool quiet = false;
+  EarlierRun earlier_run = EarlierRun::kRefuse;
 };
 
 // The `pccbf replay` command line of one run.
@@ -99,7 +101,7 @@ void Run(const WhatIfOptions& options) {
   replay::BagInfo info;
   const Status read = replay::ReadBagInfo(options.bag, &info);
   PCCBF_THROW_UNLESS(read.ok(), kInput, read.message());
-  PrepareOutputFolder("--out", options.out_dir, {"whatif.json", "whatif.html", "runs"});
+  PrepareOutputFolder("--out", options.out_dir, {"whatif.json", "whatif.html", "runs"}, options.earlier_run);
   if (!options.quiet) {
     std::fprintf(stderr, "whatif: %zu runs of %s (the baseline and %zu variant(s))\n", runs.size(), options.bag.c_str(),
                  runs.size() - 1);
@@ -120,8 +122,9 @@ void AddWhatIfCommand(CLI::App& app) {
   command
       ->add_option(
           "--out", options->out_dir,
-          "Output folder: whatif.html, whatif.json and runs/NAME/ (pccbf's outputs of an earlier run are removed)")
+          "Output folder: whatif.html, whatif.json and runs/NAME/")
       ->required();
+  AddForceOption(*command, &options->earlier_run);
   command->add_option("--set", options->sets, "A variant's change, repeatable: every variant takes all of them")
       ->allow_extra_args(false)
       ->type_name("KEY=VALUE");

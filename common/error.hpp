@@ -19,6 +19,8 @@ namespace pccbf {
 enum class ErrorKind {
   kConfig,  ///< A parameter, profile, config file or command-line argument (exit code 2).
   kInput,   ///< Input data: a bag, a scenario, a model file (exit code 1).
+  kOutput,  ///< An output that cannot be written: a full disk, a file over `ulimit -f`, an
+            ///< unwritable folder (exit code 3).
 };
 
 /// A user-facing error. what() is one line that names the file, topic or key at fault.

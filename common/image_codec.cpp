@@ -71,7 +71,17 @@ void SetPngTransforms(png_structp png, png_infop info, ImageLayout layout, Image
   image->bit_depth = png_get_bit_depth(png, info);
 }
 
-bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, Image* image, std::string* why) {
+// "" when neither side of a `kind` image is over `max_side_px`, else the reason.
+std::string SizeProblem(const char* kind, std::uint64_t width_px, std::uint64_t height_px, int max_side_px) {
+  if (width_px <= static_cast<std::uint64_t>(max_side_px) && height_px <= static_cast<std::uint64_t>(max_side_px)) {
+    return "";
+  }
+  return std::string("a ") + kind + " of " + std::to_string(width_px) + "x" + std::to_string(height_px) + " px, over " +
+         std::to_string(max_side_px) + " px per side";
+}
+
+bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
+               std::string* why) {
   PngErrorState errors;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, PngError, PngWarning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -89,6 +99,11 @@ bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, I
   }
   png_set_read_fn(png, &reader, ReadFromMemory);
   png_read_info(png, info);
+  *why = SizeProblem("PNG", png_get_image_width(png, info), png_get_image_height(png, info), max_side_px);
+  if (!why->empty()) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   image->width_px = static_cast<int>(png_get_image_width(png, info));
   image->height_px = static_cast<int>(png_get_image_height(png, info));
   SetPngTransforms(png, info, layout, image);
@@ -105,7 +120,8 @@ bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, I
 // A TurboJPEG handle that frees itself.
 using TjHandle = std::unique_ptr<void, int (*)(tjhandle)>;
 
-bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, Image* image, std::string* why) {
+bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
+                std::string* why) {
   TjHandle handle(tjInitDecompress(), tjDestroy);
   int width = 0;
   int height = 0;
@@ -116,6 +132,8 @@ bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, 
     *why = std::string("a JPEG whose header does not decode (") + tjGetErrorStr2(handle.get()) + ")";
     return false;
   }
+  *why = SizeProblem("JPEG", static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), max_side_px);
+  if (!why->empty()) return false;
   const bool grey = layout == ImageLayout::kAsStored && colorspace == TJCS_GRAY;
   image->width_px = width;
   image->height_px = height;
@@ -136,10 +154,11 @@ bool IsPng(const std::uint8_t* data, std::size_t size) {
   return size >= sizeof(kPngSignature) && std::memcmp(data, kPngSignature, sizeof(kPngSignature)) == 0;
 }
 
-bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, Image* image, std::string* why) {
+bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
+                 std::string* why) {
   *image = Image();
-  if (IsPng(data, size)) return DecodePng(data, size, layout, image, why);
-  if (IsJpeg(data, size)) return DecodeJpeg(data, size, layout, image, why);
+  if (IsPng(data, size)) return DecodePng(data, size, layout, max_side_px, image, why);
+  if (IsJpeg(data, size)) return DecodeJpeg(data, size, layout, max_side_px, image, why);
   *why = "neither a PNG nor a JPEG (" + std::to_string(size) + " bytes without either signature)";
   return false;
 }

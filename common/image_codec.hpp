@@ -42,9 +42,13 @@ enum class ImageLayout {
   kBgr8,      ///< 3-channel 8-bit BGR whatever was stored (grey repeated, alpha dropped, 16 bits >> 8).
 };
 
-/// Decodes a PNG or a JPEG (told apart by their signatures) into `image`.
-/// @return false with `why` (one line) when the bytes are neither or do not decode; never throws.
-bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, Image* image, std::string* why);
+/// Decodes a PNG or a JPEG (told apart by their signatures) into `image`. An image whose header
+/// gives a side over `max_side_px` is refused before any pixel memory is allocated: a forged
+/// header on a few bytes of payload must not allocate gigabytes.
+/// @return false with `why` (one line) when the bytes are neither, do not decode, or are too
+///   large ("a PNG of 100000x100000 px, over 16384 px per side"); never throws.
+bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
+                 std::string* why);
 
 /// True when the bytes start with the PNG signature.
 bool IsPng(const std::uint8_t* data, std::size_t size);

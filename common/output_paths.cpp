@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include <fmt/format.h>
+
 #include "common/error.hpp"
 
 namespace pccbf {
@@ -36,7 +38,8 @@ void CheckOutputFile(const std::string& option, const std::string& path) {
                      what + ": cannot write in " + folder.string() + " (" + std::strerror(errno) + ")");
 }
 
-void PrepareOutputFolder(const std::string& option, const std::string& dir, const std::vector<std::string>& outputs) {
+void PrepareOutputFolder(const std::string& option, const std::string& dir, const std::vector<std::string>& outputs,
+                         EarlierRun earlier_run) {
   const std::string what = option + " " + dir;
   std::error_code error;
   PCCBF_THROW_UNLESS(!fs::exists(dir, error) || fs::is_directory(dir, error), kConfig,
@@ -45,15 +48,22 @@ void PrepareOutputFolder(const std::string& option, const std::string& dir, cons
   PCCBF_THROW_UNLESS(fs::is_directory(dir), kConfig,
                      what + ": cannot create the folder" + (error ? " (" + error.message() + ")" : std::string()));
   std::vector<fs::path> stale;
+  std::vector<std::string> earlier;  // In the order of `outputs`, so that the message is stable.
+  for (const std::string& output : outputs) {
+    if (fs::symlink_status(fs::path(dir) / output, error).type() != fs::file_type::not_found) earlier.push_back(output);
+  }
+  if (!earlier.empty()) {
+    PCCBF_THROW_UNLESS(earlier_run == EarlierRun::kReplace, kConfig,
+                       what + ": holds the outputs of an earlier run (" + fmt::format("{}", fmt::join(earlier, ", ")) +
+                           "); pass --force to replace them, or choose another folder");
+    for (const std::string& output : earlier) stale.push_back(fs::path(dir) / output);
+  }
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, error)) {
-    const std::string name = entry.path().filename().string();
-    bool own = IsTemporaryOf(name, outputs);
-    for (const std::string& output : outputs) own = own || name == output;
-    if (own) stale.push_back(entry.path());
+    if (IsTemporaryOf(entry.path().filename().string(), outputs)) stale.push_back(entry.path());
   }
   for (const fs::path& path : stale) {
     fs::remove_all(path, error);
-    PCCBF_THROW_UNLESS(!error, kInput,
+    PCCBF_THROW_UNLESS(!error, kOutput,
                        path.string() + ": cannot remove the output of an earlier run (" + error.message() + ")");
   }
 }

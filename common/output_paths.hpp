@@ -17,12 +17,21 @@ namespace pccbf {
 ///   "--out PATH: cannot write in DIR (Permission denied)".
 void CheckOutputFile(const std::string& option, const std::string& path);
 
+/// What PrepareOutputFolder does with the outputs of an earlier run that it finds in the folder.
+enum class EarlierRun {
+  kRefuse,   ///< Throw, naming them: one run never silently replaces another's results.
+  kReplace,  ///< Remove them (the user passed --force, or the folder is the caller's own).
+};
+
 /// Makes the folder `dir` ready for a run's outputs: creates it and its parents when missing,
-/// then removes what an earlier run of pccbf left there: each entry of `outputs` (files or
-/// folders, relative to `dir`) and the hidden temporaries ".NAME.partial*" of a run that was
-/// killed. Other files are left alone.
-/// @throws pccbf::Error (kConfig) "--out DIR: is a file, not a folder" or
-///   "--out DIR: cannot create the folder (...)"; (kInput) when an old output cannot be removed.
-void PrepareOutputFolder(const std::string& option, const std::string& dir, const std::vector<std::string>& outputs);
+/// removes the hidden temporaries ".NAME.partial*" of a run that was killed, and deals with
+/// each entry of `outputs` (files or folders, relative to `dir`) that an earlier run left as
+/// `earlier_run` says. Other files are left alone.
+/// @throws pccbf::Error (kConfig) "--out DIR: is a file, not a folder",
+///   "--out DIR: cannot create the folder (...)" or, with kRefuse,
+///   "--out DIR: holds the outputs of an earlier run (report.json, ticks.csv); pass --force to
+///   replace them, or choose another folder"; (kOutput) when an old output cannot be removed.
+void PrepareOutputFolder(const std::string& option, const std::string& dir, const std::vector<std::string>& outputs,
+                         EarlierRun earlier_run);
 
 }  // namespace pccbf

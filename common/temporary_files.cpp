@@ -28,12 +28,12 @@ void RemoveAndReraise(int signal_number) {
 }  // namespace
 
 RegisteredTemporary::RegisteredTemporary(const std::string& path) : slot_(kMaxTemporaries) {
-  PCCBF_THROW_UNLESS(path.size() < kMaxTemporaryPathBytes, kInput, path + ": the path is too long");
+  PCCBF_THROW_UNLESS(path.size() < kMaxTemporaryPathBytes, kOutput, path + ": the path is too long");
   for (std::size_t i = 0; i < kMaxTemporaries && slot_ == kMaxTemporaries; ++i) {
     int expected = kFree;
     if (g_states[i].compare_exchange_strong(expected, kFilling)) slot_ = i;
   }
-  PCCBF_THROW_UNLESS(slot_ < kMaxTemporaries, kInput,
+  PCCBF_THROW_UNLESS(slot_ < kMaxTemporaries, kOutput,
                      path + ": more than " + std::to_string(kMaxTemporaries) + " temporary files at once");
   std::memcpy(g_paths[slot_], path.c_str(), path.size() + 1);
   g_states[slot_].store(kHeld);

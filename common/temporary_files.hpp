@@ -32,7 +32,7 @@ inline constexpr std::size_t kMaxTemporaryPathBytes = 4096;
 /// Neither copyable nor movable: it lives in the scope that owns the temporary file.
 class RegisteredTemporary {
  public:
-  /// @throws pccbf::Error (kInput) naming the path when it is longer than
+  /// @throws pccbf::Error (kOutput) naming the path when it is longer than
   ///   kMaxTemporaryPathBytes - 1 bytes or every slot is taken.
   explicit RegisteredTemporary(const std::string& path);
   ~RegisteredTemporary();

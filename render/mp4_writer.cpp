@@ -15,19 +15,12 @@
 #include <vector>
 
 #include "common/error.hpp"
-#include "common/temporary_files.hpp"
+#include "common/atomic_file.hpp"
 
 extern char** environ;
 
 namespace pccbf::render {
 namespace {
-
-std::string TemporaryPathFor(const std::string& path) {
-  const std::filesystem::path target(path);
-  return (target.parent_path() /
-          ("." + target.filename().string() + ".partial-" + std::to_string(::getpid())))
-      .string();
-}
 
 // Writes all of `data` to `fd` with SIGPIPE blocked in this thread, so that a dead reader
 // gives EPIPE instead of ending the process; a SIGPIPE raised meanwhile is consumed. Returns
@@ -75,8 +68,7 @@ std::string LastLine(std::FILE* log) {
 
 struct Mp4Writer::Impl {
   std::string path;
-  std::string temporary_path;
-  std::optional<RegisteredTemporary> registration;
+  std::optional<PartialFile> partial;  // What ffmpeg writes, renamed onto `path` by Finish().
   Mp4WriterOptions options;
   pid_t child = -1;
   int pipe_fd = -1;
@@ -114,7 +106,6 @@ struct Mp4Writer::Impl {
       ::kill(child, SIGTERM);
       CloseAndWait();
     }
-    if (!finished && !temporary_path.empty()) std::remove(temporary_path.c_str());
     if (log != nullptr) std::fclose(log);
   }
 };
@@ -140,8 +131,7 @@ Mp4Writer::Mp4Writer(std::string path, Mp4WriterOptions options)
   Impl& impl = *impl_;
   impl.path = std::move(path);
   impl.options = std::move(options);
-  impl.temporary_path = TemporaryPathFor(impl.path);
-  impl.registration.emplace(impl.temporary_path);
+  impl.partial.emplace(impl.path);
   impl.log = std::tmpfile();
   PCCBF_THROW_UNLESS(impl.log != nullptr, kInput,
                      "video " + impl.path + ": cannot create a log file for ffmpeg: " +
@@ -159,7 +149,7 @@ Mp4Writer::Mp4Writer(std::string path, Mp4WriterOptions options)
       impl.options.ffmpeg, "-nostats", "-hide_banner", "-loglevel", "error", "-y",
       "-f", "rawvideo", "-pix_fmt", "bgr24", "-video_size", size, "-framerate", rate,
       "-i", "pipe:0", "-an", "-c:v", "libx264", "-preset", "veryfast", "-crf", crf,
-      "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", impl.temporary_path};
+      "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", impl.partial->path()};
   std::vector<char*> argv;
   for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);
@@ -206,7 +196,7 @@ void Mp4Writer::Write(const ColorFrame& frame) {
   const int error = WriteAll(impl.pipe_fd, frame.bgr.data(), bytes);
   if (error != 0) {
     const int status = impl.CloseAndWait();
-    ThrowInputError(impl.FfmpegFailure(status) + " (while writing frame " +
+    throw Error(ErrorKind::kOutput, impl.FfmpegFailure(status) + " (while writing frame " +
                     std::to_string(impl.num_frames) + ": " + std::strerror(error) + ")");
   }
   ++impl.num_frames;
@@ -218,11 +208,10 @@ void Mp4Writer::Finish() {
   PCCBF_THROW_UNLESS(impl.num_frames > 0, kInput,
                      "video " + impl.path + ": no frames were written");
   const int status = impl.CloseAndWait();
-  PCCBF_THROW_UNLESS(WIFEXITED(status) && WEXITSTATUS(status) == 0, kInput,
+  // ffmpeg reads only our frames, so its failure is one of writing the video (a full disk).
+  PCCBF_THROW_UNLESS(WIFEXITED(status) && WEXITSTATUS(status) == 0, kOutput,
                      impl.FfmpegFailure(status));
-  PCCBF_THROW_UNLESS(std::rename(impl.temporary_path.c_str(), impl.path.c_str()) == 0, kInput,
-                     "video " + impl.path + ": cannot move the finished file into place: " +
-                         std::strerror(errno));
+  impl.partial->Commit();
   impl.finished = true;
 }
 

@@ -14,6 +14,7 @@
 
 #include "common/image_codec.hpp"
 #include "replay/bag_file.hpp"
+#include "replay/internal/image_checks.hpp"
 
 namespace pccbf::replay {
 namespace {
@@ -29,7 +30,10 @@ void DescribeCompressed(const sensor_msgs::CompressedImage& image, TopicInfo* to
   if (image.data.size() <= skip) return;
   Image decoded;
   std::string why;
-  if (!DecodeImage(image.data.data() + skip, image.data.size() - skip, ImageLayout::kAsStored, &decoded, &why)) return;
+  if (!DecodeImage(image.data.data() + skip, image.data.size() - skip, ImageLayout::kAsStored, internal::kMaxImageSide,
+                   &decoded, &why)) {
+    return;
+  }
   topic->width_px = decoded.width_px;
   topic->height_px = decoded.height_px;
 }

@@ -193,14 +193,17 @@ DecodeResult<DepthFrame> CheckCompressedDepthPayload(const std::string& format, 
 
 DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
                                                       const std::vector<std::uint8_t>& data) {
+  // The header and the PNG's size first, so that a forged size allocates nothing.
+  const DecodeResult<DepthFrame> checked = CheckCompressedDepthPayload(format, data);
+  if (!checked.ok()) return checked;
   const DecodeResult<PayloadHeader> header = ReadPayloadHeader(format, data);
-  if (!header.ok()) return DecodeResult<DepthFrame>::FailureOf(header);
   const bool inverse = header.value().inverse;
   const InverseDepthQuantization& q = header.value().q;
   const std::size_t png_size = data.size() - kConfigHeaderBytes;
   Image stored;
   std::string why;
-  if (!DecodeImage(data.data() + kConfigHeaderBytes, png_size, ImageLayout::kAsStored, &stored, &why)) {
+  if (!DecodeImage(data.data() + kConfigHeaderBytes, png_size, ImageLayout::kAsStored, internal::kMaxImageSide, &stored,
+                   &why)) {
     return Fail<DepthFrame>(DecodeFailure::kCorruptPayload,
                             "compressedDepth PNG of " + std::to_string(png_size) + " bytes cannot be decoded");
   }

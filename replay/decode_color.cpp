@@ -104,8 +104,9 @@ DecodeResult<ColorFrame> ReadCompressedColorImage(const RawMessage& message, boo
   if (!decode) return DecodeResult<ColorFrame>::Success(std::move(frame));
   Image bgr;
   std::string why;
-  if (!DecodeImage(compressed.data.data(), compressed.data.size(), ImageLayout::kBgr8, &bgr, &why)) {
-    return FailAt<ColorFrame>(message, DecodeFailure::kCorruptPayload, payload + " cannot be decoded");
+  if (!DecodeImage(compressed.data.data(), compressed.data.size(), ImageLayout::kBgr8, internal::kMaxImageSide, &bgr,
+                   &why)) {
+    return FailAt<ColorFrame>(message, DecodeFailure::kCorruptPayload, payload + ": " + why);
   }
   const std::string size_error = internal::CheckImageSize(static_cast<std::uint64_t>(bgr.width_px),
                                                           static_cast<std::uint64_t>(bgr.height_px));

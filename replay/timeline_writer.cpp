@@ -36,7 +36,7 @@ const char* NoteOf(const ScheduledEvent& event) {
 }  // namespace
 
 void TimelineWriter::Write(const ScheduledEvent& event, const std::string& note) {
-  std::ofstream& out = impl_->file.stream();
+  std::ostream& out = impl_->file.stream();
   const bool is_timer = event.kind == ScheduledEvent::Kind::kTimer;
   out << event.time_ns << (is_timer ? ",timer," : ",message,")
       << (is_timer ? impl_->timers[event.timer_index].name : event.message->topic) << ','

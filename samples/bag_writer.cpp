@@ -1,6 +1,6 @@
 #include "samples/bag_writer.hpp"
 
-#include <rosbag/bag.h>
+#include "replay/bag_output.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -79,9 +79,9 @@ void SetImageLayout(const std_msgs::Header& header, int width_px, int height_px,
 }  // namespace
 
 struct BagWriter::Impl {
-  rosbag::Bag bag;
+  explicit Impl(const std::string& path) : bag(path, "", true) {}
+  replay::BagOutput bag;
   BagWriterOptions options;
-  bool open = false;
   std::int64_t num_messages = 0;
   std::uint32_t seq = 0;
   // Reused per frame, so that the image buffers are not reallocated.
@@ -93,7 +93,7 @@ struct BagWriter::Impl {
 
   template <typename M>
   void Write(const char* topic, TimeNs receive_ns, const M& message) {
-    bag.write(topic, RosTime(receive_ns), message);
+    bag.Write(topic, receive_ns, message);
     ++num_messages;
     if (tap) tap(Serialize(topic, receive_ns, message));
   }
@@ -119,22 +119,14 @@ struct BagWriter::Impl {
 };
 
 BagWriter::BagWriter(const std::string& path, const BagWriterOptions& options)
-    : impl_(std::make_unique<Impl>()) {
+{
   PCCBF_THROW_UNLESS(options.jpeg_quality >= 1 && options.jpeg_quality <= 100, kConfig,
                      "jpeg_quality must be in 1..100, got " + std::to_string(options.jpeg_quality));
+  impl_ = std::make_unique<Impl>(path);
   impl_->options = options;
-  try {
-    impl_->bag.open(path, rosbag::bagmode::Write);
-  } catch (const std::exception& e) {
-    ThrowInputError(path + ": cannot create the bag (" + e.what() + ")");
-  }
-  impl_->bag.setCompression(rosbag::compression::LZ4);
-  impl_->open = true;
 }
 
-BagWriter::~BagWriter() {
-  if (impl_ != nullptr) Close();
-}
+BagWriter::~BagWriter() = default;
 BagWriter::BagWriter(BagWriter&&) noexcept = default;
 BagWriter& BagWriter::operator=(BagWriter&&) noexcept = default;
 
@@ -369,10 +361,6 @@ void BagWriter::SetTap(std::function<void(replay::RawMessage message)> tap) { im
 
 std::int64_t BagWriter::num_messages() const { return impl_->num_messages; }
 
-void BagWriter::Close() {
-  if (!impl_->open) return;
-  impl_->bag.close();
-  impl_->open = false;
-}
+void BagWriter::Close() { impl_->bag.Close(); }
 
 }  // namespace pccbf::samples

@@ -115,11 +115,11 @@ struct PedestrianTruth {
 };
 
 /// Writes one bag. The file is created by the constructor and complete after Close() (or
-/// destruction, which closes it).
+/// destruction, which closes it but cannot report a failure: call Close() to know).
 class BagWriter {
  public:
-  /// @throws pccbf::Error (kInput) naming the path if it cannot be created; (kConfig) for
-  ///   bad options.
+  /// @throws pccbf::Error (kOutput) naming the path if it cannot be created; (kConfig) for
+  ///   bad options. Every write and Close() throw kOutput naming the path when the disk is full.
   BagWriter(const std::string& path, const BagWriterOptions& options);
   ~BagWriter();
   BagWriter(BagWriter&&) noexcept;

@@ -9,6 +9,7 @@
 #include <xxhash.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace pccbf::replay::internal {
 namespace {
@@ -16,6 +17,51 @@ namespace {
 // No real record header comes near this; a larger length is read as corruption rather than
 // allocated.
 constexpr std::uint32_t kMaxHeaderLen = 64u << 20;
+
+// rosbag closes a chunk past 768 KB, so a chunk is that or one large message (a 2208x1242 bgra8
+// image is 11 MB); a chunk header that says more than this is taken as damage, not allocated.
+constexpr std::uint32_t kMaxChunkBytes = 1u << 30;
+
+// An LZ4 frame cannot expand its data more than 255 times (a match grows by at most 255 bytes
+// per input byte); the frame and block headers add a little.
+constexpr std::uint64_t kMaxLz4Ratio = 255;
+constexpr std::uint64_t kLz4FrameSlackBytes = 64;
+
+// Decompresses a bz2 chunk, growing the output as it decompresses rather than allocating the
+// size its header claims before a byte is known to be there. False with `why` when the data is
+// corrupt or does not decompress to exactly `size` bytes.
+bool DecompressBz2(std::string_view data, std::uint32_t size, ChunkBytes* chunk, std::string* why) {
+  bz_stream stream{};
+  if (BZ2_bzDecompressInit(&stream, 0, 0) != BZ_OK) {
+    *why = "a bz2 chunk: no decompression context";
+    return false;
+  }
+  std::vector<char> out(std::min<std::size_t>(size, std::max<std::size_t>(1u << 20, 8 * data.size())) + 1);
+  stream.next_in = const_cast<char*>(data.data());
+  stream.avail_in = static_cast<unsigned int>(data.size());
+  int result = BZ_OK;
+  std::size_t written = 0;
+  while (result == BZ_OK && written <= size) {
+    if (written == out.size()) out.resize(std::min<std::size_t>(2 * out.size(), std::size_t{size} + 1));
+    stream.next_out = out.data() + written;
+    stream.avail_out = static_cast<unsigned int>(out.size() - written);
+    result = BZ2_bzDecompress(&stream);
+    written = out.size() - stream.avail_out;
+    if (result == BZ_OK && stream.avail_in == 0 && stream.avail_out != 0) break;  // The data ended early.
+  }
+  BZ2_bzDecompressEnd(&stream);
+  if (result != BZ_STREAM_END || written != size) {
+    *why = "a bz2 chunk that does not decompress (" +
+           (result == BZ_STREAM_END || result == BZ_OK
+                ? std::to_string(written) + (written > size ? "+" : "") + " bytes where the chunk says " +
+                      std::to_string(size)
+                : "libbz2 error " + std::to_string(result)) +
+           ")";
+    return false;
+  }
+  std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(size), chunk->Allocate(size));
+  return true;
+}
 
 std::uint32_t LoadU32(const char* bytes) {
   std::uint32_t value = 0;
@@ -262,19 +308,20 @@ bool DecompressChunk(const std::string& compression, std::string_view data, std:
     out->Borrow(data);
     return true;
   }
-  if (compression == "lz4") return DecompressLz4Frame(data, uncompressed_size, out, why);
-  if (compression == "bz2") {
-    unsigned int size = uncompressed_size;
-    const int result =
-        BZ2_bzBuffToBuffDecompress(out->Allocate(uncompressed_size), &size, const_cast<char*>(data.data()),
-                                   static_cast<unsigned int>(data.size()), 0, 0);
-    if (result == BZ_OK && size == uncompressed_size) return true;
-    *why = "a bz2 chunk that does not decompress (" +
-           (result == BZ_OK ? std::to_string(size) + " bytes where the chunk says " + std::to_string(uncompressed_size)
-                            : "libbz2 error " + std::to_string(result)) +
-           ")";
+  if (uncompressed_size > kMaxChunkBytes) {
+    *why = "a chunk that says it holds " + std::to_string(uncompressed_size) + " bytes, over the limit of " +
+           std::to_string(kMaxChunkBytes) + " bytes";
     return false;
   }
+  if (compression == "lz4") {
+    if (uncompressed_size > kMaxLz4Ratio * data.size() + kLz4FrameSlackBytes) {
+      *why = "an lz4 chunk of " + std::to_string(data.size()) + " bytes that says it holds " +
+             std::to_string(uncompressed_size) + ", more than lz4 can expand to";
+      return false;
+    }
+    return DecompressLz4Frame(data, uncompressed_size, out, why);
+  }
+  if (compression == "bz2") return DecompressBz2(data, uncompressed_size, out, why);
   *why = "an unknown chunk compression '" + compression + "'";
   return false;
 }

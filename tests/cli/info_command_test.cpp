@@ -325,7 +325,8 @@ TEST(InfoCommand, CanRunMeansTheReplaysOwnChecksPass) {
               std::string::npos)
         << text.out;
     // The replay agrees: exit 1, one line naming the file and the topic.
-    const ProcessResult replay = RunPccbf({"replay", bag, "--out", (dir / "out").string()});
+    const ProcessResult replay =
+        RunPccbf({"replay", bag, "--out", (dir / ("out-" + fs::path(bag).stem().string())).string()});
     EXPECT_EQ(replay.exit_code, 1);
     const std::vector<std::string> lines = SplitLines(replay.err);
     ASSERT_FALSE(lines.empty());

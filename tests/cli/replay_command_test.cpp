@@ -211,6 +211,7 @@ TEST(ReplayCommand, FindsACameraUnderANamespace) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(ReadBytes(dir / "a" / "timeline.csv"), ReadBytes(dir / "b" / "timeline.csv"));
 
+  args[3] = (dir / "c").string();
   args.back() = "/robot2/zed2i/zed_node";
   result = RunPccbf(args);
   EXPECT_EQ(result.exit_code, 2);
@@ -250,7 +251,7 @@ TEST(ReplayCommand, FilesThatAreNoBagsAreReportedInInfosWordsByEveryCommand) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-TEST(ReplayCommand, AReusedOutputFolderLosesOnlyPccbfsEarlierOutputs) {
+TEST(ReplayCommand, AReusedOutputFolderWithForceLosesOnlyPccbfsEarlierOutputs) {
   TempDir dir;
   ZedBagOptions options;
   options.num_frames = 4;
@@ -261,7 +262,8 @@ TEST(ReplayCommand, AReusedOutputFolderLosesOnlyPccbfsEarlierOutputs) {
   WriteBytes(out / "report.html", "an earlier run's report");
   WriteBytes(out / ".timeline.csv.partial-4242", "a killed run's timeline");
   WriteBytes(out / "notes.txt", "the user's own file");
-  const ProcessResult result = RunPccbf({"replay", (dir / "field.bag").string(), "--out", out.string(), "--quiet"});
+  const ProcessResult result =
+      RunPccbf({"replay", (dir / "field.bag").string(), "--out", out.string(), "--quiet", "--force"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(fs::exists(out / "timeline.csv"));
   EXPECT_FALSE(fs::exists(out / "frames"));

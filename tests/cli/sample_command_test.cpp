@@ -165,10 +165,10 @@ TEST(SampleCommand, AnUnwritableOutPathFailsBeforeTheRun) {
 TEST(SampleCommand, AnInterruptedRunLeavesNoPartialBag) {
   for (const int signal_number : {SIGINT, SIGTERM}) {
     TempDir dir;
-    const std::filesystem::path partial = dir / ".x.bag.partial";
+    std::filesystem::path partial;
     const testing::Interrupted run = testing::InterruptPccbfWhen(
         {"sample", "comparison", "--seconds", "60", "--out", (dir / "x.bag").string()},
-        [&](pid_t) { return partial; }, signal_number);
+        [&](pid_t pid) { return partial = dir / (".x.bag.partial-" + std::to_string(pid)); }, signal_number);
     ASSERT_TRUE(run.appeared);
     ASSERT_TRUE(WIFSIGNALED(run.status)) << run.status;
     EXPECT_EQ(WTERMSIG(run.status), signal_number);

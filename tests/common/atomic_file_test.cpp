@@ -47,15 +47,15 @@ TEST(AtomicFile, AnUncommittedWriteLeavesTheOldFileAndNoLeftovers) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }
 
-TEST(AtomicFile, AMissingFolderIsAnInputErrorNamingThePath) {
+TEST(AtomicFile, AMissingFolderIsAnOutputErrorNamingThePath) {
   TempDir dir;
   const std::string target = (dir / "no-such-folder" / "x.csv").string();
   try {
     AtomicFile file(target);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput);
-    EXPECT_EQ(std::string(e.what()), target + ": cannot create the file: No such file or directory");
+    EXPECT_EQ(e.kind(), ErrorKind::kOutput);
+    EXPECT_EQ(std::string(e.what()), target + ": cannot create the file (No such file or directory)");
   }
 }
 

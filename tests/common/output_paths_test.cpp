@@ -41,24 +41,46 @@ TEST(CheckOutputFile, NamesTheUsersPathAndWhatIsWrong) {
   EXPECT_EQ(ConfigError([&] { CheckOutputFile("--out", (dir / "run.bag").string()); }), "");
 }
 
-TEST(PrepareOutputFolder, RemovesOnlyPccbfsOwnOutputsOfAnEarlierRun) {
+TEST(PrepareOutputFolder, ReplacesOnlyPccbfsOwnOutputsOfAnEarlierRun) {
   testing::TempDir dir;
   const fs::path out = dir / "a" / "b";
-  PrepareOutputFolder("--out", out.string(), {"timeline.csv", "frames"});
+  PrepareOutputFolder("--out", out.string(), {"timeline.csv", "frames"}, EarlierRun::kRefuse);
   ASSERT_TRUE(fs::is_directory(out));
   std::ofstream(out / "timeline.csv") << "old";
   std::ofstream(out / ".timeline.csv.partial-4242") << "killed run";
   fs::create_directories(out / "frames" / "sub");
   std::ofstream(out / "notes.txt") << "the user's";
   std::ofstream(out / "timeline.csv.bak") << "the user's too";
-  PrepareOutputFolder("--out", out.string(), {"timeline.csv", "frames"});
+  PrepareOutputFolder("--out", out.string(), {"timeline.csv", "frames"}, EarlierRun::kReplace);
   EXPECT_FALSE(fs::exists(out / "timeline.csv"));
   EXPECT_FALSE(fs::exists(out / ".timeline.csv.partial-4242"));
   EXPECT_FALSE(fs::exists(out / "frames"));
   EXPECT_TRUE(fs::exists(out / "notes.txt"));
   EXPECT_TRUE(fs::exists(out / "timeline.csv.bak"));
-  EXPECT_EQ(ConfigError([&] { PrepareOutputFolder("--out", (out / "notes.txt").string(), {}); }),
+  EXPECT_EQ(ConfigError([&] { PrepareOutputFolder("--out", (out / "notes.txt").string(), {}, EarlierRun::kRefuse); }),
             "--out " + (out / "notes.txt").string() + ": is a file, not a folder");
+}
+
+TEST(PrepareOutputFolder, RefusesAFolderHoldingAnEarlierRunsOutputsAndTouchesNothing) {
+  testing::TempDir dir;
+  const fs::path out = dir / "run";
+  fs::create_directories(out / "frames");
+  std::ofstream(out / "report.json") << "another run's";
+  std::ofstream(out / ".report.json.partial-17") << "killed run";
+  EXPECT_EQ(ConfigError([&] {
+              PrepareOutputFolder("--out", out.string(), {"report.json", "ticks.csv", "frames"}, EarlierRun::kRefuse);
+            }),
+            "--out " + out.string() +
+                ": holds the outputs of an earlier run (report.json, frames); pass --force to replace them, or "
+                "choose another folder");
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+  EXPECT_TRUE(fs::exists(out / "frames"));
+  EXPECT_TRUE(fs::exists(out / ".report.json.partial-17"));
+  // Only the temporaries of a killed run: no run's outputs, nothing to refuse.
+  fs::remove(out / "report.json");
+  fs::remove(out / "frames");
+  PrepareOutputFolder("--out", out.string(), {"report.json", "ticks.csv", "frames"}, EarlierRun::kRefuse);
+  EXPECT_FALSE(fs::exists(out / ".report.json.partial-17"));
 }
 
 }  // namespace

@@ -217,6 +217,13 @@ TEST(CompressedDepth, BadPayloadsFailWithTheirReason) {
   std::vector<std::uint8_t> truncated(good.begin(), good.begin() + good.size() / 2);
   const std::vector<std::uint8_t> eight_bit =
       Payload(10100.0f, -1009.0f, cv::Mat(kHeight, kWidth, CV_8UC1, cv::Scalar(9)));
+  // A PNG header forged to 100000 x 100000 (20 GB of 16-bit samples): refused from the header,
+  // before libpng allocates a row (the IHDR's width and height are at 16 and 20 of the PNG).
+  std::vector<std::uint8_t> forged = good;
+  for (const std::size_t at : {12 + 16, 12 + 20}) {
+    const std::uint8_t side[4] = {0x00, 0x01, 0x86, 0xA0};  // 100000, big-endian.
+    std::copy(side, side + 4, forged.begin() + static_cast<std::ptrdiff_t>(at));
+  }
   const std::vector<Case> cases = {
       {"32FC1; compressedDepth rvl", good, DecodeFailure::kUnsupported,
        "compressedDepth format '32FC1; compressedDepth rvl' uses RVL, which is not supported "
@@ -234,6 +241,8 @@ TEST(CompressedDepth, BadPayloadsFailWithTheirReason) {
        "compressedDepth PNG of " + std::to_string(truncated.size() - 12) + " bytes cannot be decoded"},
       {"32FC1; compressedDepth png", eight_bit, DecodeFailure::kInvalid,
        "compressedDepth PNG holds 1 channel(s) of 8 bits, expected 1 channel of 16 bits"},
+      {"32FC1; compressedDepth png", forged, DecodeFailure::kInvalid,
+       "image size 100000x100000 px is out of range (1 to 16384 per side)"},
   };
   for (const Case& c : cases) {
     const auto result = DecodeCompressedDepthPayload(c.format, c.data);

@@ -189,14 +189,57 @@ TEST(DecodeColor, BadCompressedPayloadsAreRejected) {
   garbage.data[299] = 0xD9;
   result = Decode(garbage);
   EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
-  EXPECT_EQ(result.message(), Prefix() + "jpeg payload of 300 bytes cannot be decoded");
+  EXPECT_EQ(result.message(),
+            Prefix() + "jpeg payload of 300 bytes: neither a PNG nor a JPEG (300 bytes without either signature)");
 
   sensor_msgs::CompressedImage cut_png = Compressed("png", ".png");
   cut_png.data.resize(cut_png.data.size() - 20);
   result = Decode(cut_png);
   EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
-  EXPECT_EQ(result.message(),
-            Prefix() + "png payload of " + std::to_string(cut_png.data.size()) + " bytes cannot be decoded");
+  EXPECT_EQ(result.message(), Prefix() + "png payload of " + std::to_string(cut_png.data.size()) +
+                                  " bytes: a PNG that does not decode (the PNG data ends early)");
+}
+
+// The CRC-32 of PNG chunks (ISO 3309), bit by bit: enough for one IHDR.
+std::uint32_t PngCrc(const std::uint8_t* bytes, std::size_t size) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) {
+    crc ^= bytes[i];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+void PutBigEndian32(std::uint32_t value, std::uint8_t* out) {
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(value >> (24 - 8 * i));
+}
+
+// A few hundred bytes whose header claims 100000 x 100000 px (30 GB of BGR) are refused from the
+// header, before any pixel memory is allocated: the decode would otherwise throw std::bad_alloc
+// or take the machine's memory.
+TEST(DecodeColor, AForgedSizeInTheHeaderIsRefusedBeforeAllocating) {
+  sensor_msgs::CompressedImage png = Compressed("png", ".png");
+  // The IHDR chunk: length at 8, "IHDR" at 12, width and height at 16 and 20, CRC at 29.
+  PutBigEndian32(100000, &png.data[16]);
+  PutBigEndian32(100000, &png.data[20]);
+  PutBigEndian32(PngCrc(&png.data[12], 17), &png.data[29]);
+  auto result = Decode(png);
+  EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
+  EXPECT_EQ(result.message(), Prefix() + "png payload of " + std::to_string(png.data.size()) +
+                                  " bytes: a PNG of 100000x100000 px, over 16384 px per side");
+
+  sensor_msgs::CompressedImage jpeg = Compressed("jpeg", ".jpg");
+  // The baseline frame header (FF C0): length, precision, then height and width, big-endian.
+  std::size_t sof = 2;
+  while (!(jpeg.data[sof] == 0xFF && jpeg.data[sof + 1] == 0xC0)) ++sof;
+  for (const std::size_t at : {sof + 5, sof + 7}) {
+    jpeg.data[at] = 0xEA;  // 60000 = 0xEA60.
+    jpeg.data[at + 1] = 0x60;
+  }
+  result = Decode(jpeg);
+  EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
+  EXPECT_EQ(result.message(), Prefix() + "jpeg payload of " + std::to_string(jpeg.data.size()) +
+                                  " bytes: a JPEG of 60000x60000 px, over 16384 px per side");
 }
 
 // CheckColor, for a run that uses no pixels: a raw image fails exactly as DecodeColor does and

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 
@@ -40,6 +41,14 @@ struct ZedBagOptions {
   bool camera_info = true;            // rgb/camera_info and depth/camera_info.
   bool odom = true;                   // odom at 30 Hz over the same span.
   bool cmd_vel = false;               // /cmd_vel at 10 Hz.
+  bool depth = true;                  // Depth frames at all.
+  // How the bag is stored: rosbag's default chunks (768 KB), uncompressed, unless set.
+  rosbag::compression::CompressionType compression = rosbag::compression::Uncompressed;
+  std::uint32_t chunk_threshold = 0;  // 0: rosbag's default.
+  // Changes to frame k's raw depth image or camera_info before it is written (a forged size,
+  // NaN intrinsics, stamps out of order), when set.
+  std::function<void(int k, sensor_msgs::Image* depth)> edit_depth;
+  std::function<void(int k, sensor_msgs::CameraInfo* info)> edit_camera_info;
 };
 
 // Frame times: 100 s plus k / frame_rate_hz, built from integer nanoseconds.
@@ -66,13 +75,16 @@ inline sensor_msgs::Image MakeImage(const ros::Time& stamp, const std::string& e
 
 inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& options) {
   rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
+  bag.setCompression(options.compression);
+  if (options.chunk_threshold > 0) bag.setChunkThreshold(options.chunk_threshold);
   const std::string prefix = "/" + options.camera + "/zed_node/";
   const std::string optical_frame = options.camera + "_left_camera_optical_frame";
   const int w = options.width_px;
   const int h = options.height_px;
   for (int k = 0; k < options.num_frames; ++k) {
     const ros::Time stamp = ZedFrameTime(options, k);
-    if (options.compressed_depth) {
+    if (!options.depth) {
+    } else if (options.compressed_depth) {
       // The compressedDepth layout: a 12-byte config header, then a 16-bit PNG.
       sensor_msgs::CompressedImage depth;
       depth.header.stamp = stamp;
@@ -84,7 +96,9 @@ inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& 
       depth.data.insert(depth.data.end(), png.begin(), png.end());
       bag.write(prefix + "depth/depth_registered/compressedDepth", stamp, depth);
     } else {
-      bag.write(prefix + "depth/depth_registered", stamp, MakeImage(stamp, "32FC1", w, h, 0, optical_frame));
+      sensor_msgs::Image depth = MakeImage(stamp, "32FC1", w, h, 0, optical_frame);
+      if (options.edit_depth) options.edit_depth(k, &depth);
+      bag.write(prefix + "depth/depth_registered", stamp, depth);
     }
     if (options.raw_color) {
       bag.write(prefix + "rgb/image_rect_color", stamp, MakeImage(stamp, "bgra8", w, h, 128, optical_frame));
@@ -106,6 +120,7 @@ inline void WriteZedBag(const std::filesystem::path& path, const ZedBagOptions& 
       // The ZED2i at 640x360 (fx = fy = 264 px, principal point at the centre), scaled to w x h.
       const double f = 264.0 * w / 640.0;
       info.K = {f, 0.0, 0.5 * w, 0.0, f, 0.5 * h, 0.0, 0.0, 1.0};
+      if (options.edit_camera_info) options.edit_camera_info(k, &info);
       bag.write(prefix + "rgb/camera_info", stamp, info);
       bag.write(prefix + "depth/camera_info", stamp, info);
     }
