@@ -83,6 +83,7 @@ struct TopicDecodeCounts {
   /// Messages skipped, by reason ("duplicate stamp", "invalid", ...); "invalid transform"
   /// counts transforms dropped from TFMessages that were otherwise decoded.
   std::map<std::string, std::uint64_t> skipped;
+  std::string first_failure;  ///< Why the first message that failed to decode did; "" if none did.
 };
 
 /// What a replay did. Deterministic: no wall-clock value is stored here.

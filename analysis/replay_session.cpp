@@ -190,7 +190,7 @@ ReplaySummary ReplaySession::Finish(std::vector<replay::BagDamage> damage) {
   }
   replay::RequirePoseSamples(s.sink->pose_samples(), pose_topics);
   if (s.timeline) s.timeline->Close();
-  internal::RequireUsableDepth(s.request, s.parameters, summary, s.sink->first_depth_failure());
+  internal::RequireUsableDepth(s.request, s.parameters, summary);
   if (s.ticks) s.ticks->Close();
   const std::string pose_warning = internal::PoseGapWarning(s.parameters, summary);
   if (!pose_warning.empty()) {

@@ -11,10 +11,11 @@
 namespace pccbf::analysis::internal {
 
 // Throws Error (kInput), naming the bag and the depth topic, when not one depth frame decoded
-// (`first_failure` is the first decode failure, or "") or, in a run with stages, when no frame
-// reached a stage; the message counts the ticks skipped per reason.
-void RequireUsableDepth(const ReplayRequest& request, const Parameters& parameters, const ReplaySummary& summary,
-                        const std::string& first_failure);
+// (with the first decode failure) or, in a run with stages, when no frame reached a stage; the
+// message counts the ticks skipped per reason, says what a camera model waited for (the
+// camera_info topic's counts and first failure), and names the bag's unreadable parts, which
+// may have held what was missing.
+void RequireUsableDepth(const ReplayRequest& request, const Parameters& parameters, const ReplaySummary& summary);
 
 // The warning for ticks skipped because the nearest pose was farther than
 // scheduler.max_pose_gap_s from the depth stamp, or "" when none was.

@@ -129,7 +129,6 @@ class Sink final : public ReplaySink {
   }
 
   std::uint64_t pose_samples() const override { return inputs_.pose_samples; }
-  const std::string& first_depth_failure() const override { return first_depth_failure_; }
 
  private:
   void OnTimer(const ScheduledEvent& event) {
@@ -233,7 +232,7 @@ class Sink final : public ReplaySink {
     std::string failure_message;
     Decode(role, message, &failure_reason, &failure_message);
     if (!failure_reason.empty()) {
-      if (role == Role::kDepth && first_depth_failure_.empty()) first_depth_failure_ = failure_message;
+      if (counts.first_failure.empty()) counts.first_failure = failure_message;
       Skip(event, counts, failure_reason, failure_message + "; skipped");
       return;
     }
@@ -361,7 +360,7 @@ class Sink final : public ReplaySink {
     const DepthFrame& depth = *inputs_.depth;
     PCCBF_THROW_UNLESS(
         intrinsics.width_px == depth.width_px && intrinsics.height_px == depth.height_px, kInput,
-        summary_.topics.role(Role::kDepth).topic + ": depth frames are " + std::to_string(depth.width_px) + "x" +
+        bag_path_ + ": " + summary_.topics.role(Role::kDepth).topic + ": depth frames are " + std::to_string(depth.width_px) + "x" +
             std::to_string(depth.height_px) + " px but the intrinsics " +
             (choice.intrinsics_from_camera_info ? "of " + summary_.topics.role(Role::kDepthInfo).topic
                                                 : std::string("configured (camera.width_px, camera.height_px)")) +
@@ -396,7 +395,6 @@ class Sink final : public ReplaySink {
   Inputs inputs_;
   OdometrySample depth_pose_;
   std::vector<std::string> dropped_transforms_;  // Of the TFMessage being decoded.
-  std::string first_depth_failure_;
   TimeNs first_depth_ns_ = 0;  // Receive time of the first decoded depth frame.
   // Counters of decoded depth frames and detections, and the last ones each stage used.
   std::uint64_t depth_sequence_ = 0;

@@ -29,8 +29,6 @@ class ReplaySink : public replay::EventSink {
  public:
   // Pose samples decoded so far.
   virtual std::uint64_t pose_samples() const = 0;
-  // The first decode failure of the depth topic, or "".
-  virtual const std::string& first_depth_failure() const = 0;
 };
 
 // The sink of one run. Everything is borrowed and must outlive it; `timeline` and `ticks` may be

@@ -132,7 +132,8 @@ TEST(ReplayCommand, DepthFramesThatDoNotMatchTheConfiguredIntrinsicsAreAnError) 
   const std::vector<std::string> lines = SplitLines(result.err);
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines.back(),
-            "pccbf: error: /zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px but the intrinsics "
+            "pccbf: error: " + (dir / "no-info.bag").string() +
+                ": /zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px but the intrinsics "
             "configured (camera.width_px, camera.height_px) are for 640x360 px; record camera_info at the depth "
             "resolution or set camera.* to match");
   EXPECT_FALSE(fs::exists(dir / "out" / "timeline.csv"));
