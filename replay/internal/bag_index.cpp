@@ -8,6 +8,10 @@
 namespace pccbf::replay::internal {
 namespace {
 
+// The pages a fault on a mapped file maps around the faulting address (Linux's
+// fault_around_bytes, 64 KiB by default).
+constexpr std::uint64_t kFaultAroundBytes = 64 * 1024;
+
 std::uint32_t LoadU32(const char* bytes) {
   std::uint32_t value = 0;
   std::memcpy(&value, bytes, 4);  // The format is little-endian, as is every target we build for.
@@ -122,8 +126,16 @@ bool ReadIndexSection(const RecordSource& file, const BagRecordHeader& bag_heade
     chunk.start_ns = std::min(chunk.start_ns, chunk.end_ns);
     const auto number = static_cast<std::uint32_t>(index->chunks.size());
     BagRecordHeader chunk_header;
-    if (!ReadChunkHeader(file, chunk_pos, &chunk, &chunk_header) ||
-        !ReadChunkIndexRecords(file, chunk_header.end(), count, number, index)) {
+    const bool read = ReadChunkHeader(file, chunk_pos, &chunk, &chunk_header) &&
+                      ReadChunkIndexRecords(file, chunk_header.end(), count, number, index);
+    // Each of the two reads maps the pages around it (the kernel's fault-around); dropped now,
+    // they would otherwise add up to some 128 KB per chunk, a resident size growing with the bag.
+    // The index records follow the chunk: 12 bytes per message, a header per connection.
+    const std::uint64_t index_end =
+        std::max(chunk_header.end(), chunk_pos) + 12 * std::uint64_t{count} + 128 * std::uint64_t{num_connections};
+    const std::uint64_t first = chunk_pos > kFaultAroundBytes ? chunk_pos - kFaultAroundBytes : 0;
+    file.Forget(first, index_end + kFaultAroundBytes - first);
+    if (!read) {
       DropEntriesOfChunk(number, index);
       index->damage.push_back(
           {chunk_pos, chunk.start_ns, chunk.end_ns, "a chunk whose record header or index records cannot be read"});

@@ -43,6 +43,9 @@ class RecordSource {
   bool View(std::uint64_t offset, std::uint64_t length, std::string_view* view) const;
   // The same bytes copied into `bytes`.
   bool Read(std::uint64_t offset, std::uint64_t length, std::string* bytes) const;
+  // Lets go of what reading [offset, offset + length) kept resident, where that costs memory
+  // (a mapped file); views stay valid. Nothing for bytes held in memory.
+  virtual void Forget(std::uint64_t /*offset*/, std::uint64_t /*length*/) const {}
 
  protected:
   std::string_view bytes_;
@@ -60,7 +63,7 @@ class FileRecordSource final : public RecordSource {
   bool is_open() const { return open_; }
   // Lets the kernel drop the resident pages wholly inside [offset, offset + length), so that a
   // long replay's memory does not grow with the file; later views re-read them.
-  void Forget(std::uint64_t offset, std::uint64_t length) const;
+  void Forget(std::uint64_t offset, std::uint64_t length) const override;
   // Copies the `length` bytes at `offset` into `out` with a read, not through the mapping: no
   // page faults, and nothing stays mapped to forget afterwards. False when they are not all
   // there or the read fails. Safe to call from several threads.
