@@ -1,0 +1,39 @@
+# Every value the paper states.
+map:
+  resolution_m: 0.1            # §IV: "a resolution of 0.1 meter"
+  local_update_x_m: 5.0        # §IV: local perception range 5 x 5 m
+  local_update_y_m: 5.0
+detector:
+  range_half_m: 5.0
+classifier:
+  dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
+  voting_ratio: 0.8            # §IV: V_vote = 0.8
+  max_skip_ratio: 0.5          # §IV: T_ratio = 0.5
+  dynamic_from_yolo: true      # §III-A: YOLO-Fusion plus the U-depth/DBSCAN ensemble
+  dynamic_from_voting: true
+tracker:
+  time_base: stamps            # DESIGN §3: Kalman time base from real stamps
+ftd:
+  num_steps: 30                # eq. (1): N predicted clouds
+  model: constant_velocity     # §III-B: constant velocity Kalman filter
+  time_base: stamps
+risk:
+  static_detection: barrier    # eq. (9)
+  history_dedup: true          # DESIGN §3: a de-duplicated historical set
+  history_removal: behind_robot
+  dynamic_source: point_cloud  # eq. (11): per-step dynamic point cloud risk points
+mpc:
+  horizon: 30                  # §IV: N = 30
+cbf:
+  gamma: 0.9                   # §IV-A: gamma = 0.9
+  delta_s_m: 0.271             # §IV-A: delta = 0.271 m
+  delta_d_m: 0.271             # eq. (12): delta_d >= delta_s
+  barrier: squared             # eqs. (6), (10), (12)
+robot:
+  max_linear_mps: 1.2          # §IV-B: Jackal, 1.2 m/s
+  max_angular_radps: 1.2       # §IV-B: 1.2 rad/s
+scheduler:
+  detection_period_s: 0.033    # §IV: perception at 33 Hz
+  tracking_period_s: 0.033
+  classification_period_s: 0.033
+  planner_period_s: 0.1        # §IV: planning at 10 Hz

@@ -1,0 +1,74 @@
+# Faduo-Liang/PCCBF-MPC at 158ef1c, as the code runs.
+camera:
+  use_bag_camera_info: false   # §2.1: fixed yaml intrinsics
+  fx_px: 241.245043295
+  fy_px: 242.02536811
+  cx_px: 320.13062082
+  cy_px: 174.93689173
+  use_bag_tf: false            # §2.1: fixed body_to_camera
+  extrinsic:
+    x_m: 0.0
+    y_m: 0.0                   # no 6 cm lateral offset
+    z_m: 0.3
+  map_depth_scale: 10          # §1.2: 0.1 m depth quantisation for the map
+  detector_depth_scale: 100    # §1.2: 1 cm for the detector
+depth:
+  too_near: clamp              # §2.2: d < 0.3 clamps to 0.3 m and counts a hit
+map:
+  use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
+  clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
+  people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
+detector:
+  ground_height_m: 0.0         # §3 ground_height
+  dbscan_metric: squared       # §3.3: epsilon compared with the squared distance
+  voxel_representative: filling_point  # §3.2: the point that reaches 15, camera-centred grid
+  voxel_range_fraction: 0.0    # §3.2: a fixed 15 points per voxel
+  person_box_from_yolo: false  # §3.6: the union of the YOLO and the depth box
+  yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
+  yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
+  yolo_box_shrink_ratio: 0.0
+  dbscan_epsilon: 0.1
+  yolo_dbscan_epsilon: 0.05
+  yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
+  keep_stale_yolo_boxes: true  # §3.5
+  bag_center_is_top_left: true # §1.3: bbox.center carries the top-left corner
+  use_own_extrinsic: true      # §3: body_to_camera (0.065, 0.01, 0.12)
+tracker:
+  motion_model: constant_acceleration  # §3.8
+  time_base: fixed             # §3.8: dt = 0.033 s whatever the real interval
+  fixed_dt_s: 0.033
+  clear_on_missed_tick: true   # §3.7
+  max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
+classifier:
+  dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
+  reshape_first_box_only: true # §3.9
+ftd:
+  model: obs_kf                # §4.1
+  time_base: fixed             # §4.1: T = 0.1 s fixed
+  fixed_dt_s: 0.1
+  use_slot_hack: true          # §4.1: x > 10 m forced into one slot
+risk:
+  band_min_z_m: 0.0            # §5: voxel centre z in [0, 0.3]
+  band_max_z_m: 0.3
+  static_detection: thresholds # §5
+  forward_threshold_m: 0.533
+  inverse_threshold_m: 0.311
+  inverse_second_half_only: true
+  use_nearest_step1_point: true
+  use_occupied_state_point: true
+  use_last_step: false         # §6.2: slot 30 is never read
+  history_dedup: false         # §6.2: repeats are appended every cycle
+  history_removal: x_ahead     # §6.2: drop when o.x < x_robot + 0.3
+  history_margin_m: 0.3
+  dynamic_source: kf_centre    # §6.3
+cbf:
+  gamma: 0.7                   # §6.1
+  delta_s_m: 0.333
+  delta_d_m: 0.533
+  barrier: linear              # §6.1: |p - o| - delta
+  use_inside_recovery: false   # eq. (4) at every step, x_0 inside or not
+solver:
+  use_warm_start: false        # §6.4: Opti starts from zeros
+  linear_solver: mumps         # §6.4: Ipopt's default under CasADi
+  mumps_scaling: 77            # §6.4: Ipopt's defaults under CasADi
+  mumps_mem_percent: 1000
