@@ -71,17 +71,18 @@ void SetPngTransforms(png_structp png, png_infop info, ImageLayout layout, Image
   image->bit_depth = png_get_bit_depth(png, info);
 }
 
-// "" when neither side of a `kind` image is over `max_side_px`, else the reason.
-std::string SizeProblem(const char* kind, std::uint64_t width_px, std::uint64_t height_px, int max_side_px) {
-  if (width_px <= static_cast<std::uint64_t>(max_side_px) && height_px <= static_cast<std::uint64_t>(max_side_px)) {
-    return "";
-  }
-  return std::string("a ") + kind + " of " + std::to_string(width_px) + "x" + std::to_string(height_px) + " px, over " +
-         std::to_string(max_side_px) + " px per side";
+// "" when a `kind` image of this size is within `limit`, else the reason.
+std::string SizeProblem(const char* kind, std::uint64_t width_px, std::uint64_t height_px, const ImageSizeLimit& limit) {
+  const std::string image = std::string("a ") + kind + " of " + std::to_string(width_px) + "x" +
+                            std::to_string(height_px) + " px, over ";
+  const auto max_side = static_cast<std::uint64_t>(limit.max_side_px);
+  if (width_px > max_side || height_px > max_side) return image + std::to_string(max_side) + " px per side";
+  if (width_px * height_px > limit.max_pixels) return image + std::to_string(limit.max_pixels) + " px in all";
+  return "";
 }
 
-bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
-               std::string* why) {
+bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, const ImageSizeLimit& limit,
+               Image* image, std::string* why) {
   PngErrorState errors;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, PngError, PngWarning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -99,7 +100,7 @@ bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, i
   }
   png_set_read_fn(png, &reader, ReadFromMemory);
   png_read_info(png, info);
-  *why = SizeProblem("PNG", png_get_image_width(png, info), png_get_image_height(png, info), max_side_px);
+  *why = SizeProblem("PNG", png_get_image_width(png, info), png_get_image_height(png, info), limit);
   if (!why->empty()) {
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
@@ -120,8 +121,8 @@ bool DecodePng(const std::uint8_t* data, std::size_t size, ImageLayout layout, i
 // A TurboJPEG handle that frees itself.
 using TjHandle = std::unique_ptr<void, int (*)(tjhandle)>;
 
-bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
-                std::string* why) {
+bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, const ImageSizeLimit& limit,
+                Image* image, std::string* why) {
   TjHandle handle(tjInitDecompress(), tjDestroy);
   int width = 0;
   int height = 0;
@@ -132,7 +133,7 @@ bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, 
     *why = std::string("a JPEG whose header does not decode (") + tjGetErrorStr2(handle.get()) + ")";
     return false;
   }
-  *why = SizeProblem("JPEG", static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), max_side_px);
+  *why = SizeProblem("JPEG", static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), limit);
   if (!why->empty()) return false;
   const bool grey = layout == ImageLayout::kAsStored && colorspace == TJCS_GRAY;
   image->width_px = width;
@@ -141,7 +142,7 @@ bool DecodeJpeg(const std::uint8_t* data, std::size_t size, ImageLayout layout, 
   image->bit_depth = 8;
   image->pixels.resize(static_cast<std::size_t>(width) * height * image->channels);
   if (tjDecompress2(handle.get(), data, static_cast<unsigned long>(size), image->pixels.data(), width, 0, height,
-                    grey ? TJPF_GRAY : TJPF_BGR, 0) != 0) {
+                    grey ? TJPF_GRAY : TJPF_BGR, TJFLAG_STOPONWARNING) != 0) {
     *why = std::string("a JPEG that does not decode (") + tjGetErrorStr2(handle.get()) + ")";
     return false;
   }
@@ -154,11 +155,11 @@ bool IsPng(const std::uint8_t* data, std::size_t size) {
   return size >= sizeof(kPngSignature) && std::memcmp(data, kPngSignature, sizeof(kPngSignature)) == 0;
 }
 
-bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
-                 std::string* why) {
+bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, const ImageSizeLimit& limit,
+                 Image* image, std::string* why) {
   *image = Image();
-  if (IsPng(data, size)) return DecodePng(data, size, layout, max_side_px, image, why);
-  if (IsJpeg(data, size)) return DecodeJpeg(data, size, layout, max_side_px, image, why);
+  if (IsPng(data, size)) return DecodePng(data, size, layout, limit, image, why);
+  if (IsJpeg(data, size)) return DecodeJpeg(data, size, layout, limit, image, why);
   *why = "neither a PNG nor a JPEG (" + std::to_string(size) + " bytes without either signature)";
   return false;
 }

@@ -42,13 +42,21 @@ enum class ImageLayout {
   kBgr8,      ///< 3-channel 8-bit BGR whatever was stored (grey repeated, alpha dropped, 16 bits >> 8).
 };
 
+/// The largest image a decoder allocates for. A compressed image's size is a claim of its
+/// header: a forged one on a few bytes of payload must not allocate gigabytes, nor take seconds
+/// to decode into (a 710-byte JPEG claiming 9720x11714 px took 3.8 s and 340 MB).
+struct ImageSizeLimit {
+  int max_side_px = 16384;                            ///< Per side, > 0.
+  std::uint64_t max_pixels = std::uint64_t{1} << 24;  ///< Width x height (16.8 Mpx, 48 MB as BGR).
+};
+
 /// Decodes a PNG or a JPEG (told apart by their signatures) into `image`. An image whose header
-/// gives a side over `max_side_px` is refused before any pixel memory is allocated: a forged
-/// header on a few bytes of payload must not allocate gigabytes.
+/// is over `limit` is refused before any pixel memory is allocated; a JPEG whose data ends
+/// early or is corrupt is refused at libjpeg's first warning.
 /// @return false with `why` (one line) when the bytes are neither, do not decode, or are too
 ///   large ("a PNG of 100000x100000 px, over 16384 px per side"); never throws.
-bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, int max_side_px, Image* image,
-                 std::string* why);
+bool DecodeImage(const std::uint8_t* data, std::size_t size, ImageLayout layout, const ImageSizeLimit& limit,
+                 Image* image, std::string* why);
 
 /// True when the bytes start with the PNG signature.
 bool IsPng(const std::uint8_t* data, std::size_t size);

@@ -30,7 +30,7 @@ void DescribeCompressed(const sensor_msgs::CompressedImage& image, TopicInfo* to
   if (image.data.size() <= skip) return;
   Image decoded;
   std::string why;
-  if (!DecodeImage(image.data.data() + skip, image.data.size() - skip, ImageLayout::kAsStored, internal::kMaxImageSide,
+  if (!DecodeImage(image.data.data() + skip, image.data.size() - skip, ImageLayout::kAsStored, internal::kCompressedImageLimit,
                    &decoded, &why)) {
     return;
   }

@@ -183,7 +183,7 @@ DecodeResult<DepthFrame> CheckCompressedDepthPayload(const std::string& format, 
   if (!channels_problem.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, channels_problem);
   const std::uint64_t width_px = big_endian(png + 16);
   const std::uint64_t height_px = big_endian(png + 20);
-  const std::string size_error = internal::CheckImageSize(width_px, height_px);
+  const std::string size_error = internal::CheckCompressedImageSize(width_px, height_px);
   if (!size_error.empty()) return Fail<DepthFrame>(DecodeFailure::kInvalid, size_error);
   DepthFrame frame;
   frame.width_px = static_cast<int>(width_px);
@@ -202,7 +202,7 @@ DecodeResult<DepthFrame> DecodeCompressedDepthPayload(const std::string& format,
   const std::size_t png_size = data.size() - kConfigHeaderBytes;
   Image stored;
   std::string why;
-  if (!DecodeImage(data.data() + kConfigHeaderBytes, png_size, ImageLayout::kAsStored, internal::kMaxImageSide, &stored,
+  if (!DecodeImage(data.data() + kConfigHeaderBytes, png_size, ImageLayout::kAsStored, internal::kCompressedImageLimit, &stored,
                    &why)) {
     return Fail<DepthFrame>(DecodeFailure::kCorruptPayload,
                             "compressedDepth PNG of " + std::to_string(png_size) + " bytes cannot be decoded");

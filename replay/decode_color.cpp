@@ -104,7 +104,7 @@ DecodeResult<ColorFrame> ReadCompressedColorImage(const RawMessage& message, boo
   if (!decode) return DecodeResult<ColorFrame>::Success(std::move(frame));
   Image bgr;
   std::string why;
-  if (!DecodeImage(compressed.data.data(), compressed.data.size(), ImageLayout::kBgr8, internal::kMaxImageSide, &bgr,
+  if (!DecodeImage(compressed.data.data(), compressed.data.size(), ImageLayout::kBgr8, internal::kCompressedImageLimit, &bgr,
                    &why)) {
     return FailAt<ColorFrame>(message, DecodeFailure::kCorruptPayload, payload + ": " + why);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <string_view>
@@ -16,15 +17,21 @@ namespace {
 constexpr TimeNs kNever = std::numeric_limits<TimeNs>::max();
 
 // A topic's history, for the stamp and gap checks.
+// The receive intervals a topic's median period is taken over: its latest ones, so that the
+// work and memory per message stay bounded however long the bag (a median over all of them was
+// quadratic in the topic's message count), and a rate that changes is followed.
+constexpr std::size_t kMedianWindow = 64;
+
 struct TopicState {
   TimeNs last_stamp_ns = -1;
   TimeNs last_receive_ns = -1;
-  std::vector<TimeNs> periods_ns;  // Receive intervals so far, for the median.
+  std::deque<TimeNs> periods_ns;  // The latest kMedianWindow receive intervals.
 };
 
-TimeNs MedianPeriod(std::vector<TimeNs> periods) {
-  const auto middle = periods.begin() + periods.size() / 2;
-  std::nth_element(periods.begin(), middle, periods.end());
+TimeNs MedianPeriod(const std::deque<TimeNs>& periods) {
+  std::vector<TimeNs> sorted(periods.begin(), periods.end());
+  const auto middle = sorted.begin() + sorted.size() / 2;
+  std::nth_element(sorted.begin(), middle, sorted.end());
   return *middle;
 }
 
@@ -132,6 +139,7 @@ class EventLoop {
         }
       }
       state.periods_ns.push_back(period);
+      if (state.periods_ns.size() > kMedianWindow) state.periods_ns.pop_front();
     }
     state.last_receive_ns = message.receive_ns;
 

@@ -17,7 +17,7 @@
 /// Per topic, messages that carry a std_msgs/Header are checked for header-stamp trouble: a
 /// stamp equal to the previous one is a duplicate, an earlier one a backward jump; both are
 /// delivered flagged, so the caller decides (the replay skips them and counts them). A receive
-/// time gap longer than `gap_factor` times the topic's median period so far is counted.
+/// time gap longer than `gap_factor` times the median of the topic's latest 64 periods is counted.
 ///
 /// Usage:
 /// @code
@@ -49,7 +49,7 @@ struct ScheduleOptions {
   TimeNs window_begin_ns = 0;    ///< Messages before this are not delivered (0: from the start)...
   TimeNs window_end_ns = 0;      ///< ...nor after this (0: to the end). Timers stop here too.
   std::vector<std::string> latched_topics;  ///< Delivered even from before window_begin_ns.
-  double gap_factor = 3.0;       ///< A receive gap over this many median periods is counted.
+  double gap_factor = 3.0;       ///< A receive gap over this many (recent) median periods is counted.
 };
 
 /// Header-stamp checks of one message.

@@ -11,6 +11,13 @@ std::string CheckImageSize(std::uint64_t width_px, std::uint64_t height_px) {
          " px is out of range (1 to " + std::to_string(kMaxImageSide) + " per side)";
 }
 
+std::string CheckCompressedImageSize(std::uint64_t width_px, std::uint64_t height_px) {
+  std::string size_error = CheckImageSize(width_px, height_px);
+  if (!size_error.empty() || width_px * height_px <= kCompressedImageLimit.max_pixels) return size_error;
+  return "image size " + std::to_string(width_px) + "x" + std::to_string(height_px) + " px is over " +
+         std::to_string(kCompressedImageLimit.max_pixels) + " px in all, too large for its payload";
+}
+
 std::string CheckRawImageLayout(std::uint64_t width_px, std::uint64_t height_px, std::uint64_t step,
                                 std::size_t bytes_per_pixel, std::size_t data_size) {
   std::string size_error = CheckImageSize(width_px, height_px);

@@ -8,10 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "common/image_codec.hpp"
+
 namespace pccbf::replay::internal {
 
 /// The largest image side accepted, in pixels; anything larger is taken as corrupt.
 constexpr int kMaxImageSide = 16384;
+
+/// What a compressed image (colour, compressedDepth) may claim in its header before it is
+/// decoded: kMaxImageSide per side and 16.8 Mpx in all, six times a side-by-side ZED2i HD2K pair.
+inline constexpr ImageSizeLimit kCompressedImageLimit{kMaxImageSide, std::uint64_t{1} << 24};
+
+/// CheckImageSize, and for a compressed image's claimed size kCompressedImageLimit's pixels.
+std::string CheckCompressedImageSize(std::uint64_t width_px, std::uint64_t height_px);
 
 /// Empty when 1 <= width, height <= kMaxImageSide, else the failure text.
 std::string CheckImageSize(std::uint64_t width_px, std::uint64_t height_px);

@@ -1,7 +1,7 @@
 // The malformed-bag corpus: bags broken the ways field recordings break (cut by a crash,
 // damaged chunks, a missing or wrong index, forged image sizes, wrong encodings, NaN and inf,
 // stamps out of order, missing topics, bad camera_info, colour on the depth topic, a million
-// tiny messages, a definition that disagrees with its MD5), each generated here with the real
+// tiny messages, definitions that disagree with their MD5), each generated here with the real
 // rosbag C++ API and run through `pccbf info`, `replay` and `regress` as binaries. For every
 // case each command ends within its bound, by exit code 0, 1 or 2 and never by a signal; an
 // error is one line naming the bag; a replay that read only part of the bag says so and marks
@@ -21,6 +21,7 @@
 
 #include "replay/internal/bag_index.hpp"
 #include "replay/internal/bag_records.hpp"
+#include "samples/internal/detection_array_message.hpp"
 #include "tests/replay/decode_test_bags.hpp"
 #include "tests/replay/info_test_bags.hpp"
 #include "tests/support/test_support.hpp"
@@ -237,6 +238,28 @@ std::vector<CorpusCase> Corpus() {
                       static_cast<void>(intact);
                     },
                     Outcome::kRefused, "no usable depth frame on " + std::string(kDepthTopic)});
+  corpus.push_back({"detections_definition_disagrees_with_its_md5",
+                    [](const fs::path& bag, const fs::path&) {
+                      // Person boxes whose stored definition hashes to another MD5 than the one
+                      // declared: skipped and named, the run goes on without them.
+                      WriteWith(bag, [](ZedBagOptions*) {});
+                      rosbag::Bag out(bag.string(), rosbag::bagmode::Append);
+                      const ZedBagOptions options = IntactOptions();
+                      namespace detections = samples::internal;
+                      for (int k = 0; k < options.num_frames; ++k) {
+                        Detections2D boxes;
+                        boxes.stamp_ns = static_cast<TimeNs>(ZedFrameTime(options, k).toNSec());
+                        boxes.boxes.push_back({10.0, 5.0, 8.0, 20.0, 0.9, 0});
+                        const HandMadeMessage forged{
+                            detections::kDetection2DArrayType, "00000000000000000000000000000000",
+                            detections::Detection2DArrayDefinition(),
+                            detections::SerializeDetections(boxes, "zed2i_left_camera_frame", 0).bytes};
+                        out.write("/yolo_detector/detected_bounding_boxes", ZedFrameTime(options, k), forged);
+                      }
+                    },
+                    Outcome::kComplete,
+                    "MD5 00000000000000000000000000000000 does not match the stored definition of "
+                    "vision_msgs/Detection2DArray"});
   corpus.push_back({"a_million_tiny_messages",
                     [](const fs::path& bag, const fs::path&) {
                       WriteWith(bag, [](ZedBagOptions*) {});

@@ -14,11 +14,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<std::uint8_t> bytes(payload.begin(), payload.end());
   const auto decoded = pccbf::replay::DecodeCompressedDepthPayload(std::string(format), bytes);
   if (decoded.ok()) {
-    // As large as it says; metres ahead, +inf or NaN (no return).
+    // As large as it says; metres ahead, ±inf (out of range) or NaN (no return).
     const pccbf::DepthFrame& frame = decoded.value();
     if (frame.depth_m.size() != static_cast<std::size_t>(frame.width_px) * frame.height_px) __builtin_trap();
     for (const float z_m : frame.depth_m) {
-      if (!(z_m > 0.0f) && !std::isnan(z_m)) __builtin_trap();
+      if (!(z_m > 0.0f) && !std::isnan(z_m) && !std::isinf(z_m)) __builtin_trap();
     }
   }
   static_cast<void>(pccbf::replay::CheckCompressedDepthPayload(std::string(format), bytes));

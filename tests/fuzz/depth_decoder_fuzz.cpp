@@ -13,11 +13,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto decoded = pccbf::replay::DecodeDepth(message);
   if (decoded.ok()) {
     const pccbf::DepthFrame& frame = decoded.value();
-    // The frame is as large as it says, and every value is metres ahead, +inf (beyond range)
-    // or NaN (no return), as pipeline/inputs.hpp promises.
+    // The frame is as large as it says, and every value is metres ahead, +inf (beyond range),
+    // -inf (nearer than the minimum range) or NaN (no return), as pipeline/inputs.hpp promises.
     if (frame.depth_m.size() != static_cast<std::size_t>(frame.width_px) * frame.height_px) __builtin_trap();
     for (const float z_m : frame.depth_m) {
-      if (!(z_m > 0.0f) && !std::isnan(z_m)) __builtin_trap();
+      if (!(z_m > 0.0f) && !std::isnan(z_m) && !std::isinf(z_m)) __builtin_trap();
     }
   }
   static_cast<void>(pccbf::replay::CheckDepth(message));

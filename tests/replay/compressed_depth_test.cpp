@@ -224,6 +224,10 @@ TEST(CompressedDepth, BadPayloadsFailWithTheirReason) {
     const std::uint8_t side[4] = {0x00, 0x01, 0x86, 0xA0};  // 100000, big-endian.
     std::copy(side, side + 4, forged.begin() + static_cast<std::ptrdiff_t>(at));
   }
+  // 8192 x 4096: each side within the limit, 33.5 Mpx in all, from 200 bytes of PNG.
+  std::vector<std::uint8_t> many_pixels = good;
+  const std::uint8_t wide[8] = {0x00, 0x00, 0x20, 0x00, 0x00, 0x00, 0x10, 0x00};
+  std::copy(wide, wide + 8, many_pixels.begin() + 12 + 16);
   const std::vector<Case> cases = {
       {"32FC1; compressedDepth rvl", good, DecodeFailure::kUnsupported,
        "compressedDepth format '32FC1; compressedDepth rvl' uses RVL, which is not supported "
@@ -243,6 +247,8 @@ TEST(CompressedDepth, BadPayloadsFailWithTheirReason) {
        "compressedDepth PNG holds 1 channel(s) of 8 bits, expected 1 channel of 16 bits"},
       {"32FC1; compressedDepth png", forged, DecodeFailure::kInvalid,
        "image size 100000x100000 px is out of range (1 to 16384 per side)"},
+      {"32FC1; compressedDepth png", many_pixels, DecodeFailure::kInvalid,
+       "image size 8192x4096 px is over 16777216 px in all, too large for its payload"},
   };
   for (const Case& c : cases) {
     const auto result = DecodeCompressedDepthPayload(c.format, c.data);

@@ -242,6 +242,36 @@ TEST(DecodeColor, AForgedSizeInTheHeaderIsRefusedBeforeAllocating) {
                                   " bytes: a JPEG of 60000x60000 px, over 16384 px per side");
 }
 
+// Found by the colour fuzz target: a 710-byte JPEG whose header claims 9720 x 11714 px, within
+// the side limit, took 3.8 s and 340 MB to be refused (libjpeg decoded the whole claimed image,
+// warning of missing data). Now its size is refused from the header; a JPEG whose data ends
+// before its image does is refused at libjpeg's first warning.
+TEST(DecodeColor, AJpegClaimingMorePixelsThanItsDataHoldsIsRefused) {
+  sensor_msgs::CompressedImage jpeg = Compressed("jpeg", ".jpg");
+  std::size_t sof = 2;
+  while (!(jpeg.data[sof] == 0xFF && jpeg.data[sof + 1] == 0xC0)) ++sof;
+  sensor_msgs::CompressedImage large = jpeg;
+  large.data[sof + 5] = 0x2D;  // Height 11714 = 0x2DC2.
+  large.data[sof + 6] = 0xC2;
+  large.data[sof + 7] = 0x25;  // Width 9720 = 0x25F8.
+  large.data[sof + 8] = 0xF8;
+  auto result = Decode(large);
+  EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
+  EXPECT_EQ(result.message(), Prefix() + "jpeg payload of " + std::to_string(large.data.size()) +
+                                  " bytes: a JPEG of 9720x11714 px, over 16777216 px in all");
+
+  // Twice the rows it holds data for (46 of 23), the end-of-image marker still in place.
+  sensor_msgs::CompressedImage taller = jpeg;
+  taller.data[sof + 6] = static_cast<std::uint8_t>(2 * kHeight);
+  result = Decode(taller);
+  EXPECT_EQ(result.failure(), DecodeFailure::kCorruptPayload);
+  EXPECT_EQ(result.message().rfind(Prefix() + "jpeg payload of " + std::to_string(taller.data.size()) +
+                                       " bytes: a JPEG that does not decode (",
+                                   0),
+            0u)
+      << result.message();
+}
+
 // CheckColor, for a run that uses no pixels: a raw image fails exactly as DecodeColor does and
 // otherwise gives its stamp, frame and size without pixels; a compressed one is only checked
 // up to its end marker (a payload that cannot be decoded passes).

@@ -209,6 +209,28 @@ TEST(Scheduler, CountsDuplicateAndBackwardHeaderStampsAndGaps) {
   EXPECT_EQ(counts.largest_gap_ns, SecondsToNs(0.5));
 }
 
+// The median period is the latest 64 periods': a topic that slows from 100 Hz to 10 Hz counts
+// gaps only until the window has the new rate (about 32 of them), not for as long as its whole
+// history would keep the old median (200 and more here); and a long topic costs no more per
+// message than a short one.
+TEST(Scheduler, GapsAreJudgedAgainstTheRecentMedianPeriod) {
+  TempDir dir;
+  const std::string path = (dir / "rates.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    double t_s = 1.0;
+    for (int i = 0; i < 400; ++i, t_s += 0.01) WriteDepth(bag, t_s, t_s);
+    for (int i = 0; i < 300; ++i, t_s += 0.1) WriteDepth(bag, t_s, t_s);
+  }
+  ScheduleOptions options;
+  options.anchor_topic = "/depth";
+  ScheduleSummary summary;
+  RunOn(path, {}, options, &summary);
+  const TopicCounts& counts = summary.topics.at("/depth");
+  EXPECT_GE(counts.gaps, 30u);
+  EXPECT_LE(counts.gaps, 33u);
+}
+
 // A sink that answers each timer tick the way the closed loop does: it records which messages
 // had been pushed when the tick fired.
 class PushCountingSink final : public EventSink {
