@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include <boost/uuid/detail/md5.hpp>
@@ -200,21 +202,37 @@ class WireReader {
   }
 
   // The fewest bytes one element of `field` can take: fixed arrays count in full, variable ones
-  // as their length prefix only.
-  std::size_t MinElementSize(const FieldSpec& field, int depth) const {
+  // as their length prefix only. Each message type's is computed once (a type referred to from
+  // many places would otherwise cost the number of paths to it); a type that contains itself
+  // counts as 0 where it recurs. Saturates rather than overflows.
+  std::size_t MinElementSize(const FieldSpec& field) {
     if (field.type != WireType::kMessage) return MinWireSize(field.type);
     const MessageSpec* spec = SpecOf(field);
-    if (spec == nullptr || depth > kMaxNesting) return 0;
+    if (spec == nullptr) return 0;
+    const auto [known, added] = min_sizes_.emplace(spec, 0);
+    if (!added) return known->second;
+    // Sizes past this are impossible anyway; capping them keeps the sums from overflowing.
+    constexpr std::size_t kHuge = std::numeric_limits<std::size_t>::max() / 4;
     std::size_t total = 0;
     for (const FieldSpec& inner : spec->fields) {
-      if (inner.is_array && inner.fixed_length < 0) {
-        total += 4;
-      } else {
+      std::size_t part = 4;  // A variable array: its length prefix.
+      if (!inner.is_array || inner.fixed_length >= 0) {
         const std::size_t count = inner.is_array ? static_cast<std::size_t>(inner.fixed_length) : 1;
-        total += count * MinElementSize(inner, depth + 1);
+        const std::size_t each = MinElementSize(inner);
+        part = each != 0 && count > kHuge / each ? kHuge : count * each;
       }
+      total = std::min(total + part, kHuge);
     }
-    return total;
+    return min_sizes_[spec] = total;
+  }
+
+  // Counts one value walked; fails once the walk has visited more values than the bytes could
+  // hold, counting generously for the message nodes of nested types. Values of no size (empty
+  // messages, in fixed arrays of any length) could otherwise make a few bytes take hours.
+  Status Visit() {
+    if (++visits_ <= 64 * size_ + 4096) return Status::Ok();
+    return Corrupt("the definition makes " + std::to_string(size_) + " bytes hold more than " +
+                   std::to_string(64 * size_ + 4096) + " values");
   }
 
   Status ReadArray(const FieldSpec& field, int depth, WireValue* out) {
@@ -223,9 +241,8 @@ class WireReader {
       Status status = ReadUint32("the length of " + field.name, &count);
       if (!status.ok()) return status;
     }
-    const std::size_t min_size = MinElementSize(field, 0);
-    const bool impossible = min_size == 0 ? count > (1u << 20)
-                                          : static_cast<std::uint64_t>(count) * min_size > remaining();
+    const std::size_t min_size = MinElementSize(field);
+    const bool impossible = min_size == 0 ? count > (1u << 20) : count > remaining() / min_size;
     if (impossible) {
       return Corrupt("array " + field.name + " claims " + std::to_string(count) +
                      " elements but only " + std::to_string(remaining()) + " bytes remain");
@@ -256,6 +273,8 @@ class WireReader {
   }
 
   Status ReadOne(const FieldSpec& field, int depth, WireValue* out) {
+    Status visited = Visit();
+    if (!visited.ok()) return visited;
     if (field.type == WireType::kMessage) {
       const MessageSpec* spec = SpecOf(field);
       if (spec == nullptr) return Corrupt("type " + field.message_type + " is not defined");
@@ -329,6 +348,8 @@ class WireReader {
   const std::uint8_t* data_;
   std::size_t size_;
   std::size_t offset_ = 0;
+  std::size_t visits_ = 0;                                   // Values walked so far.
+  std::map<const MessageSpec*, std::size_t> min_sizes_;  // MinElementSize per message type.
 };
 
 }  // namespace
@@ -429,25 +450,34 @@ std::string Md5Hex(const std::string& text) {
   return std::string(hex, 32);
 }
 
-std::string Md5Of(const MessageSchema& schema, const MessageSpec& spec, int depth) {
+// The MD5 of `spec`, each nested type's computed once into `memo`: a definition that refers to
+// one type from many places (found by fuzzing: 1.6 KB of definition took 6 s) costs its size,
+// not the number of paths through it. A type met again while its own MD5 is being computed (a
+// definition that contains itself) or deeper than kMaxNesting counts as "".
+std::string Md5Of(const MessageSchema& schema, const MessageSpec& spec, int depth,
+                  std::map<const MessageSpec*, std::string>* memo) {
   if (depth > kMaxNesting) return "";
+  const auto [known, added] = memo->emplace(&spec, std::string());
+  if (!added) return known->second;
   std::string text;
   for (const std::string& constant : spec.constants) text += constant + "\n";
   for (const FieldSpec& field : spec.fields) {
     if (field.type == WireType::kMessage) {
       const MessageSpec* inner = schema.Find(field.message_type);
-      text += (inner == nullptr ? std::string() : Md5Of(schema, *inner, depth + 1)) + " " +
-              field.name + "\n";
+      text += (inner == nullptr ? std::string() : Md5Of(schema, *inner, depth + 1, memo)) + " " + field.name + "\n";
     } else {
       text += field.declared_type + " " + field.name + "\n";
     }
   }
-  return Md5Hex(internal::TrimBlanks(text.substr(0, text.empty() ? 0 : text.size() - 1)));
+  return (*memo)[&spec] = Md5Hex(internal::TrimBlanks(text.substr(0, text.empty() ? 0 : text.size() - 1)));
 }
 
 }  // namespace
 
-std::string ComputeMd5(const MessageSchema& schema) { return Md5Of(schema, schema.root(), 0); }
+std::string ComputeMd5(const MessageSchema& schema) {
+  std::map<const MessageSpec*, std::string> memo;
+  return Md5Of(schema, schema.root(), 0, &memo);
+}
 
 Status ReadWireMessage(const MessageSchema& schema, const std::uint8_t* data, std::size_t size,
                        WireValue* value) {
