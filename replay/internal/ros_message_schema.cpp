@@ -436,20 +436,6 @@ const WireValue* WireValue::Path(const std::string& dotted) const {
 
 namespace {
 
-std::string Md5Hex(const std::string& text) {
-  boost::uuids::detail::md5 hash;
-  hash.process_bytes(text.data(), text.size());
-  boost::uuids::detail::md5::digest_type digest;
-  hash.get_digest(digest);
-  // Boost 1.74 returns the digest as four words whose bytes, taken from the most significant,
-  // are the MD5 bytes in order.
-  char hex[33];
-  for (int word = 0; word < 4; ++word) {
-    std::snprintf(hex + 8 * word, 9, "%08x", digest[word]);
-  }
-  return std::string(hex, 32);
-}
-
 // The MD5 of `spec`, each nested type's computed once into `memo`: a definition that refers to
 // one type from many places (found by fuzzing: 1.6 KB of definition took 6 s) costs its size,
 // not the number of paths through it. A type met again while its own MD5 is being computed (a
@@ -473,6 +459,20 @@ std::string Md5Of(const MessageSchema& schema, const MessageSpec& spec, int dept
 }
 
 }  // namespace
+
+std::string Md5Hex(const std::string& text) {
+  boost::uuids::detail::md5 hash;
+  hash.process_bytes(text.data(), text.size());
+  boost::uuids::detail::md5::digest_type digest;
+  hash.get_digest(digest);
+  // Boost 1.74 returns the digest as four words whose bytes, taken from the most significant,
+  // are the MD5 bytes in order.
+  char hex[33];
+  for (int word = 0; word < 4; ++word) {
+    std::snprintf(hex + 8 * word, 9, "%08x", digest[word]);
+  }
+  return std::string(hex, 32);
+}
 
 std::string ComputeMd5(const MessageSchema& schema) {
   std::map<const MessageSpec*, std::string> memo;

@@ -69,6 +69,9 @@ Status ParseMessageSchema(const std::string& root_type, const std::string& defin
 /// "<MD5 of the type> name" for message types), which a bag stores with every connection.
 std::string ComputeMd5(const MessageSchema& schema);
 
+/// The MD5 of `text` as 32 lowercase hex digits, as genmsg writes it.
+std::string Md5Hex(const std::string& text);
+
 /// One decoded value of the generic walker.
 struct WireValue {
   enum class Kind { kNumber, kString, kBytes, kArray, kMessage };

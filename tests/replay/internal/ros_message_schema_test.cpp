@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <boost/uuid/detail/md5.hpp>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -11,16 +10,6 @@ namespace pccbf::replay::internal {
 namespace {
 
 const char kSeparator[] = "================================================================================\n";
-
-std::string Md5Hex(const std::string& text) {
-  boost::uuids::detail::md5 hash;
-  hash.process_bytes(text.data(), text.size());
-  boost::uuids::detail::md5::digest_type digest;
-  hash.get_digest(digest);
-  char hex[33];
-  for (int word = 0; word < 4; ++word) std::snprintf(hex + 8 * word, 9, "%08x", digest[word]);
-  return std::string(hex, 32);
-}
 
 // Found by the schema fuzz target: 1.6 KB of definition that refers to a few types from many
 // places took 6 s for its MD5, one computation per path through the types. Here 30 levels of a
