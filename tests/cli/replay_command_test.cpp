@@ -152,7 +152,8 @@ TEST(ReplayCommand, DepthFramesThatDoNotMatchTheConfiguredIntrinsicsAreAnError) 
   const std::vector<std::string> lines = SplitLines(result.err);
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines.back(),
-            "pccbf: error: /zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px but the intrinsics "
+            "pccbf: error: " + (dir / "no-info.bag").string() +
+                ": /zed2i/zed_node/depth/depth_registered: depth frames are 64x36 px but the intrinsics "
             "configured (camera.width_px, camera.height_px) are for 640x360 px; record camera_info at the depth "
             "resolution or set camera.* to match");
   EXPECT_FALSE(fs::exists(dir / "out" / "timeline.csv"));
@@ -231,6 +232,7 @@ TEST(ReplayCommand, FindsACameraUnderANamespace) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(ReadBytes(dir / "a" / "timeline.csv"), ReadBytes(dir / "b" / "timeline.csv"));
 
+  args[3] = (dir / "c").string();
   args.back() = "/robot2/zed2i/zed_node";
   result = RunPccbf(args);
   EXPECT_EQ(result.exit_code, 2);
@@ -270,7 +272,7 @@ TEST(ReplayCommand, FilesThatAreNoBagsAreReportedInInfosWordsByEveryCommand) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-TEST(ReplayCommand, AReusedOutputFolderLosesOnlyPccbfsEarlierOutputs) {
+TEST(ReplayCommand, AReusedOutputFolderWithForceLosesOnlyPccbfsEarlierOutputs) {
   TempDir dir;
   ZedBagOptions options;
   options.num_frames = 4;
@@ -281,7 +283,8 @@ TEST(ReplayCommand, AReusedOutputFolderLosesOnlyPccbfsEarlierOutputs) {
   WriteBytes(out / "report.html", "an earlier run's report");
   WriteBytes(out / ".timeline.csv.partial-4242", "a killed run's timeline");
   WriteBytes(out / "notes.txt", "the user's own file");
-  const ProcessResult result = RunPccbf({"replay", (dir / "field.bag").string(), "--out", out.string(), "--quiet"});
+  const ProcessResult result =
+      RunPccbf({"replay", (dir / "field.bag").string(), "--out", out.string(), "--quiet", "--force"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(fs::exists(out / "timeline.csv"));
   EXPECT_FALSE(fs::exists(out / "frames"));
