@@ -29,6 +29,13 @@ bool FootprintInView(const Box3& box, const ImageView& view, double camera_z_m) 
   return true;
 }
 
+// Makes `entry` the track's newest, keeping the points only on it and at most history_size entries.
+void PushEntry(TrackEntry entry, int history_size, Track* track) {
+  track->history.front().dynamic_points_W.clear();
+  track->history.push_front(std::move(entry));
+  while (static_cast<int>(track->history.size()) > history_size) track->history.pop_back();
+}
+
 }  // namespace
 
 Track ObstacleTracker::StartTrack(TimeNs stamp_ns, const DetectedBox& detection,
@@ -62,9 +69,7 @@ void ObstacleTracker::Coast(TimeNs stamp_ns, const Eigen::Isometry3d& X_WC, Trac
   for (Eigen::Vector3d& p : entry.detection.points_W) p.head<2>() += moved;
   for (Eigen::Vector3d& p : entry.dynamic_points_W) p.head<2>() += moved;
   entry.detection.is_human = false;  // Nothing confirmed it this frame.
-  track->history.front().dynamic_points_W.clear();
-  track->history.push_front(std::move(entry));
-  while (static_cast<int>(track->history.size()) > config_.history_size) track->history.pop_back();
+  PushEntry(std::move(entry), config_.history_size, track);
 }
 
 void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& detections,
@@ -123,9 +128,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
         entry.box.size_m = old_size;
       }
     }
-    track.history.front().dynamic_points_W.clear();
-    track.history.push_front(std::move(entry));
-    while (static_cast<int>(track.history.size()) > config_.history_size) track.history.pop_back();
+    PushEntry(std::move(entry), config_.history_size, &track);
     next.push_back(std::move(track));
   }
   const TimeNs coast_ns = static_cast<TimeNs>(config_.coast_out_of_view_s * 1e9);
