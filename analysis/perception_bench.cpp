@@ -436,7 +436,6 @@ PerceptionBenchResult RunPerceptionBench(const std::string& bag_path, const std:
   replay.bag_path = bag_path;
   replay.out_dir = out_dir;
   replay.camera_ns = options.camera_ns;
-  replay.second_thread = false;  // Each stage's cost on one core, not beside another stage.
   ReplayHooks hooks;
   hooks.progress = progress;
   hooks.perception = [&recorder](const PerceptionTick& tick) { recorder.OnTick(tick); };

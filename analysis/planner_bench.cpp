@@ -58,7 +58,6 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
   ReplayRequest replay;
   replay.bag_path = bag;
   replay.out_dir = scratch_dir;
-  replay.second_thread = false;  // Solve times on one core, with no map update beside them.
   const ReplaySummary summary = RunReplay(replay, parameters.values(), hooks);
   result.replayed_s = 1e-9 * static_cast<double>(summary.window_end_ns - summary.window_begin_ns);
   result.solve_ms = NearestRankQuantiles(solve_ms);

@@ -73,10 +73,9 @@ struct ReplayRequest {
   double video_speed = 1.0;
   /// out_dir/results.bag (results_bag.hpp), with stages and an out_dir only.
   bool write_results_bag = false;
-  /// True: a second thread reads and decompresses the bag ahead of the pipeline (bag_reader.hpp)
-  /// and the map updates run beside detection and planning (PerceptionThreading). The outputs
-  /// are the same bytes either way.
-  bool second_thread = true;
+  /// True: a second thread reads and decompresses the bag ahead of the pipeline (bag_reader.hpp).
+  /// The outputs are the same bytes either way.
+  bool read_ahead = true;
 };
 
 /// Decode outcome of one topic.

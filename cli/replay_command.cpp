@@ -188,9 +188,8 @@ void AddReplayCommand(CLI::App& app) {
   AddTopicOptions(*command, &options->request.topic_remaps, &options->request.camera_ns);
   command->add_flag("!--no-stages", options->request.run_stages,
                     "Only read, decode and schedule (timeline.csv); do not run the pipeline's stages");
-  command->add_flag("!--single-thread,!--no-read-ahead", options->request.second_thread,
-                    "Read the bag and update the map on the pipeline's thread, not on a second one (same outputs; "
-                    "for a one-CPU slot)");
+  command->add_flag("!--no-read-ahead", options->request.read_ahead,
+                    "Read the bag on the pipeline's thread, not on a second one (same outputs; for a one-CPU slot)");
   command->add_flag("--frames", options->request.write_frames,
                     "Write DIR/frames/NNNNNN.png, one panel per planner tick");
   command->add_flag("--video", options->request.write_video, "Write DIR/video.mp4 (H.264), one panel per planner tick");

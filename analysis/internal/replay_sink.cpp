@@ -115,8 +115,7 @@ class Sink final : public ReplaySink {
       pipeline::DetectorConfig detector = parameters.detector;
       detector.person_source = summary_.person_source.source;
       perception_.emplace(pipeline::PerceptionConfigs{parameters.camera, parameters.depth, parameters.map, detector,
-                                                      parameters.tracker, parameters.classifier},
-                          pipeline::PerceptionThreading{request.second_thread});
+                                                      parameters.tracker, parameters.classifier});
       planner_.emplace(parameters, ticks, summary, hooks, truth);
     }
   }
@@ -187,7 +186,9 @@ class Sink final : public ReplaySink {
     const OdometrySample* pose = PoseAtDepth();
     if (pose == nullptr) return;
     mapped_sequence_ = depth_sequence_;
+    const auto start = std::chrono::steady_clock::now();
     perception_->UpdateMap({*inputs_.depth, *inputs_.camera, *pose, nullptr, nullptr});
+    map_cost_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++summary_.map_updates;
   }
 
@@ -208,8 +209,7 @@ class Sink final : public ReplaySink {
     ++summary_.perception_ticks;
     if (hooks_.perception) {
       hooks_.perception(
-          PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, *perception_,
-                                      perception_->last_map_update().cost_s, cost_s});
+          PerceptionTick{time_ns, *inputs_.depth, *pose, *inputs_.camera, output, *perception_, map_cost_s_, cost_s});
     }
   }
 
@@ -402,6 +402,7 @@ class Sink final : public ReplaySink {
   std::uint64_t detected_sequence_ = 0;
   std::uint64_t detections_sequence_ = 0;
   std::uint64_t used_detections_sequence_ = 0;
+  double map_cost_s_ = 0.0;
 };
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <optional>
 
@@ -18,8 +17,7 @@
 namespace pccbf::pipeline {
 
 struct PerceptionStage::Impl {
-  Impl(const PerceptionConfigs& c, const PerceptionThreading& t)
-      : configs(c), threading(t), map(c.map), tracker(c.tracker) {
+  explicit Impl(const PerceptionConfigs& c) : configs(c), map(c.map), tracker(c.tracker) {
     if (c.detector.person_source == PersonSource::kFastestDet) {
       FastestDetOptions options;
       options.model_path = c.detector.model_path;
@@ -31,21 +29,8 @@ struct PerceptionStage::Impl {
     }
   }
 
-  // The update in flight must not outlive the map it writes.
-  ~Impl() {
-    if (map_update.valid()) map_update.wait();
-  }
-
-  // Waits for the map update in flight, if any; rethrows its error.
-  void WaitForMap() {
-    if (map_update.valid()) map_update.get();
-  }
-
   PerceptionConfigs configs;
-  PerceptionThreading threading;
   OccupancyMap map;
-  std::future<void> map_update;  // The update on the second thread, until waited for.
-  MapUpdateSummary last_map_update;
   ObstacleTracker tracker;
   std::optional<FastestDet> fastestdet;
   Detections2D last_people;
@@ -54,8 +39,8 @@ struct PerceptionStage::Impl {
   std::vector<DetectedBox> fused;
 };
 
-PerceptionStage::PerceptionStage(const PerceptionConfigs& configs, const PerceptionThreading& threading)
-    : impl_(std::make_unique<Impl>(configs, threading)) {}
+PerceptionStage::PerceptionStage(const PerceptionConfigs& configs)
+    : impl_(std::make_unique<Impl>(configs)) {}
 PerceptionStage::~PerceptionStage() = default;
 PerceptionStage::PerceptionStage(PerceptionStage&&) noexcept = default;
 PerceptionStage& PerceptionStage::operator=(PerceptionStage&&) noexcept = default;
@@ -114,38 +99,19 @@ void DropPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* point
   points->pixel_v.resize(kept);
 }
 
-// Stage 1 on its own copy of what it reads: the projection of the frame for the map, the
-// removal of the points on the latest people, the integration.
-MapUpdateSummary IntegrateFrame(const PerceptionConfigs& c, const DepthFrame& depth,
-                                const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& X_WC,
-                                const Detections2D& people, OccupancyMap* map) {
-  const SectionClock clock;
-  DepthPoints points = ProjectDepth(depth, intrinsics, X_WC, MapDepthSampling(c.depth, c.camera, c.map));
-  const double age_s = 1e-9 * static_cast<double>(depth.stamp_ns - people.stamp_ns);
+}  // namespace
+
+IntegrateSummary PerceptionStage::UpdateMap(const PerceptionInputs& in) {
+  const PerceptionConfigs& c = impl_->configs;
+  const Eigen::Isometry3d X_WC = in.odometry.X_WB * in.camera.X_BC;
+  DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC,
+                                    MapDepthSampling(c.depth, c.camera, c.map));
+  const Detections2D& people = impl_->mask_people;
+  const double age_s = 1e-9 * static_cast<double>(in.depth.stamp_ns - people.stamp_ns);
   if (c.map.people_mask_max_age_s > 0.0 && !people.boxes.empty() && std::abs(age_s) <= c.map.people_mask_max_age_s) {
     DropPointsInBoxes(people.boxes, &points);
   }
-  MapUpdateSummary summary;
-  summary.integrate = map->Integrate(points);
-  summary.cost_s = clock.Seconds();
-  return summary;
-}
-
-}  // namespace
-
-void PerceptionStage::UpdateMap(const PerceptionInputs& in) {
-  Impl& impl = *impl_;
-  impl.WaitForMap();
-  const Eigen::Isometry3d X_WC = in.odometry.X_WB * in.camera.X_BC;
-  if (!impl.threading.map_update_on_second_thread) {
-    impl.last_map_update = IntegrateFrame(impl.configs, in.depth, in.camera.intrinsics, X_WC, impl.mask_people, &impl.map);
-    return;
-  }
-  // The caller's frame and the mask change before the update is done: the task keeps copies.
-  impl.map_update = std::async(std::launch::async, [&impl, depth = in.depth, intrinsics = in.camera.intrinsics, X_WC,
-                                                    people = impl.mask_people] {
-    impl.last_map_update = IntegrateFrame(impl.configs, depth, intrinsics, X_WC, people, &impl.map);
-  });
+  return impl_->map.Integrate(points);
 }
 
 PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
@@ -227,7 +193,6 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
     if (!o.coasting) dynamic_boxes.push_back(o.box);
     out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
   }
-  impl_->WaitForMap();
   impl_->map.AddDynamicBoxes(dynamic_boxes);
   out.frame_points_W = filtered_W;
   summary.classification_cost_s = classification_clock.Seconds();
@@ -237,18 +202,11 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
 PerceptionOutput PerceptionStage::Step(const PerceptionInputs& inputs) {
   UpdateMap(inputs);
   PerceptionOutput out = DetectAndTrack(inputs);
-  out.static_occupied_W = map().OccupiedCentres();
+  out.static_occupied_W = impl_->map.OccupiedCentres();
   return out;
 }
 
-const OccupancyMap& PerceptionStage::map() const {
-  impl_->WaitForMap();
-  return impl_->map;
-}
-const MapUpdateSummary& PerceptionStage::last_map_update() const {
-  impl_->WaitForMap();
-  return impl_->last_map_update;
-}
+const OccupancyMap& PerceptionStage::map() const { return impl_->map; }
 const ObstacleTracker& PerceptionStage::tracker() const { return impl_->tracker; }
 const DetectionSummary& PerceptionStage::last_detection() const { return impl_->summary; }
 const std::vector<DetectedBox>& PerceptionStage::last_fused_boxes() const { return impl_->fused; }

@@ -11,11 +11,6 @@
 /// two halves at their own timer periods (upstream: map 0.05 s, detection 0.033 s) or Step()
 /// once per depth frame.
 ///
-/// With PerceptionThreading::map_update_on_second_thread, UpdateMap() returns at once and the
-/// map update runs on a second thread beside the caller's next work (detection, planning);
-/// whatever touches the map next waits for it, so every map state and output is the one of a
-/// run on one thread.
-///
 /// Usage:
 ///   PerceptionStage perception(configs);
 ///   PerceptionOutput out = perception.Step({depth, camera, odom, &people, nullptr});
@@ -76,34 +71,17 @@ struct DetectionSummary {
   double classification_cost_s = 0.0;
 };
 
-/// How the stage uses threads. No choice here changes a result, only when work is done.
-struct PerceptionThreading {
-  /// True: UpdateMap() hands the projection and integration of its frame to a second thread;
-  /// DetectAndTrack() (its removal of dynamic regions), map(), last_map_update() and the next
-  /// UpdateMap() wait for it first.
-  bool map_update_on_second_thread = false;
-};
-
-/// What the last map update did and how long it took.
-struct MapUpdateSummary {
-  IntegrateSummary integrate;
-  /// Wall time of the projection and integration, s, on whichever thread ran them (reports
-  /// only).
-  double cost_s = 0.0;
-};
-
 class PerceptionStage {
  public:
   /// @throws pccbf::Error (kInput) when person_source is fastestdet and the model cannot be
   /// loaded. The configs must have passed their Validate().
-  explicit PerceptionStage(const PerceptionConfigs& configs, const PerceptionThreading& threading = {});
+  explicit PerceptionStage(const PerceptionConfigs& configs);
   ~PerceptionStage();
   PerceptionStage(PerceptionStage&&) noexcept;
   PerceptionStage& operator=(PerceptionStage&&) noexcept;
 
-  /// Stage 1: integrates the depth frame into the occupancy map (on the second thread, see
-  /// PerceptionThreading; its error, if any, is thrown by the call that waits for it).
-  void UpdateMap(const PerceptionInputs& inputs);
+  /// Stage 1: integrates the depth frame into the occupancy map.
+  IntegrateSummary UpdateMap(const PerceptionInputs& inputs);
 
   /// Stage 2: detects, tracks and classifies; removes dynamic obstacles from the map. Returns
   /// the dynamic obstacles and P_dyn,0 (static_occupied_W is left empty).
@@ -112,10 +90,7 @@ class PerceptionStage {
   /// Both stages, then the static occupied voxel centres.
   PerceptionOutput Step(const PerceptionInputs& inputs);
 
-  /// The map, once any update in flight has finished.
   const OccupancyMap& map() const;
-  /// The last UpdateMap()'s summary, once it has finished.
-  const MapUpdateSummary& last_map_update() const;
   const ObstacleTracker& tracker() const;
   const DetectionSummary& last_detection() const;
   /// The detector's fused boxes of the last DetectAndTrack(), in W.

@@ -75,7 +75,7 @@ TEST(ReplayCommand, WritesTheSameTimelineOnEveryRun) {
   EXPECT_NE(first.err.find("extrinsic from tf"), std::string::npos) << first.err;
 }
 
-TEST(ReplayCommand, TheSecondThreadChangesNoByteOfTheOutputs) {
+TEST(ReplayCommand, ReadingAheadOnASecondThreadChangesNoByteOfTheOutputs) {
   TempDir dir;
   const std::string bag = (dir / "crossing.bag").string();
   const ProcessResult sample =
@@ -84,7 +84,7 @@ TEST(ReplayCommand, TheSecondThreadChangesNoByteOfTheOutputs) {
   const ProcessResult threaded = RunPccbf({"replay", bag, "--out", (dir / "threaded").string(), "--quiet"});
   ASSERT_EQ(threaded.exit_code, 0) << threaded.err;
   const ProcessResult alone =
-      RunPccbf({"replay", bag, "--out", (dir / "alone").string(), "--single-thread", "--quiet"});
+      RunPccbf({"replay", bag, "--out", (dir / "alone").string(), "--no-read-ahead", "--quiet"});
   ASSERT_EQ(alone.exit_code, 0) << alone.err;
   // Everything but solve_times.csv, which holds wall times.
   for (const char* file : {"report.json", "ticks.csv", "timeline.csv", "plans.csv", "cbf_rows.csv", "risk_points.csv"}) {

@@ -55,9 +55,9 @@ struct RunResult {
 // Runs `frames` frames; `scene(t_s)` gives the boxes at time t, the robot drives along +x.
 template <typename Scene>
 RunResult RunScene(const PerceptionConfigs& configs, int frames, double robot_speed_mps, Scene scene,
-                   bool with_people = false, const PerceptionThreading& threading = {}) {
+              bool with_people = false) {
   const CameraModel camera = ZedCamera();
-  PerceptionStage stage(configs, threading);
+  PerceptionStage stage(configs);
   RunResult result;
   for (int f = 0; f < frames; ++f) {
     const TimeNs t = f * kPeriodNs;
@@ -159,37 +159,6 @@ TEST(PerceptionStage, PixelsInRecentPersonBoxesStayOutOfTheMap) {
   c.map.people_mask_max_age_s = 0.0;
   const RunResult unmasked = RunScene(c, 10, 0.0, scene, /*with_people=*/true);
   EXPECT_GE(unmasked.last.static_occupied_W.size(), 30u);
-}
-
-TEST(PerceptionStage, TheMapUpdateOnASecondThreadGivesTheSameOutputs) {
-  // A walker among two pillars, with person boxes: the map update runs beside detection,
-  // whose removal of the walker's region must wait for it.
-  PerceptionConfigs c = SmallConfigs();
-  c.detector.person_source = PersonSource::kBag;
-  auto scene = [](double t) {
-    std::vector<Box3> boxes = {BoxFromCorners({2.5, -1.2, 0.0}, {2.9, -0.8, 1.2}),
-                               BoxFromCorners({3.0, 0.9, 0.0}, {3.3, 1.3, 0.8})};
-    boxes.push_back(Walker(t).front());
-    return boxes;
-  };
-  const RunResult one = RunScene(c, 30, 0.1, scene, /*with_people=*/true);
-  const RunResult two = RunScene(c, 30, 0.1, scene, /*with_people=*/true, PerceptionThreading{true});
-  ASSERT_EQ(one.outputs.size(), two.outputs.size());
-  ASSERT_GE(one.max_dynamic, 1);
-  ASSERT_GE(one.last.static_occupied_W.size(), 30u);
-  for (std::size_t f = 0; f < one.outputs.size(); ++f) {
-    const PerceptionOutput& a = one.outputs[f];
-    const PerceptionOutput& b = two.outputs[f];
-    EXPECT_EQ(a.static_occupied_W, b.static_occupied_W) << "frame " << f;
-    EXPECT_EQ(a.dynamic_points_W, b.dynamic_points_W) << "frame " << f;
-    EXPECT_EQ(a.frame_points_W, b.frame_points_W) << "frame " << f;
-    ASSERT_EQ(a.dynamic_obstacles.size(), b.dynamic_obstacles.size()) << "frame " << f;
-    for (std::size_t k = 0; k < a.dynamic_obstacles.size(); ++k) {
-      EXPECT_EQ(a.dynamic_obstacles[k].box.min_m(), b.dynamic_obstacles[k].box.min_m());
-      EXPECT_EQ(a.dynamic_obstacles[k].box.max_m(), b.dynamic_obstacles[k].box.max_m());
-      EXPECT_EQ(a.dynamic_obstacles[k].velocity_mps, b.dynamic_obstacles[k].velocity_mps);
-    }
-  }
 }
 
 }  // namespace
