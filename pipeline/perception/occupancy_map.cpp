@@ -40,9 +40,8 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
   l_occ_ = static_cast<float>(LogOdds(config.p_occ));
   l_unknown_ = l_min_ - 0.01f;
   const std::size_t n = static_cast<std::size_t>(count);
-  log_odds_.assign(n, l_unknown_);
-  frame_of_.assign(n, 0);
-  slot_of_.assign(n, 0);
+  voxels_.assign(n, Voxel{l_unknown_, 0, 0});
+  occupied_in_row_.assign(static_cast<std::size_t>(dims_.y()) * dims_.z(), 0);
   explored_min_ = dims_;
   explored_max_ = Eigen::Vector3i::Constant(-1);
 }
@@ -67,7 +66,7 @@ bool OccupancyMap::Contains(const Eigen::Vector3i& v) const {
 
 VoxelState OccupancyMap::StateOf(const Eigen::Vector3i& voxel) const {
   if (!Contains(voxel)) return VoxelState::kOccupied;
-  const float l = log_odds_[IndexOf(voxel)];
+  const float l = voxels_[IndexOf(voxel)].log_odds;
   if (l >= l_occ_) return VoxelState::kOccupied;
   if (l >= l_min_) return VoxelState::kFree;
   return VoxelState::kUnknown;
@@ -75,10 +74,11 @@ VoxelState OccupancyMap::StateOf(const Eigen::Vector3i& voxel) const {
 
 float OccupancyMap::LogOddsOf(const Eigen::Vector3i& voxel) const {
   PCCBF_DEMAND(Contains(voxel));
-  return log_odds_[IndexOf(voxel)];
+  return voxels_[IndexOf(voxel)].log_odds;
 }
 
 bool OccupancyMap::InFreeRegion(const Eigen::Vector3d& p_W) const {
+  if ((p_W.array() < free_lo_.array()).any() || (p_W.array() > free_hi_.array()).any()) return false;
   for (const auto& regions : free_history_) {
     for (const Box3& region : regions) {
       if (region.Contains(p_W)) return true;
@@ -87,13 +87,21 @@ bool OccupancyMap::InFreeRegion(const Eigen::Vector3d& p_W) const {
   return false;
 }
 
+void OccupancyMap::StoreLogOdds(std::int64_t index, float l) {
+  float& stored = voxels_[index].log_odds;
+  const bool was_occupied = stored >= l_occ_, occupied = l >= l_occ_;
+  stored = l;
+  if (was_occupied != occupied) occupied_in_row_[index / dims_.x()] += occupied ? 1 : -1;
+}
+
 std::uint32_t OccupancyMap::Touch(std::int64_t index, const Eigen::Vector3i& voxel) {
-  if (frame_of_[index] != frame_) {
-    frame_of_[index] = frame_;
-    slot_of_[index] = static_cast<std::uint32_t>(touched_.size());
+  Voxel& v = voxels_[index];
+  if (v.frame != frame_) {
+    v.frame = frame_;
+    v.slot = static_cast<std::uint32_t>(touched_.size());
     touched_.push_back({index, voxel, 0, 0, false, false});
   }
-  return slot_of_[index];
+  return v.slot;
 }
 
 namespace {
@@ -123,7 +131,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   summary.camera_in_map = true;
   ++frame_;
   if (frame_ == 0) {  // The counter wrapped: forget old frame marks.
-    std::fill(frame_of_.begin(), frame_of_.end(), 0);
+    for (Voxel& v : voxels_) v.frame = 0;
     frame_ = 1;
   }
   touched_.clear();
@@ -184,7 +192,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   for (const Touched& t : touched_) {
     const Eigen::Vector3d c = CentreOf(t.voxel);
     if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
-    float& l = log_odds_[t.index];
+    float l = voxels_[t.index].log_odds;
     const bool has_hits = t.hits > 0;
     if (!free_history_.empty() && InFreeRegion(c)) {
       l = l_min_;
@@ -199,6 +207,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     } else {
       l = std::max(l_min_, l + l_miss_);
     }
+    StoreLogOdds(t.index, l);
     ++summary.num_voxels_updated;
     explored_min_ = explored_min_.cwiseMin(t.voxel);
     explored_max_ = explored_max_.cwiseMax(t.voxel);
@@ -213,7 +222,7 @@ void OccupancyMap::SetFreeInBox(const Box3& region) {
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3i v(x, y, z);
-        if (region.Contains(CentreOf(v))) log_odds_[IndexOf(v)] = l_min_;
+        if (region.Contains(CentreOf(v))) StoreLogOdds(IndexOf(v), l_min_);
       }
 }
 
@@ -229,6 +238,18 @@ void OccupancyMap::AddDynamicBoxes(const std::vector<Box3>& boxes_W) {
   while (static_cast<int>(free_history_.size()) > config_.free_history_frames) {
     free_history_.pop_back();
   }
+  // The bounds of every region, a hair wider than the boxes so that no point a box contains
+  // (by its own rounding) falls outside them.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kPad_m = 1e-9;
+  free_lo_ = Eigen::Vector3d::Constant(kInf);
+  free_hi_ = Eigen::Vector3d::Constant(-kInf);
+  for (const auto& frame_regions : free_history_) {
+    for (const Box3& region : frame_regions) {
+      free_lo_ = free_lo_.cwiseMin(region.min_m() - Eigen::Vector3d::Constant(kPad_m));
+      free_hi_ = free_hi_.cwiseMax(region.max_m() + Eigen::Vector3d::Constant(kPad_m));
+    }
+  }
 }
 
 std::vector<Eigen::Vector3d> OccupancyMap::OccupiedCentresIn(const Eigen::Vector3d& min_m,
@@ -237,15 +258,17 @@ std::vector<Eigen::Vector3d> OccupancyMap::OccupiedCentresIn(const Eigen::Vector
   const Eigen::Vector3i lo = explored_min_.cwiseMax(ClampedVoxelOf(min_m));
   const Eigen::Vector3i hi = explored_max_.cwiseMin(ClampedVoxelOf(max_m));
   for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      if (occupied_in_row_[static_cast<std::size_t>(z) * dims_.y() + y] == 0) continue;
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3i v(x, y, z);
-        if (log_odds_[IndexOf(v)] < l_occ_) continue;
+        if (voxels_[IndexOf(v)].log_odds < l_occ_) continue;
         const Eigen::Vector3d c = CentreOf(v);
         if ((c.array() >= min_m.array()).all() && (c.array() <= max_m.array()).all()) {
           centres.push_back(c);
         }
       }
+    }
   return centres;
 }
 

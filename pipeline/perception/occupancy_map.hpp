@@ -29,7 +29,7 @@
 /// anything that rises above ground_height_m (a 0.15 m step, a chair's legs) is hit. An
 /// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
 ///
-/// Memory: three 4-byte arrays per voxel (40 x 40 x 3 m at 0.1 m: 4.8 M voxels, 58 MB).
+/// Memory: 12 bytes per voxel (40 x 40 x 3 m at 0.1 m: 4.8 M voxels, 58 MB), 4 per row of x.
 /// Move-only; not thread-safe.
 
 #include <cstdint>
@@ -106,17 +106,24 @@ class OccupancyMap {
   bool InFreeRegion(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3i ClampedVoxelOf(const Eigen::Vector3d& p_W) const;
   std::uint32_t Touch(std::int64_t index, const Eigen::Vector3i& voxel);
+  // Every log-odds write goes here, to keep occupied_in_row_ true.
+  void StoreLogOdds(std::int64_t index, float l);
   void SetFreeInBox(const Box3& region);
 
   OccupancyMapConfig config_;
   Eigen::Vector3d origin_m_;
   Eigen::Vector3i dims_;
   float l_hit_, l_miss_, l_min_, l_max_, l_occ_, l_unknown_;
-  std::vector<float> log_odds_;
-  // Per-frame bookkeeping: frame_of_[i] == frame_ means voxel i was touched this frame and
-  // slot_of_[i] is its entry in the per-frame arrays below.
-  std::vector<std::uint32_t> frame_of_;
-  std::vector<std::uint32_t> slot_of_;
+  // A voxel's log-odds with this frame's bookkeeping beside it, so that a ray's visit is one
+  // cache line: frame == frame_ means the voxel was touched this frame, at touched_[slot].
+  struct Voxel {
+    float log_odds;
+    std::uint32_t frame;
+    std::uint32_t slot;
+  };
+  std::vector<Voxel> voxels_;
+  // Occupied voxels per row of x (index z * ny + y): OccupiedCentresIn() passes over empty rows.
+  std::vector<std::int32_t> occupied_in_row_;
   std::uint32_t frame_ = 0;
   struct Touched {
     std::int64_t index;
@@ -128,6 +135,8 @@ class OccupancyMap {
   };
   std::vector<Touched> touched_;
   std::deque<std::vector<Box3>> free_history_;
+  // Bounds of all of free_history_'s regions (empty: lo > hi), to pass over most points fast.
+  Eigen::Vector3d free_lo_ = Eigen::Vector3d::Constant(1.0), free_hi_ = Eigen::Vector3d::Constant(-1.0);
   Eigen::Vector3i explored_min_, explored_max_;  // Inclusive voxel bounds of all updates.
 };
 

@@ -13,10 +13,18 @@
 
 namespace pccbf::pipeline {
 
+/// floor(x) as an int, for x within int's range: the value of std::floor without its library
+/// call (x86-64's baseline instruction set has no floor; this runs per voxel of every ray).
+inline int FloorToInt(double x) {
+  const int toward_zero = static_cast<int>(x);
+  return toward_zero - (x < static_cast<double>(toward_zero) ? 1 : 0);
+}
+
 /// The voxel holding point p: floor((p - origin) / resolution) per axis.
 inline Eigen::Vector3i VoxelOf(const Eigen::Vector3d& p, const Eigen::Vector3d& origin_m,
                                double resolution_m) {
-  return ((p - origin_m) / resolution_m).array().floor().cast<int>();
+  const Eigen::Vector3d q = (p - origin_m) / resolution_m;
+  return {FloorToInt(q.x()), FloorToInt(q.y()), FloorToInt(q.z())};
 }
 
 /// Calls visit(voxel) for each voxel the segment from `from` to `to` crosses, starting with
@@ -27,8 +35,8 @@ void ForEachVoxelOnSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& t
                            const Eigen::Vector3d& origin_m, double resolution_m, Visit&& visit) {
   const Eigen::Vector3d a = (from - origin_m) / resolution_m;
   const Eigen::Vector3d b = (to - origin_m) / resolution_m;
-  Eigen::Vector3i voxel = a.array().floor().cast<int>();
-  const Eigen::Vector3i last = b.array().floor().cast<int>();
+  Eigen::Vector3i voxel(FloorToInt(a.x()), FloorToInt(a.y()), FloorToInt(a.z()));
+  const Eigen::Vector3i last(FloorToInt(b.x()), FloorToInt(b.y()), FloorToInt(b.z()));
   const Eigen::Vector3d dir = b - a;
   Eigen::Vector3i step;
   Eigen::Vector3d t_max, t_delta;
@@ -37,11 +45,11 @@ void ForEachVoxelOnSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& t
     if (dir[k] > 0) {
       step[k] = 1;
       t_delta[k] = 1.0 / dir[k];
-      t_max[k] = (std::floor(a[k]) + 1.0 - a[k]) * t_delta[k];
+      t_max[k] = (voxel[k] + 1.0 - a[k]) * t_delta[k];
     } else if (dir[k] < 0) {
       step[k] = -1;
       t_delta[k] = -1.0 / dir[k];
-      t_max[k] = (a[k] - std::floor(a[k])) * t_delta[k];
+      t_max[k] = (a[k] - voxel[k]) * t_delta[k];
     } else {
       step[k] = 0;
       t_delta[k] = kInf;

@@ -140,6 +140,41 @@ TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
   EXPECT_NEAR(region.max_m().z(), 1.7 + 0.3, 1e-12);
 }
 
+// Every occupied voxel's centre, by asking each voxel of the map.
+std::vector<Eigen::Vector3d> OccupiedByScan(const OccupancyMap& map) {
+  std::vector<Eigen::Vector3d> centres;
+  const Eigen::Vector3i& n = map.num_voxels();
+  for (int z = 0; z < n.z(); ++z)
+    for (int y = 0; y < n.y(); ++y)
+      for (int x = 0; x < n.x(); ++x) {
+        if (map.StateOf({x, y, z}) == VoxelState::kOccupied) centres.push_back(map.CentreOf({x, y, z}));
+      }
+  return centres;
+}
+
+TEST(OccupancyMap, OccupiedCentresAreEveryOccupiedVoxelAsTheMapChanges) {
+  // A box that moves away, frame by frame, a wall along x beside the path and a person beside
+  // it removed as dynamic (which frees a stretch of the wall's rows): voxels become occupied,
+  // are cleared by misses and are set free; the list must follow each change.
+  const OccupancyMapConfig config = SmallMap();
+  const CameraModel camera = TestCamera();
+  OccupancyMap map(config);
+  std::size_t most = 0;
+  for (int f = 0; f < 24; ++f) {
+    const double x = 2.0 + 0.05 * f;
+    const std::vector<Box3> boxes = {BoxFromCorners({x, -0.6, 0.0}, {x + 0.3, -0.2, 1.0}),
+                                     BoxFromCorners({3.0, 0.3, 0.0}, {3.3, 0.7, 1.7}),
+                                     BoxFromCorners({1.0, 1.0, 0.0}, {6.0, 1.1, 1.5})};
+    const DepthFrame depth = RenderDepth(camera, camera.X_BC, boxes, f, 0.01, 40 + f);
+    map.Integrate(ProjectDepth(depth, camera.intrinsics, camera.X_BC, Sampling(config)));
+    if (f == 12) map.AddDynamicBoxes({boxes[1]});
+    const std::vector<Eigen::Vector3d> listed = map.OccupiedCentres();
+    EXPECT_EQ(listed, OccupiedByScan(map)) << "frame " << f;
+    most = std::max(most, listed.size());
+  }
+  EXPECT_GT(most, 50u);
+}
+
 TEST(OccupancyMap, OnlyLocalBoxIsUpdated) {
   OccupancyMapConfig config = SmallMap();
   config.local_update_x_m = 1.5;  // The face at x = 2.03 lies outside the ±1.5 m box.
