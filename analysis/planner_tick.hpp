@@ -63,7 +63,7 @@ struct PlannerTick {
   /// input when it planned).
   const pipeline::PerceptionOutput* perception = nullptr;
   const pipeline::PerceptionStage* perception_stage = nullptr;  ///< Its map and its person boxes.
-  const ColorFrame* color = nullptr;                            ///< The latest colour frame.
+  const ColorFrame* color = nullptr;  ///< The latest colour frame; null unless ReplayHooks::planner_draws_color.
   const CameraModel* camera = nullptr;                          ///< The settled camera model.
   /// Ground-truth clearance (truth_clearance.hpp) at the bag's pose at the tick, planned or
   /// not; null when the bag has no /sim/ ground truth or there is no pose at the tick.

@@ -26,6 +26,7 @@ RenderTickResult RenderTickAt(const RenderTickRequest& request, const Parameters
   TickSceneBuilder scenes(parameters);
   std::optional<render::PanelScene> last;
   ReplayHooks run_hooks = hooks;
+  run_hooks.planner_draws_color = true;
   run_hooks.planner = [&](const PlannerTick& tick) {
     last = scenes.Build(tick);
     if (hooks.planner) hooks.planner(tick);

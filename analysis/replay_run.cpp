@@ -52,6 +52,7 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
   std::unique_ptr<ResultsBagWriter> results;
   TickRecorder records(parameters);
   ReplayHooks run_hooks = hooks;
+  run_hooks.planner_draws_color = hooks.planner_draws_color || pictures;
   run_hooks.planner = [&recorder, &results, &records, &hooks](const PlannerTick& tick) {
     records.Record(tick);
     if (recorder) recorder->Record(tick);

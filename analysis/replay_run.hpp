@@ -162,6 +162,10 @@ struct ReplayHooks {
   std::function<void(const PerceptionTick& tick)> perception;
   /// Called at each planner tick (runs with stages only), after the tick is recorded.
   std::function<void(const PlannerTick& tick)> planner;
+  /// True when `planner` draws PlannerTick::color. Colour frames are decoded to pixels only
+  /// then or for FastestDet; otherwise they are checked (size, encoding, a JPEG's end marker)
+  /// and PlannerTick::color is null.
+  bool planner_draws_color = false;
 };
 
 /// Runs the replay.

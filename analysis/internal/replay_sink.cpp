@@ -101,6 +101,8 @@ class Sink final : public ReplaySink {
        const replay::GroundTruth* truth)
       : parameters_(parameters),
         run_stages_(request.run_stages),
+        color_pixels_(request.run_stages && (summary.person_source.source == pipeline::PersonSource::kFastestDet ||
+                                             hooks.planner_draws_color)),
         bag_path_(request.bag_path),
         roles_(roles),
         timeline_(timeline),
@@ -145,7 +147,7 @@ class Sink final : public ReplaySink {
       case kPlannerTimer:
         // Static risk points run inside the planner's Step, at the planner's ticks.
         planner_->Tick(event.time_ns, last_perception_ ? &*last_perception_ : nullptr, *perception_, inputs_.poses,
-                       inputs_.field_commands, inputs_.color ? &*inputs_.color : nullptr,
+                       inputs_.field_commands, inputs_.color && color_pixels_ ? &*inputs_.color : nullptr,
                        inputs_.camera ? &*inputs_.camera : nullptr);
         return;
       default:
@@ -201,7 +203,7 @@ class Sink final : public ReplaySink {
     const Detections2D* people =
         detections_sequence_ != used_detections_sequence_ && inputs_.detections ? &*inputs_.detections : nullptr;
     used_detections_sequence_ = detections_sequence_;
-    const ColorFrame* color = inputs_.color ? &*inputs_.color : nullptr;
+    const ColorFrame* color = inputs_.color && color_pixels_ ? &*inputs_.color : nullptr;
     const auto start = std::chrono::steady_clock::now();
     const pipeline::PerceptionOutput& output =
         last_perception_.emplace(perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color}));
@@ -274,11 +276,12 @@ class Sink final : public ReplaySink {
   void Decode(Role role, const replay::RawMessage& message, std::string* reason, std::string* text) {
     switch (role) {
       // Without stages nothing looks at the pixels or depths: frames are checked, not decoded.
+      // Colour pixels are used only by FastestDet and by a hook that draws the camera view.
       case Role::kDepth:
         Store(run_stages_ ? replay::DecodeDepth(message) : replay::CheckDepth(message), &inputs_.depth, reason, text);
         return;
       case Role::kColor:
-        Store(run_stages_ ? replay::DecodeColor(message) : replay::CheckColor(message), &inputs_.color, reason, text);
+        Store(color_pixels_ ? replay::DecodeColor(message) : replay::CheckColor(message), &inputs_.color, reason, text);
         return;
       case Role::kDepthInfo:
         Store(replay::DecodeCameraInfo(message), &inputs_.depth_info, reason, text);
@@ -383,6 +386,7 @@ class Sink final : public ReplaySink {
 
   const Parameters& parameters_;
   const bool run_stages_;
+  const bool color_pixels_;  // Colour frames are decoded to pixels, not only checked.
   const std::string bag_path_;
   const std::map<std::string, Role>& roles_;
   replay::TimelineWriter* timeline_;  // Null: no timeline is written.

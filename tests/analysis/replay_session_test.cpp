@@ -15,6 +15,7 @@
 #include "analysis/replay_run.hpp"
 #include "replay/bag_reader.hpp"
 #include "replay/decode_ground_truth.hpp"
+#include "samples/bag_writer.hpp"
 #include "samples/builtin_scenarios.hpp"
 #include "samples/field_run.hpp"
 #include "tests/support/test_support.hpp"
@@ -44,6 +45,35 @@ ResolvedParameters TurtleBot() {
   request.profiles = {"paper", "turtlebot4"};
   request.sets = {"mpc.goal_x_m=10"};
   return ResolveParameters(request);
+}
+
+TEST(ReplaySession, ColourPixelsReachOnlyAHookThatDrawsThem) {
+  const TempDir dir;
+  const std::string bag = WriteBag(dir);
+  const ResolvedParameters parameters = TurtleBot();
+  ReplayRequest request;
+  request.bag_path = bag;
+  const auto colours_seen = [&](bool draws) {
+    int with_pixels = 0, ticks = 0;
+    ReplayHooks hooks;
+    hooks.planner_draws_color = draws;
+    hooks.planner = [&](const PlannerTick& tick) {
+      ++ticks;
+      if (tick.color == nullptr) return;
+      // The simulator's 640 x 360 colour frames, converted to BGR.
+      EXPECT_EQ(tick.color->bgr.size(), static_cast<std::size_t>(tick.color->width_px) * tick.color->height_px * 3);
+      EXPECT_GT(tick.color->width_px, 0);
+      ++with_pixels;
+    };
+    const ReplaySummary summary = RunReplay(request, parameters.values(), hooks);
+    EXPECT_GT(summary.decode.at(samples::BagTopics::kColor).decoded, 40u);
+    EXPECT_GE(ticks, 25);
+    return std::make_pair(with_pixels, ticks);
+  };
+  // Every tick once the first colour frame is in (the first tick may come before it).
+  const auto drawn = colours_seen(true);
+  EXPECT_GE(drawn.first, drawn.second - 1);
+  EXPECT_EQ(colours_seen(false).first, 0);
 }
 
 TEST(ReplaySession, PlannerTicksOnItsTimerIntoTicksCsv) {
