@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -40,7 +41,12 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
   l_occ_ = static_cast<float>(LogOdds(config.p_occ));
   l_unknown_ = l_min_ - 0.01f;
   const std::size_t n = static_cast<std::size_t>(count);
-  voxels_.assign(n, Voxel{l_unknown_, 0, 0});
+  std::memcpy(&unknown_bits_, &l_unknown_, sizeof unknown_bits_);
+  voxel_count_ = n;
+  voxels_.reset(static_cast<Voxel*>(std::calloc(n, sizeof(Voxel))));
+  PCCBF_THROW_UNLESS(voxels_ != nullptr, kConfig,
+                     "map.size_*_m / map.resolution_m: cannot allocate " + std::to_string(n * sizeof(Voxel)) +
+                         " bytes for the map");
   occupied_in_row_.assign(static_cast<std::size_t>(dims_.y()) * dims_.z(), 0);
   explored_min_ = dims_;
   explored_max_ = Eigen::Vector3i::Constant(-1);
@@ -66,7 +72,7 @@ bool OccupancyMap::Contains(const Eigen::Vector3i& v) const {
 
 VoxelState OccupancyMap::StateOf(const Eigen::Vector3i& voxel) const {
   if (!Contains(voxel)) return VoxelState::kOccupied;
-  const float l = voxels_[IndexOf(voxel)].log_odds;
+  const float l = LogOddsAt(IndexOf(voxel));
   if (l >= l_occ_) return VoxelState::kOccupied;
   if (l >= l_min_) return VoxelState::kFree;
   return VoxelState::kUnknown;
@@ -74,7 +80,7 @@ VoxelState OccupancyMap::StateOf(const Eigen::Vector3i& voxel) const {
 
 float OccupancyMap::LogOddsOf(const Eigen::Vector3i& voxel) const {
   PCCBF_DEMAND(Contains(voxel));
-  return voxels_[IndexOf(voxel)].log_odds;
+  return LogOddsAt(IndexOf(voxel));
 }
 
 bool OccupancyMap::InFreeRegion(const Eigen::Vector3d& p_W) const {
@@ -87,10 +93,18 @@ bool OccupancyMap::InFreeRegion(const Eigen::Vector3d& p_W) const {
   return false;
 }
 
+float OccupancyMap::LogOddsAt(std::int64_t index) const {
+  const std::uint32_t bits = voxels_[index].log_odds_key ^ unknown_bits_;
+  float l;
+  std::memcpy(&l, &bits, sizeof l);
+  return l;
+}
+
 void OccupancyMap::StoreLogOdds(std::int64_t index, float l) {
-  float& stored = voxels_[index].log_odds;
-  const bool was_occupied = stored >= l_occ_, occupied = l >= l_occ_;
-  stored = l;
+  const bool was_occupied = LogOddsAt(index) >= l_occ_, occupied = l >= l_occ_;
+  std::uint32_t bits;
+  std::memcpy(&bits, &l, sizeof bits);
+  voxels_[index].log_odds_key = bits ^ unknown_bits_;
   if (was_occupied != occupied) occupied_in_row_[index / dims_.x()] += occupied ? 1 : -1;
 }
 
@@ -131,7 +145,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   summary.camera_in_map = true;
   ++frame_;
   if (frame_ == 0) {  // The counter wrapped: forget old frame marks.
-    for (Voxel& v : voxels_) v.frame = 0;
+    for (std::size_t i = 0; i < voxel_count_; ++i) voxels_[i].frame = 0;
     frame_ = 1;
   }
   touched_.clear();
@@ -192,7 +206,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   for (const Touched& t : touched_) {
     const Eigen::Vector3d c = CentreOf(t.voxel);
     if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
-    float l = voxels_[t.index].log_odds;
+    float l = LogOddsAt(t.index);
     const bool has_hits = t.hits > 0;
     if (!free_history_.empty() && InFreeRegion(c)) {
       l = l_min_;
@@ -262,7 +276,7 @@ std::vector<Eigen::Vector3d> OccupancyMap::OccupiedCentresIn(const Eigen::Vector
       if (occupied_in_row_[static_cast<std::size_t>(z) * dims_.y() + y] == 0) continue;
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3i v(x, y, z);
-        if (voxels_[IndexOf(v)].log_odds < l_occ_) continue;
+        if (LogOddsAt(IndexOf(v)) < l_occ_) continue;
         const Eigen::Vector3d c = CentreOf(v);
         if ((c.array() >= min_m.array()).all() && (c.array() <= max_m.array()).all()) {
           centres.push_back(c);

@@ -29,10 +29,13 @@
 /// anything that rises above ground_height_m (a 0.15 m step, a chair's legs) is hit. An
 /// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
 ///
-/// Memory: 12 bytes per voxel (40 x 40 x 3 m at 0.1 m: 4.8 M voxels, 58 MB), 4 per row of x.
+/// Memory: 12 bytes per voxel (40 x 40 x 3 m at 0.1 m: 4.8 M voxels, 58 MB), 4 per row of x;
+/// the voxel array is allocated zeroed, so only the pages of voxels ever touched are resident.
 /// Move-only; not thread-safe.
 
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <deque>
 #include <vector>
 
@@ -116,12 +119,20 @@ class OccupancyMap {
   float l_hit_, l_miss_, l_min_, l_max_, l_occ_, l_unknown_;
   // A voxel's log-odds with this frame's bookkeeping beside it, so that a ray's visit is one
   // cache line: frame == frame_ means the voxel was touched this frame, at touched_[slot].
+  // The log-odds is kept as its bits XOR those of the unknown value, so that zeroed memory is
+  // an unknown voxel: the array comes from calloc, and pages no ray reaches are never written.
   struct Voxel {
-    float log_odds;
+    std::uint32_t log_odds_key;
     std::uint32_t frame;
     std::uint32_t slot;
   };
-  std::vector<Voxel> voxels_;
+  struct FreeVoxels {
+    void operator()(Voxel* voxels) const { std::free(voxels); }
+  };
+  float LogOddsAt(std::int64_t index) const;
+  std::unique_ptr<Voxel[], FreeVoxels> voxels_;
+  std::size_t voxel_count_ = 0;
+  std::uint32_t unknown_bits_ = 0;
   // Occupied voxels per row of x (index z * ny + y): OccupiedCentresIn() passes over empty rows.
   std::vector<std::int32_t> occupied_in_row_;
   std::uint32_t frame_ = 0;
