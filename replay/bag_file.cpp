@@ -295,11 +295,6 @@ void RequireReadableBag(const std::string& path) {
   if (!status.ok()) ThrowInputError(status.message());
 }
 
-std::string RosbagFailureMessage(const std::string& path, const std::string& what) {
-  return path + ": corrupt: rosbag cannot read it (" + what + "); try `rosbag reindex " + path +
-         "` or copy the recording again";
-}
-
 Status ScanBagRecords(const std::string& path, BagRecordScan* scan) {
   *scan = BagRecordScan();
   std::uint64_t size_bytes = 0;

@@ -81,10 +81,6 @@ Status CheckBagFile(const std::string& path, BagFileCheck* check);
 /// @throws pccbf::Error (kInput) "PATH: what is wrong; what to do".
 void RequireReadableBag(const std::string& path);
 
-/// The one line for a bag that passed CheckBagFile but that rosbag still cannot read (damage
-/// inside its records); `what` is rosbag's exception text.
-std::string RosbagFailureMessage(const std::string& path, const std::string& what);
-
 /// Walks the records of the bag at `path` from the end of its bag header, decompressing each
 /// chunk (lz4, bz2) and counting its connection and message records, until the end of the file
 /// or the first truncated or corrupt record. Returns Ok with `scan` filled when the file has a

@@ -1,20 +1,21 @@
 #include "replay/bag_info.hpp"
 
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 
 
 #include <algorithm>
-#include <exception>
+#include <memory>
 #include <map>
 #include <tuple>
 
 #include "common/image_codec.hpp"
+#include "common/error.hpp"
 #include "replay/bag_file.hpp"
+#include "replay/bag_reader.hpp"
 #include "replay/internal/image_checks.hpp"
+#include "replay/internal/ros_decode.hpp"
 
 namespace pccbf::replay {
 namespace {
@@ -38,24 +39,25 @@ void DescribeCompressed(const sensor_msgs::CompressedImage& image, TopicInfo* to
   topic->height_px = decoded.height_px;
 }
 
-// Reads the first message of an image or camera_info topic for its encoding and size.
-void DescribeFirstMessage(const rosbag::MessageInstance& message, TopicInfo* topic) {
-  const std::string& type = message.getDataType();
+// Reads the first message of an image or camera_info topic for its encoding and size; a
+// message that does not decode leaves them empty.
+void DescribeFirstMessage(const RawMessage& message, TopicInfo* topic) {
+  const std::string& type = message.type->datatype;
   if (type == "sensor_msgs/Image") {
-    const auto image = message.instantiate<sensor_msgs::Image>();
-    if (!image) return;
-    topic->encoding = image->encoding;
-    topic->width_px = static_cast<int>(image->width);
-    topic->height_px = static_cast<int>(image->height);
+    const auto image = internal::DeserializeRos<sensor_msgs::Image>(message);
+    if (!image.ok()) return;
+    topic->encoding = image.value().encoding;
+    topic->width_px = static_cast<int>(image.value().width);
+    topic->height_px = static_cast<int>(image.value().height);
   } else if (type == "sensor_msgs/CompressedImage") {
-    const auto image = message.instantiate<sensor_msgs::CompressedImage>();
-    if (image) DescribeCompressed(*image, topic);
+    const auto image = internal::DeserializeRos<sensor_msgs::CompressedImage>(message);
+    if (image.ok()) DescribeCompressed(image.value(), topic);
   } else if (type == "sensor_msgs/CameraInfo") {
-    const auto info = message.instantiate<sensor_msgs::CameraInfo>();
-    if (!info) return;
-    topic->encoding = info->distortion_model;
-    topic->width_px = static_cast<int>(info->width);
-    topic->height_px = static_cast<int>(info->height);
+    const auto info = internal::DeserializeRos<sensor_msgs::CameraInfo>(message);
+    if (!info.ok()) return;
+    topic->encoding = info.value().distortion_model;
+    topic->width_px = static_cast<int>(info.value().width);
+    topic->height_px = static_cast<int>(info.value().height);
   }
 }
 
@@ -64,25 +66,17 @@ bool IsDescribedType(const std::string& type) {
          type == "sensor_msgs/CameraInfo";
 }
 
-// Counts, times and the first-message description of one topic.
-void ReadTopic(rosbag::Bag& bag, TopicInfo* topic) {
-  rosbag::View view(bag, rosbag::TopicQuery(topic->name));
-  topic->num_messages = view.size();
+// The rate and the first-message description of one topic whose counts and times are in.
+void DescribeTopic(const BagReader& bag, TopicInfo* topic) {
   if (topic->num_messages == 0) return;
-  topic->first_ns = static_cast<TimeNs>(view.getBeginTime().toNSec());
-  topic->last_ns = static_cast<TimeNs>(view.getEndTime().toNSec());
   if (topic->num_messages > 1 && topic->last_ns > topic->first_ns) {
     topic->rate_hz = static_cast<double>(topic->num_messages - 1) /
                      (static_cast<double>(topic->last_ns - topic->first_ns) * 1e-9);
   }
   if (!IsDescribedType(topic->datatype)) return;
-  // A first message that does not deserialize leaves the description empty; the counts stand.
-  try {
-    DescribeFirstMessage(*view.begin(), topic);
-  } catch (const std::exception&) {
-    topic->encoding.clear();
-    topic->width_px = topic->height_px = 0;
-  }
+  const std::unique_ptr<MessageSource> source = bag.Messages({topic->name}, 0, 0, /*read_ahead=*/false);
+  RawMessage first;
+  if (source->Next(&first)) DescribeFirstMessage(first, topic);
 }
 
 void FillCompressions(const BagFileCheck& check, BagInfo* info) {
@@ -105,29 +99,30 @@ void FillCompressions(const BagFileCheck& check, BagInfo* info) {
   if (!info->compressions.empty()) info->compression = info->compressions.front().name;
 }
 
-// Everything that comes from the index, through rosbag. May throw rosbag::BagException.
+// Everything that comes from the index, through our reader. May throw pccbf::Error.
 void ReadIndexed(const std::string& path, BagInfo* info) {
-  rosbag::Bag bag;
-  bag.open(path, rosbag::bagmode::Read);
-  rosbag::View everything(bag);
+  const BagReader bag(path);
   std::map<std::string, TopicInfo> topics;
   std::map<std::string, TypeInfo> types;
-  std::vector<const rosbag::ConnectionInfo*> connections = everything.getConnections();
-  std::sort(connections.begin(), connections.end(),
-            [](const rosbag::ConnectionInfo* a, const rosbag::ConnectionInfo* b) { return a->id < b->id; });
-  for (const rosbag::ConnectionInfo* connection : connections) {
-    TopicInfo& topic = topics[connection->topic];
+  for (const BagConnectionInfo& connection : bag.connections()) {
+    TopicInfo& topic = topics[connection.topic];
     if (topic.num_connections++ == 0) {
-      topic.name = connection->topic;
-      topic.datatype = connection->datatype;
+      topic.name = connection.topic;
+      topic.datatype = connection.datatype;
     }
-    types.emplace(connection->datatype, TypeInfo{connection->datatype, connection->md5sum});
+    if (connection.num_messages > 0) {
+      const bool first = topic.num_messages == 0;
+      topic.first_ns = first ? connection.first_ns : std::min(topic.first_ns, connection.first_ns);
+      topic.last_ns = first ? connection.last_ns : std::max(topic.last_ns, connection.last_ns);
+      topic.num_messages += connection.num_messages;
+    }
+    types.emplace(connection.datatype, TypeInfo{connection.datatype, connection.md5sum});
   }
   for (auto& entry : types) info->types.push_back(entry.second);
   bool any = false;
   for (auto& entry : topics) {
     TopicInfo& topic = entry.second;
-    ReadTopic(bag, &topic);
+    DescribeTopic(bag, &topic);
     info->num_messages += topic.num_messages;
     if (topic.num_messages > 0) {
       info->start_ns = any ? std::min(info->start_ns, topic.first_ns) : topic.first_ns;
@@ -164,12 +159,12 @@ Status ReadBagInfo(const std::string& path, BagInfo* info) {
   info->size_bytes = check.size_bytes;
   info->has_records = !check.chunks.empty() || check.num_connections > 0;
   FillCompressions(check, info);
-  // The file passed CheckBagFile, so rosbag sees a complete index; anything it still throws is
-  // damage inside the records.
+  // The file passed CheckBagFile: its index is complete, and what the reader still refuses is
+  // damage inside the records (its message names the file).
   try {
     ReadIndexed(path, info);
-  } catch (const std::exception& e) {
-    return {StatusCode::kCorrupt, RosbagFailureMessage(path, e.what())};
+  } catch (const Error& e) {
+    return {StatusCode::kCorrupt, e.what()};
   }
   return Status::Ok();
 }

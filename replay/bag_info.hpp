@@ -5,9 +5,10 @@
 /// rates, and the encoding and size of image and camera_info streams.
 ///
 /// ReadBagInfo first checks the file with CheckBagFile (bag_file.hpp), so a broken file gives a
-/// one-line Status instead of an exception from rosbag. Counts, types and times come from the
-/// bag's index through the rosbag C++ API; compression figures come from the chunk headers, the
-/// way `rosbag info` computes them.
+/// one-line Status. Counts, types and times come from the bag's index through pccbf's own
+/// reader (bag_reader.hpp), the first message of an image or camera_info topic through its
+/// schema-checked decoding; compression figures come from the chunk headers, the way
+/// `rosbag info` computes them.
 ///
 /// Usage:
 /// @code
@@ -90,7 +91,7 @@ struct BagInfo {
 };
 
 /// Fills `info` for the bag at `path`. Returns CheckBagFile's Status for a file that is not a
-/// complete indexed bag, kCorrupt ("PATH: corrupt: ...") when rosbag cannot read its index, and
+/// complete indexed bag, kCorrupt (a line naming the file) when the reader still refuses it, and
 /// Ok otherwise. Reads the index and one message per image or camera_info topic; cost grows with
 /// the number of messages (index entries), not their size. Never throws on file content.
 Status ReadBagInfo(const std::string& path, BagInfo* info);

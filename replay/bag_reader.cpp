@@ -21,6 +21,7 @@ struct BagReader::Impl {
   TimeNs begin_ns = 0;
   TimeNs end_ns = 0;
   std::vector<BagTopicType> topics;
+  std::vector<BagConnectionInfo> connections;
   std::vector<BagDamage> damage;  // The index's, then chunks found unreadable while streaming.
 };
 
@@ -263,6 +264,16 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
     any = true;
   }
   for (const auto& [name, datatype] : type_by_topic) impl_->topics.push_back({name, datatype});
+  for (const auto& [id, connection] : impl_->index.connections) {
+    BagConnectionInfo info{id, connection.topic, connection.type->datatype, connection.type->md5sum};
+    const auto entries = impl_->index.entries.find(id);
+    if (entries != impl_->index.entries.end() && !entries->second.empty()) {
+      info.num_messages = entries->second.size();
+      info.first_ns = entries->second.front().time_ns;
+      info.last_ns = entries->second.back().time_ns;
+    }
+    impl_->connections.push_back(std::move(info));
+  }
 }
 
 BagReader::~BagReader() = default;
@@ -273,6 +284,7 @@ const std::string& BagReader::path() const { return impl_->path; }
 TimeNs BagReader::begin_ns() const { return impl_->begin_ns; }
 TimeNs BagReader::end_ns() const { return impl_->end_ns; }
 const std::vector<BagTopicType>& BagReader::topics() const { return impl_->topics; }
+const std::vector<BagConnectionInfo>& BagReader::connections() const { return impl_->connections; }
 bool BagReader::indexed() const { return impl_->index.from_index_section; }
 const std::vector<BagDamage>& BagReader::damage() const { return impl_->damage; }
 

@@ -14,6 +14,7 @@
 /// - a chunk that does not decompress is skipped with its messages, and listed in damage()
 ///   with its byte offset and time span, as is the cut end of a truncated file.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,17 @@
 #include "replay/topic_profile.hpp"  // BagTopicType
 
 namespace pccbf::replay {
+
+/// One connection of a bag, as the index (read or rebuilt) holds it.
+struct BagConnectionInfo {
+  std::uint32_t id = 0;
+  std::string topic;
+  std::string datatype;
+  std::string md5sum;
+  std::uint64_t num_messages = 0;
+  TimeNs first_ns = 0;  ///< Receive time of its first message (0 when it has none).
+  TimeNs last_ns = 0;   ///< Receive time of its last message.
+};
 
 /// An open bag. Move-only; the file stays open until destruction.
 class BagReader {
@@ -40,6 +52,8 @@ class BagReader {
   TimeNs begin_ns() const;                          ///< Receive time of the first message (0 for an empty bag).
   TimeNs end_ns() const;                            ///< Receive time of the last message.
   const std::vector<BagTopicType>& topics() const;  ///< The bag's topics and types, sorted by name.
+  /// Every connection, by id.
+  const std::vector<BagConnectionInfo>& connections() const;
   /// True when the bag's index section was read; false when its records were walked.
   bool indexed() const;
   /// What could not be read: found at open (a cut end, chunks that do not decompress while
