@@ -70,7 +70,7 @@ ReplaySummary RunReplay(const ReplayRequest& request, const Parameters& paramete
     results = std::make_unique<ResultsBagWriter>((std::filesystem::path(request.out_dir) / "results.bag").string());
   }
   // Latched topics are read from the start of the bag; the scheduler holds them back.
-  auto source = bag.Messages(session.topics(), 0, session.read_end_ns(), request.read_ahead);
+  auto source = bag.Messages(session.topics(), 0, session.read_end_ns(), request.read_ahead, session.preparer());
   replay::RawMessage message;
   while (source->Next(&message)) session.Push(std::move(message));
   ReplaySummary summary = session.Finish(bag.damage());

@@ -158,6 +158,8 @@ const std::vector<std::string>& ReplaySession::topics() const { return impl_->to
 
 TimeNs ReplaySession::read_end_ns() const { return impl_->window_end_ns; }
 
+replay::MessagePreparer ReplaySession::preparer() const { return impl_->sink->Preparer(); }
+
 void ReplaySession::Push(replay::RawMessage message) {
   if (impl_->roles.count(message.topic) == 0) return;
   impl_->run->Push(std::move(message));

@@ -59,6 +59,9 @@ class ReplaySession {
   const std::vector<std::string>& topics() const;
   /// The last receive time the run reads, or 0 for the whole bag.
   TimeNs read_end_ns() const;
+  /// The decoding of the run's frames, for BagReader::Messages to do as it reads (null when
+  /// none is needed). Messages pushed without it are decoded by the session, with the same result.
+  replay::MessagePreparer preparer() const;
 
   /// The next message in receive-time order; a topic not in topics() is ignored.
   void Push(replay::RawMessage message);

@@ -181,8 +181,9 @@ class ProducerSource final : public MessageSource {
  public:
   static constexpr std::size_t kReadAheadBytes = 4u << 20;
 
-  ProducerSource(std::unique_ptr<MessageProducer> producer, std::vector<BagDamage>* damage, bool read_ahead)
-      : producer_(std::move(producer)), damage_(*damage) {
+  ProducerSource(std::unique_ptr<MessageProducer> producer, std::vector<BagDamage>* damage, bool read_ahead,
+                 MessagePreparer prepare)
+      : producer_(std::move(producer)), damage_(*damage), prepare_(std::move(prepare)) {
     if (read_ahead) worker_ = std::thread([this] { ReadAhead(); });
   }
 
@@ -203,10 +204,10 @@ class ProducerSource final : public MessageSource {
       changed_.wait(lock, [&] { return !queue_.empty(); });
       step = std::move(queue_.front());
       queue_.pop_front();
-      queued_bytes_ -= step.message.bytes.size();
+      queued_bytes_ -= SizeOf(step);
       changed_.notify_all();
     } else {
-      producer_->Produce(&step);
+      ProduceAndPrepare(&step);
     }
     damage_.insert(damage_.end(), step.damage.begin(), step.damage.end());
     ended_ = !step.has_message;
@@ -215,14 +216,25 @@ class ProducerSource final : public MessageSource {
   }
 
  private:
+  // One step of the producer, with its message prepared.
+  bool ProduceAndPrepare(Step* step) {
+    const bool more = producer_->Produce(step);
+    if (more && prepare_) step->message.prepared = prepare_(step->message);
+    return more;
+  }
+
+  static std::size_t SizeOf(const Step& step) {
+    return step.message.bytes.size() + (step.message.prepared ? step.message.prepared->size_bytes() : 0);
+  }
+
   void ReadAhead() {
     for (bool more = true; more;) {
       Step step;
-      more = producer_->Produce(&step);
+      more = ProduceAndPrepare(&step);
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [&] { return stop_ || queued_bytes_ < kReadAheadBytes; });
       if (stop_) return;
-      queued_bytes_ += step.message.bytes.size();
+      queued_bytes_ += SizeOf(step);
       queue_.push_back(std::move(step));
       changed_.notify_all();
     }
@@ -230,6 +242,7 @@ class ProducerSource final : public MessageSource {
 
   std::unique_ptr<MessageProducer> producer_;  // Used by the worker alone while there is one.
   std::vector<BagDamage>& damage_;
+  const MessagePreparer prepare_;  // Called where the producer runs.
   bool ended_ = false;
 
   std::mutex mutex_;  // Guards queue_, queued_bytes_ and stop_.
@@ -289,10 +302,10 @@ bool BagReader::indexed() const { return impl_->index.from_index_section; }
 const std::vector<BagDamage>& BagReader::damage() const { return impl_->damage; }
 
 std::unique_ptr<MessageSource> BagReader::Messages(const std::vector<std::string>& topics, TimeNs begin_ns,
-                                                   TimeNs end_ns, bool read_ahead) const {
+                                                   TimeNs end_ns, bool read_ahead, MessagePreparer prepare) const {
   return std::make_unique<ProducerSource>(
       std::make_unique<MessageProducer>(*impl_->file, impl_->index, topics, begin_ns, end_ns), &impl_->damage,
-      read_ahead);
+      read_ahead, std::move(prepare));
 }
 
 }  // namespace pccbf::replay

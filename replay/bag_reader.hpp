@@ -64,10 +64,13 @@ class BagReader {
   /// [begin_ns, end_ns] (end_ns == 0: to the end). With `read_ahead` a second thread
   /// decompresses the chunks and copies out their messages while the caller works, at most
   /// 4 MB of messages ahead; the messages, their order and damage() are the same either way.
-  /// Only the chunks that hold messages on `topics` are decompressed, each once.
+  /// Only the chunks that hold messages on `topics` are decompressed, each once. `prepare`,
+  /// when given, runs on each message where it is read (with read-ahead, the second thread)
+  /// and its result rides in RawMessage::prepared; its memory counts against the 4 MB.
   /// The source borrows this reader, which must outlive it; one source at a time.
   std::unique_ptr<MessageSource> Messages(const std::vector<std::string>& topics, TimeNs begin_ns = 0,
-                                          TimeNs end_ns = 0, bool read_ahead = true) const;
+                                          TimeNs end_ns = 0, bool read_ahead = true,
+                                          MessagePreparer prepare = nullptr) const;
 
  private:
   struct Impl;

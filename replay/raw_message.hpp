@@ -6,7 +6,9 @@
 /// input types (pipeline/inputs.hpp). Keeping the serialized bytes here lets a decoder be
 /// tested on bytes written by the real rosbag library without any ROS type in this header.
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,12 +53,27 @@ class MessageBytes {
   std::size_t view_size_ = 0;
 };
 
+/// Work done on a message before its turn, on the bag reader's second thread (its decoding),
+/// that travels with it to its consumer, which defines it and may take its contents.
+class PreparedMessage {
+ public:
+  virtual ~PreparedMessage() = default;
+  /// Memory it holds, bytes: it counts against the reader's read-ahead budget.
+  virtual std::size_t size_bytes() const = 0;
+};
+
 /// One message, serialized as on the wire.
 struct RawMessage {
   std::string topic;
   TimeNs receive_ns = 0;                       ///< Bag (receive) time.
   std::shared_ptr<const ConnectionType> type;  ///< Shared by all messages of a connection; never null.
   MessageBytes bytes;                          ///< The ROS 1 serialization of the message.
+  std::shared_ptr<PreparedMessage> prepared;   ///< Null unless a MessagePreparer made it.
 };
+
+/// Makes a message's PreparedMessage, or null for none. Runs on whichever thread reads the bag,
+/// so it must not touch state the pipeline's thread uses; its result must depend on the
+/// message alone, so that reading ahead changes no output.
+using MessagePreparer = std::function<std::shared_ptr<PreparedMessage>(const RawMessage&)>;
 
 }  // namespace pccbf::replay

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <set>
 #include <utility>
 
 #include "analysis/internal/planner_runner.hpp"
@@ -23,6 +24,32 @@ namespace {
 using replay::DecodeResult;
 using replay::Role;
 using replay::ScheduledEvent;
+
+std::size_t HeldBytes(const DepthFrame& frame) { return frame.depth_m.size() * sizeof(float); }
+std::size_t HeldBytes(const ColorFrame& frame) { return frame.bgr.size(); }
+
+// A frame decoded ahead, on the bag reader's thread.
+template <typename Frame>
+class PreparedDecode final : public replay::PreparedMessage {
+ public:
+  explicit PreparedDecode(DecodeResult<Frame> result) : result_(std::move(result)) {}
+  std::size_t size_bytes() const override { return result_.ok() ? HeldBytes(result_.value()) : 0; }
+  DecodeResult<Frame>& result() { return result_; }
+
+ private:
+  DecodeResult<Frame> result_;
+};
+
+// The decoded frame the reader prepared with `decode`, or `decode` run now.
+template <typename Frame>
+DecodeResult<Frame> TakeOrDecode(const replay::RawMessage& message,
+                                 DecodeResult<Frame> (*decode)(const replay::RawMessage&)) {
+  if (auto* prepared = dynamic_cast<PreparedDecode<Frame>*>(message.prepared.get())) {
+    return std::move(prepared->result());
+  }
+  return decode(message);
+}
+
 
 // Log lines per topic and reason before the rest are only counted.
 constexpr int kLogLinesPerReason = 3;
@@ -131,6 +158,28 @@ class Sink final : public ReplaySink {
   }
 
   std::uint64_t pose_samples() const override { return inputs_.pose_samples; }
+
+  // Only decompressing pixels is worth a second thread: the checks are cheap, and a raw
+  // frame's decoding is a copy that costs less than the move of its bytes between the cores
+  // (measured: a 20 s raw bag replayed 5 % slower with it).
+  replay::MessagePreparer Preparer() const override {
+    std::set<std::string> depth_topics, color_topics;
+    for (const auto& [topic, role] : roles_) {
+      if (role == Role::kDepth && run_stages_) depth_topics.insert(topic);
+      if (role == Role::kColor && color_pixels_) color_topics.insert(topic);
+    }
+    if (depth_topics.empty() && color_topics.empty()) return nullptr;
+    return [depth_topics, color_topics](const replay::RawMessage& message) -> std::shared_ptr<replay::PreparedMessage> {
+      if (message.type->datatype != "sensor_msgs/CompressedImage") return nullptr;
+      if (depth_topics.count(message.topic) != 0) {
+        return std::make_shared<PreparedDecode<DepthFrame>>(replay::DecodeDepth(message));
+      }
+      if (color_topics.count(message.topic) != 0) {
+        return std::make_shared<PreparedDecode<ColorFrame>>(replay::DecodeColor(message));
+      }
+      return nullptr;
+    };
+  }
 
  private:
   void OnTimer(const ScheduledEvent& event) {
@@ -278,10 +327,12 @@ class Sink final : public ReplaySink {
       // Without stages nothing looks at the pixels or depths: frames are checked, not decoded.
       // Colour pixels are used only by FastestDet and by a hook that draws the camera view.
       case Role::kDepth:
-        Store(run_stages_ ? replay::DecodeDepth(message) : replay::CheckDepth(message), &inputs_.depth, reason, text);
+        Store(TakeOrDecode(message, run_stages_ ? replay::DecodeDepth : replay::CheckDepth), &inputs_.depth, reason,
+              text);
         return;
       case Role::kColor:
-        Store(color_pixels_ ? replay::DecodeColor(message) : replay::CheckColor(message), &inputs_.color, reason, text);
+        Store(TakeOrDecode(message, color_pixels_ ? replay::DecodeColor : replay::CheckColor), &inputs_.color, reason,
+              text);
         return;
       case Role::kDepthInfo:
         Store(replay::DecodeCameraInfo(message), &inputs_.depth_info, reason, text);

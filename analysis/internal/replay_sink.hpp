@@ -29,6 +29,9 @@ class ReplaySink : public replay::EventSink {
  public:
   // Pose samples decoded so far.
   virtual std::uint64_t pose_samples() const = 0;
+  // The decoding of this run's depth and colour frames, to run ahead on the bag reader's
+  // thread (null when there is none to do); the sink takes the result from the message.
+  virtual replay::MessagePreparer Preparer() const = 0;
 };
 
 // The sink of one run. Everything is borrowed and must outlive it; `timeline` and `ticks` may be

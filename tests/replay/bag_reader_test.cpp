@@ -10,8 +10,10 @@
 #include <std_msgs/String.h>
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/error.hpp"
@@ -155,6 +157,48 @@ TEST(BagReader, ReadingAheadOnASecondThreadGivesTheSameMessages) {
     EXPECT_EQ(ahead, alone);
   }
   EXPECT_GT(alone.size(), 100u);
+}
+
+// What a test's preparer makes: the message's size and a claimed memory footprint.
+class Measured final : public replay::PreparedMessage {
+ public:
+  explicit Measured(std::size_t bytes) : bytes_(bytes) {}
+  std::size_t size_bytes() const override { return 1u << 20; }  // 1 MB each: a decoded frame.
+  std::size_t bytes() const { return bytes_; }
+
+ private:
+  std::size_t bytes_;
+};
+
+TEST(BagReader, APreparerRunsOnEveryMessageWhereItIsReadAndItsResultRidesAlong) {
+  TempDir dir;
+  const std::string path = SampleComparisonBag(dir, "run.bag", "1");
+  ASSERT_FALSE(path.empty());
+  const BagReader reader(path);
+  for (const bool read_ahead : {false, true}) {
+    std::atomic<int> on_caller{0}, elsewhere{0};
+    const std::thread::id caller = std::this_thread::get_id();
+    const replay::MessagePreparer prepare = [&](const RawMessage& message) -> std::shared_ptr<replay::PreparedMessage> {
+      ++(std::this_thread::get_id() == caller ? on_caller : elsewhere);
+      if (message.topic.find("depth") == std::string::npos) return nullptr;
+      return std::make_shared<Measured>(message.bytes.size());
+    };
+    auto source = reader.Messages({}, 0, 0, read_ahead, prepare);
+    int messages = 0, prepared = 0;
+    for (RawMessage message; source->Next(&message); ++messages) {
+      if (message.topic.find("depth") == std::string::npos) {
+        EXPECT_EQ(message.prepared, nullptr);
+        continue;
+      }
+      const auto* measured = dynamic_cast<const Measured*>(message.prepared.get());
+      ASSERT_NE(measured, nullptr) << message.topic;
+      EXPECT_EQ(measured->bytes(), message.bytes.size());
+      ++prepared;
+    }
+    EXPECT_EQ(on_caller + elsewhere, messages);
+    EXPECT_EQ(read_ahead ? elsewhere.load() : on_caller.load(), messages);
+    EXPECT_GT(prepared, 10);
+  }
 }
 
 TEST(BagReader, ReadsAnUnindexedBagByWalkingItsRecords) {
