@@ -4,14 +4,13 @@
 #include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 
-
 #include <algorithm>
-#include <memory>
 #include <map>
+#include <memory>
 #include <tuple>
 
-#include "common/image_codec.hpp"
 #include "common/error.hpp"
+#include "common/image_codec.hpp"
 #include "replay/bag_file.hpp"
 #include "replay/bag_reader.hpp"
 #include "replay/internal/image_checks.hpp"

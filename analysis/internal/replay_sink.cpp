@@ -50,7 +50,6 @@ DecodeResult<Frame> TakeOrDecode(const replay::RawMessage& message,
   return decode(message);
 }
 
-
 // Log lines per topic and reason before the rest are only counted.
 constexpr int kLogLinesPerReason = 3;
 // Progress is reported every this many events.
