@@ -29,6 +29,7 @@ classifier:
   dynamic_from_voting: true
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
+  averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
   model: constant_velocity     # §III-B: constant velocity Kalman filter
