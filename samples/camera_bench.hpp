@@ -40,7 +40,10 @@ struct CameraBenchConfig {
   render::SurfaceTexture wall_texture{render::SurfaceTexture::Pattern::kNoise, 0.1, 7};
   double plain_wall_m = 2.0;     ///< Distance of the plain wall, m.
   double box_m = 1.5;            ///< Front face of the flying-point box, m.
-  double wall_m = 4.0;           ///< The wall behind it, m, > box_m + 0.6 (the box's depth).
+  /// The wall behind it, m, > box_m + 0.6 (the box's depth). At 3 m the stereo noise (sigma_z
+  /// 0.06 m at sigma_d 0.2 px) is a third of flying_margin_m, so the count is of depths between
+  /// the surfaces, not of the wall's own noise (at 4 m, sigma_z 0.1 m, it would be).
+  double wall_m = 3.0;
   double flying_margin_m = 0.2;  ///< Distance from both surfaces that makes a flying point, m.
   int edge_band_px = 12;         ///< Half-width of the band around the box's outline, px.
   int speed_frames = 60;         ///< Frames of the speed run, 0 (none) or >= 2; the first warms up.

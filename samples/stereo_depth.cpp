@@ -47,6 +47,77 @@ cv::Mat TexturedMask(const cv::Mat& grey, int block, double min_dn) {
   return mean_sq - mean.mul(mean) >= min_dn * min_dn;
 }
 
+// The sub-pixel refinement of the file comment, in place on `disparity` (width x height of
+// the grey images, NaN where none).
+void RefineSubpixel(const cv::Mat& left_grey, const cv::Mat& right_grey, int block, int iterations,
+                    std::vector<float>* disparity) {
+  constexpr float kMaxShiftPx = 0.5f;   // Pixel locking moves a disparity at most this far.
+  constexpr float kMaxSpreadPx = 1.0f;
+  const int width = left_grey.cols;
+  const int height = left_grey.rows;
+  cv::Mat left;
+  left_grey.convertTo(left, CV_32F);
+  // The right image and its x-gradient as one two-channel image, warped in one pass.
+  cv::Mat right;
+  right_grey.convertTo(right, CV_32F);
+  cv::Mat gradient;
+  cv::Sobel(right, gradient, CV_32F, 1, 0, 1, 0.5, 0.0, cv::BORDER_REPLICATE);
+  cv::Mat right_and_gradient;
+  cv::merge(std::vector<cv::Mat>{right, gradient}, right_and_gradient);
+  cv::Mat current(height, width, CV_32F, disparity->data());
+  const cv::Mat matched = current.clone();
+  // A window across a depth edge (matched disparities spread over kMaxSpreadPx) or a hole is
+  // not refined, so mixing two surfaces there adds no flying depths beyond the matcher's own.
+  cv::Mat highest;
+  cv::Mat lowest;
+  {
+    cv::Mat for_max = matched.clone();
+    cv::Mat for_min = matched.clone();
+    cv::patchNaNs(for_max, 1e9);
+    cv::patchNaNs(for_min, -1e9);
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(block, block));
+    cv::dilate(for_max, highest, kernel);
+    cv::erode(for_min, lowest, kernel);
+  }
+  cv::Mat map_x(height, width, CV_32F);
+  cv::Mat map_y(height, width, CV_32F);
+  for (int v = 0; v < height; ++v) map_y.row(v).setTo(static_cast<float>(v));
+  cv::Mat warped;
+  cv::Mat sums(height, width, CV_32FC2);  // Per pixel: g (L - R_w), g^2; then their window sums.
+  const cv::Size window(block, block);
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    for (int v = 0; v < height; ++v) {
+      const float* d = current.ptr<float>(v);
+      float* x = map_x.ptr<float>(v);
+      for (int u = 0; u < width; ++u) x[u] = static_cast<float>(u) - (std::isnan(d[u]) ? 0.0f : d[u]);
+    }
+    cv::remap(right_and_gradient, warped, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    for (int v = 0; v < height; ++v) {
+      const float* l = left.ptr<float>(v);
+      const float* w = warped.ptr<float>(v);
+      float* out = sums.ptr<float>(v);
+      for (int u = 0; u < width; ++u) {
+        const float g = w[2 * u + 1];
+        out[2 * u] = g * (l[u] - w[2 * u]);
+        out[2 * u + 1] = g * g;
+      }
+    }
+    cv::boxFilter(sums, sums, CV_32F, window, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+    for (int v = 0; v < height; ++v) {
+      float* d = current.ptr<float>(v);
+      const float* start = matched.ptr<float>(v);
+      const float* sum = sums.ptr<float>(v);
+      const float* high = highest.ptr<float>(v);
+      const float* low = lowest.ptr<float>(v);
+      for (int u = 0; u < width; ++u) {
+        const float energy = sum[2 * u + 1];
+        if (high[u] - low[u] > kMaxSpreadPx || energy <= 0.0f) continue;
+        d[u] = std::clamp(d[u] - sum[2 * u] / energy, start[u] - kMaxShiftPx, start[u] + kMaxShiftPx);
+      }
+    }
+  }
+}
+
 // 65536 fixed N(0, 1) draws (seed 1): the pixel noise picks one by 16 random bits, four to a
 // random word, which costs a quarter of a word and no arithmetic per value.
 std::vector<float> NormalTable() {
@@ -194,6 +265,9 @@ std::vector<float> StereoMatcher::ComputeDisparity(const ColorFrame& left, const
       }
       out_row[u] = valid ? static_cast<float>(d) / cv::StereoMatcher::DISP_SCALE : none;
     }
+  }
+  if (config.subpixel_iterations > 0) {
+    RefineSubpixel(left_grey, right_grey, config.block_size_px, config.subpixel_iterations, &out);
   }
   return out;
 }

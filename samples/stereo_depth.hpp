@@ -35,6 +35,15 @@
 ///    and SGBM's paths otherwise carry random matches across plain walls, floors and sky.
 ///    OpenCV's 3-way matcher splits the image into a fixed 4 stripes, whatever the number of
 ///    threads, so its output does not depend on the machine's cores.
+///    Sub-pixel refinement (subpixel_iterations): SGBM's parabola through smoothed path costs
+///    pulls disparities toward whole pixels ("pixel locking": a wall at 0.5 m, true 31.68 px,
+///    read 31.94 px), a bias that grows as z^2 in depth. Each kept disparity d then takes
+///    Gauss-Newton steps on the grey images themselves: with R_w(u) = R(u - d(u)) (linear
+///    interpolation) and g its x-gradient, d -= sum(g (L - R_w)) / sum(g^2) over the
+///    block_size_px window, staying within half a pixel of SGBM's value (the most locking
+///    moves it), as a real stereo camera's sub-pixel stage refines its matches on the images.
+///    A window with a pixel without disparity, or whose disparities spread over 1 px (a depth
+///    edge), is left as matched, so the refinement adds no flying depths of its own.
 /// 3. Depth: z = fx * b / d on the left camera's pixels; NaN where the matcher gives no
 ///    disparity (invalid or 0) and where z falls outside [min_range_m, max_range_m].
 ///
@@ -88,6 +97,7 @@ struct StereoDepthConfig {
   LrCheck lr_check = LrCheck::kOpenCv;
   int lr_max_diff_px = 2;       ///< Its tolerance, px, [1, 16].
   double min_texture_dn = 2.5;  ///< Least grey std-dev in the window, 8-bit levels, [0, 50].
+  int subpixel_iterations = 2;  ///< Gauss-Newton refinement steps of each disparity, [0, 10]; 0 = SGBM's own.
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -107,6 +117,8 @@ struct StereoDepthConfig {
              "Left-right consistency check: off|opencv|two_way");
     a->Visit("lr_max_diff_px", &lr_max_diff_px, Unit::kPixels, Range(1, 16), "Left-right check tolerance");
     a->Visit("min_texture_dn", &min_texture_dn, Unit::kNone, Range(0, 50), "Least grey std-dev in the window; 0 = off");
+    a->Visit("subpixel_iterations", &subpixel_iterations, Unit::kNone, Range(0, 10),
+             "Gauss-Newton refinement steps of each disparity on the images; 0 = SGBM's parabola only");
   }
 
   /// Checks the ranges of Serialize, num_disparities a multiple of 16 and block_size_px odd,

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/error.hpp"
@@ -54,6 +55,39 @@ ColorFrame ShiftedRight(const ColorFrame& left, int d) {
     }
   }
   return right;
+}
+
+// A left image of smooth random waves (wavelengths 5-16 px) and its right view exactly
+// `disparity_px` (fractional) to the left: right(u) = left(u + d), drawn from the same waves.
+std::pair<ColorFrame, ColorFrame> WavePair(double disparity_px) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  struct Wave {
+    double kx, ky, phase;
+  };
+  std::vector<Wave> waves(12);
+  for (Wave& wave : waves) {
+    const double length_px = 5.0 + 11.0 * uniform(rng);
+    const double angle = 2.0 * M_PI * uniform(rng);
+    wave = {2.0 * M_PI / length_px * std::cos(angle), 2.0 * M_PI / length_px * std::sin(angle),
+            2.0 * M_PI * uniform(rng)};
+  }
+  const auto draw = [&waves](double shift_px) {
+    ColorFrame image;
+    image.width_px = kWidth;
+    image.height_px = kHeight;
+    image.bgr.resize(kWidth * kHeight * 3);
+    for (int v = 0; v < kHeight; ++v) {
+      for (int u = 0; u < kWidth; ++u) {
+        double sum = 0.0;
+        for (const Wave& wave : waves) sum += std::sin(wave.kx * (u + shift_px) + wave.ky * v + wave.phase);
+        const auto value = static_cast<std::uint8_t>(std::lround(128.0 + 25.0 * sum));
+        for (int c = 0; c < 3; ++c) image.bgr[3 * (v * kWidth + u) + c] = value;
+      }
+    }
+    return image;
+  };
+  return {draw(0.0), draw(disparity_px)};
 }
 
 StereoDepthConfig SmallConfig() {
@@ -170,6 +204,34 @@ TEST(StereoMatcher, FindsTheDisparityOfAShiftedPairAndItsDepth) {
   // Beyond max_range_m there is no depth.
   matcher.ComputeDepth(left, right, 100.0, 0.1, 0.3, 1.0, &depth);
   EXPECT_TRUE(std::isnan(depth.at(100, 50)));
+}
+
+// SGBM's parabola pulls a disparity of 7.3 px toward 7 ("pixel locking"); the refinement on
+// the images removes that bias.
+TEST(StereoMatcher, SubPixelRefinementRemovesPixelLocking) {
+  const auto [left, right] = WavePair(7.3);
+  const auto mean_error = [&left = left, &right = right](int iterations) {
+    StereoDepthConfig config = SmallConfig();
+    config.subpixel_iterations = iterations;
+    StereoMatcher matcher(config);
+    const std::vector<float> disparity = matcher.ComputeDisparity(left, right);
+    double sum = 0.0;
+    int count = 0;
+    for (int v = 3; v < kHeight - 3; ++v) {
+      for (int u = 12; u < kWidth - 3; ++u) {
+        const float d = disparity[v * kWidth + u];
+        if (std::isnan(d)) continue;
+        sum += d - 7.3;
+        ++count;
+      }
+    }
+    EXPECT_GT(count, (kHeight - 6) * (kWidth - 15) * 9 / 10) << iterations;
+    return sum / count;
+  };
+  const double locked = mean_error(0);
+  const double refined = mean_error(2);
+  EXPECT_LT(locked, -0.08);
+  EXPECT_LT(std::abs(refined), 0.03);
 }
 
 TEST(StereoMatcher, APlainImageHasNoDepth) {

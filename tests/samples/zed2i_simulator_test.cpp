@@ -308,7 +308,8 @@ TEST(Zed2iSimulatorConfig, DefaultsAreValidAndListedOnceInTheParameterTree) {
                                       "stereo.num_disparities", "stereo.block_size_px",
                                       "stereo.uniqueness_ratio", "stereo.speckle_window_px",
                                       "stereo.speckle_range_px", "stereo.lr_check",
-                                      "stereo.lr_max_diff_px", "stereo.min_texture_dn"}));
+                                      "stereo.lr_max_diff_px", "stereo.min_texture_dn",
+                                      "stereo.subpixel_iterations"}));
 }
 
 }  // namespace
