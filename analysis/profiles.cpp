@@ -92,6 +92,11 @@ detector:
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
   keep_stale_yolo_boxes: true  # §3.5
+  uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows
+  uv_blur_cols: 5
+  uv_resize_linear: true       # §3.4: INTER_LINEAR half-width resize, holes as 0
+  uv_area_from_edges: true     # §3.4: cv::Rect area, (columns - 1) x (rows - 1)
+  uv_bottom_below_run: false   # §3.4: y_down = j, not j + 15
   bag_center_is_top_left: true # §1.3: bbox.center carries the top-left corner
   use_own_extrinsic: true      # §3: body_to_camera (0.065, 0.01, 0.12)
 tracker:

@@ -107,7 +107,7 @@ void BM_UDepthDetector(benchmark::State& state) {
   const Frame& f = TheFrame();
   const DetectorConfig config = Detector();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(DetectUDepthBoxes(f.depth, f.camera.intrinsics, f.X_WC, config));
+    benchmark::DoNotOptimize(DetectUDepthBoxes(f.depth, f.camera.intrinsics, f.X_WC, config, 0.0));
   }
 }
 BENCHMARK(BM_UDepthDetector)->Unit(benchmark::kMillisecond);

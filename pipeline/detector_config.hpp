@@ -134,9 +134,19 @@ struct DetectorConfig {
   int uv_min_box_area = 25;          ///< Merged U-boxes smaller than this are dropped, cells.
   double uv_occlusion_factor = 1.3;  ///< far = near + factor x depth extent.
   int uv_vertical_run_px = 15;       ///< Rows below a pixel that must stay in [near, far], px.
-  int uv_blur_rows = 5;              ///< Gaussian blur kernel rows of the U-map.
-  int uv_blur_cols = 9;              ///< Gaussian blur kernel columns of the U-map.
+  int uv_blur_rows = 5;              ///< Gaussian blur kernel rows of the U-map (upstream 9).
+  int uv_blur_cols = 9;              ///< Gaussian blur kernel columns of the U-map (upstream 5).
   double uv_blur_sigma = 10.0;       ///< Gaussian blur sigma, cells.
+  /// The width resize: nearest neighbour (ours), or upstream's OpenCV linear on its uint16
+  /// image (§3.4), which averages column pairs with a pixel without a return counted as 0, so
+  /// a return beside a hole reads half its depth.
+  bool uv_resize_linear = false;
+  /// A merged U-box's area: its cells, columns x rows (ours), or upstream's cv::Rect of its
+  /// corner cells (§3.4), (columns - 1) x (rows - 1), in which a one-row box has area 0.
+  bool uv_area_from_edges = false;
+  /// The box's bottom row: the last row of the bottommost run of uv_vertical_run_px rows in
+  /// range (ours: the run shows the obstacle down to there), or its first row (upstream §3.4).
+  bool uv_bottom_below_run = true;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -200,6 +210,12 @@ struct DetectorConfig {
     a->Visit("uv_blur_rows", &uv_blur_rows, Unit::kCount, Range(1, 99), "U-map Gaussian kernel rows (odd)");
     a->Visit("uv_blur_cols", &uv_blur_cols, Unit::kCount, Range(1, 99), "U-map Gaussian kernel columns (odd)");
     a->Visit("uv_blur_sigma", &uv_blur_sigma, Unit::kNone, Range::AboveTo(0, 1000), "U-map Gaussian sigma, cells");
+    a->Visit("uv_resize_linear", &uv_resize_linear,
+             "U-depth width resize: linear with holes as 0 (upstream), else nearest neighbour");
+    a->Visit("uv_area_from_edges", &uv_area_from_edges,
+             "U-box area as (columns - 1) x (rows - 1) (upstream's cv::Rect), else columns x rows");
+    a->Visit("uv_bottom_below_run", &uv_bottom_below_run,
+             "U-depth box bottom: the end of the bottommost in-range run, else its start (upstream)");
   }
 
   /// Rules: person_source fastestdet needs model_path; uv_min_depth_m < uv_max_depth_m; the

@@ -161,7 +161,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
 
   const std::vector<DetectedBox> dbscan = DetectDbscanBoxes(filtered_W, c.detector);
   const std::vector<DetectedBox> u_depth =
-      DetectUDepthBoxes(*depth, in.camera.intrinsics, X_WC, c.detector);
+      DetectUDepthBoxes(*depth, in.camera.intrinsics, X_WC, c.detector, c.camera.detector_depth_scale);
   const std::vector<DetectedBox> yolo =
       DetectYoloFusionBoxes(people, points, kept, in.depth.width_px, in.depth.height_px, color_w,
                             color_h, c.detector);

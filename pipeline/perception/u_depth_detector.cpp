@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <opencv2/core.hpp>
@@ -10,13 +11,26 @@
 namespace pccbf::pipeline {
 namespace {
 
-// The depth image in metres with NaN for no return, resized to the U-map's width.
-cv::Mat ResizedDepth(const DepthFrame& depth, const DetectorConfig& config) {
-  const cv::Mat full(depth.height_px, depth.width_px, CV_32F,
-                     const_cast<float*>(depth.depth_m.data()));
+// The depth image in metres, quantised to depth_scale counts per metre (0: as it is) and
+// resized to the U-map's width: by nearest neighbour with NaN for no return, or as upstream
+// resizes its uint16 image, linearly with no return as 0.
+cv::Mat ResizedDepth(const DepthFrame& depth, const DetectorConfig& config, double depth_scale) {
+  cv::Mat full(depth.height_px, depth.width_px, CV_32F, const_cast<float*>(depth.depth_m.data()));
+  if (depth_scale > 0.0 || config.uv_resize_linear) {
+    full = full.clone();
+    const float hole = config.uv_resize_linear ? 0.0f : std::numeric_limits<float>::quiet_NaN();
+    for (float& d : cv::Mat_<float>(full)) {
+      if (!std::isfinite(d) || d <= 0.0f) {
+        d = hole;
+      } else if (depth_scale > 0.0) {
+        d = static_cast<float>(std::round(d * depth_scale) / depth_scale);
+      }
+    }
+  }
   const int cols = std::max(1, static_cast<int>(std::lround(depth.width_px * config.uv_col_scale)));
   cv::Mat resized;
-  cv::resize(full, resized, cv::Size(cols, depth.height_px), 0, 0, cv::INTER_NEAREST);
+  cv::resize(full, resized, cv::Size(cols, depth.height_px), 0, 0,
+             config.uv_resize_linear ? cv::INTER_LINEAR : cv::INTER_NEAREST);
   return resized;
 }
 
@@ -83,7 +97,8 @@ std::vector<UMapBox> BoxesOfUMap(const cv::Mat& umap, const DetectorConfig& conf
   }
   boxes.erase(std::remove_if(boxes.begin(), boxes.end(),
                              [&](const UMapBox& b) {
-                               return (b.col_max - b.col_min + 1) * (b.bin_max - b.bin_min + 1) <
+                               const int edge = config.uv_area_from_edges ? 0 : 1;
+                               return (b.col_max - b.col_min + edge) * (b.bin_max - b.bin_min + edge) <
                                       config.uv_min_box_area;
                              }),
               boxes.end());
@@ -116,15 +131,16 @@ std::vector<UMapBox> UMapBoxesOf(const cv::Mat& resized, const DetectorConfig& c
 }  // namespace
 
 std::vector<UMapBox> FindUMapBoxes(const DepthFrame& depth, const DetectorConfig& config,
-                                   double* bin_size_m) {
-  return UMapBoxesOf(ResizedDepth(depth, config), config, bin_size_m);
+                                   double depth_scale, double* bin_size_m) {
+  return UMapBoxesOf(ResizedDepth(depth, config, depth_scale), config, bin_size_m);
 }
 
 std::vector<DetectedBox> DetectUDepthBoxes(const DepthFrame& depth,
                                            const CameraIntrinsics& intrinsics,
                                            const Eigen::Isometry3d& X_WC,
-                                           const DetectorConfig& config) {
-  const cv::Mat resized = ResizedDepth(depth, config);
+                                           const DetectorConfig& config,
+                                           double depth_scale) {
+  const cv::Mat resized = ResizedDepth(depth, config, depth_scale);
   double bin = 0.0;
   const std::vector<UMapBox> blobs = UMapBoxesOf(resized, config, &bin);
   if (blobs.empty()) return {};
@@ -146,7 +162,7 @@ std::vector<DetectedBox> DetectUDepthBoxes(const DepthFrame& depth,
         for (int k = 0; k <= run && ok; ++k) ok = in_range(r + k, c);
         if (!ok) continue;
         top = std::min(top, r);
-        bottom = std::max(bottom, r + run);
+        bottom = std::max(bottom, config.uv_bottom_below_run ? r + run : r);
       }
     }
     if (bottom < top) continue;
