@@ -92,6 +92,7 @@ detector:
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
   keep_stale_yolo_boxes: true  # §3.5
+  person_boxes_reuse_s: 1.0e9  # §3.5: the latest message's boxes, whatever their age
   uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows
   uv_blur_cols: 5
   uv_resize_linear: true       # §3.4: INTER_LINEAR half-width resize, holes as 0

@@ -111,6 +111,14 @@ struct DetectorConfig {
   int yolo_border_erase_px = 0;
   /// Upstream quirk (§3.5): an empty YOLO message keeps the previous boxes.
   bool keep_stale_yolo_boxes = false;
+  /// Recorded person boxes also serve the ticks after the one they arrived for while they are
+  /// at most this old (depth stamp - their stamp), s; 0 = only the tick after they arrive.
+  /// Upstream uses the latest message whatever its age (1e9). 0.2 s bridges a tick without a
+  /// message (transport jitter, or a detector slower than the depth camera): measured on
+  /// comparison, crossing and a hallway world at 15 and 7.5 Hz detections, it kept tracks
+  /// alive (hallway, 7.5 Hz: false dynamic tracks 13 -> 6, first seen to dynamic p95
+  /// 2.06 -> 0.57 s), while a 0.2 s old box moves a walker by at most a box's width.
+  double person_boxes_reuse_s = 0.2;
   /// Where person boxes come from; auto: the bag's when it has them, else FastestDet.
   PersonSource person_source = PersonSource::kAuto;
   /// Upstream quirk (§1.3): recorded Detection2D `bbox.center` holds the top-left corner.
@@ -185,6 +193,8 @@ struct DetectorConfig {
              "A near YOLO box matching one unpaired U-depth or DBSCAN box is a person (upstream: dropped)");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
     a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old boxes");
+    a->Visit("person_boxes_reuse_s", &person_boxes_reuse_s, Unit::kSeconds, Range(0, 1e9),
+             "Recorded person boxes serve later ticks up to this age; 0 = only the tick after they arrive");
     a->Visit("person_source", &person_source,
              {{"auto", PersonSource::kAuto}, {"bag", PersonSource::kBag},
               {"fastestdet", PersonSource::kFastestDet}, {"none", PersonSource::kNone}},

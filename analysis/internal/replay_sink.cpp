@@ -242,19 +242,19 @@ class Sink final : public ReplaySink {
     ++summary_.map_updates;
   }
 
-  // Stage 2 on each new depth frame, with the person boxes that arrived since the last tick.
+  // Stage 2 on each new depth frame, with the latest person boxes and whether they are new.
   void DetectAndTrack(TimeNs time_ns) {
     if (!NewFrameReady(detected_sequence_)) return;
     const OdometrySample* pose = PoseAtDepth();
     if (pose == nullptr) return;
     detected_sequence_ = depth_sequence_;
-    const Detections2D* people =
-        detections_sequence_ != used_detections_sequence_ && inputs_.detections ? &*inputs_.detections : nullptr;
+    const Detections2D* people = inputs_.detections ? &*inputs_.detections : nullptr;
+    const bool people_are_new = detections_sequence_ != used_detections_sequence_;
     used_detections_sequence_ = detections_sequence_;
     const ColorFrame* color = inputs_.color && color_pixels_ ? &*inputs_.color : nullptr;
     const auto start = std::chrono::steady_clock::now();
     const pipeline::PerceptionOutput& output =
-        last_perception_.emplace(perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color}));
+        last_perception_.emplace(perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color, people_are_new}));
     const double cost_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++summary_.perception_ticks;
     if (hooks_.perception) {

@@ -127,7 +127,11 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   people.stamp_ns = in.depth.stamp_ns;
   int color_w = 0, color_h = 0;
   bool fresh = false;  // Boxes of this tick, not an absence of them.
-  if (c.detector.person_source == PersonSource::kBag && in.people != nullptr) {
+  const bool boxes_serve =
+      in.people != nullptr &&
+      (in.people_are_new ||
+       1e-9 * static_cast<double>(in.depth.stamp_ns - in.people->stamp_ns) <= c.detector.person_boxes_reuse_s);
+  if (c.detector.person_source == PersonSource::kBag && boxes_serve) {
     people = *in.people;
     fresh = true;
   } else if (c.detector.person_source == PersonSource::kFastestDet && in.color != nullptr) {

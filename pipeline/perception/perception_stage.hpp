@@ -46,10 +46,13 @@ struct PerceptionInputs {
   const DepthFrame& depth;
   const CameraModel& camera;       ///< Intrinsics must match the depth frame's size.
   const OdometrySample& odometry;  ///< Robot pose X_WB at (or nearest before) the depth stamp.
-  /// Recorded person boxes (person_source bag); null when none arrived since the last tick.
+  /// The latest recorded person boxes (person_source bag); null when none arrived yet.
   const Detections2D* people = nullptr;
   /// The colour frame (person_source fastestdet); null when none.
   const ColorFrame* color = nullptr;
+  /// Whether `people` arrived since the last tick; older boxes serve a tick only while
+  /// detector.person_boxes_reuse_s allows.
+  bool people_are_new = true;
 };
 
 /// What the detection half found in one frame, for diagnostics and the bench.

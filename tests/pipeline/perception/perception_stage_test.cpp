@@ -161,5 +161,37 @@ TEST(PerceptionStage, PixelsInRecentPersonBoxesStayOutOfTheMap) {
   EXPECT_GE(unmasked.last.static_occupied_W.size(), 30u);
 }
 
+
+// Boxes of the latest message serve a tick without a new one while they are at most
+// detector.person_boxes_reuse_s old.
+TEST(PerceptionStage, TheLatestPersonBoxesServeTicksWithoutANewMessageUpToTheirAge) {
+  const CameraModel camera = ZedCamera();
+  const Box3 person = BoxFromCorners({2.5, -0.2, 0.0}, {2.8, 0.2, 1.7});
+  OdometrySample odom;
+  const Eigen::Isometry3d X_WC = odom.X_WB * camera.X_BC;
+  const Detections2D people = ProjectBox(camera, X_WC, person, 0);
+  // People used on a tick `ticks` frames after the boxes' own, which arrived before it.
+  const auto people_used = [&](double reuse_s, int ticks) {
+    PerceptionConfigs c = SmallConfigs();
+    c.detector.person_source = PersonSource::kBag;
+    c.detector.person_boxes_reuse_s = reuse_s;
+    PerceptionStage stage(c);
+    const DepthFrame first = RenderDepth(camera, X_WC, {person}, 0, 0.005, 1, 8.0);
+    stage.Step({first, camera, odom, &people});
+    EXPECT_EQ(stage.last_detection().num_people_2d, 1);
+    const TimeNs later = ticks * kPeriodNs;
+    const DepthFrame depth = RenderDepth(camera, X_WC, {person}, later, 0.005, 2, 8.0);
+    OdometrySample moved = odom;
+    moved.stamp_ns = later;
+    stage.Step({depth, camera, moved, &people, nullptr, /*people_are_new=*/false});
+    return stage.last_detection().num_people_2d;
+  };
+  EXPECT_EQ(people_used(0.2, 1), 1);
+  EXPECT_EQ(people_used(0.2, 2), 1);   // 0.13 s
+  EXPECT_EQ(people_used(0.2, 4), 0);   // 0.27 s
+  EXPECT_EQ(people_used(0.0, 1), 0);
+  EXPECT_EQ(people_used(1e9, 100), 1);  // Upstream: the latest, whatever its age.
+}
+
 }  // namespace
 }  // namespace pccbf::pipeline
