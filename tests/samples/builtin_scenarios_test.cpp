@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <variant>
+#include <vector>
 
 #include "common/error.hpp"
 #include "tests/support/test_support.hpp"
@@ -13,7 +15,7 @@ namespace {
 
 TEST(BuiltinScenarios, AllParse) {
   const std::vector<std::string> names = BuiltinScenarioNames();
-  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense", "hallway"}));
   for (const std::string& name : names) {
     const Scenario scenario = LoadBuiltinScenario(name);
     EXPECT_EQ(scenario.name, name);
@@ -51,6 +53,27 @@ TEST(BuiltinScenarios, OthersUseTheirProfiles) {
   EXPECT_GE(LoadBuiltinScenario("dense").obstacles.size(), 10u);
 }
 
+TEST(BuiltinScenarios, HallwayHasLongWallsAndThreeKindsOfWalker) {
+  const Scenario hallway = LoadBuiltinScenario("hallway");
+  EXPECT_EQ(hallway.robot.profile, RobotProfile::kJackal);
+  std::vector<const WallObstacle*> walls;
+  for (const auto& obstacle : hallway.obstacles) {
+    if (const auto* wall = std::get_if<WallObstacle>(&obstacle)) walls.push_back(wall);
+  }
+  ASSERT_EQ(walls.size(), 2u);
+  for (const WallObstacle* wall : walls) EXPECT_GE((wall->to_m - wall->from_m).norm(), 20.0);
+  EXPECT_NEAR(std::abs(walls[0]->from_m.y() - walls[1]->from_m.y()), 3.2, 1e-12);
+  EXPECT_EQ(hallway.obstacles.size(), 6u);  // The walls, a box, a cylinder, a table, a blackboard.
+  ASSERT_EQ(hallway.pedestrians.size(), 3u);
+  // Head-on from the start, along the hallway against the robot's direction.
+  const Pedestrian& head_on = hallway.pedestrians[0];
+  EXPECT_FALSE(head_on.start_when.has_value());
+  EXPECT_LT(head_on.waypoints_m.back().x(), head_on.waypoints_m.front().x());
+  // The diagonal and the stop-and-go walkers wait for the robot.
+  EXPECT_TRUE(hallway.pedestrians[1].start_when.has_value());
+  EXPECT_TRUE(hallway.pedestrians[2].start_when.has_value());
+}
+
 TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
   try {
     LoadScenarioByNameOrFile("comparsion");
@@ -59,7 +82,7 @@ TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
     EXPECT_EQ(e.kind(), ErrorKind::kConfig);
     EXPECT_STREQ(e.what(),
                  "scenario 'comparsion' is not a built-in scenario (known: comparison, "
-                 "blackboard, crossing, dense) nor a .yaml file");
+                 "blackboard, crossing, dense, hallway) nor a .yaml file");
   }
 }
 
