@@ -253,8 +253,8 @@ class Sink final : public ReplaySink {
     used_detections_sequence_ = detections_sequence_;
     const ColorFrame* color = inputs_.color && color_pixels_ ? &*inputs_.color : nullptr;
     const auto start = std::chrono::steady_clock::now();
-    const pipeline::PerceptionOutput& output =
-        last_perception_.emplace(perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color, people_are_new}));
+    const pipeline::PerceptionOutput& output = last_perception_.emplace(
+        perception_->DetectAndTrack({*inputs_.depth, *inputs_.camera, *pose, people, color, people_are_new}));
     const double cost_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++summary_.perception_ticks;
     if (hooks_.perception) {
