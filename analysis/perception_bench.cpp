@@ -318,19 +318,18 @@ class BenchRecorder {
 
   void MeasureMap(const OccupancyMap& map, PerceptionBenchResult* result) const {
     const PedestrianSweep& sweep = sweep_;
+    const auto near_solid = [&](const Eigen::Vector3d& centre) {
+      for (const GroundTruthSolidShape& solid : truth_.static_solids()) {
+        if (solid.DistanceTo(centre) <= options_.false_occupied_margin_m) return true;
+      }
+      return false;
+    };
     for (const Eigen::Vector3d& centre : map.OccupiedCentres()) {
       const std::int64_t key = KeyOf(map, map.VoxelOf(centre));
       ++result->occupied_voxels;
-      if (sweep.centres.count(key) > 0) ++result->footprint_voxels;
+      if (sweep.centres.count(key) > 0 && !near_solid(centre)) ++result->footprint_voxels;
       if (sweep.near.count(key) > 0) continue;
-      bool near_solid = false;
-      for (const GroundTruthSolidShape& solid : truth_.static_solids()) {
-        if (solid.DistanceTo(centre) <= options_.false_occupied_margin_m) {
-          near_solid = true;
-          break;
-        }
-      }
-      if (!near_solid) ++result->false_occupied_voxels;
+      if (!near_solid(centre)) ++result->false_occupied_voxels;
     }
     result->surface_voxels = static_cast<int>(surface_.size());
     std::map<std::string, RecallGroup> by_type;

@@ -23,7 +23,9 @@
 /// - False dynamic tracks: distinct track ids of dynamic obstacles never matched.
 /// - Footprint: at the end, occupied static voxels whose centre lies in a pedestrian's swept
 ///   body (the union over its samples of an upright box of half width 0.5 hypot(w, d) around
-///   the body centre, floor to head). Goal 0.
+///   the body centre, floor to head) and farther than false_occupied_margin_m from every
+///   static solid: a wall or a table beside (or, in the simulator, under) a walker's path is
+///   the solid's, not the walker's. Goal 0.
 /// - Static recall: each static solid's surface is sampled at half the map resolution within
 ///   the map's height band; a surface voxel is "seen" when at some tick one of its points faces
 ///   the camera (its outward normal within 90 degrees of the line of sight), is in the image,

@@ -25,14 +25,30 @@ pedestrians:
   - {name: walker, waypoints_m: [[3.0, 1.6], [3.0, -1.6]], speed_mps: 1.0, size_m: [0.5, 0.35, 1.75]}
 )";
 
-std::string WriteWalkBag(const TempDir& dir) {
-  const std::string yaml = (dir / "walk.yaml").string();
-  std::ofstream(yaml) << kWalkScenario;
-  const std::string bag = (dir / "walk.bag").string();
+// A walker along a wall, so close that its swept body takes in the wall's face, and a person
+// standing still in the open.
+constexpr char kWallScenario[] = R"(name: benchwall
+duration_s: 4
+floor: {size_m: [20, 20], centre_m: [3, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [1, 0]}
+obstacles:
+  - {type: wall, from_m: [1.0, 1.0], to_m: [6.0, 1.0], height_m: 1.5, thickness_m: 0.1}
+pedestrians:
+  - {name: walker, waypoints_m: [[5.0, 0.7], [1.5, 0.7]], speed_mps: 1.0, size_m: [0.5, 0.35, 1.75]}
+  - {name: stander, waypoints_m: [[3.0, -0.8], [3.0, -2.0]], speed_mps: 1.0, start_time_s: 100,
+     size_m: [0.5, 0.35, 1.75]}
+)";
+
+std::string WriteBag(const TempDir& dir, const char* scenario, const std::string& name) {
+  const std::string yaml = (dir / (name + ".yaml")).string();
+  std::ofstream(yaml) << scenario;
+  const std::string bag = (dir / (name + ".bag")).string();
   const testing::ProcessResult sample = RunPccbf({"sample", yaml, "--out", bag, "--quiet"});
   EXPECT_EQ(sample.exit_code, 0) << sample.err;
   return bag;
 }
+
+std::string WriteWalkBag(const TempDir& dir) { return WriteBag(dir, kWalkScenario, "walk"); }
 
 TEST(Summarize, MedianAndPercentileInterpolateBetweenRanks) {
   // Sorted: 1 2 3 4 10. Median rank 2 -> 3; p95 rank 3.8 -> 4 + 0.8 * 6 = 8.8.
@@ -148,6 +164,25 @@ TEST(PerceptionBench, TurningTheMapVoxelFilterOffRaisesRecall) {
   EXPECT_EQ(unfiltered.label, "paper --set map.use_voxel_filter=false");
   EXPECT_GE(unfiltered.surface_voxels_occupied, filtered.surface_voxels_occupied);
   EXPECT_GT(unfiltered.static_recall, filtered.static_recall);
+}
+
+// The footprint counts a person left in the map, not a wall beside their path.
+TEST(PerceptionBench, FootprintIsOfPeopleNotOfTheSolidsBesideTheirPath) {
+  TempDir dir;
+  const std::string bag = WriteBag(dir, kWallScenario, "wall");
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  // With the bag's person boxes both people stay out of the map; the wall is mapped, its face
+  // 0.25 m from the walker's centre line, inside the 0.31 m half-width of the swept body.
+  const PerceptionBenchResult boxes =
+      RunPerceptionBench(bag, (dir / "boxes").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  ASSERT_EQ(boxes.recall_by_type.size(), 1u);
+  EXPECT_EQ(boxes.recall_by_type[0].label, "wall box");
+  EXPECT_GT(boxes.recall_by_type[0].occupied, 20);
+  EXPECT_EQ(boxes.footprint_voxels, 0);
+  // Without them the standing person enters the static map, and is counted.
+  const PerceptionBenchResult none = RunPerceptionBench(
+      bag, (dir / "none").string(), {{"paper"}, {}, {"detector.person_source=none"}}, truth, {}, {});
+  EXPECT_GT(none.footprint_voxels, 10);
 }
 
 }  // namespace
