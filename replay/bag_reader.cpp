@@ -266,17 +266,10 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
   impl_->file->Forget(0, impl_->file->size());
   impl_->damage = impl_->index.damage;
 
+  // One pass over the connections gives each one's counts and times, the topics that have
+  // messages and the bag's time range.
   std::map<std::string, std::string> type_by_topic;
   bool any = false;
-  for (const auto& [id, entries] : impl_->index.entries) {
-    if (entries.empty()) continue;
-    const BagConnection& connection = impl_->index.connections.at(id);
-    type_by_topic[connection.topic] = connection.type->datatype;
-    impl_->begin_ns = any ? std::min(impl_->begin_ns, entries.front().time_ns) : entries.front().time_ns;
-    impl_->end_ns = any ? std::max(impl_->end_ns, entries.back().time_ns) : entries.back().time_ns;
-    any = true;
-  }
-  for (const auto& [name, datatype] : type_by_topic) impl_->topics.push_back({name, datatype});
   for (const auto& [id, connection] : impl_->index.connections) {
     BagConnectionInfo info{id, connection.topic, connection.type->datatype, connection.type->md5sum};
     const auto entries = impl_->index.entries.find(id);
@@ -284,9 +277,14 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
       info.num_messages = entries->second.size();
       info.first_ns = entries->second.front().time_ns;
       info.last_ns = entries->second.back().time_ns;
+      type_by_topic[connection.topic] = connection.type->datatype;
+      impl_->begin_ns = any ? std::min(impl_->begin_ns, info.first_ns) : info.first_ns;
+      impl_->end_ns = any ? std::max(impl_->end_ns, info.last_ns) : info.last_ns;
+      any = true;
     }
     impl_->connections.push_back(std::move(info));
   }
+  for (const auto& [name, datatype] : type_by_topic) impl_->topics.push_back({name, datatype});
 }
 
 BagReader::~BagReader() = default;
