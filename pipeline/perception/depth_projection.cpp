@@ -137,7 +137,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
       } else if (!std::isfinite(d) || d <= 0.0) {
         if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
       } else {
-        if (s.depth_scale > 0.0) d = std::round(d * s.depth_scale) / s.depth_scale;
+        d = QuantiseDepth(d, s.depth_scale);
         if (d <= 0.0) {
           if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
         } else if (d < s.min_depth_m) {

@@ -24,6 +24,7 @@
 ///   DepthSampling s = MapDepthSampling(depth_cfg, camera_cfg, map_cfg);
 ///   DepthPoints pts = ProjectDepth(frame, intrinsics, X_WC, s);
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -50,6 +51,12 @@ struct DepthSampling {
   /// Quantisation, counts per metre: d <- round(d * scale) / scale before the rules; 0 = none.
   double depth_scale = 0.0;
 };
+
+/// d rounded to whole counts of a depth_scale (counts per metre; 0: d as it is), as a uint16
+/// depth image at that scale would hold it.
+inline double QuantiseDepth(double depth_m, double depth_scale) {
+  return depth_scale > 0.0 ? std::round(depth_m * depth_scale) / depth_scale : depth_m;
+}
 
 /// The map's sampling: depth.* rules, camera.* range and map quantisation, map.raycast_max_m.
 DepthSampling MapDepthSampling(const DepthProjectionConfig& depth, const CameraConfig& camera,

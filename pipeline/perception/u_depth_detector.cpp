@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/perception/depth_projection.hpp"
+
 namespace pccbf::pipeline {
 namespace {
 
@@ -22,8 +24,8 @@ cv::Mat ResizedDepth(const DepthFrame& depth, const DetectorConfig& config, doub
     for (float& d : cv::Mat_<float>(full)) {
       if (!std::isfinite(d) || d <= 0.0f) {
         d = hole;
-      } else if (depth_scale > 0.0) {
-        d = static_cast<float>(std::round(d * depth_scale) / depth_scale);
+      } else {
+        d = static_cast<float>(QuantiseDepth(d, depth_scale));
       }
     }
   }
