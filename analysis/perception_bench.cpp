@@ -5,12 +5,14 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
 #include "analysis/replay_run.hpp"
 #include "common/error.hpp"
 #include "pipeline/perception/occupancy_map.hpp"
+#include "pipeline/perception/voxel_raycast.hpp"
 
 namespace pccbf::analysis {
 namespace {
@@ -24,14 +26,10 @@ using replay::SolidKind;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// A voxel's flat key in the map's grid; the voxel must be inside the map.
-std::int64_t KeyOf(const OccupancyMap& map, const Eigen::Vector3i& v) {
-  const Eigen::Vector3i& n = map.num_voxels();
-  return (static_cast<std::int64_t>(v.z()) * n.y() + v.y()) * n.x() + v.x();
-}
-
-bool IsOccupied(const OccupancyMap& map, const Eigen::Vector3i& v) {
-  return map.Contains(v) && map.StateOf(v) == VoxelState::kOccupied;
+// A voxel's key in the map's grid, wherever the map's window is: 21 bits per axis.
+std::int64_t KeyOf(const Eigen::Vector3i& v) {
+  constexpr std::int64_t kBias = std::int64_t{1} << 20, kMask = (std::int64_t{1} << 21) - 1;
+  return (((v.z() + kBias) & kMask) << 42) | (((v.y() + kBias) & kMask) << 21) | ((v.x() + kBias) & kMask);
 }
 
 // A point of W in the depth image: its pixel and its depth along the optical axis.
@@ -134,8 +132,7 @@ std::vector<SurfaceVoxel> SurfaceVoxelsOf(const GroundTruth& truth, const Occupa
   for (const SurfacePoint& point : points) {
     if (point.p_W.z() < z_min || point.p_W.z() > z_max) continue;
     const Eigen::Vector3i inside = map.VoxelOf(point.p_W - 1e-3 * point.n_W);
-    if (!map.Contains(inside)) continue;
-    SurfaceVoxel& voxel = voxels[KeyOf(map, inside)];
+    SurfaceVoxel& voxel = voxels[KeyOf(inside)];
     if (voxel.points_W.empty()) {
       voxel.type = point.solid->type + (point.solid->kind == SolidKind::kBox ? " box" : " cylinder");
     }
@@ -173,9 +170,8 @@ PedestrianSweep SweepOf(const GroundTruth& truth, const OccupancyMap& map, doubl
         for (int y = v_lo.y(); y <= v_hi.y(); ++y) {
           for (int x = v_lo.x(); x <= v_hi.x(); ++x) {
             const Eigen::Vector3i v(x, y, z);
-            if (!map.Contains(v)) continue;
-            sweep.near.insert(KeyOf(map, v));
-            if (body.Contains(map.CentreOf(v))) sweep.centres.insert(KeyOf(map, v));
+            sweep.near.insert(KeyOf(v));
+            if (body.Contains(map.CentreOf(v))) sweep.centres.insert(KeyOf(v));
           }
         }
       }
@@ -227,14 +223,12 @@ class BenchRecorder {
         voxel.seen = true;
       }
     }
-    // The map lives inside the replay, so its figures are taken after every tick and the
-    // last tick's are kept.
-    map_figures_ = PerceptionBenchResult{};
-    MeasureMap(map, &map_figures_);
+    RecordMap(map);
   }
 
   PerceptionBenchResult Finish(TimeNs window_begin_ns) const {
-    PerceptionBenchResult result = map_figures_;
+    PerceptionBenchResult result;
+    MeasureMap(&result);
     result.num_pedestrians = static_cast<int>(truth_.pedestrian_names().size());
     result.alive_pedestrian_frames = alive_frames_;
     result.visible_pedestrian_frames = visible_frames_;
@@ -316,7 +310,27 @@ class BenchRecorder {
     }
   }
 
-  void MeasureMap(const OccupancyMap& map, PerceptionBenchResult* result) const {
+  // The map lives inside the replay and its window forgets what it leaves, so the bench keeps
+  // the occupied voxels after the latest tick and those that were occupied when the window
+  // left them: each voxel is scored by what the map held when it last held it.
+  void RecordMap(const OccupancyMap& map) {
+    std::vector<Eigen::Vector3d> occupied = map.OccupiedCentres();
+    if (map.window_min_voxel() != window_min_voxel_) {
+      for (const Eigen::Vector3d& centre : occupied_now_) {
+        const Eigen::Vector3i v = map.VoxelOf(centre);
+        if (!map.Contains(v)) occupied_forgotten_.emplace(KeyOf(v), centre);
+      }
+      for (auto it = occupied_forgotten_.begin(); it != occupied_forgotten_.end();) {
+        it = map.Contains(map.VoxelOf(it->second)) ? occupied_forgotten_.erase(it) : std::next(it);
+      }
+      window_min_voxel_ = map.window_min_voxel();
+    }
+    occupied_now_ = std::move(occupied);
+    grid_origin_m_ = map.origin_m();
+    resolution_m_ = map.resolution_m();
+  }
+
+  void MeasureMap(PerceptionBenchResult* result) const {
     const PedestrianSweep& sweep = sweep_;
     const auto near_solid = [&](const Eigen::Vector3d& centre) {
       for (const GroundTruthSolidShape& solid : truth_.static_solids()) {
@@ -324,13 +338,18 @@ class BenchRecorder {
       }
       return false;
     };
-    for (const Eigen::Vector3d& centre : map.OccupiedCentres()) {
-      const std::int64_t key = KeyOf(map, map.VoxelOf(centre));
+    std::unordered_set<std::int64_t> occupied_keys;
+    const auto count = [&](const Eigen::Vector3d& centre) {
+      const std::int64_t key = KeyOf(pipeline::VoxelOf(centre, grid_origin_m_, resolution_m_));
+      occupied_keys.insert(key);
       ++result->occupied_voxels;
       if (sweep.centres.count(key) > 0 && !near_solid(centre)) ++result->footprint_voxels;
-      if (sweep.near.count(key) > 0) continue;
+      if (sweep.near.count(key) > 0) return;
       if (!near_solid(centre)) ++result->false_occupied_voxels;
-    }
+    };
+    for (const Eigen::Vector3d& centre : occupied_now_) count(centre);
+    for (const auto& entry : occupied_forgotten_) count(entry.second);
+    const auto is_occupied = [&](const Eigen::Vector3i& v) { return occupied_keys.count(KeyOf(v)) > 0; };
     result->surface_voxels = static_cast<int>(surface_.size());
     std::map<std::string, RecallGroup> by_type;
     const int num_distance_bands = static_cast<int>(std::ceil(options_.surface_view_range_m));
@@ -340,8 +359,8 @@ class BenchRecorder {
     for (const SurfaceVoxel& voxel : surface_) {
       if (!voxel.seen) continue;
       ++result->surface_voxels_seen;
-      bool occupied = IsOccupied(map, voxel.voxel);
-      for (const Eigen::Vector3i& outside : voxel.outside) occupied = occupied || IsOccupied(map, outside);
+      bool occupied = is_occupied(voxel.voxel);
+      for (const Eigen::Vector3i& outside : voxel.outside) occupied = occupied || is_occupied(outside);
       if (occupied) ++result->surface_voxels_occupied;
       const double angle_deg = std::acos(std::min(1.0, voxel.best_view_cos)) * 180.0 / kPi;
       const int distance_band = std::min(num_distance_bands - 1, static_cast<int>(voxel.nearest_view_m));
@@ -366,7 +385,11 @@ class BenchRecorder {
   bool surface_ready_ = false;
   std::vector<SurfaceVoxel> surface_;
   PedestrianSweep sweep_;
-  PerceptionBenchResult map_figures_;  // Map figures after the latest tick.
+  std::vector<Eigen::Vector3d> occupied_now_;  // After the latest tick.
+  std::unordered_map<std::int64_t, Eigen::Vector3d> occupied_forgotten_;
+  Eigen::Vector3i window_min_voxel_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3d grid_origin_m_ = Eigen::Vector3d::Zero();
+  double resolution_m_ = 1.0;
   int width_px_ = 0;
   int height_px_ = 0;
   int alive_frames_ = 0;

@@ -15,8 +15,14 @@ struct OccupancyMapConfig {
   static constexpr const char* kSection = "map";
 
   double resolution_m = 0.1;    ///< Voxel edge, m, (0, 2] (paper §IV: 0.1 m).
-  double size_x_m = 40.0;       ///< Map extent in x, centred on the world origin, m.
-  double size_y_m = 40.0;       ///< Map extent in y, centred on the world origin, m.
+  /// The map follows the robot: size_x_m x size_y_m is a window that is re-centred on the
+  /// camera whenever the camera is more than recentre_distance_m from its centre in x or y,
+  /// and what leaves the window is forgotten. Memory is bounded by the window, not by the
+  /// distance driven. false: a fixed box centred on the world origin (upstream, 40 x 40 m).
+  bool follow_robot = true;
+  double recentre_distance_m = 2.0;  ///< Camera offset from the window centre that moves it, m.
+  double size_x_m = 20.0;       ///< Map extent in x (the window, or the fixed box), m.
+  double size_y_m = 20.0;       ///< Map extent in y, m.
   double size_z_m = 3.0;        ///< Map extent in z above ground_height_m, m.
   /// Floor handling: the map starts at this height, so returns below it (the floor) only
   /// clear space on their way (upstream ground_height 0.1 m).
@@ -61,8 +67,11 @@ struct OccupancyMapConfig {
     const Range kLength = Range::AboveTo(0, 1000);
     const Range kProbability = Range::Open(0, 1);
     a->Visit("resolution_m", &resolution_m, Unit::kMeters, Range::AboveTo(0, 2), "Voxel edge length (paper: 0.1 m)");
-    a->Visit("size_x_m", &size_x_m, Unit::kMeters, kLength, "Map extent in x, centred on the origin");
-    a->Visit("size_y_m", &size_y_m, Unit::kMeters, kLength, "Map extent in y, centred on the origin");
+    a->Visit("follow_robot", &follow_robot, "The map is a window that follows the robot (false: a fixed box at the origin)");
+    a->Visit("recentre_distance_m", &recentre_distance_m, Unit::kMeters, Range(0, 1000),
+             "The window moves when the camera is this far from its centre in x or y");
+    a->Visit("size_x_m", &size_x_m, Unit::kMeters, kLength, "Map extent in x: the window, or the box centred on the origin");
+    a->Visit("size_y_m", &size_y_m, Unit::kMeters, kLength, "Map extent in y: the window, or the box centred on the origin");
     a->Visit("size_z_m", &size_z_m, Unit::kMeters, kLength, "Map extent in z above ground_height_m");
     a->Visit("ground_height_m", &ground_height_m, Unit::kMeters, Range(-10, 10), "Map floor: returns below it only clear space");
     a->Visit("local_update_x_m", &local_update_x_m, Unit::kMeters, kLength, "Half-size x of the update box around the camera");
@@ -90,7 +99,9 @@ struct OccupancyMapConfig {
     a->Visit("free_history_frames", &free_history_frames, Unit::kCount, Range(0, 1000), "Past free-region lists kept in force");
   }
 
-  /// Rules: p_min < p_occ <= p_max (the local update box is clipped to the map, not checked).
+  /// Rules: p_min < p_occ <= p_max; with follow_robot, 2 recentre_distance_m < size_x_m and
+  /// size_y_m (the camera stays inside the window). The local update box is clipped to the
+  /// map, not checked.
   /// @throws pccbf::Error (kConfig) naming the keys and values.
   void Validate() const;
 };

@@ -11,6 +11,12 @@
 #include "pipeline/perception/voxel_raycast.hpp"
 
 namespace pccbf::pipeline {
+namespace {
+
+// The ring-buffer slot of grid index `index` along an axis of `size` slots.
+int SlotOf(int index, int size) { return ((index % size) + size) % size; }
+
+}  // namespace
 
 double LogOdds(double probability) { return std::log(probability / (1.0 - probability)); }
 
@@ -32,8 +38,15 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
   PCCBF_THROW_UNLESS(count <= double(std::numeric_limits<std::int32_t>::max()), kConfig,
                      "map.size_*_m / map.resolution_m: the map would hold " +
                          std::to_string(count) + " voxels; at most 2^31 are allowed");
-  origin_m_ = Eigen::Vector3d(-0.5 * dims_.x() * res, -0.5 * dims_.y() * res,
-                              config.ground_height_m);
+  // A window's grid is anchored at the world origin, whatever its size; a fixed box's at its
+  // own corner (upstream's arithmetic).
+  if (config.follow_robot) {
+    origin_m_ = Eigen::Vector3d(0.0, 0.0, config.ground_height_m);
+    window_min_ = Eigen::Vector3i(-dims_.x() / 2, -dims_.y() / 2, 0);
+    window_slot_ = Eigen::Vector3i(SlotOf(window_min_.x(), dims_.x()), SlotOf(window_min_.y(), dims_.y()), 0);
+  } else {
+    origin_m_ = Eigen::Vector3d(-0.5 * dims_.x() * res, -0.5 * dims_.y() * res, config.ground_height_m);
+  }
   l_hit_ = static_cast<float>(LogOdds(config.p_hit));
   l_miss_ = static_cast<float>(LogOdds(config.p_miss));
   l_min_ = static_cast<float>(LogOdds(config.p_min));
@@ -48,8 +61,40 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
                      "map.size_*_m / map.resolution_m: cannot allocate " + std::to_string(n * sizeof(Voxel)) +
                          " bytes for the map");
   occupied_in_row_.assign(static_cast<std::size_t>(dims_.y()) * dims_.z(), 0);
-  explored_min_ = dims_;
-  explored_max_ = Eigen::Vector3i::Constant(-1);
+  explored_min_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  explored_max_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+}
+
+void OccupancyMap::FollowCamera(const Eigen::Vector3i& camera_voxel) {
+  const int recentre = static_cast<int>(std::floor(config_.recentre_distance_m / config_.resolution_m));
+  for (int axis = 0; axis < 2; ++axis) {
+    const int size = dims_[axis];
+    const int old_min = window_min_[axis];
+    const int new_min = camera_voxel[axis] - size / 2;
+    if (std::abs(camera_voxel[axis] - (old_min + size / 2)) <= recentre) continue;
+    // The slab of the old window that the new one leaves out, across the other axes' extent.
+    Eigen::Vector3i lo = window_min_, hi = window_min_ + dims_;
+    lo[axis] = new_min > old_min ? old_min : std::max(old_min, new_min + size);
+    hi[axis] = new_min > old_min ? std::min(old_min + size, new_min) : old_min + size;
+    ForgetVoxels(lo, hi);
+    window_min_[axis] = new_min;
+    window_slot_[axis] = SlotOf(new_min, size);
+  }
+  explored_min_ = explored_min_.cwiseMax(window_min_);
+  explored_max_ = explored_max_.cwiseMin(window_min_ + dims_ - Eigen::Vector3i::Ones());
+}
+
+void OccupancyMap::ForgetVoxels(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) {
+  for (int z = lo.z(); z < hi.z(); ++z)
+    for (int y = lo.y(); y < hi.y(); ++y)
+      for (int x = lo.x(); x < hi.x(); ++x) {
+        const std::int64_t index = IndexOf({x, y, z});
+        const Voxel& voxel = voxels_[index];
+        // Voxels never touched are left alone, so that their pages stay unallocated.
+        if (voxel.log_odds_key == 0 && voxel.frame == 0) continue;
+        StoreLogOdds(index, l_unknown_);
+        voxels_[index] = Voxel{};
+      }
 }
 
 Eigen::Vector3i OccupancyMap::VoxelOf(const Eigen::Vector3d& p_W) const {
@@ -57,17 +102,14 @@ Eigen::Vector3i OccupancyMap::VoxelOf(const Eigen::Vector3d& p_W) const {
 }
 
 Eigen::Vector3i OccupancyMap::ClampedVoxelOf(const Eigen::Vector3d& p_W) const {
-  const Eigen::Vector3d hi = origin_m_ + dims_.cast<double>() * config_.resolution_m;
-  const Eigen::Vector3i v = VoxelOf(p_W.cwiseMax(origin_m_).cwiseMin(hi));
-  return v.cwiseMax(0).cwiseMin(dims_ - Eigen::Vector3i::Ones());
+  const Eigen::Vector3d lo = origin_m_ + window_min_.cast<double>() * config_.resolution_m;
+  const Eigen::Vector3d hi = lo + dims_.cast<double>() * config_.resolution_m;
+  const Eigen::Vector3i v = VoxelOf(p_W.cwiseMax(lo).cwiseMin(hi));
+  return v.cwiseMax(window_min_).cwiseMin(window_min_ + dims_ - Eigen::Vector3i::Ones());
 }
 
 Eigen::Vector3d OccupancyMap::CentreOf(const Eigen::Vector3i& voxel) const {
   return origin_m_ + (voxel.cast<double>().array() + 0.5).matrix() * config_.resolution_m;
-}
-
-bool OccupancyMap::Contains(const Eigen::Vector3i& v) const {
-  return (v.array() >= 0).all() && (v.array() < dims_.array()).all();
 }
 
 VoxelState OccupancyMap::StateOf(const Eigen::Vector3i& voxel) const {
@@ -141,6 +183,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   IntegrateSummary summary;
   const Eigen::Vector3d& cam = scan.camera_W;
   const Eigen::Vector3i cam_voxel = VoxelOf(cam);
+  if (config_.follow_robot) FollowCamera(cam_voxel);
   if (!Contains(cam_voxel)) return summary;
   summary.camera_in_map = true;
   ++frame_;
@@ -152,9 +195,9 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const double res = config_.resolution_m;
   // A hair inside the box so the clipped end's voxel is inside the map.
   const double inset = 1e-6 * res;
-  const Eigen::Vector3d lo = origin_m_ + Eigen::Vector3d::Constant(inset);
-  const Eigen::Vector3d hi = origin_m_ + dims_.cast<double>() * res -
-                             Eigen::Vector3d::Constant(inset);
+  const Eigen::Vector3d window_lo = origin_m_ + window_min_.cast<double>() * res;
+  const Eigen::Vector3d lo = window_lo + Eigen::Vector3d::Constant(inset);
+  const Eigen::Vector3d hi = window_lo + dims_.cast<double>() * res - Eigen::Vector3d::Constant(inset);
   const double max_len = config_.raycast_max_m;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     Eigen::Vector3d end = scan.points_W[i];
@@ -273,7 +316,7 @@ std::vector<Eigen::Vector3d> OccupancyMap::OccupiedCentresIn(const Eigen::Vector
   const Eigen::Vector3i hi = explored_max_.cwiseMin(ClampedVoxelOf(max_m));
   for (int z = lo.z(); z <= hi.z(); ++z)
     for (int y = lo.y(); y <= hi.y(); ++y) {
-      if (occupied_in_row_[static_cast<std::size_t>(z) * dims_.y() + y] == 0) continue;
+      if (occupied_in_row_[IndexOf({window_min_.x(), y, z}) / dims_.x()] == 0) continue;
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3i v(x, y, z);
         if (LogOddsAt(IndexOf(v)) < l_occ_) continue;

@@ -3,11 +3,19 @@
 /// @file
 /// The static occupancy voxel map (paper §III-A, P_static; upstream-algorithms.md §2.2, §3.11).
 ///
-/// A fixed box of cubic voxels in W (x, y centred on the origin, z from map.ground_height_m up)
-/// stored as flat arrays of log-odds l = log(p / (1 - p)). Per depth frame:
+/// A box of cubic voxels in W (z from map.ground_height_m up) stored as flat arrays of
+/// log-odds l = log(p / (1 - p)). With map.follow_robot (issue 15) the box is a window that
+/// follows the robot: before each frame, when the camera is more than map.recentre_distance_m
+/// from the window's centre in x or y, the window moves (in whole voxels) to centre on the
+/// camera, and every voxel that leaves it is forgotten: it reads as unknown should it enter
+/// the window again. The voxels live in a ring buffer (a voxel's slot is its grid index modulo
+/// the window's size), so a move writes only the voxels that leave. Without it the box is fixed,
+/// centred on the world origin (upstream). Voxel indices are those of one grid anchored at
+/// origin_m() whatever the window, so an index names the same place before and after a move.
+/// Per depth frame:
 /// 1. Each ray end from the depth projection that lies inside a recent free region of a
 ///    dynamic obstacle is dropped. A hit below map.ground_height_m is the floor: it becomes a
-///    free end (see "Floor" below). An end outside the map box is pulled back along its ray to
+///    free end (see "Floor" below). An end outside the window is pulled back along its ray to
 ///    just inside; a ray longer than map.raycast_max_m is cut to it; both make the end free.
 /// 2. The end voxel counts a hit (hit ends) and every voxel from the end back to the camera
 ///    (the camera's voxel excluded) a miss, walked with Amanatides–Woo. A ray whose end voxel
@@ -21,7 +29,7 @@
 ///    l <- clamp(l + l_hit or l_miss, l_min, l_max); a miss on an unknown voxel makes it free
 ///    (l_min); a voxel inside a recent free region is set free.
 /// States: occupied iff l >= l_occ, free iff l_min <= l < l_occ, unknown iff l < l_min (the
-/// initial value is l_min - 0.01); outside the map is occupied.
+/// initial value is l_min - 0.01); outside the window is occupied.
 ///
 /// Floor: the map box begins at map.ground_height_m above the floor (z = 0 in W). Returns
 /// below it are floor (with a real camera's noise, a few centimetres either side of z = 0)
@@ -29,8 +37,9 @@
 /// anything that rises above ground_height_m (a 0.15 m step, a chair's legs) is hit. An
 /// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
 ///
-/// Memory: 12 bytes per voxel (40 x 40 x 3 m at 0.1 m: 4.8 M voxels, 58 MB), 4 per row of x;
-/// the voxel array is allocated zeroed, so only the pages of voxels ever touched are resident.
+/// Memory: 12 bytes per voxel (20 x 20 x 3 m at 0.1 m: 1.2 M voxels, 14 MB; upstream's fixed
+/// 40 x 40 x 3 m: 58 MB), 4 per row of x; the voxel array is allocated zeroed, so only the
+/// pages of voxels ever touched are resident. A run of any length needs no more than that.
 /// Move-only; not thread-safe.
 
 #include <cstdint>
@@ -81,12 +90,13 @@ class OccupancyMap {
   /// map.free_history_frames calls of this function (ends inside are dropped, voxels forced free).
   void AddDynamicBoxes(const std::vector<Box3>& boxes_W);
 
+  /// Unknown, free or occupied; occupied outside the window.
   VoxelState StateOf(const Eigen::Vector3i& voxel) const;
   VoxelState StateAt(const Eigen::Vector3d& p_W) const { return StateOf(VoxelOf(p_W)); }
-  /// Log-odds of a voxel inside the map (demanded).
+  /// Log-odds of a voxel inside the window (demanded).
   float LogOddsOf(const Eigen::Vector3i& voxel) const;
 
-  /// Centres of all occupied voxels, in index order, within the region ever updated.
+  /// Centres of all occupied voxels in the window, in index order.
   std::vector<Eigen::Vector3d> OccupiedCentres() const;
   /// Same, restricted to voxels whose centre lies in [min_m, max_m].
   std::vector<Eigen::Vector3d> OccupiedCentresIn(const Eigen::Vector3d& min_m,
@@ -94,18 +104,35 @@ class OccupancyMap {
 
   Eigen::Vector3i VoxelOf(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3d CentreOf(const Eigen::Vector3i& voxel) const;
-  bool Contains(const Eigen::Vector3i& voxel) const;
+  /// True when the voxel is inside the window.
+  bool Contains(const Eigen::Vector3i& voxel) const {
+    const Eigen::Vector3i offset = voxel - window_min_;
+    return (offset.array() >= 0).all() && (offset.array() < dims_.array()).all();
+  }
+  /// The grid's anchor: the corner of voxel (0, 0, 0), and of the window before it first moves.
   const Eigen::Vector3d& origin_m() const { return origin_m_; }
+  /// The window's size in voxels, and the index of its lowest voxel.
   const Eigen::Vector3i& num_voxels() const { return dims_; }
+  const Eigen::Vector3i& window_min_voxel() const { return window_min_; }
   double resolution_m() const { return config_.resolution_m; }
   const OccupancyMapConfig& config() const { return config_; }
   /// The recent free regions, newest first.
   const std::deque<std::vector<Box3>>& free_regions() const { return free_history_; }
 
  private:
+  // The ring-buffer slot of a voxel inside the window: its index modulo the window's size,
+  // found from its offset in the window and the window corner's own slot.
   std::int64_t IndexOf(const Eigen::Vector3i& v) const {
-    return (static_cast<std::int64_t>(v.z()) * dims_.y() + v.y()) * dims_.x() + v.x();
+    int x = v.x() - window_min_.x() + window_slot_.x();
+    int y = v.y() - window_min_.y() + window_slot_.y();
+    if (x >= dims_.x()) x -= dims_.x();
+    if (y >= dims_.y()) y -= dims_.y();
+    return (static_cast<std::int64_t>(v.z() - window_min_.z()) * dims_.y() + y) * dims_.x() + x;
   }
+  // Moves the window onto the camera when it has strayed (map.follow_robot).
+  void FollowCamera(const Eigen::Vector3i& camera_voxel);
+  // Forgets the window's voxels with index in [lo, hi) (both inside the window's bounds).
+  void ForgetVoxels(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi);
   bool InFreeRegion(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3i ClampedVoxelOf(const Eigen::Vector3d& p_W) const;
   std::uint32_t Touch(std::int64_t index, const Eigen::Vector3i& voxel);
@@ -148,7 +175,10 @@ class OccupancyMap {
   std::deque<std::vector<Box3>> free_history_;
   // Bounds of all of free_history_'s regions (empty: lo > hi), to pass over most points fast.
   Eigen::Vector3d free_lo_ = Eigen::Vector3d::Constant(1.0), free_hi_ = Eigen::Vector3d::Constant(-1.0);
-  Eigen::Vector3i explored_min_, explored_max_;  // Inclusive voxel bounds of all updates.
+  Eigen::Vector3i window_min_ = Eigen::Vector3i::Zero();   // Index of the window's lowest voxel.
+  Eigen::Vector3i window_slot_ = Eigen::Vector3i::Zero();  // Its slot: window_min_ mod dims_.
+  // Inclusive voxel bounds of all updates still in the window.
+  Eigen::Vector3i explored_min_, explored_max_;
 };
 
 }  // namespace pccbf::pipeline

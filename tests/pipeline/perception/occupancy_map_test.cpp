@@ -143,10 +143,10 @@ TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
 // Every occupied voxel's centre, by asking each voxel of the map.
 std::vector<Eigen::Vector3d> OccupiedByScan(const OccupancyMap& map) {
   std::vector<Eigen::Vector3d> centres;
-  const Eigen::Vector3i& n = map.num_voxels();
-  for (int z = 0; z < n.z(); ++z)
-    for (int y = 0; y < n.y(); ++y)
-      for (int x = 0; x < n.x(); ++x) {
+  const Eigen::Vector3i lo = map.window_min_voxel(), hi = lo + map.num_voxels();
+  for (int z = lo.z(); z < hi.z(); ++z)
+    for (int y = lo.y(); y < hi.y(); ++y)
+      for (int x = lo.x(); x < hi.x(); ++x) {
         if (map.StateOf({x, y, z}) == VoxelState::kOccupied) centres.push_back(map.CentreOf({x, y, z}));
       }
   return centres;
@@ -173,6 +173,67 @@ TEST(OccupancyMap, OccupiedCentresAreEveryOccupiedVoxelAsTheMapChanges) {
     most = std::max(most, listed.size());
   }
   EXPECT_GT(most, 50u);
+}
+
+TEST(OccupancyMap, TheWindowFollowsTheRobotAndForgetsWhatItLeaves) {
+  // The camera drives 30 m along x past a box every 3 m, in a 12 x 8 m window that moves when
+  // the camera is 2 m from its centre. Rays reach 3.5 m, less than the 4 m the window keeps
+  // ahead, so the window must hold exactly what an 80 m window that never moves holds (both
+  // grids are anchored at the world origin).
+  OccupancyMapConfig rolling = SmallMap();
+  rolling.local_update_x_m = rolling.raycast_max_m = 3.5;
+  OccupancyMapConfig fixed = rolling;
+  fixed.size_x_m = 80.0;
+  fixed.recentre_distance_m = 39.0;
+  OccupancyMapConfig short_fixed = rolling;
+  short_fixed.follow_robot = false;
+  std::vector<Box3> boxes;
+  for (int k = 1; k <= 11; ++k) {
+    const double x = 3.0 * k + 0.03, y = k % 2 == 0 ? 0.6 : -0.6;
+    boxes.push_back(BoxFromCorners({x, y - 0.25, 0.0}, {x + 0.3, y + 0.25, 0.8}));
+  }
+  const CameraModel camera = TestCamera();
+  OccupancyMap map(rolling), whole(fixed), box_at_origin(short_fixed);
+  const std::size_t voxels = static_cast<std::size_t>(map.num_voxels().prod());
+  int moves = 0, frames_outside_box = 0;
+  Eigen::Vector3i window = map.window_min_voxel();
+  for (int f = 0; f <= 150; ++f) {
+    Eigen::Isometry3d X_WC = camera.X_BC;
+    X_WC.translation().x() += 0.2 * f;
+    const DepthFrame depth = RenderDepth(camera, X_WC, boxes, f, 0.0, 60 + f);
+    const DepthPoints scan = ProjectDepth(depth, camera.intrinsics, X_WC, Sampling(rolling));
+    EXPECT_TRUE(map.Integrate(scan).camera_in_map) << "frame " << f;
+    whole.Integrate(scan);
+    frames_outside_box += box_at_origin.Integrate(scan).camera_in_map ? 0 : 1;
+    moves += map.window_min_voxel() != window ? 1 : 0;
+    window = map.window_min_voxel();
+    ASSERT_EQ(static_cast<std::size_t>(map.num_voxels().prod()), voxels);
+  }
+  EXPECT_EQ(moves, 13);  // At the first 0.2 m frame more than 2 m (20 voxels) on: every 2.2 m.
+  EXPECT_GT(frames_outside_box, 100);  // The fixed 12 m box sees nothing past x = 6 m.
+  const std::vector<Eigen::Vector3d> occupied = map.OccupiedCentres();
+  EXPECT_EQ(occupied, OccupiedByScan(map));
+  ASSERT_FALSE(occupied.empty());
+  const Eigen::Vector3i lo = map.window_min_voxel(), hi = lo + map.num_voxels();
+  int differences = 0;
+  for (int z = lo.z(); z < hi.z(); ++z)
+    for (int y = lo.y(); y < hi.y(); ++y)
+      for (int x = lo.x(); x < hi.x(); ++x) {
+        const Eigen::Vector3i v(x, y, z);
+        differences += map.StateOf(v) != whole.StateOf(v);
+      }
+  EXPECT_EQ(differences, 0);
+  // The window is around the camera at x = 30 m: the first boxes are forgotten, and read as
+  // unknown when the window comes back over them (the ring buffer's slots were cleared).
+  EXPECT_FALSE(map.Contains(map.VoxelOf({3.05, -0.55, 0.45})));
+  EXPECT_EQ(whole.StateAt({3.05, -0.55, 0.45}), VoxelState::kOccupied);
+  for (const Eigen::Vector3d& c : occupied) EXPECT_GT(c.x(), 24.0);
+  DepthPoints back;
+  back.camera_W = {3.0, 0.0, 0.3};
+  map.Integrate(back);
+  EXPECT_TRUE(map.Contains(map.VoxelOf({3.05, -0.55, 0.45})));
+  EXPECT_EQ(map.StateAt({3.05, -0.55, 0.45}), VoxelState::kUnknown);
+  EXPECT_TRUE(map.OccupiedCentres().empty());
 }
 
 TEST(OccupancyMap, OnlyLocalBoxIsUpdated) {
