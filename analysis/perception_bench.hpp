@@ -80,7 +80,7 @@ Distribution Summarize(std::vector<double> values);
 struct RecallGroup {
   std::string label;  ///< e.g. "box box", "2-3 m", "30-60 deg".
   int seen = 0;
-  int occupied = 0;   ///< Of the seen ones, at the end.
+  int occupied = 0;   ///< Of the seen ones, as the map last held them (at the end, or when its window left them).
 };
 
 /// When a pedestrian was first visible and first tracked.
@@ -111,16 +111,16 @@ struct PerceptionBenchResult {
   int num_dynamic_tracks = 0;           ///< Distinct dynamic track ids.
   int num_false_dynamic_tracks = 0;
   int footprint_voxels = 0;
-  int surface_voxels = 0;               ///< Surface voxels in the map band.
+  int surface_voxels = 0;               ///< Surface voxels in the map's height band, anywhere in the world.
   int surface_voxels_seen = 0;
-  int surface_voxels_occupied = 0;      ///< Of the seen ones, at the end.
+  int surface_voxels_occupied = 0;      ///< Of the seen ones, as the map last held them.
   double static_recall = 0.0;           ///< surface_voxels_occupied / surface_voxels_seen (0 if none seen).
   /// By solid type and shape ("table cylinder" are a table's legs, "table box" its top, "box
   /// box", "cylinder cylinder"), sorted by label, to say what is missed.
   std::vector<RecallGroup> recall_by_type;
   std::vector<RecallGroup> recall_by_distance;    ///< By nearest viewing distance, 1 m bands.
   std::vector<RecallGroup> recall_by_view_angle;  ///< By smallest viewing angle, 30 degree bands.
-  int occupied_voxels = 0;
+  int occupied_voxels = 0;              ///< As the map last held them (at the end, or when its window left them).
   int false_occupied_voxels = 0;
   double false_occupied_rate = 0.0;     ///< false_occupied_voxels / occupied_voxels (0 if none).
   Distribution map_cost_s;              ///< Wall time.

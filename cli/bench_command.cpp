@@ -131,7 +131,7 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
     }
   }
   std::printf("  dynamic tracks %d, false %d\n", r.num_dynamic_tracks, r.num_false_dynamic_tracks);
-  std::printf("  static map at the last tick: %d occupied, %d false (%.2f %%), %d in pedestrian sweeps\n",
+  std::printf("  static map (each voxel as last held): %d occupied, %d false (%.2f %%), %d in pedestrian sweeps\n",
               r.occupied_voxels, r.false_occupied_voxels, 100.0 * r.false_occupied_rate, r.footprint_voxels);
   std::printf("  surface voxels %d, seen within range %d, occupied %d: recall %.1f %%\n", r.surface_voxels,
               r.surface_voxels_seen, r.surface_voxels_occupied, 100.0 * r.static_recall);

@@ -39,6 +39,17 @@ pedestrians:
      size_m: [0.5, 0.35, 1.75]}
 )";
 
+// A Jackal drives 6 m past a cylinder and towards a box, so that a small map window leaves
+// the cylinder behind before the run ends.
+constexpr char kDriveByScenario[] = R"(name: benchdriveby
+duration_s: 7
+floor: {size_m: [20, 20], centre_m: [4, 0]}
+robot: {profile: jackal, start_pose: [0, 0, 0], goal_m: [6, 0], route: [[3, 0, 1.0]]}
+obstacles:
+  - {type: cylinder, centre_m: [2.0, -0.8], radius_m: 0.25, height_m: 1.0}
+  - {type: box, centre_m: [7.5, 0.8], size_m: [0.5, 0.5, 1.0]}
+)";
+
 std::string WriteBag(const TempDir& dir, const char* scenario, const std::string& name) {
   const std::string yaml = (dir / (name + ".yaml")).string();
   std::ofstream(yaml) << scenario;
@@ -183,6 +194,38 @@ TEST(PerceptionBench, FootprintIsOfPeopleNotOfTheSolidsBesideTheirPath) {
   const PerceptionBenchResult none = RunPerceptionBench(
       bag, (dir / "none").string(), {{"paper"}, {}, {"detector.person_source=none"}}, truth, {}, {});
   EXPECT_GT(none.footprint_voxels, 10);
+}
+
+// What the map's window forgets is scored as the map held it when it left: the cylinder, far
+// behind a 6 m window at the end, counts as it does in the default 20 m window.
+TEST(PerceptionBench, AVoxelTheWindowLeftIsScoredAsTheMapLastHeldIt) {
+  TempDir dir;
+  const std::string bag = WriteBag(dir, kDriveByScenario, "driveby");
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  const auto recall_of = [](const PerceptionBenchResult& result, const std::string& type) {
+    for (const RecallGroup& group : result.recall_by_type) {
+      if (group.label == type) return group;
+    }
+    return RecallGroup{};
+  };
+  const PerceptionBenchResult wide =
+      RunPerceptionBench(bag, (dir / "wide").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  const PerceptionBenchResult narrow = RunPerceptionBench(
+      bag, (dir / "narrow").string(),
+      {{"paper"}, {}, {"map.size_x_m=6", "map.size_y_m=6", "map.recentre_distance_m=1"}}, truth, {}, {});
+  for (const PerceptionBenchResult* result : {&wide, &narrow}) {
+    const RecallGroup cylinder = recall_of(*result, "cylinder cylinder");
+    EXPECT_GT(cylinder.seen, 20);
+    EXPECT_GT(cylinder.occupied, cylinder.seen / 2);
+    EXPECT_GT(recall_of(*result, "box box").occupied, 20);
+  }
+  EXPECT_EQ(narrow.surface_voxels, wide.surface_voxels);
+  EXPECT_EQ(recall_of(narrow, "cylinder cylinder").seen, recall_of(wide, "cylinder cylinder").seen);
+  // The fixed 6 m box around the origin: the camera leaves it, and the box beyond is never mapped.
+  const PerceptionBenchResult fixed = RunPerceptionBench(
+      bag, (dir / "fixed").string(),
+      {{"paper"}, {}, {"map.follow_robot=false", "map.size_x_m=6", "map.size_y_m=6"}}, truth, {}, {});
+  EXPECT_EQ(recall_of(fixed, "box box").occupied, 0);
 }
 
 }  // namespace

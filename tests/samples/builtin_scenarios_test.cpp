@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace {
 
 TEST(BuiltinScenarios, AllParse) {
   const std::vector<std::string> names = BuiltinScenarioNames();
-  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense", "hallway"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense", "hallway", "corridor"}));
   for (const std::string& name : names) {
     const Scenario scenario = LoadBuiltinScenario(name);
     EXPECT_EQ(scenario.name, name);
@@ -74,6 +75,25 @@ TEST(BuiltinScenarios, HallwayHasLongWallsAndThreeKindsOfWalker) {
   EXPECT_TRUE(hallway.pedestrians[2].start_when.has_value());
 }
 
+TEST(BuiltinScenarios, CorridorIsAHundredMetresAndTwoMinutes) {
+  const Scenario corridor = LoadBuiltinScenario("corridor");
+  EXPECT_EQ(corridor.duration_s, 120.0);
+  EXPECT_GE((corridor.robot.goal_m - Eigen::Vector2d(corridor.robot.start.x_m, corridor.robot.start.y_m)).norm(), 100.0);
+  std::vector<const WallObstacle*> walls;
+  int beyond_40_m = 0;
+  for (const auto& obstacle : corridor.obstacles) {
+    if (const auto* wall = std::get_if<WallObstacle>(&obstacle)) walls.push_back(wall);
+    std::visit([&](const auto& o) {
+      if constexpr (!std::is_same_v<std::decay_t<decltype(o)>, WallObstacle>) beyond_40_m += o.centre_m.x() > 40.0 ? 1 : 0;
+    }, obstacle);
+  }
+  ASSERT_EQ(walls.size(), 2u);
+  for (const WallObstacle* wall : walls) EXPECT_GE((wall->to_m - wall->from_m).norm(), 100.0);
+  EXPECT_GE(beyond_40_m, 5);  // Far outside the fixed 40 x 40 m box around the start.
+  ASSERT_EQ(corridor.pedestrians.size(), 4u);
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_TRUE(corridor.pedestrians[k].start_when.has_value());
+}
+
 TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
   try {
     LoadScenarioByNameOrFile("comparsion");
@@ -82,7 +102,7 @@ TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
     EXPECT_EQ(e.kind(), ErrorKind::kConfig);
     EXPECT_STREQ(e.what(),
                  "scenario 'comparsion' is not a built-in scenario (known: comparison, "
-                 "blackboard, crossing, dense, hallway) nor a .yaml file");
+                 "blackboard, crossing, dense, hallway, corridor) nor a .yaml file");
   }
 }
 

@@ -15,10 +15,14 @@ camera:
 depth:
   too_near: clamp              # §2.2: d < 0.3 clamps to 0.3 m and counts a hit
 map:
+  follow_robot: false          # §2.2: a fixed box, x, y in [-20, 20] m around the odometry origin
+  size_x_m: 40.0
+  size_y_m: 40.0
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
 detector:
+  too_far: clamp               # §3.1: d > 5.0 becomes 5.0 and counts
   ground_height_m: 0.0         # §3 ground_height
   dbscan_metric: squared       # §3.3: epsilon compared with the squared distance
   voxel_representative: filling_point  # §3.2: the point that reaches 15, camera-centred grid
@@ -31,6 +35,12 @@ detector:
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
   keep_stale_yolo_boxes: true  # §3.5
+  person_boxes_reuse_s: 1.0e9  # §3.5: the latest message's boxes, whatever their age
+  uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows
+  uv_blur_cols: 5
+  uv_resize_linear: true       # §3.4: INTER_LINEAR half-width resize, holes as 0
+  uv_area_from_edges: true     # §3.4: cv::Rect area, (columns - 1) x (rows - 1)
+  uv_bottom_below_run: false   # §3.4: y_down = j, not j + 15
   bag_center_is_top_left: true # §1.3: bbox.center carries the top-left corner
   use_own_extrinsic: true      # §3: body_to_camera (0.065, 0.01, 0.12)
 tracker:
@@ -38,6 +48,7 @@ tracker:
   time_base: fixed             # §3.8: dt = 0.033 s whatever the real interval
   fixed_dt_s: 0.033
   clear_on_missed_tick: true   # §3.7
+  coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
