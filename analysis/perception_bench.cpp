@@ -258,7 +258,25 @@ class BenchRecorder {
     }
     result.detection_delay_s = Summarize(delays);
     result.num_dynamic_tracks = static_cast<int>(track_ids_.size());
-    for (int id : track_ids_) result.num_false_dynamic_tracks += matched_ids_.count(id) == 0 ? 1 : 0;
+    for (int id : track_ids_) {
+      if (matched_ids_.count(id) > 0) continue;
+      ++result.num_false_dynamic_tracks;
+      const TrackRecord& record = tracks_.at(id);
+      FalseTrack track;
+      track.track_id = id;
+      track.first_s = 1e-9 * static_cast<double>(record.first_ns - window_begin_ns);
+      track.last_s = 1e-9 * static_cast<double>(record.last_ns - window_begin_ns);
+      track.first_position_m = record.first_position_m;
+      track.is_human = record.is_human;
+      for (const GroundTruthSolidShape& solid : truth_.static_solids()) {
+        const double d = solid.DistanceTo(record.first_centre_m);
+        if (track.nearest_solid.empty() || d < track.nearest_solid_m) {
+          track.nearest_solid = solid.name;
+          track.nearest_solid_m = d;
+        }
+      }
+      result.false_tracks.push_back(std::move(track));
+    }
     result.map_cost_s = Summarize(map_costs_);
     result.detection_cost_s = Summarize(detection_costs_);
     result.tracking_cost_s = Summarize(tracking_costs_);
@@ -274,7 +292,17 @@ class BenchRecorder {
   void MatchPedestrians(const PerceptionTick& tick, const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k) {
     const std::vector<PedestrianTruthSample> people = truth_.PedestriansAt(tick.depth.stamp_ns);
     const std::vector<pipeline::DynamicObstacle>& obstacles = tick.output.dynamic_obstacles;
-    for (const pipeline::DynamicObstacle& obstacle : obstacles) track_ids_.insert(obstacle.track_id);
+    for (const pipeline::DynamicObstacle& obstacle : obstacles) {
+      track_ids_.insert(obstacle.track_id);
+      TrackRecord& record = tracks_[obstacle.track_id];
+      if (record.last_ns == 0) {
+        record.first_ns = tick.time_ns;
+        record.first_position_m = obstacle.position_m;
+        record.first_centre_m = obstacle.box.center_m;
+      }
+      record.last_ns = tick.time_ns;
+      record.is_human = record.is_human || obstacle.is_human;
+    }
     struct Pair {
       double distance_m;
       std::size_t person;
@@ -399,6 +427,13 @@ class BenchRecorder {
   std::vector<double> total_costs_, person_detector_costs_;
   std::map<std::string, TimeNs> first_visible_, first_tracked_;
   std::set<int> track_ids_, matched_ids_;
+  struct TrackRecord {
+    TimeNs first_ns = 0, last_ns = 0;
+    Eigen::Vector2d first_position_m = Eigen::Vector2d::Zero();
+    Eigen::Vector3d first_centre_m = Eigen::Vector3d::Zero();
+    bool is_human = false;
+  };
+  std::map<int, TrackRecord> tracks_;
 };
 
 std::string LabelOf(const ParameterRequest& request) {

@@ -93,6 +93,17 @@ struct PedestrianDelay {
   double delay_s = 0.0;         ///< max(0, first_tracked_s - first_visible_s), when both.
 };
 
+/// A dynamic track that never matched a pedestrian, and what it most likely was.
+struct FalseTrack {
+  int track_id = -1;
+  double first_s = 0.0;                  ///< First and last tick it was dynamic, from the window's start.
+  double last_s = 0.0;
+  Eigen::Vector2d first_position_m = Eigen::Vector2d::Zero();  ///< Its Kalman position then, in W.
+  bool is_human = false;                 ///< Ever marked human (from a person box).
+  std::string nearest_solid;             ///< Marker name of the static solid nearest its first box ("" if none).
+  double nearest_solid_m = 0.0;          ///< Distance from its first box centre to that solid.
+};
+
 /// Every figure of one bench run.
 struct PerceptionBenchResult {
   std::string label;                    ///< e.g. "paper" or "paper --set map.use_voxel_filter=false".
@@ -110,6 +121,7 @@ struct PerceptionBenchResult {
   Distribution detection_delay_s;       ///< Over pedestrians visible and tracked.
   int num_dynamic_tracks = 0;           ///< Distinct dynamic track ids.
   int num_false_dynamic_tracks = 0;
+  std::vector<FalseTrack> false_tracks;  ///< By track id.
   int footprint_voxels = 0;
   int surface_voxels = 0;               ///< Surface voxels in the map's height band, anywhere in the world.
   int surface_voxels_seen = 0;

@@ -21,6 +21,7 @@ map:
   local_update_y_m: 5.0
 detector:
   range_half_m: 5.0
+  yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -81,6 +82,8 @@ map:
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
+  upstream_ray_counting: true  # §2.2: free ends and walk stops count their misses (occupancyMap.cpp 642-652, 858-888)
+  upstream_free_region: true   # §3.11: top at centre + height + 0.3, every voxel touched set free
 detector:
   too_far: clamp               # §3.1: d > 5.0 becomes 5.0 and counts
   ground_height_m: 0.0         # §3 ground_height
@@ -94,6 +97,8 @@ detector:
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
+  yolo_cluster_top_ratio: 0.0  # §3.5: the largest cluster
+  yolo_person_min_height_m: 0.0
   keep_stale_yolo_boxes: true  # §3.5
   person_boxes_reuse_s: 1.0e9  # §3.5: the latest message's boxes, whatever their age
   uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows

@@ -62,6 +62,16 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
                       {"first_tracked_s", d.first_tracked_s},
                       {"delay_s", d.delay_s}});
   }
+  json false_tracks = json::array();
+  for (const analysis::FalseTrack& t : r.false_tracks) {
+    false_tracks.push_back({{"track_id", t.track_id},
+                            {"first_s", t.first_s},
+                            {"last_s", t.last_s},
+                            {"first_position_m", {t.first_position_m.x(), t.first_position_m.y()}},
+                            {"is_human", t.is_human},
+                            {"nearest_solid", t.nearest_solid},
+                            {"nearest_solid_m", t.nearest_solid_m}});
+  }
   json goals = json::array();
   for (const analysis::BenchGoal& g : analysis::EvaluateGoals(r)) {
     goals.push_back({{"name", g.name}, {"value", g.value}, {"unit", g.unit}, {"goal", g.goal}, {"met", g.met}});
@@ -82,7 +92,8 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
             {"detection_delay_s", DistributionJson(r.detection_delay_s, 1.0)},
             {"per_pedestrian", delays},
             {"dynamic_tracks", r.num_dynamic_tracks},
-            {"false_dynamic_tracks", r.num_false_dynamic_tracks}}},
+            {"false_dynamic_tracks", r.num_false_dynamic_tracks},
+            {"false_tracks", false_tracks}}},
           {"static_map",
            {{"footprint_voxels", r.footprint_voxels},
             {"surface_voxels", r.surface_voxels},
@@ -131,6 +142,12 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
     }
   }
   std::printf("  dynamic tracks %d, false %d\n", r.num_dynamic_tracks, r.num_false_dynamic_tracks);
+  for (const analysis::FalseTrack& t : r.false_tracks) {
+    std::printf("    false track %d: %.2f-%.2f s, from (%.2f, %.2f)%s", t.track_id, t.first_s, t.last_s,
+                t.first_position_m.x(), t.first_position_m.y(), t.is_human ? ", a person box" : "");
+    if (!t.nearest_solid.empty()) std::printf(", %.2f m from %s", t.nearest_solid_m, t.nearest_solid.c_str());
+    std::printf("\n");
+  }
   std::printf("  static map (each voxel as last held): %d occupied, %d false (%.2f %%), %d in pedestrian sweeps\n",
               r.occupied_voxels, r.false_occupied_voxels, 100.0 * r.false_occupied_rate, r.footprint_voxels);
   std::printf("  surface voxels %d, seen within range %d, occupied %d: recall %.1f %%\n", r.surface_voxels,

@@ -86,6 +86,16 @@ struct DetectorConfig {
   int yolo_dbscan_min_points = 10;   ///< YOLO-Fusion point filter minPts (upstream 10).
   /// YOLO-Fusion filter radius, as dbscan_epsilon: sqrt(0.05) = 0.224 m; upstream 0.05 squared.
   double yolo_dbscan_epsilon = 0.22360679774997896;
+  /// YOLO-Fusion's person among the clusters in a box. 0: the largest cluster (paper §III-A,
+  /// upstream). > 0: the nearest cluster whose top pixel row lies within this share of the
+  /// (shrunk) box's height of its top edge, as a person's head does; the largest if none does.
+  /// The largest is often what stands in front of a distant walker (a cylinder) or behind a
+  /// near one (a wall), and the walker's velocity then goes to a static solid.
+  double yolo_cluster_top_ratio = 0.15;
+  /// With yolo_cluster_top_ratio: a cluster at whose depth the box would be shorter than this is
+  /// not the person (it stands in front of a farther one, beyond the depth's reach), m; boxes
+  /// cut by the image's top or bottom edge are exempt. 0 = no such test.
+  double yolo_person_min_height_m = 1.0;
   double min_box_width_m = 0.1;   ///< x and y box widths are floored at this, m.
   double iou_threshold = 0.05;    ///< Ensemble match needs a 3-D IoU above this (upstream 0.05).
   /// A YOLO box matching nothing is kept as a new obstacle only this far or farther, m (upstream 3).
@@ -186,6 +196,10 @@ struct DetectorConfig {
     a->Visit("iou_threshold", &iou_threshold, Unit::kRatio, Range(0, 1), "Ensemble match needs a 3-D IoU above this");
     a->Visit("yolo_overwrite_distance_m", &yolo_overwrite_distance_m, Unit::kMeters, Range(0, 100), "Unmatched YOLO boxes kept from this distance on");
     a->Visit("yolo_max_distance_m", &yolo_max_distance_m, Unit::kMeters, kLength, "YOLO boxes centred farther are ignored");
+    a->Visit("yolo_cluster_top_ratio", &yolo_cluster_top_ratio, Unit::kRatio, Range(0, 1),
+             "YOLO-Fusion keeps the nearest cluster reaching this near the box top; 0 = the largest (paper, upstream)");
+    a->Visit("yolo_person_min_height_m", &yolo_person_min_height_m, Unit::kMeters, Range(0, 5),
+             "YOLO-Fusion: a cluster where the box spans less than this height is not the person");
     a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");
     a->Visit("yolo_box_shrink_ratio", &yolo_box_shrink_ratio, Unit::kRatio, Range(0, 0.45), "... or by this share of its width and height, if more");
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");

@@ -55,6 +55,15 @@ struct OccupancyMapConfig {
   /// frame's stamp, are left out of the map: people are dynamic (paper §III-A), even where
   /// YOLO-Fusion cannot place them (too few points at the edge of the view), s. 0 = off (upstream).
   double people_mask_max_age_s = 0.2;
+  /// Ray counting (upstream occupancyMap.cpp 642-652, 858-888): every free ray end counts a
+  /// miss of its own, also where another ray ended (its walk, if any, counts another), and a
+  /// walk counts its miss on the voxel where it stops, the end voxel included. Ours: a free
+  /// end's only miss is its walk's, and a walk stops before a voxel another ray crossed.
+  bool upstream_ray_counting = false;
+  /// Upstream §3.11's free region: its top is the box centre's height plus the box's full
+  /// height plus free_margin_z_m (over-covering by half the height), and it frees every voxel
+  /// it touches. Ours: the box top plus the margin, and voxels whose centre it holds.
+  bool upstream_free_region = false;
   double free_margin_x_m = 0.3;  ///< Free region around a dynamic box, x margin, m (upstream §3.11).
   double free_margin_y_m = 0.5;  ///< Free region y margin, m (upstream 0.3 + 2 resolution).
   double free_margin_z_m = 0.3;  ///< Free region margin above the box, m.
@@ -93,6 +102,10 @@ struct OccupancyMapConfig {
     a->Visit("clear_only_in_view", &clear_only_in_view, "A miss clears only voxels whose centre is in view (upstream: any voxel crossed)");
     a->Visit("people_mask_max_age_s", &people_mask_max_age_s, Unit::kSeconds, Range(0, 10),
              "Leave pixels in person boxes this recent out of the map; 0 = off (upstream)");
+    a->Visit("upstream_ray_counting", &upstream_ray_counting,
+             "Free ray ends count a miss of their own and a walk counts one where it stops (upstream)");
+    a->Visit("upstream_free_region", &upstream_free_region,
+             "Free region top at centre + height + margin, freeing every voxel it touches (upstream)");
     a->Visit("free_margin_x_m", &free_margin_x_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: x margin");
     a->Visit("free_margin_y_m", &free_margin_y_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: y margin");
     a->Visit("free_margin_z_m", &free_margin_z_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: margin above");

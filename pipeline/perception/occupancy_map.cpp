@@ -16,6 +16,11 @@ namespace {
 // The ring-buffer slot of grid index `index` along an axis of `size` slots.
 int SlotOf(int index, int size) { return ((index % size) + size) % size; }
 
+// Adds one to a frame's hit or miss count, saturating.
+void CountUp(std::uint16_t* count) {
+  if (*count < std::numeric_limits<std::uint16_t>::max()) ++*count;
+}
+
 }  // namespace
 
 double LogOdds(double probability) { return std::log(probability / (1.0 - probability)); }
@@ -23,9 +28,11 @@ double LogOdds(double probability) { return std::log(probability / (1.0 - probab
 Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config) {
   const Eigen::Vector3d lo = box.min_m() - Eigen::Vector3d(config.free_margin_x_m,
                                                            config.free_margin_y_m, 0.0);
+  // Upstream measures the top from the box's centre with the box's full height.
+  const double over_cover_m = config.upstream_free_region ? 0.5 * (box.max_m().z() - box.min_m().z()) : 0.0;
   const Eigen::Vector3d hi = box.max_m() + Eigen::Vector3d(config.free_margin_x_m,
                                                            config.free_margin_y_m,
-                                                           config.free_margin_z_m);
+                                                           config.free_margin_z_m + over_cover_m);
   return BoxFromCorners({lo.x(), lo.y(), std::min(0.0, lo.z())}, hi);
 }
 
@@ -199,6 +206,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d lo = window_lo + Eigen::Vector3d::Constant(inset);
   const Eigen::Vector3d hi = window_lo + dims_.cast<double>() * res - Eigen::Vector3d::Constant(inset);
   const double max_len = config_.raycast_max_m;
+  const bool upstream_counting = config_.upstream_ray_counting;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     Eigen::Vector3d end = scan.points_W[i];
     bool hit = scan.is_hit[i] != 0;
@@ -219,8 +227,10 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     ++summary.num_rays;
     const Eigen::Vector3i end_voxel = ClampedVoxelOf(end);
     const std::uint32_t end_slot = Touch(IndexOf(end_voxel), end_voxel);
-    if (hit && touched_[end_slot].hits < std::numeric_limits<std::uint16_t>::max()) {
-      ++touched_[end_slot].hits;
+    if (hit) {
+      CountUp(&touched_[end_slot].hits);
+    } else if (upstream_counting) {
+      CountUp(&touched_[end_slot].misses);
     }
     if (touched_[end_slot].ended) continue;
     touched_[end_slot].ended = true;
@@ -229,10 +239,16 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
       if (v == cam_voxel || !Contains(v)) return false;
       const std::uint32_t slot = Touch(IndexOf(v), v);
       Touched& t = touched_[slot];
-      if (!first && t.crossed) return false;
+      if (upstream_counting) {
+        CountUp(&t.misses);
+        if (t.crossed) return false;
+      } else if (!first && t.crossed) {
+        return false;
+      } else {
+        CountUp(&t.misses);
+      }
       first = false;
       t.crossed = true;
-      if (t.misses < std::numeric_limits<std::uint16_t>::max()) ++t.misses;
       return true;
     });
   }
@@ -279,7 +295,7 @@ void OccupancyMap::SetFreeInBox(const Box3& region) {
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3i v(x, y, z);
-        if (region.Contains(CentreOf(v))) StoreLogOdds(IndexOf(v), l_min_);
+        if (config_.upstream_free_region || region.Contains(CentreOf(v))) StoreLogOdds(IndexOf(v), l_min_);
       }
 }
 

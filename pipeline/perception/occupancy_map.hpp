@@ -21,7 +21,8 @@
 ///    (the camera's voxel excluded) a miss, walked with Amanatides–Woo. A ray whose end voxel
 ///    already ended another ray this frame is not walked again, and a walk stops at a voxel
 ///    another ray of this frame has crossed (upstream's shortcut; the remaining voxels to the
-///    camera are shared).
+///    camera are shared). With map.upstream_ray_counting a free end counts a miss of its own
+///    and the voxel where a walk stops takes the walk's miss too, as upstream counts.
 /// 3. Once per touched voxel inside the local update box (± map.local_update_*_m around the
 ///    camera): "hit" if hits >= misses and hits >= the voxel filter's minimum (1 when
 ///    map.use_voxel_filter is false), "miss" if it has no hits, and no change if it has

@@ -1,6 +1,7 @@
 #include "pipeline/perception/yolo_fusion.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "pipeline/perception/dbscan.hpp"
 #include "pipeline/perception/dbscan_detector.hpp"
@@ -44,26 +45,54 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
   const std::vector<Detection2D> boxes =
       PersonBoxesInDepthPixels(people, depth_width_px, depth_height_px, color_width_px,
                                color_height_px, config.person_class_id);
-  std::vector<std::vector<Eigen::Vector3d>> tagged(boxes.size());
   if (boxes.empty()) return {};
+  // Each box's points, with the pixel row of the return that filled their voxel.
+  std::vector<std::vector<Eigen::Vector3d>> tagged(boxes.size());
+  std::vector<std::vector<double>> rows_px(boxes.size());
   for (std::size_t k = 0; k < filtered.size(); ++k) {
     const int i = filtered.indices[k];
     const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i],
                               config.yolo_box_shrink_px, config.yolo_box_shrink_ratio);
-    if (j >= 0) tagged[j].push_back(filtered.points_W[k]);
+    if (j < 0) continue;
+    tagged[j].push_back(filtered.points_W[k]);
+    rows_px[j].push_back(points.pixel_v[i]);
   }
   const double radius = DbscanRadius(config.dbscan_metric, config.yolo_dbscan_epsilon);
   std::vector<DetectedBox> result;
-  for (const auto& pts : tagged) {
+  for (std::size_t j = 0; j < boxes.size(); ++j) {
+    const std::vector<Eigen::Vector3d>& pts = tagged[j];
     if (pts.empty()) continue;
     const auto clusters = DbscanClusters(pts, radius, config.yolo_dbscan_min_points);
     if (clusters.empty()) continue;
-    const auto largest = std::max_element(
+    const std::vector<int>* person = &*std::max_element(
         clusters.begin(), clusters.end(),
         [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() < b.size(); });
+    if (config.yolo_cluster_top_ratio > 0.0) {
+      person = nullptr;
+      const Detection2D& b = boxes[j];
+      const double shrink = std::max<double>(config.yolo_box_shrink_px, config.yolo_box_shrink_ratio * b.height_px);
+      const double head_row_limit = b.y_min_px + shrink + config.yolo_cluster_top_ratio * (b.height_px - 2.0 * shrink);
+      const bool cut_by_image = b.y_min_px <= 1.0 || b.y_min_px + b.height_px >= depth_height_px - 1.0;
+      const bool test_height = config.yolo_person_min_height_m > 0.0 && !cut_by_image && points.view.fy_px > 0.0;
+      double nearest_m = std::numeric_limits<double>::infinity();
+      for (const std::vector<int>& cluster : clusters) {
+        double top_row = std::numeric_limits<double>::infinity(), depth_sum_m = 0.0;
+        for (const int k : cluster) {
+          top_row = std::min(top_row, rows_px[j][k]);
+          depth_sum_m += (points.view.X_CW * pts[k]).z();
+        }
+        const double depth_m = depth_sum_m / static_cast<double>(cluster.size());
+        const bool tall_enough = !test_height || b.height_px * depth_m / points.view.fy_px >= config.yolo_person_min_height_m;
+        if (top_row <= head_row_limit && tall_enough && depth_m < nearest_m) {
+          nearest_m = depth_m;
+          person = &cluster;
+        }
+      }
+    }
+    if (person == nullptr) continue;  // No cluster reaches up to the head: the person is not in these points.
     std::vector<Eigen::Vector3d> member;
-    member.reserve(largest->size());
-    for (const int k : *largest) member.push_back(pts[k]);
+    member.reserve(person->size());
+    for (const int k : *person) member.push_back(pts[k]);
     DetectedBox box = BoxOfPoints(std::move(member), config.min_box_width_m, kDetectorYolo);
     box.is_human = true;
     result.push_back(std::move(box));

@@ -4,9 +4,10 @@
 /// YOLO-Fusion (paper §III-A, Fig. 3; upstream-algorithms.md §3.1, §3.5): lifts 2-D person
 /// boxes to 3-D boxes. The voxel-filtered depth points whose pixel lies inside a person box
 /// (shrunk by detector.yolo_box_shrink_px or _ratio on every side; a later box wins a pixel) are
-/// clustered with DBSCAN (detector.yolo_dbscan_*); the largest cluster is the person, and its
-/// axis-aligned box (x, y widths floored at detector.min_box_width_m) the detection. A box
-/// with no point or no cluster yields nothing.
+/// clustered with DBSCAN (detector.yolo_dbscan_*). The person is the largest cluster (paper),
+/// or with detector.yolo_cluster_top_ratio the nearest one whose top reaches the box's top, as
+/// a head does; its axis-aligned box (x, y widths floored at detector.min_box_width_m) is the
+/// detection. A box with no point or no cluster yields nothing.
 
 #include <vector>
 

@@ -261,16 +261,33 @@ TEST(OccupancyMap, AFixedVoxelCountIsARangeCutTheRangeFractionLifts) {
   EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kOccupied);
 }
 
+// No rays yet, from a camera at (0, 0.05, 0.55) whose view holds every point.
+DepthPoints ViewEverywhere() {
+  DepthPoints rays;
+  rays.camera_W = {0.0, 0.05, 0.55};
+  rays.view.X_CW = TestCamera().X_BC.inverse();
+  rays.view.fx_px = rays.view.fy_px = 200.0;
+  rays.view.u_max_px = rays.view.v_max_px = 1e9;
+  rays.view.u_min_px = rays.view.v_min_px = -1e9;
+  return rays;
+}
+
+// Rays along y = 0.05, z = 0.55 (ViewEverywhere): `hits` ending at x = hit_x_m and `frees`
+// free ends at x = free_x_m, in that order.
+DepthPoints RaysAlongX(int hits, double hit_x_m, int frees, double free_x_m) {
+  DepthPoints rays = ViewEverywhere();
+  for (int k = 0; k < hits + frees; ++k) {
+    rays.points_W.push_back({k < hits ? hit_x_m : free_x_m, 0.05 + 0.001 * k, 0.55});
+    rays.is_hit.push_back(k < hits ? 1 : 0);
+  }
+  return rays;
+}
+
 TEST(OccupancyMap, AMissClearsOnlyVoxelsWhoseCentreIsInView) {
   // Four frames of returns make a voxel occupied; then rays cross it while its centre is out
   // of view (as when the edge of the view cuts a voxel whose leg has left it).
   const Eigen::Vector3d centre(2.05, 0.05, 0.55);
-  DepthPoints hits;
-  hits.camera_W = {0.0, 0.05, 0.55};
-  hits.view.X_CW = TestCamera().X_BC.inverse();
-  hits.view.fx_px = hits.view.fy_px = 200.0;
-  hits.view.u_max_px = hits.view.v_max_px = 1e9;
-  hits.view.u_min_px = hits.view.v_min_px = -1e9;
+  DepthPoints hits = ViewEverywhere();
   for (int k = 0; k < 20; ++k) {
     hits.points_W.push_back(centre + Eigen::Vector3d(0.0, 0.002 * k, 0.0));
     hits.is_hit.push_back(1);
@@ -289,6 +306,47 @@ TEST(OccupancyMap, AMissClearsOnlyVoxelsWhoseCentreIsInView) {
     EXPECT_EQ(map.StateAt(centre), clear_only_in_view ? VoxelState::kOccupied : VoxelState::kFree);
     // Beyond the voxel only the passing ray went.
     EXPECT_EQ(map.StateAt({3.05, 0.05, 0.55}), clear_only_in_view ? VoxelState::kUnknown : VoxelState::kFree);
+  }
+}
+
+TEST(OccupancyMap, UpstreamRayCountingAddsTheMissesOfFreeEndsAndWalkStops) {
+  const Eigen::Vector3d voxel(2.05, 0.05, 0.55);
+  OccupancyMapConfig config = SmallMap();
+  config.use_voxel_filter = false;
+  // Two returns in a voxel and two free ray ends there (rays cut short by something, as at
+  // the map's edge). Ours: 2 hits, 1 miss (the first return's walk): a hit. Upstream: each
+  // free end counts a miss of its own: 2 hits, 3 misses.
+  const DepthPoints cut_short = RaysAlongX(2, 2.05, 2, 2.06);
+  // One return, then a free ray through it from beyond, whose walk stops where the return's
+  // walk began. Ours stops before the voxel: 1 hit, 1 miss. Upstream counts the stop: 1, 2.
+  const DepthPoints passing = RaysAlongX(1, 2.05, 1, 3.05);
+  for (const bool upstream : {false, true}) {
+    config.upstream_ray_counting = upstream;
+    for (const DepthPoints* rays : {&cut_short, &passing}) {
+      OccupancyMap map(config);
+      for (int f = 0; f < 4; ++f) map.Integrate(*rays);
+      EXPECT_EQ(map.StateAt(voxel), upstream ? VoxelState::kFree : VoxelState::kOccupied)
+          << (upstream ? "upstream" : "ours") << (rays == &passing ? ", passing" : ", cut short");
+      EXPECT_EQ(map.StateAt({1.05, 0.05, 0.55}), VoxelState::kFree);
+    }
+  }
+}
+
+TEST(OccupancyMap, UpstreamFreeRegionOverCoversAndFreesEveryVoxelItTouches) {
+  // The person box's region starts at x = 2.08 - 0.3 = 1.78: it covers the voxel [1.7, 1.8)
+  // in part, not its centre.
+  const Box3 person = BoxFromCorners({2.08, -0.25, 0.0}, {2.48, 0.25, 1.7});
+  const Eigen::Vector3d partly_covered(1.75, 0.05, 0.55);
+  OccupancyMapConfig config = SmallMap();
+  config.use_voxel_filter = false;
+  for (const bool upstream : {false, true}) {
+    config.upstream_free_region = upstream;
+    EXPECT_NEAR(FreeRegionOfBox(person, config).max_m().z(), upstream ? 0.85 + 1.7 + 0.3 : 1.7 + 0.3, 1e-12);
+    OccupancyMap map(config);
+    for (int f = 0; f < 4; ++f) map.Integrate(RaysAlongX(1, partly_covered.x(), 0, 0.0));
+    ASSERT_EQ(map.StateAt(partly_covered), VoxelState::kOccupied);
+    map.AddDynamicBoxes({person});
+    EXPECT_EQ(map.StateAt(partly_covered), upstream ? VoxelState::kFree : VoxelState::kOccupied);
   }
 }
 

@@ -48,6 +48,46 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
   for (const auto& p : boxes[0].points_W) EXPECT_TRUE(BoxFromCorners({1.9, -0.3, 0.0}, {2.4, 0.3, 1.8}).Contains(p));
 }
 
+// YOLO-Fusion's boxes for `people` over a depth render of `solids` (TestCamera, 640 x 360,
+// f = 264 px, 0.3 m up), with `top_ratio` as detector.yolo_cluster_top_ratio.
+std::vector<DetectedBox> FusedBoxes(const std::vector<Box3>& solids, const Detections2D& people, double top_ratio) {
+  const CameraModel camera = testing::TestCamera(640, 360, 264.0, 0.3);
+  const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, solids, 0, 0.0, 1, 8.0);
+  DetectorConfig config;
+  config.yolo_cluster_top_ratio = top_ratio;
+  const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
+                                          DetectorDepthSampling(config, CameraConfig{}));
+  const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(config, CameraConfig{}));
+  return DetectYoloFusionBoxes(people, points, kept, 640, 360, 0, 0, config);
+}
+
+TEST(YoloFusion, ThePersonIsTheNearestClusterThatReachesTheBoxTopNotTheLargest) {
+  // A person 4 m ahead (1.7 m tall: rows 87.6 to 199.8, columns 306.8 to 333.2) with a
+  // 2-D box 10 px wider all round, and a 0.8 m crate 2 m ahead hiding its lower part: the
+  // crate is the larger cluster in the box, and its top (row 114) is far below the box's.
+  const Box3 person = BoxFromCorners({4.0, -0.2, 0.0}, {4.3, 0.2, 1.7});
+  const Box3 crate = BoxFromCorners({2.0, -0.3, 0.0}, {2.3, 0.3, 0.8});
+  Detections2D people;
+  people.boxes.push_back({296.8, 77.6, 46.4, 132.2, 0.9, 0});
+  const std::vector<DetectedBox> largest = FusedBoxes({person, crate}, people, 0.0);
+  ASSERT_EQ(largest.size(), 1u);
+  EXPECT_LT(largest[0].box.max_m().x(), 2.5);  // The paper's rule takes the crate.
+  const std::vector<DetectedBox> reaching = FusedBoxes({person, crate}, people, 0.15);
+  ASSERT_EQ(reaching.size(), 1u);
+  EXPECT_GT(reaching[0].box.min_m().x(), 3.9);
+  EXPECT_GT(reaching[0].box.max_m().z(), 1.5);
+  // The person out of the depth's reach: only the crate is in the box, and it is not the person.
+  EXPECT_EQ(FusedBoxes({crate}, people, 0.0).size(), 1u);
+  EXPECT_TRUE(FusedBoxes({crate}, people, 0.15).empty());
+  // A box 60 px tall (a person 8 m away) that a post 2.5 m ahead fills from top to bottom:
+  // at 2.5 m the box spans 0.57 m, too short for a person.
+  Detections2D far;
+  far.boxes.push_back({290.0, 140.0, 60.0, 60.0, 0.9, 0});
+  const Box3 cylinder_like = BoxFromCorners({2.5, -0.4, 0.0}, {2.8, 0.4, 1.0});
+  EXPECT_EQ(FusedBoxes({cylinder_like}, far, 0.0).size(), 1u);
+  EXPECT_TRUE(FusedBoxes({cylinder_like}, far, 0.15).empty());
+}
+
 TEST(YoloFusion, PixelTestShrinksBoxesAndLaterBoxesWin) {
   const std::vector<Detection2D> boxes = {{0, 0, 100, 100, 1, 0}, {50, 50, 100, 100, 1, 0}};
   EXPECT_EQ(PersonBoxAt(boxes, 5, 5, 10), -1);     // inside box 0 but within its 10 px rim

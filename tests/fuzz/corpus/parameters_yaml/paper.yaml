@@ -5,6 +5,7 @@ map:
   local_update_y_m: 5.0
 detector:
   range_half_m: 5.0
+  yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -13,6 +14,7 @@ classifier:
   dynamic_from_voting: true
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
+  averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
   model: constant_velocity     # §III-B: constant velocity Kalman filter
