@@ -47,6 +47,10 @@ struct OccupancyMapConfig {
   /// Beyond the range where a face squarely in view gives voxel_filter_min_points, a voxel
   /// needs this fraction of what it gives instead, [0, 1]; 0 = the fixed count.
   double voxel_filter_range_fraction = 0.3;
+  /// A voxel with fewer returns than the filter asks, and no more misses, takes that share of
+  /// a hit instead of none: a table top seen edge-on or a 3 cm leg gives a voxel one or two
+  /// returns a frame, every frame, where a fixed share of nothing starves it. false: no update.
+  bool voxel_filter_partial_hits = true;
   /// A miss clears a voxel only when its centre is in the camera's view. A voxel cut by the
   /// edge of the view is crossed by rays beside whatever it holds out of view (a table leg the
   /// robot drives past); upstream clears every voxel a ray crosses.
@@ -99,6 +103,8 @@ struct OccupancyMapConfig {
     a->Visit("voxel_filter_min_points", &voxel_filter_min_points, Unit::kCount, Range(1, 10000), "Points per voxel per frame for a hit");
     a->Visit("voxel_filter_range_fraction", &voxel_filter_range_fraction, Unit::kRatio, Range(0, 1),
              "Far voxels need this fraction of a square-on face's points instead; 0 = fixed count");
+    a->Visit("voxel_filter_partial_hits", &voxel_filter_partial_hits,
+             "A voxel with too few returns for the filter takes that share of a hit (false: none)");
     a->Visit("clear_only_in_view", &clear_only_in_view, "A miss clears only voxels whose centre is in view (upstream: any voxel crossed)");
     a->Visit("people_mask_max_age_s", &people_mask_max_age_s, Unit::kSeconds, Range(0, 10),
              "Leave pixels in person boxes this recent out of the map; 0 = off (upstream)");

@@ -269,8 +269,10 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     const bool has_hits = t.hits > 0;
     if (!free_history_.empty() && InFreeRegion(c)) {
       l = l_min_;
-    } else if (has_hits && t.hits < min_hits_at(c)) {
-      continue;  // Too few returns to trust either way (the voxel filter).
+    } else if (const int min_hits = has_hits ? min_hits_at(c) : 0; has_hits && t.hits < min_hits) {
+      // Too few returns to trust either way (the voxel filter), or as a share of a hit.
+      if (!config_.voxel_filter_partial_hits || t.hits < t.misses) continue;
+      if (l < l_max_) l = std::clamp(l + l_hit_ * static_cast<float>(t.hits) / static_cast<float>(min_hits), l_min_, l_max_);
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
     } else if (config_.clear_only_in_view && !scan.view.Contains(c)) {

@@ -25,8 +25,9 @@
 ///    and the voxel where a walk stops takes the walk's miss too, as upstream counts.
 /// 3. Once per touched voxel inside the local update box (± map.local_update_*_m around the
 ///    camera): "hit" if hits >= misses and hits >= the voxel filter's minimum (1 when
-///    map.use_voxel_filter is false), "miss" if it has no hits, and no change if it has
-///    fewer hits than the filter asks (too few returns to trust either way). Then
+///    map.use_voxel_filter is false), "miss" if it has no hits; with fewer hits than the
+///    filter asks, no change, or with map.voxel_filter_partial_hits and hits >= misses, that
+///    share of a hit (l_hit x hits / minimum: thin and oblique surfaces). Then
 ///    l <- clamp(l + l_hit or l_miss, l_min, l_max); a miss on an unknown voxel makes it free
 ///    (l_min); a voxel inside a recent free region is set free.
 /// States: occupied iff l >= l_occ, free iff l_min <= l < l_occ, unknown iff l < l_min (the

@@ -136,7 +136,10 @@ NmpcWarmStart ShiftSolution(const NmpcSolution& previous, int shift_steps, const
   warm.states.resize(N + 1);
   warm.inputs.resize(N);
   for (int k = 0; k < N; ++k) warm.inputs[k] = previous.inputs[std::min(k + shift_steps, N - 1)];
-  for (int k = 0; k <= N; ++k) {
+  // The plan starts at the new x_0; past the end of the shifted plan (a shift longer than the
+  // horizon begins there) the last input is rolled out.
+  warm.states[0] = next.initial;
+  for (int k = 1; k <= N; ++k) {
     const int src = k + shift_steps;
     if (src <= N) {
       warm.states[k] = previous.states[src];
@@ -149,7 +152,6 @@ NmpcWarmStart ShiftSolution(const NmpcSolution& previous, int shift_steps, const
                       s.y_m + dt_s * u.v_mps * std::sin(s.theta_rad),
                       s.theta_rad + dt_s * u.omega_radps};
   }
-  warm.states[0] = next.initial;
   if (previous.lambda.empty()) return warm;
 
   const int num_rows = static_cast<int>(next.rows.size());

@@ -162,19 +162,22 @@ TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   EXPECT_EQ(again.occupied_voxels, r.occupied_voxels);
 }
 
-TEST(PerceptionBench, TurningTheMapVoxelFilterOffRaisesRecall) {
+TEST(PerceptionBench, TheMapVoxelFilterWithholdsHitsThatPartialHitsGiveBack) {
   // The map's voxel filter only withholds hits: without it, at least as many surface voxels
-  // are occupied on this run.
+  // are occupied on this run; with partial hits (the default) the withheld returns count again.
   TempDir dir;
   const std::string bag = WriteWalkBag(dir);
   const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
-  const PerceptionBenchResult filtered =
-      RunPerceptionBench(bag, (dir / "a").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  const PerceptionBenchResult withheld = RunPerceptionBench(
+      bag, (dir / "a").string(), {{"paper"}, {}, {"map.voxel_filter_partial_hits=false"}}, truth, {}, {});
   const PerceptionBenchResult unfiltered = RunPerceptionBench(
       bag, (dir / "b").string(), {{"paper"}, {}, {"map.use_voxel_filter=false"}}, truth, {}, {});
+  const PerceptionBenchResult partial =
+      RunPerceptionBench(bag, (dir / "c").string(), {{"paper"}, {}, {}}, truth, {}, {});
   EXPECT_EQ(unfiltered.label, "paper --set map.use_voxel_filter=false");
-  EXPECT_GE(unfiltered.surface_voxels_occupied, filtered.surface_voxels_occupied);
-  EXPECT_GT(unfiltered.static_recall, filtered.static_recall);
+  EXPECT_GE(unfiltered.surface_voxels_occupied, withheld.surface_voxels_occupied);
+  EXPECT_GT(unfiltered.static_recall, withheld.static_recall);
+  EXPECT_GT(partial.static_recall, withheld.static_recall);
 }
 
 // The footprint counts a person left in the map, not a wall beside their path.

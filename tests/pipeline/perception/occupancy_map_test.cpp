@@ -107,8 +107,10 @@ TEST(OccupancyMap, NoisyFloorNeverOccupiedButLowObstacleIs) {
   const OccupancyMap map = MapOf({step}, 8, SmallMap(), 0.02);
   int step_voxels = 0;
   for (const Eigen::Vector3d& c : map.OccupiedCentres()) {
-    // Occupied voxels are the step's front (x 1.5..1.6, the 0.1..0.2 m and 0.2..0.3 m layers).
-    EXPECT_NEAR(c.x(), 1.55, 0.051) << c.transpose();
+    // Occupied voxels are the step's: its front (x 1.5..1.6) and, seen at a grazing angle, its
+    // top (the 0.2..0.3 m layer), nothing of the floor.
+    EXPECT_GT(c.x(), 1.5) << c.transpose();
+    EXPECT_LT(c.x(), 1.85) << c.transpose();
     EXPECT_LT(std::abs(c.y()), 0.35) << c.transpose();
     ++step_voxels;
   }
@@ -253,6 +255,7 @@ TEST(OccupancyMap, AFixedVoxelCountIsARangeCutTheRangeFractionLifts) {
   const Box3 wall = BoxFromCorners({4.03, -1.0, 0.0}, {4.13, 1.0, 1.5});
   OccupancyMapConfig config = SmallMap();
   config.voxel_filter_range_fraction = 0.0;
+  config.voxel_filter_partial_hits = false;  // The filter's count alone.
   EXPECT_TRUE(MapOf({wall}, 4, config).OccupiedCentres().empty());
   EXPECT_EQ(MapOf({wall}, 4, config).StateAt({4.05, 0.05, 0.55}), VoxelState::kUnknown);
   config.voxel_filter_range_fraction = 0.3;
@@ -329,6 +332,23 @@ TEST(OccupancyMap, UpstreamRayCountingAddsTheMissesOfFreeEndsAndWalkStops) {
           << (upstream ? "upstream" : "ours") << (rays == &passing ? ", passing" : ", cut short");
       EXPECT_EQ(map.StateAt({1.05, 0.05, 0.55}), VoxelState::kFree);
     }
+  }
+}
+
+TEST(OccupancyMap, TooFewReturnsForTheFilterAddUpAsPartialHits) {
+  // Two returns a frame where the fixed filter asks 15 (a table top seen edge-on): each frame
+  // adds 2/15 of a hit, so (1.386 + 2.002) / (0.847 x 2 / 15) = 30 frames make it occupied.
+  const Eigen::Vector3d voxel(2.05, 0.05, 0.55);
+  OccupancyMapConfig config = SmallMap();
+  config.voxel_filter_range_fraction = 0.0;
+  const DepthPoints two_returns = RaysAlongX(2, voxel.x(), 0, 0.0);
+  for (const bool partial : {false, true}) {
+    config.voxel_filter_partial_hits = partial;
+    OccupancyMap map(config);
+    for (int f = 0; f < 29; ++f) map.Integrate(two_returns);
+    EXPECT_EQ(map.StateAt(voxel), partial ? VoxelState::kFree : VoxelState::kUnknown);
+    map.Integrate(two_returns);
+    EXPECT_EQ(map.StateAt(voxel), partial ? VoxelState::kOccupied : VoxelState::kUnknown);
   }
 }
 

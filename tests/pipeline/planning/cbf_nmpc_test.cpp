@@ -297,6 +297,34 @@ TEST(PlanningCbfNmpc, WarmStartIsSameOrBetterWithFewerIterations) {
   EXPECT_LT(warm.iterations, cold.iterations);
 }
 
+TEST(PlanningCbfNmpc, AShiftLongerThanTheHorizonRollsTheLastInputOutFromTheNewStart) {
+  // After many failed ticks the last success is more than N steps old: the warm start must be
+  // the new x_0 and the last input rolled out from it, read from nowhere else.
+  Configs c;
+  NmpcSolver solver(c.mpc, c.cbf, c.solver, c.robot);
+  const NmpcProblem first = PointOnTheLine(c);
+  const NmpcSolution s0 = solver.Solve(first, nullptr);
+  ASSERT_TRUE(s0.success);
+  NmpcProblem next = first;
+  next.initial = {1.0, 0.5, 0.3};
+  const int N = c.mpc.horizon;
+  const NmpcWarmStart warm = ShiftSolution(s0, N + 5, next, c.mpc.dt_s);
+  ASSERT_EQ(static_cast<int>(warm.states.size()), N + 1);
+  UnicycleState expected = next.initial;
+  const UnicycleInput& last = s0.inputs.back();
+  for (int k = 0; k <= N; ++k) {
+    EXPECT_EQ(warm.states[k].x_m, expected.x_m) << k;
+    EXPECT_EQ(warm.states[k].y_m, expected.y_m) << k;
+    EXPECT_EQ(warm.states[k].theta_rad, expected.theta_rad) << k;
+    if (k < N) {
+      EXPECT_EQ(warm.inputs[k].v_mps, last.v_mps);
+    }
+    expected = {expected.x_m + c.mpc.dt_s * last.v_mps * std::cos(expected.theta_rad),
+                expected.y_m + c.mpc.dt_s * last.v_mps * std::sin(expected.theta_rad),
+                expected.theta_rad + c.mpc.dt_s * last.omega_radps};
+  }
+}
+
 TEST(PlanningCbfNmpc, WarmStartIgnoredWhenSwitchedOff) {
   Configs c;
   c.solver.use_warm_start = false;  // upstream
