@@ -191,6 +191,8 @@ class BenchRecorder {
     if (!surface_ready_) {
       surface_ = SurfaceVoxelsOf(truth_, map);
       sweep_ = SweepOf(truth_, map, options_.false_occupied_margin_m);
+      grid_origin_m_ = map.origin_m();
+      resolution_m_ = map.resolution_m();
       surface_ready_ = true;
     }
     width_px_ = tick.depth.width_px;
@@ -257,11 +259,10 @@ class BenchRecorder {
       result.delays.push_back(delay);
     }
     result.detection_delay_s = Summarize(delays);
-    result.num_dynamic_tracks = static_cast<int>(track_ids_.size());
-    for (int id : track_ids_) {
+    result.num_dynamic_tracks = static_cast<int>(tracks_.size());
+    for (const auto& [id, record] : tracks_) {
       if (matched_ids_.count(id) > 0) continue;
       ++result.num_false_dynamic_tracks;
-      const TrackRecord& record = tracks_.at(id);
       FalseTrack track;
       track.track_id = id;
       track.first_s = 1e-9 * static_cast<double>(record.first_ns - window_begin_ns);
@@ -293,7 +294,6 @@ class BenchRecorder {
     const std::vector<PedestrianTruthSample> people = truth_.PedestriansAt(tick.depth.stamp_ns);
     const std::vector<pipeline::DynamicObstacle>& obstacles = tick.output.dynamic_obstacles;
     for (const pipeline::DynamicObstacle& obstacle : obstacles) {
-      track_ids_.insert(obstacle.track_id);
       TrackRecord& record = tracks_[obstacle.track_id];
       if (record.last_ns == 0) {
         record.first_ns = tick.time_ns;
@@ -354,8 +354,6 @@ class BenchRecorder {
       window_min_voxel_ = map.window_min_voxel();
     }
     occupied_now_ = std::move(occupied);
-    grid_origin_m_ = map.origin_m();
-    resolution_m_ = map.resolution_m();
   }
 
   void MeasureMap(PerceptionBenchResult* result) const {
@@ -414,6 +412,7 @@ class BenchRecorder {
   std::vector<SurfaceVoxel> surface_;
   PedestrianSweep sweep_;
   std::vector<Eigen::Vector3d> occupied_now_;  // After the latest tick.
+  // Voxels occupied when the window left them, by KeyOf.
   std::unordered_map<std::int64_t, Eigen::Vector3d> occupied_forgotten_;
   Eigen::Vector3i window_min_voxel_ = Eigen::Vector3i::Zero();
   Eigen::Vector3d grid_origin_m_ = Eigen::Vector3d::Zero();
@@ -426,7 +425,7 @@ class BenchRecorder {
   std::vector<double> map_costs_, detection_costs_, tracking_costs_, classification_costs_;
   std::vector<double> total_costs_, person_detector_costs_;
   std::map<std::string, TimeNs> first_visible_, first_tracked_;
-  std::set<int> track_ids_, matched_ids_;
+  std::set<int> matched_ids_;
   struct TrackRecord {
     TimeNs first_ns = 0, last_ns = 0;
     Eigen::Vector2d first_position_m = Eigen::Vector2d::Zero();

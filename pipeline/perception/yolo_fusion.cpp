@@ -7,13 +7,54 @@
 #include "pipeline/perception/dbscan_detector.hpp"
 
 namespace pccbf::pipeline {
+namespace {
+
+// How far a side of a box of `extent_px` moves in: shrink_px or shrink_ratio of the extent.
+double ShrinkOf(double extent_px, double shrink_px, double shrink_ratio) {
+  return std::max(shrink_px, shrink_ratio * extent_px);
+}
+
+// YOLO-Fusion's person among a box's clusters (detector.yolo_cluster_top_ratio): the nearest
+// one whose top row reaches the shrunk box's head rows and at whose depth the box is person
+// tall (detector.yolo_person_min_height_m); null if none is. rows_px[k] is the pixel row of
+// point pts[k].
+const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int>>& clusters,
+                                               const std::vector<Eigen::Vector3d>& pts,
+                                               const std::vector<double>& rows_px, const Detection2D& box,
+                                               const DepthPoints& points, int depth_height_px,
+                                               const DetectorConfig& config) {
+  const double shrink = ShrinkOf(box.height_px, config.yolo_box_shrink_px, config.yolo_box_shrink_ratio);
+  const double head_row_limit =
+      box.y_min_px + shrink + config.yolo_cluster_top_ratio * (box.height_px - 2.0 * shrink);
+  const bool cut_by_image = box.y_min_px <= 1.0 || box.y_min_px + box.height_px >= depth_height_px - 1.0;
+  const bool test_height = config.yolo_person_min_height_m > 0.0 && !cut_by_image && points.view.fy_px > 0.0;
+  const std::vector<int>* person = nullptr;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const std::vector<int>& cluster : clusters) {
+    double top_row = std::numeric_limits<double>::infinity(), depth_sum_m = 0.0;
+    for (const int k : cluster) {
+      top_row = std::min(top_row, rows_px[k]);
+      depth_sum_m += (points.view.X_CW * pts[k]).z();
+    }
+    const double depth_m = depth_sum_m / static_cast<double>(cluster.size());
+    const bool tall_enough =
+        !test_height || box.height_px * depth_m / points.view.fy_px >= config.yolo_person_min_height_m;
+    if (top_row <= head_row_limit && tall_enough && depth_m < nearest_m) {
+      nearest_m = depth_m;
+      person = &cluster;
+    }
+  }
+  return person;
+}
+
+}  // namespace
 
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
                 double shrink_px, double shrink_ratio) {
   for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
     const Detection2D& b = people[j];
-    const double su = std::max(shrink_px, shrink_ratio * b.width_px);
-    const double sv = std::max(shrink_px, shrink_ratio * b.height_px);
+    const double su = ShrinkOf(b.width_px, shrink_px, shrink_ratio);
+    const double sv = ShrinkOf(b.height_px, shrink_px, shrink_ratio);
     if (u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su &&
         v_px >= b.y_min_px + sv && v_px <= b.y_min_px + b.height_px - sv) {
       return j;
@@ -64,31 +105,12 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
     if (pts.empty()) continue;
     const auto clusters = DbscanClusters(pts, radius, config.yolo_dbscan_min_points);
     if (clusters.empty()) continue;
-    const std::vector<int>* person = &*std::max_element(
-        clusters.begin(), clusters.end(),
-        [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() < b.size(); });
-    if (config.yolo_cluster_top_ratio > 0.0) {
-      person = nullptr;
-      const Detection2D& b = boxes[j];
-      const double shrink = std::max<double>(config.yolo_box_shrink_px, config.yolo_box_shrink_ratio * b.height_px);
-      const double head_row_limit = b.y_min_px + shrink + config.yolo_cluster_top_ratio * (b.height_px - 2.0 * shrink);
-      const bool cut_by_image = b.y_min_px <= 1.0 || b.y_min_px + b.height_px >= depth_height_px - 1.0;
-      const bool test_height = config.yolo_person_min_height_m > 0.0 && !cut_by_image && points.view.fy_px > 0.0;
-      double nearest_m = std::numeric_limits<double>::infinity();
-      for (const std::vector<int>& cluster : clusters) {
-        double top_row = std::numeric_limits<double>::infinity(), depth_sum_m = 0.0;
-        for (const int k : cluster) {
-          top_row = std::min(top_row, rows_px[j][k]);
-          depth_sum_m += (points.view.X_CW * pts[k]).z();
-        }
-        const double depth_m = depth_sum_m / static_cast<double>(cluster.size());
-        const bool tall_enough = !test_height || b.height_px * depth_m / points.view.fy_px >= config.yolo_person_min_height_m;
-        if (top_row <= head_row_limit && tall_enough && depth_m < nearest_m) {
-          nearest_m = depth_m;
-          person = &cluster;
-        }
-      }
-    }
+    const std::vector<int>* person =
+        config.yolo_cluster_top_ratio > 0.0
+            ? ClusterReachingTheHead(clusters, pts, rows_px[j], boxes[j], points, depth_height_px, config)
+            : &*std::max_element(clusters.begin(), clusters.end(), [](const std::vector<int>& a, const std::vector<int>& b) {
+                return a.size() < b.size();
+              });
     if (person == nullptr) continue;  // No cluster reaches up to the head: the person is not in these points.
     std::vector<Eigen::Vector3d> member;
     member.reserve(person->size());
