@@ -34,6 +34,7 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
   result.horizon = parameters.values().mpc.horizon;
   std::vector<double> solve_ms;
   std::vector<double> iterations;
+  std::vector<double> rechecks;
   std::vector<double> rows;
   std::vector<double> static_points;
   std::vector<double> dynamic_points;
@@ -51,6 +52,8 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
     solve_total_s += tick.plan.solve_wall_s;
     linear_solver_s += tick.plan.solve_linear_solver_wall_s;
     iterations.push_back(tick.plan.iterations);
+    rechecks.push_back(tick.plan.plan_rechecks);
+    if (tick.plan.plan_rechecks > 0) ++result.ticks_rechecked;
     rows.push_back(tick.figures.num_cbf_rows);
     static_points.push_back(tick.figures.num_static_risk_points);
     dynamic_points.push_back(tick.figures.num_dynamic_risk_points);
@@ -63,6 +66,7 @@ PlannerBenchResult RunPlannerBench(const std::string& bag, const std::string& sc
   result.solve_ms = NearestRankQuantiles(solve_ms);
   result.linear_solver_share = solve_total_s > 0.0 ? linear_solver_s / solve_total_s : 0.0;
   result.iterations = NearestRankQuantiles(iterations);
+  result.plan_rechecks = NearestRankQuantiles(rechecks);
   result.cbf_rows = NearestRankQuantiles(rows);
   result.static_risk_points = NearestRankQuantiles(static_points);
   result.dynamic_risk_points = NearestRankQuantiles(dynamic_points);

@@ -43,11 +43,14 @@ struct PlannerBenchResult {
   int planned = 0;                      ///< Ticks that solved (the rest could not plan).
   int fallbacks = 0;                    ///< Solves whose command came from the §III-D fallback.
   std::map<std::string, int> statuses;  ///< Solves per SolveStatusName.
-  Quantiles solve_ms;                   ///< Ipopt solve wall time per solve, ms.
+  /// Ipopt solve wall time per tick, ms: every solve of the tick, plan rechecks included.
+  Quantiles solve_ms;
   /// Share of all solves' wall time spent in the linear solver (solver.linear_solver), [0, 1].
   double linear_solver_share = 0.0;
-  Quantiles iterations;
-  Quantiles cbf_rows;                   ///< CBF constraint rows per solve.
+  Quantiles iterations;                 ///< Ipopt iterations per tick, rechecks included.
+  int ticks_rechecked = 0;              ///< Ticks that solved again (risk.plan_rechecks).
+  Quantiles plan_rechecks;              ///< Repeated solves per tick.
+  Quantiles cbf_rows;                   ///< CBF constraint rows of the tick's last solve.
   Quantiles static_risk_points;
   Quantiles dynamic_risk_points;
 };

@@ -39,9 +39,13 @@ risk:
   static_detection: barrier    # eq. (9)
   history_dedup: true          # DESIGN §3: a de-duplicated historical set
   history_removal: behind_robot
-  dynamic_source: point_cloud  # eq. (11): per-step dynamic point cloud risk points
+  dynamic_source: point_cloud  # eq. (11): dynamic point cloud risk points
+  dynamic_rows: whole_track    # ours: a track nearer than delta_d at one step constrains every step, held 2 s
+  dynamic_hold_s: 2.0
+  plan_rechecks: 3             # ours: a plan that meets a risk point its rows lack is solved again
 mpc:
   horizon: 30                  # §IV: N = 30
+  fallback: brake              # ours: §III-D's input with zero speed; the paper's keeps driving the old plan
 cbf:
   gamma: 0.9                   # §IV-A: gamma = 0.9
   delta_s_m: 0.271             # §IV-A: delta = 0.271 m
@@ -137,6 +141,9 @@ risk:
   history_removal: x_ahead     # §6.2: drop when o.x < x_robot + 0.3
   history_margin_m: 0.3
   dynamic_source: kf_centre    # §6.3
+  plan_rechecks: 0             # §6.3: risk points from the previous prediction only
+mpc:
+  fallback: previous_plan      # §6.5
 cbf:
   gamma: 0.7                   # §6.1
   delta_s_m: 0.333

@@ -57,7 +57,7 @@ TicksCsvWriter::TicksCsvWriter(const std::string& out_dir) : impl_(std::make_uni
   impl_->risk_points.stream() << "bag_time_ns,tick,index,kind,source,step,x_m,y_m,next_x_m,next_y_m\n";
   impl_->cbf_rows.stream() << "bag_time_ns,tick,risk_index,step,h,h_next,margin\n";
   impl_->plans.stream() << "bag_time_ns,tick,step,x_m,y_m,theta_rad,v_mps,omega_radps\n";
-  impl_->ticks.stream() << "bag_time_ns,tick,planned,status,iterations,objective,command_v_mps,command_omega_radps,"
+  impl_->ticks.stream() << "bag_time_ns,tick,planned,status,iterations,plan_rechecks,objective,command_v_mps,command_omega_radps,"
                            "command_source,fallback,warm_started,num_static_risk,num_dynamic_risk,num_cbf_rows,"
                            "min_cbf_margin,static_distance_m,dynamic_distance_m,field_time_ns,field_v_mps,"
                            "field_omega_radps,diff_v_mps,diff_omega_radps,truth_static_clearance_m,truth_static,"
@@ -84,8 +84,9 @@ void TicksCsvWriter::Write(const PlannerTick& tick) {
                         CsvText(t.pedestrian_name));
   }
   impl_->ticks.stream() << fmt::format(
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index,
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", tick.time_ns, tick.index,
       tick.planned ? std::string("1") : tick.skip_reason, pipeline::SolveStatusName(plan.status), plan.iterations,
+      plan.plan_rechecks,
       tick.planned ? Number(plan.objective) : std::string(), Number(tick.command.linear_mps),
       Number(tick.command.angular_radps), tick.planned ? CommandSourceName(plan.command_source) : "",
       plan.fallback_used ? 1 : 0, plan.warm_started ? 1 : 0, f.num_static_risk_points, f.num_dynamic_risk_points,

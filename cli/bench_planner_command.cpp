@@ -52,6 +52,8 @@ json ResultJson(const analysis::PlannerBenchResult& r) {
           {"solve_ms", QuantilesJson(r.solve_ms)},
           {"linear_solver_share", r.linear_solver_share},
           {"iterations", QuantilesJson(r.iterations)},
+          {"ticks_rechecked", r.ticks_rechecked},
+          {"plan_rechecks", QuantilesJson(r.plan_rechecks)},
           {"cbf_rows", QuantilesJson(r.cbf_rows)},
           {"static_risk_points", QuantilesJson(r.static_risk_points)},
           {"dynamic_risk_points", QuantilesJson(r.dynamic_risk_points)},
@@ -73,9 +75,11 @@ void PrintTable(const analysis::PlannerBenchResult& r) {
   std::string statuses;
   for (const auto& [status, count] : r.statuses) statuses += " " + status + " " + std::to_string(count);
   std::printf("  outcomes:%s\n", statuses.c_str());
-  PrintQuantiles("solve (wall)", r.solve_ms, "ms");
+  PrintQuantiles("solve per tick (wall)", r.solve_ms, "ms");
   std::printf("  %-22s %.1f %% of the solve time\n", "in the KKT solver", 100.0 * r.linear_solver_share);
   PrintQuantiles("iterations", r.iterations, "");
+  PrintQuantiles("plan rechecks", r.plan_rechecks, "");
+  std::printf("  %-22s %d of %d solved ticks\n", "solved again", r.ticks_rechecked, r.planned);
   PrintQuantiles("CBF rows", r.cbf_rows, "");
   PrintQuantiles("static risk points", r.static_risk_points, "");
   PrintQuantiles("dynamic risk points", r.dynamic_risk_points, "");

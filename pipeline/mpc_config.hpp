@@ -12,6 +12,15 @@
 
 namespace pccbf::pipeline {
 
+/// The command when a solve fails and an earlier one succeeded.
+enum class FallbackRule {
+  /// §III-D: the input the last success planned for now. It keeps driving the old plan, at
+  /// full speed into whatever made the problem infeasible.
+  kPreviousPlan,
+  /// Ours: that input's turn rate with zero linear speed; the robot stops until a plan is found.
+  kBrake,
+};
+
 /// Section `mpc`.
 struct MpcConfig {
   static constexpr const char* kSection = "mpc";
@@ -36,6 +45,7 @@ struct MpcConfig {
   /// the last state must be within terminal_radius_m of the goal.
   bool use_terminal_set = false;
   double terminal_radius_m = 1.0;  ///< Radius of the terminal set, m.
+  FallbackRule fallback = FallbackRule::kBrake;  ///< Command after a failed solve.
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -61,6 +71,8 @@ struct MpcConfig {
     a->Visit("goal_tolerance_m", &goal_tolerance_m, Unit::kMeters, Range(0, 100), "Zero command within this of the goal");
     a->Visit("use_terminal_set", &use_terminal_set, "Terminal set (8e): last state within terminal_radius_m of the goal");
     a->Visit("terminal_radius_m", &terminal_radius_m, Unit::kMeters, Range::AboveTo(0, 1e5), "Terminal set radius");
+    a->Visit("fallback", &fallback, {{"previous_plan", FallbackRule::kPreviousPlan}, {"brake", FallbackRule::kBrake}},
+             "After a failed solve: the last plan's input (III-D) or its turn rate at zero speed (ours)");
   }
 
   /// No cross-field rule of its own (bounds live in `robot`; ftd.num_steps >= horizon is

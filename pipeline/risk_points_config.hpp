@@ -34,6 +34,16 @@ enum class DynamicRiskSource {
   kKfCentre,    ///< Upstream §6.3: the KF-predicted obstacle centres, always constrained.
 };
 
+/// Which steps a dynamic obstacle near the previous prediction constrains.
+enum class DynamicRows {
+  kPerStep,  ///< Paper eq. (11): only the steps k where it is nearer than delta_d.
+  /// Ours: every step 0..N-1 of a track nearer than delta_d at some step, and of one that was
+  /// within the last dynamic_hold_s. Per-step rows move the conflict to the steps they leave
+  /// free, and rows that vanish once a plan yields let the next plan drive into the walker
+  /// (hallway closed loop).
+  kWholeTrack,
+};
+
 /// Section `risk`.
 struct RiskPointsConfig {
   static constexpr const char* kSection = "risk";
@@ -58,6 +68,16 @@ struct RiskPointsConfig {
   double history_margin_m = 0.3;      ///< Margin of the removal rule, m (upstream 0.3).
   double history_max_range_m = 5.0;   ///< kBehindRobot also drops points farther than this, m.
   DynamicRiskSource dynamic_source = DynamicRiskSource::kPointCloud;
+  /// With dynamic_source point_cloud: per-step rows (the paper) or whole-track rows (ours).
+  DynamicRows dynamic_rows = DynamicRows::kWholeTrack;
+  /// With whole-track rows: a track stays constrained this long after it last came nearer than
+  /// delta_d to a prediction, s.
+  double dynamic_hold_s = 2.0;
+  /// Ours: a solved plan is checked against the FTD map as the previous prediction is; when it
+  /// meets a static or dynamic risk point its rows lack, that point is added and the NMPC solved
+  /// again, at most this many times per tick. 0: the paper, which checks the previous prediction
+  /// only, so a plan that swerves may run into what it was not constrained by.
+  int plan_rechecks = 3;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -81,6 +101,10 @@ struct RiskPointsConfig {
     a->Visit("history_max_range_m", &history_max_range_m, Unit::kMeters, Range::AboveTo(0, 1000), "behind_robot also drops points this far");
     a->Visit("dynamic_source", &dynamic_source, {{"point_cloud", DynamicRiskSource::kPointCloud}, {"kf_centre", DynamicRiskSource::kKfCentre}},
              "Dynamic risk points: eq. (11) point cloud or upstream KF centres");
+    a->Visit("dynamic_rows", &dynamic_rows, {{"per_step", DynamicRows::kPerStep}, {"whole_track", DynamicRows::kWholeTrack}},
+             "point_cloud rows: per_step (eq. 11) or every step of a conflicting track (ours)");
+    a->Visit("dynamic_hold_s", &dynamic_hold_s, Unit::kSeconds, Range(0, 1000), "whole_track: a conflicting track stays constrained this long");
+    a->Visit("plan_rechecks", &plan_rechecks, Unit::kCount, Range(0, 20), "Re-solves per tick when the plan meets a risk point its rows lack (0: paper)");
   }
 
   /// Rule: band_min_z_m < band_max_z_m.

@@ -47,6 +47,34 @@ std::vector<CbfRow> MakeRows(const std::vector<RiskPoint>& points, const Unicycl
   return rows;
 }
 
+std::vector<Eigen::Vector2d> PositionsOf(const std::vector<UnicycleState>& states) {
+  std::vector<Eigen::Vector2d> positions(states.size());
+  for (std::size_t k = 0; k < states.size(); ++k) positions[k] = states[k].position_m();
+  return positions;
+}
+
+// The points a solved plan meets that none of `constrained` is: its forward and inverse static
+// hits and its dynamic points, found as on the previous prediction (risk.plan_rechecks).
+std::vector<RiskPoint> RisksThePlanMeets(const std::vector<UnicycleState>& plan, const FtdMap& ftd,
+                                         const std::vector<std::int64_t>& held_tracks,
+                                         const std::vector<RiskPoint>& constrained,
+                                         const PlanningConfigs& c) {
+  const std::vector<Eigen::Vector2d> path = PositionsOf(plan);
+  const auto known = [&](const RiskPoint& p) {
+    return std::any_of(constrained.begin(), constrained.end(), [&](const RiskPoint& q) {
+      return q.kind == p.kind && q.key == p.key && (p.kind == RiskKind::kStatic || q.step == p.step);
+    });
+  };
+  std::vector<RiskPoint> met;
+  for (const RiskPoint& p : DetectStaticRiskPoints(path, ftd.static_tree(), c.risk, c.cbf, c.map.resolution_m)) {
+    if (p.source != RiskSource::kNearestStep1 && !known(p)) met.push_back(p);
+  }
+  for (const RiskPoint& p : DetectDynamicRiskPoints(path, ftd, c.mpc.horizon, c.risk, c.cbf, held_tracks)) {
+    if (!known(p)) met.push_back(p);
+  }
+  return met;
+}
+
 }  // namespace
 
 UnicycleState StateFromPose(const Eigen::Isometry3d& X_WB) {
@@ -59,12 +87,14 @@ struct PlanningStage::Impl {
       : configs(c),
         ftd(c.ftd, c.risk),
         history(c.risk),
+        dynamic_memory(c.risk),
         solver(c.mpc, c.cbf, c.solver, c.robot),
         detour(c.detour, c.cbf.delta_s_m) {}
 
   PlanningConfigs configs;
   FtdMap ftd;
   RiskHistory history;
+  DynamicTrackMemory dynamic_memory;
   NmpcSolver solver;
   Detour detour;
   RecedingHorizon horizon;
@@ -99,8 +129,7 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   // The last success aligned to now: m steps later.
   const int m = s.horizon.ShiftAt(in.now_ns, c.mpc.dt_s);
   const std::vector<UnicycleState> aligned = s.horizon.Aligned(m, x0, N);
-  std::vector<Eigen::Vector2d> previous(N + 1);
-  for (int k = 0; k <= N; ++k) previous[k] = aligned[k].position_m();
+  const std::vector<Eigen::Vector2d> previous = PositionsOf(aligned);
 
   const std::vector<RiskPoint> detected =
       DetectStaticRiskPoints(previous, s.ftd.static_tree(), c.risk, c.cbf, c.map.resolution_m);
@@ -115,7 +144,9 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
       result.risk_points.push_back(p);
     }
   }
-  const std::vector<RiskPoint> dynamic = DetectDynamicRiskPoints(previous, s.ftd, N, c.risk, c.cbf);
+  s.dynamic_memory.Note(TracksBreakingEq11(previous, s.ftd, N, c.cbf), in.now_ns);
+  const std::vector<std::int64_t> held = s.dynamic_memory.Held(in.now_ns);
+  const std::vector<RiskPoint> dynamic = DetectDynamicRiskPoints(previous, s.ftd, N, c.risk, c.cbf, held);
   result.risk_points.insert(result.risk_points.end(), dynamic.begin(), dynamic.end());
 
   NmpcProblem problem;
@@ -127,7 +158,27 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   problem.reference_m = s.horizon.Reference(aligned);
   problem.rows = MakeRows(result.risk_points, x0, c);
   const NmpcWarmStart start = s.horizon.WarmStart(problem, m, c.mpc);
-  s.horizon.Finish(s.solver.Solve(problem, &start), problem, in.now_ns, m, c.cbf, c.mpc, &result);
+  NmpcSolution solution = s.solver.Solve(problem, &start);
+  int iterations = solution.iterations;
+  double wall_s = solution.wall_s;
+  double linear_solver_wall_s = solution.linear_solver_wall_s;
+  for (; solution.success && result.plan_rechecks < c.risk.plan_rechecks; ++result.plan_rechecks) {
+    std::vector<RiskPoint> met = RisksThePlanMeets(solution.states, s.ftd, held, result.risk_points, c);
+    if (met.empty()) break;
+    s.history.Add(met);
+    s.dynamic_memory.Note(TracksBreakingEq11(PositionsOf(solution.states), s.ftd, N, c.cbf), in.now_ns);
+    result.risk_points.insert(result.risk_points.end(), met.begin(), met.end());
+    problem.rows = MakeRows(result.risk_points, x0, c);
+    const NmpcWarmStart again = s.horizon.WarmStart(problem, m, c.mpc);
+    solution = s.solver.Solve(problem, &again);
+    iterations += solution.iterations;
+    wall_s += solution.wall_s;
+    linear_solver_wall_s += solution.linear_solver_wall_s;
+  }
+  solution.iterations = iterations;
+  solution.wall_s = wall_s;
+  solution.linear_solver_wall_s = linear_solver_wall_s;
+  s.horizon.Finish(std::move(solution), problem, in.now_ns, m, c.cbf, c.mpc, &result);
   // A stalled robot facing what stopped it turns in place to the detour first: from rest the
   // NMPC's gradient in omega is only the small heading weight (its plan of standing is a KKT
   // point), so it would turn at a few hundredths of a rad/s.

@@ -16,6 +16,8 @@ const char* RiskSourceName(RiskSource source) {
       return "history";
     case RiskSource::kDynamicCloud:
       return "dynamic_cloud";
+    case RiskSource::kDynamicTrack:
+      return "dynamic_track";
     case RiskSource::kKfCentre:
       return "kf_centre";
     case RiskSource::kEllipse:

@@ -46,6 +46,7 @@ enum class RiskSource {
   kOccupiedState,    ///< Upstream §5: a predicted state inside an occupied voxel.
   kHistory,          ///< Kept in the historical set from an earlier tick.
   kDynamicCloud,     ///< Eq. (11): a point of P_dyn,k too near predicted step k.
+  kDynamicTrack,     ///< risk.dynamic_rows whole_track: a conflicting track's point nearest step k.
   kKfCentre,         ///< Upstream §6.3: a KF-predicted obstacle centre.
   kEllipse,          ///< DCBF-NMPC baseline: the centre of an ellipse fitted to a cluster or a box.
   kDepthPoint,       ///< Depth-CBF-QP baseline: a point of the current depth frame.
@@ -131,12 +132,14 @@ struct PlanResult {
   /// One per CBF row, at this tick's solve (Ipopt's last iterate, also when it failed).
   std::vector<CbfValue> cbf_values;
   SolveStatus status = SolveStatus::kNotRun;
-  int iterations = 0;                 ///< Ipopt iterations.
+  int iterations = 0;                 ///< Ipopt iterations, over every solve of the tick.
+  /// Solves repeated because the plan met a risk point its rows lacked (risk.plan_rechecks).
+  int plan_rechecks = 0;
   double objective = 0.0;             ///< Cost (8a) at the solution.
   /// Ipopt started from a given point: the last success shifted, or on the first tick the robot
   /// held still (solver.use_warm_start); false for upstream's cold start from zeros.
   bool warm_started = false;
-  /// Wall time of the solve, s: measured for reports only; no result depends on it.
+  /// Wall time of the tick's solves, s: measured for reports only; no result depends on it.
   double solve_wall_s = 0.0;
   /// Of that, the wall time in Ipopt's linear solver (solver.linear_solver), s; reports only.
   double solve_linear_solver_wall_s = 0.0;

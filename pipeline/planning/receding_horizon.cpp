@@ -73,10 +73,18 @@ void RecedingHorizon::Finish(NmpcSolution solution, const NmpcProblem& problem, 
     last_success_ = std::move(solution);
     last_success_ns_ = now_ns;
   } else if (last_success_) {
-    // §III-D: the input planned for now by the last success.
-    result->states = ShiftedStates(last_success_->states, m);
+    // §III-D: the input planned for now by the last success; braking keeps only its turns.
     result->inputs.resize(N);
     for (int k = 0; k < N; ++k) result->inputs[k] = last_success_->inputs[std::min(k + m, N - 1)];
+    if (mpc.fallback == FallbackRule::kBrake) {
+      result->states.assign(1, x0);
+      for (int k = 0; k < N; ++k) {
+        result->inputs[k].v_mps = 0.0;
+        result->states.push_back({x0.x_m, x0.y_m, result->states.back().theta_rad + mpc.dt_s * result->inputs[k].omega_radps});
+      }
+    } else {
+      result->states = ShiftedStates(last_success_->states, m);
+    }
     result->command = result->inputs.front();
     result->command_source = CommandSource::kFallback;
     result->fallback_used = true;

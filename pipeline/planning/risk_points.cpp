@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 #include "common/error.hpp"
 
@@ -11,18 +13,41 @@ namespace {
 Eigen::Vector3d Lift(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0.0}; }
 
 RiskPoint StaticPoint(RiskSource source, int step, const Eigen::Vector2d& p, double cell_m) {
-  RiskPoint r;
-  r.kind = RiskKind::kStatic;
-  r.source = source;
-  r.step = step;
-  r.position_m = p;
-  r.next_position_m = p;
-  r.key = CellKey(p, cell_m);
-  return r;
+  return RiskPoint{RiskKind::kStatic, source, step, p, p, CellKey(p, cell_m)};
 }
 
 // Upstream writes the colliding robot position truncated toward zero to a 0.05 m grid.
 double TruncateToGrid(double value_m, double grid_m) { return std::trunc(value_m / grid_m) * grid_m; }
+
+// The point of P_dyn,k nearest p, and the index of its track (-1: none).
+struct NearestDynamic {
+  int index = -1;
+  int track = -1;
+  double distance_m = 0.0;
+};
+
+NearestDynamic NearestDynamicPoint(const FtdMap& ftd, int k, const Eigen::Vector2d& p) {
+  const KdTree3::Nearest n = ftd.dynamic_tree(k).FindNearest(Lift(p));
+  NearestDynamic out;
+  if (n.index < 0) return out;
+  out.index = n.index;
+  out.track = ftd.dynamic_cloud(k).track_index[n.index];
+  out.distance_m = n.distance_m;
+  return out;
+}
+
+// Eq. (11) fails: |p_k - q|^2 - delta_d^2 < 0.
+bool BreaksEq11(const NearestDynamic& n, const CbfConfig& cbf) {
+  return n.distance_m * n.distance_m - cbf.delta_d_m * cbf.delta_d_m < 0.0;
+}
+
+// A dynamic risk point at step k; it moves with its track to step k + 1 (a point of no track stays).
+RiskPoint DynamicPoint(RiskSource source, int k, const Eigen::Vector2d& p, int track,
+                       const std::vector<PredictedTrack>& tracks) {
+  if (track < 0) return RiskPoint{RiskKind::kDynamic, source, k, p, p, -1};
+  const PredictedTrack& t = tracks[track];
+  return RiskPoint{RiskKind::kDynamic, source, k, p, p + t.centres_m[k + 1] - t.centres_m[k], t.track_id};
+}
 
 }  // namespace
 
@@ -93,7 +118,8 @@ std::vector<RiskPoint> DetectStaticRiskPoints(const std::vector<Eigen::Vector2d>
 
 std::vector<RiskPoint> DetectDynamicRiskPoints(const std::vector<Eigen::Vector2d>& previous,
                                                const FtdMap& ftd, int horizon,
-                                               const RiskPointsConfig& risk, const CbfConfig& cbf) {
+                                               const RiskPointsConfig& risk, const CbfConfig& cbf,
+                                               const std::vector<std::int64_t>& held_tracks) {
   PCCBF_DEMAND(static_cast<int>(previous.size()) == horizon + 1 && horizon <= ftd.num_steps());
   std::vector<RiskPoint> found;
   const std::vector<PredictedTrack>& tracks = ftd.tracks();
@@ -112,27 +138,52 @@ std::vector<RiskPoint> DetectDynamicRiskPoints(const std::vector<Eigen::Vector2d
     }
     return found;
   }
-  const double dd = cbf.delta_d_m;
+  std::vector<std::int64_t> whole_tracks;
+  if (risk.dynamic_rows == DynamicRows::kWholeTrack) {
+    const std::vector<std::int64_t> breaking = TracksBreakingEq11(previous, ftd, horizon, cbf);
+    std::set_union(breaking.begin(), breaking.end(), held_tracks.begin(), held_tracks.end(),
+                   std::back_inserter(whole_tracks));
+  }
+  const auto whole = [&](int t) {
+    return t >= 0 && std::binary_search(whole_tracks.begin(), whole_tracks.end(), tracks[t].track_id);
+  };
   for (int k = 0; k < horizon; ++k) {
-    const KdTree3::Nearest n = ftd.dynamic_tree(k).FindNearest(Lift(previous[k]));
-    if (n.index < 0 || n.distance_m * n.distance_m - dd * dd >= 0.0) continue;  // eq. (11) holds
+    const NearestDynamic n = NearestDynamicPoint(ftd, k, previous[k]);
+    if (n.index < 0 || !BreaksEq11(n, cbf) || whole(n.track)) continue;
     const DynamicCloud& cloud = ftd.dynamic_cloud(k);
-    RiskPoint r;
-    r.kind = RiskKind::kDynamic;
-    r.source = RiskSource::kDynamicCloud;
-    r.step = k;
-    r.position_m = cloud.points_m[n.index].head<2>();
-    r.next_position_m = r.position_m;
-    const int t = cloud.track_index[n.index];
-    if (t >= 0) {
-      r.next_position_m += tracks[t].centres_m[k + 1] - tracks[t].centres_m[k];
-      r.key = tracks[t].track_id;
-    } else {
-      r.key = -1;
+    found.push_back(DynamicPoint(RiskSource::kDynamicCloud, k, cloud.points_m[n.index].head<2>(), n.track, tracks));
+  }
+  for (int t = 0; t < static_cast<int>(tracks.size()); ++t) {
+    if (!whole(t)) continue;
+    for (int k = 0; k < horizon; ++k) {
+      const DynamicCloud& cloud = ftd.dynamic_cloud(k);
+      int best = -1;
+      double best_m2 = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < cloud.points_m.size(); ++i) {
+        if (cloud.track_index[i] != t) continue;
+        const double d2 = (cloud.points_m[i].head<2>() - previous[k]).squaredNorm();
+        if (d2 < best_m2) {
+          best_m2 = d2;
+          best = static_cast<int>(i);
+        }
+      }
+      if (best >= 0) found.push_back(DynamicPoint(RiskSource::kDynamicTrack, k, cloud.points_m[best].head<2>(), t, tracks));
     }
-    found.push_back(r);
   }
   return found;
+}
+
+std::vector<std::int64_t> TracksBreakingEq11(const std::vector<Eigen::Vector2d>& previous,
+                                             const FtdMap& ftd, int horizon, const CbfConfig& cbf) {
+  PCCBF_DEMAND(static_cast<int>(previous.size()) == horizon + 1 && horizon <= ftd.num_steps());
+  std::vector<std::int64_t> ids;
+  for (int k = 0; k < horizon; ++k) {
+    const NearestDynamic n = NearestDynamicPoint(ftd, k, previous[k]);
+    if (n.index >= 0 && n.track >= 0 && BreaksEq11(n, cbf)) ids.push_back(ftd.tracks()[n.track].track_id);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
 }
 
 bool IsHistoryPointValid(const Eigen::Vector2d& o, const UnicycleState& robot,
@@ -165,6 +216,24 @@ void RiskHistory::Add(const std::vector<RiskPoint>& detected) {
 void RiskHistory::Prune(const UnicycleState& robot) {
   const auto gone = [&](const RiskPoint& p) { return !IsHistoryPointValid(p.position_m, robot, risk_); };
   points_.erase(std::remove_if(points_.begin(), points_.end(), gone), points_.end());
+}
+
+DynamicTrackMemory::DynamicTrackMemory(const RiskPointsConfig& risk)
+    : hold_ns_(static_cast<TimeNs>(std::llround(risk.dynamic_hold_s * 1e9))) {}
+
+void DynamicTrackMemory::Note(const std::vector<std::int64_t>& track_ids, TimeNs now_ns) {
+  for (const std::int64_t id : track_ids) last_noted_ns_[id] = now_ns;
+  for (auto it = last_noted_ns_.begin(); it != last_noted_ns_.end();) {
+    it = now_ns - it->second > hold_ns_ ? last_noted_ns_.erase(it) : std::next(it);
+  }
+}
+
+std::vector<std::int64_t> DynamicTrackMemory::Held(TimeNs now_ns) const {
+  std::vector<std::int64_t> ids;
+  for (const auto& [id, noted_ns] : last_noted_ns_) {
+    if (now_ns - noted_ns <= hold_ns_) ids.push_back(id);
+  }
+  return ids;
 }
 
 }  // namespace pccbf::pipeline

@@ -21,10 +21,14 @@
 ///
 /// Dynamic (risk.dynamic_source point_cloud, eq. 11): at each step k the point q of P_dyn,k
 /// nearest to p_k is a risk point when |p_k - q|^2 - delta_d^2 < 0. Its CBF row pairs step k with
-/// q and step k + 1 with q moved along its obstacle's track. kf_centre (upstream §6.3): every
+/// q and step k + 1 with q moved along its obstacle's track. With risk.dynamic_rows whole_track
+/// (ours), a track that breaks eq. (11) at any step, or did within risk.dynamic_hold_s, gives
+/// such a row at every step: its point nearest p_k. kf_centre (upstream §6.3): every
 /// predicted track gives the rows h(x_{k+1}; c_{k+2}) >= (1 - gamma) h(x_k; c_{k+1}),
 /// k = 0..N-2, c_i its centre at step i, whatever the distance.
 
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -46,11 +50,20 @@ std::vector<RiskPoint> DetectStaticRiskPoints(const std::vector<Eigen::Vector2d>
                                               const RiskPointsConfig& risk, const CbfConfig& cbf,
                                               double voxel_size_m);
 
+/// The ids of the tracks whose predicted points come nearer than delta_d to `previous` at some
+/// step 0..horizon-1 (eq. 11 broken), ascending. `previous` holds p_0..p_N, N = horizon.
+std::vector<std::int64_t> TracksBreakingEq11(const std::vector<Eigen::Vector2d>& previous,
+                                             const FtdMap& ftd, int horizon, const CbfConfig& cbf);
+
 /// The dynamic risk points of one tick (see the file comment), for steps 0..horizon-1.
-/// `previous` holds p_0..p_N with N = horizon <= ftd.num_steps().
+/// `previous` holds p_0..p_N with N = horizon <= ftd.num_steps(). With risk.dynamic_rows
+/// whole_track, each track breaking eq. (11) and each of `held_tracks` (ids, ascending; see
+/// DynamicTrackMemory) gives its point nearest p_k at every step k (kDynamicTrack); points of
+/// no track keep the per-step rule.
 std::vector<RiskPoint> DetectDynamicRiskPoints(const std::vector<Eigen::Vector2d>& previous,
                                                const FtdMap& ftd, int horizon,
-                                               const RiskPointsConfig& risk, const CbfConfig& cbf);
+                                               const RiskPointsConfig& risk, const CbfConfig& cbf,
+                                               const std::vector<std::int64_t>& held_tracks = {});
 
 /// Whether historical point `o` stays, for a robot at `robot`:
 /// - behind_robot (paper profile): |o - p| <= history_max_range_m and
@@ -80,6 +93,22 @@ class RiskHistory {
  private:
   RiskPointsConfig risk_;
   std::vector<RiskPoint> points_;
+};
+
+/// The tracks whole-track rows keep constraining (risk.dynamic_hold_s): each one noted as
+/// breaking eq. (11) within the hold. Copyable.
+class DynamicTrackMemory {
+ public:
+  explicit DynamicTrackMemory(const RiskPointsConfig& risk);
+
+  /// Notes that `track_ids` broke eq. (11) at `now_ns`, and forgets tracks past the hold.
+  void Note(const std::vector<std::int64_t>& track_ids, TimeNs now_ns);
+  /// The ids noted within the hold before `now_ns`, ascending.
+  std::vector<std::int64_t> Held(TimeNs now_ns) const;
+
+ private:
+  TimeNs hold_ns_;
+  std::map<std::int64_t, TimeNs> last_noted_ns_;
 };
 
 }  // namespace pccbf::pipeline

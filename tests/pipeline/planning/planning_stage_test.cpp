@@ -1,5 +1,6 @@
 #include "pipeline/planning/planning_stage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -112,6 +113,37 @@ TEST(PlanningStage, ClosedLoopAvoidsThePillarAndIsBitIdentical) {
   EXPECT_GT(a.back().states[0].x_m, 2.5);  // it got past the pillar
 }
 
+// The least distance from a plan's states to the pillar's voxels, m.
+double PillarClearance(const PlanResult& plan) {
+  double nearest_m = 1e9;
+  for (const UnicycleState& x : plan.states) {
+    for (const Eigen::Vector3d& p : World(0).static_occupied_W) {
+      nearest_m = std::min(nearest_m, (x.position_m() - p.head<2>()).norm());
+    }
+  }
+  return nearest_m;
+}
+
+TEST(PlanningStage, APlanThatMeetsAnUnconstrainedObstacleIsSolvedAgain) {
+  // The first tick has no previous prediction, so no risk point: the paper's plan runs through
+  // the pillar. Checking the plan finds its forward and inverse hits and solves again.
+  PlanningConfigs paper;
+  paper.risk.plan_rechecks = 0;
+  const PlanResult once = PlanningStage(paper).Step({0, Odometry(0, {}), World(0)});
+  EXPECT_EQ(once.plan_rechecks, 0);
+  EXPECT_TRUE(once.risk_points.empty());
+  EXPECT_LT(PillarClearance(once), 0.1);  // through it: the voxel centres are 5 cm off the line
+
+  const PlanningConfigs ours;
+  const PlanResult checked = PlanningStage(ours).Step({0, Odometry(0, {}), World(0)});
+  EXPECT_EQ(checked.status, SolveStatus::kSucceeded);
+  EXPECT_GE(checked.plan_rechecks, 1);
+  EXPECT_LE(checked.plan_rechecks, ours.risk.plan_rechecks);
+  EXPECT_FALSE(checked.risk_points.empty());
+  EXPECT_GT(checked.iterations, once.iterations);
+  EXPECT_GE(PillarClearance(checked), ours.cbf.delta_s_m - 1e-3);
+}
+
 TEST(PlanningStage, UpstreamSettingsSolveWithKfCentreRows) {
   PlanningConfigs c;
   c.ftd.model = PredictionModel::kObsKf;
@@ -148,10 +180,12 @@ TEST(PlanningStage, FallbackAppliesTheLastSuccessShifted) {
   c.mpc.use_terminal_set = true;
   c.mpc.terminal_radius_m = 0.4;
   c.solver.max_iter = 100;
+  c.mpc.fallback = FallbackRule::kPreviousPlan;
   PlanningStage planner(c);
   const PerceptionOutput empty;
   const PlanResult first = planner.Step({0, Odometry(0, {}), empty});
   ASSERT_EQ(first.command_source, CommandSource::kSolution);
+  ASSERT_GT(first.inputs[2].v_mps, 0.5);
   const PlanResult second = planner.Step({2 * kTick, Odometry(2 * kTick, {-10.0, 0.0, 0.0}), empty});
   EXPECT_NE(second.status, SolveStatus::kSucceeded);
   EXPECT_TRUE(second.fallback_used);
@@ -160,6 +194,16 @@ TEST(PlanningStage, FallbackAppliesTheLastSuccessShifted) {
   EXPECT_EQ(second.command.v_mps, first.inputs[2].v_mps);
   EXPECT_EQ(second.command.omega_radps, first.inputs[2].omega_radps);
   EXPECT_EQ(second.states[0].x_m, first.states[2].x_m);
+
+  // Braking keeps that input's turn rate and stops; the plan given turns in place at x_0.
+  c.mpc.fallback = FallbackRule::kBrake;
+  PlanningStage braking(c);
+  ASSERT_EQ(braking.Step({0, Odometry(0, {}), empty}).command_source, CommandSource::kSolution);
+  const PlanResult braked = braking.Step({2 * kTick, Odometry(2 * kTick, {-10.0, 0.0, 0.0}), empty});
+  EXPECT_EQ(braked.command_source, CommandSource::kFallback);
+  EXPECT_EQ(braked.command.v_mps, 0.0);
+  EXPECT_EQ(braked.command.omega_radps, first.inputs[2].omega_radps);
+  for (const UnicycleState& x : braked.states) EXPECT_EQ(x.x_m, -10.0);
 
   PlanningStage never(c);
   const PlanResult none = never.Step({0, Odometry(0, {-10.0, 0.0, 0.0}), empty});

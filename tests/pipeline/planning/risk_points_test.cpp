@@ -184,7 +184,9 @@ TEST(PlanningRiskPoints, DynamicRiskPointsAtEachStepWhereEq11Fails) {
   const FtdConfig ftd;
   const FtdMap map = CrossingWalker(ftd);
   const std::vector<Eigen::Vector2d> previous(31, Eigen::Vector2d(2.0, -0.1));
-  const std::vector<RiskPoint> found = DetectDynamicRiskPoints(previous, map, 30, RiskPointsConfig{}, CbfConfig{});
+  RiskPointsConfig paper;
+  paper.dynamic_rows = DynamicRows::kPerStep;
+  const std::vector<RiskPoint> found = DetectDynamicRiskPoints(previous, map, 30, paper, CbfConfig{});
   std::vector<int> steps;
   for (const RiskPoint& r : found) {
     steps.push_back(r.step);
@@ -196,6 +198,48 @@ TEST(PlanningRiskPoints, DynamicRiskPointsAtEachStepWhereEq11Fails) {
     EXPECT_TRUE(r.next_position_m.isApprox(r.position_m + Eigen::Vector2d(0.0, -0.1), 1e-12));
   }
   EXPECT_EQ(steps, (std::vector<int>{9, 10, 11, 12, 13, 14}));
+}
+
+TEST(PlanningRiskPoints, AWalkerThatBreaksEq11AtOneStepConstrainsEveryStep) {
+  // As above, the walker comes within delta_d only at steps 9..14; whole-track rows give its
+  // point nearest the prediction at every step, the cloud's nearest where it is near.
+  const FtdConfig ftd;
+  const FtdMap map = CrossingWalker(ftd);
+  const std::vector<Eigen::Vector2d> previous(31, Eigen::Vector2d(2.0, -0.1));
+  EXPECT_EQ(TracksBreakingEq11(previous, map, 30, CbfConfig{}), (std::vector<std::int64_t>{7}));
+  const std::vector<RiskPoint> found = DetectDynamicRiskPoints(previous, map, 30, RiskPointsConfig{}, CbfConfig{});
+  ASSERT_EQ(found.size(), 30u);
+  for (int k = 0; k < 30; ++k) {
+    const RiskPoint& r = found[k];
+    EXPECT_EQ(r.step, k);
+    EXPECT_EQ(r.source, RiskSource::kDynamicTrack);
+    EXPECT_EQ(r.key, 7);
+    // Of the two points at (2, 1 - 0.1 k) and (2.1, 1.1 - 0.1 k), the one nearer (2, -0.1).
+    const Eigen::Vector2d a(2.0, 1.0 - 0.1 * k);
+    const Eigen::Vector2d b(2.1, 1.1 - 0.1 * k);
+    const Eigen::Vector2d nearer = (a - previous[k]).norm() <= (b - previous[k]).norm() ? a : b;
+    EXPECT_TRUE(r.position_m.isApprox(nearer, 1e-9)) << "step " << k;
+    EXPECT_TRUE(r.next_position_m.isApprox(r.position_m + Eigen::Vector2d(0.0, -0.1), 1e-9));
+  }
+
+  // A prediction far from the walker: nothing, unless the track is held from an earlier tick.
+  const std::vector<Eigen::Vector2d> far(31, Eigen::Vector2d(-5.0, -5.0));
+  EXPECT_TRUE(TracksBreakingEq11(far, map, 30, CbfConfig{}).empty());
+  EXPECT_TRUE(DetectDynamicRiskPoints(far, map, 30, RiskPointsConfig{}, CbfConfig{}).empty());
+  EXPECT_EQ(DetectDynamicRiskPoints(far, map, 30, RiskPointsConfig{}, CbfConfig{}, {7}).size(), 30u);
+}
+
+TEST(PlanningRiskPoints, ATrackIsHeldForTheHoldAfterItLastBrokeEq11) {
+  RiskPointsConfig risk;
+  risk.dynamic_hold_s = 2.0;
+  DynamicTrackMemory memory(risk);
+  constexpr TimeNs kSecond = 1'000'000'000;
+  memory.Note({3, 7}, 0);
+  memory.Note({7}, kSecond);
+  EXPECT_EQ(memory.Held(2 * kSecond), (std::vector<std::int64_t>{3, 7}));
+  EXPECT_EQ(memory.Held(2 * kSecond + 1), (std::vector<std::int64_t>{7}));
+  memory.Note({}, 3 * kSecond + 1);
+  EXPECT_TRUE(memory.Held(3 * kSecond + 1).empty());
 }
 
 TEST(PlanningRiskPoints, UpstreamKfCentresConstrainEveryStepWithTheOneStepOffset) {
