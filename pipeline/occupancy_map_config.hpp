@@ -51,9 +51,11 @@ struct OccupancyMapConfig {
   /// a hit instead of none: a table top seen edge-on or a 3 cm leg gives a voxel one or two
   /// returns a frame, every frame, where a fixed share of nothing starves it. false: no update.
   bool voxel_filter_partial_hits = true;
-  /// A miss clears a voxel only when its centre is in the camera's view. A voxel cut by the
-  /// edge of the view is crossed by rays beside whatever it holds out of view (a table leg the
-  /// robot drives past); upstream clears every voxel a ray crosses.
+  /// A miss clears a voxel only when its centre is in the camera's view and no part of it is
+  /// nearer than the camera sees (camera.min_depth_m, when depth.too_near skips). A voxel cut
+  /// by the edge of the view, or reaching into the blind depth, is crossed by rays beside what
+  /// it holds, which could not return a ray (a table leg the robot turns past at 0.25 m);
+  /// upstream clears every voxel a ray crosses.
   bool clear_only_in_view = true;
   /// Pixels inside the latest person boxes, when those are at most this old at the depth
   /// frame's stamp, are left out of the map: people are dynamic (paper §III-A), even where

@@ -69,9 +69,9 @@ bool HasDistortion(const CameraIntrinsics& intrinsics) {
   return false;
 }
 
-bool ImageView::Contains(const Eigen::Vector3d& p_W) const {
+bool ImageView::Contains(const Eigen::Vector3d& p_W, double near_margin_m) const {
   const Eigen::Vector3d p_C = X_CW * p_W;
-  if (!(p_C.z() > 0.0)) return false;
+  if (!(p_C.z() > 0.0) || p_C.z() < min_depth_m + near_margin_m) return false;
   const double u = fx_px * p_C.x() / p_C.z() + cx_px;
   const double v = fy_px * p_C.y() / p_C.z() + cy_px;
   return u >= u_min_px && u <= u_max_px && v >= v_min_px && v <= v_max_px;
@@ -109,6 +109,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   out.view.u_max_px = frame.width_px - s.margin_px - 0.5;
   out.view.v_min_px = s.margin_px - 0.5;
   out.view.v_max_px = frame.height_px - s.margin_px - 0.5;
+  if (s.too_near == DepthPixelRule::kSkip) out.view.min_depth_m = s.min_depth_m;
   const int cols = (frame.width_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
   const int rows = (frame.height_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
   if (cols > 0 && rows > 0) {

@@ -72,9 +72,13 @@ struct ImageView {
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
   double u_min_px = 0.0, u_max_px = -1.0;  ///< Sampled columns, pixel centres at integers.
   double v_min_px = 0.0, v_max_px = -1.0;  ///< Sampled rows.
+  /// Nearer than this (optical z) the camera returns nothing: the sampling's min_depth_m when
+  /// its too_near rule skips such pixels, else 0. m.
+  double min_depth_m = 0.0;
 
-  /// True when p_W is in front of the camera and projects inside the sampled pixel area.
-  bool Contains(const Eigen::Vector3d& p_W) const;
+  /// True when p_W lies at least min_depth_m + near_margin_m deep and projects inside the
+  /// sampled pixel area.
+  bool Contains(const Eigen::Vector3d& p_W, double near_margin_m = 0.0) const;
 };
 
 /// The projected points of one depth frame, in sampling order (row by row).

@@ -262,6 +262,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     return VoxelCountThreshold(config_.voxel_filter_min_points, config_.voxel_filter_range_fraction,
                                res, (c - cam).norm(), scan.samples_per_radian);
   };
+  const double near_margin_m = 0.5 * std::sqrt(3.0) * res;  // A voxel's half diagonal.
   for (const Touched& t : touched_) {
     const Eigen::Vector3d c = CentreOf(t.voxel);
     if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
@@ -275,8 +276,10 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
       if (l < l_max_) l = std::clamp(l + l_hit_ * static_cast<float>(t.hits) / static_cast<float>(min_hits), l_min_, l_max_);
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
-    } else if (config_.clear_only_in_view && !scan.view.Contains(c)) {
-      continue;  // Cut by the edge of the view: the ray may have passed beside what it holds.
+    } else if (config_.clear_only_in_view && !scan.view.Contains(c, near_margin_m)) {
+      // Cut by the edge of the view, or partly nearer than the camera sees: the ray may have
+      // passed beside what the voxel holds, which could not have returned it.
+      continue;
     } else if (l < l_min_) {
       l = l_min_;  // A miss on an unknown voxel makes it free.
     } else {

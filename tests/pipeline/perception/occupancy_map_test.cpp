@@ -312,6 +312,34 @@ TEST(OccupancyMap, AMissClearsOnlyVoxelsWhoseCentreIsInView) {
   }
 }
 
+TEST(OccupancyMap, AMissDoesNotClearAVoxelNearerThanTheCameraSees) {
+  // A leg 0.35 m ahead and another 0.65 m ahead are mapped; then the camera sees nothing
+  // nearer than 0.3 m (a ZED's minimum depth) and only rays beside the legs cross their
+  // voxels. The near voxel reaches within the blind depth (its centre at 0.35 m less its half
+  // diagonal, 0.087 m), where the leg could not have returned a ray: it keeps its evidence.
+  const Eigen::Vector3d camera = ViewEverywhere().camera_W;
+  const Eigen::Vector3d near_leg = camera + Eigen::Vector3d(0.35, 0.0, 0.0);
+  const Eigen::Vector3d far_leg = camera + Eigen::Vector3d(0.65, 0.0, 0.0);
+  DepthPoints hits = ViewEverywhere();
+  for (const Eigen::Vector3d& leg : {near_leg, far_leg}) {
+    for (int k = 0; k < 20; ++k) {
+      hits.points_W.push_back(leg + Eigen::Vector3d(0.0, 0.001 * k, 0.0));
+      hits.is_hit.push_back(1);
+    }
+  }
+  DepthPoints passing = ViewEverywhere();
+  passing.points_W = {camera + Eigen::Vector3d(3.0, 0.0, 0.0)};  // A free end behind both.
+  passing.is_hit = {0};
+  passing.view.min_depth_m = 0.3;
+  OccupancyMap map(SmallMap());
+  for (int f = 0; f < 4; ++f) map.Integrate(hits);
+  ASSERT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
+  ASSERT_EQ(map.StateAt(far_leg), VoxelState::kOccupied);
+  for (int f = 0; f < 4; ++f) map.Integrate(passing);
+  EXPECT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
+  EXPECT_EQ(map.StateAt(far_leg), VoxelState::kFree);
+}
+
 TEST(OccupancyMap, UpstreamRayCountingAddsTheMissesOfFreeEndsAndWalkStops) {
   const Eigen::Vector3d voxel(2.05, 0.05, 0.55);
   OccupancyMapConfig config = SmallMap();
@@ -405,6 +433,13 @@ TEST(DepthProjection, ItsViewHoldsWhatTheSampledPixelsSee) {
   EXPECT_TRUE(pts.view.Contains({2.0, -1.2, 0.5}));
   EXPECT_FALSE(pts.view.Contains({2.0, -1.4, 0.5}));
   EXPECT_FALSE(pts.view.Contains({-2.0, 0.0, 0.5}));  // Behind the camera.
+  // Skipped too-near pixels: nothing nearer than the minimum depth is seen.
+  EXPECT_EQ(pts.view.min_depth_m, s.min_depth_m);
+  EXPECT_FALSE(pts.view.Contains({0.25, 0.0, 0.5}));
+  EXPECT_TRUE(pts.view.Contains({0.35, 0.0, 0.5}));
+  EXPECT_FALSE(pts.view.Contains({0.35, 0.0, 0.5}, 0.1));
+  s.too_near = DepthPixelRule::kClamp;  // Upstream: a too-near return is a hit at the minimum.
+  EXPECT_EQ(ProjectDepth(frame, camera.intrinsics, camera.X_BC, s).view.min_depth_m, 0.0);
   EXPECT_DOUBLE_EQ(pts.samples_per_radian, 10.0 / s.skip_px);
 }
 
