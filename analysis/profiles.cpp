@@ -46,6 +46,8 @@ risk:
 mpc:
   horizon: 30                  # §IV: N = 30
   fallback: brake              # ours: §III-D's input with zero speed; the paper's keeps driving the old plan
+detour:
+  enabled: true                # ours: a way round when the fixed-goal cost holds the robot before an obstacle
 cbf:
   gamma: 0.9                   # §IV-A: gamma = 0.9
   delta_s_m: 0.271             # §IV-A: delta = 0.271 m
@@ -144,6 +146,8 @@ risk:
   plan_rechecks: 0             # §6.3: risk points from the previous prediction only
 mpc:
   fallback: previous_plan      # §6.5
+detour:
+  enabled: false               # §6.6: the fixed goal only
 cbf:
   gamma: 0.7                   # §6.1
   delta_s_m: 0.333

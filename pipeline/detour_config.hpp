@@ -4,9 +4,10 @@
 /// Configuration of the detour (planning/detour.hpp): a way out of the local minimum of the
 /// fixed-goal cost (8a) in front of an obstacle on the straight line to the goal, where the
 /// CBF stops the robot and every sideways move raises the cost. Not in the paper or the
-/// released code (both drive to the fixed goal only), so off in every profile: a what-if
-/// (`--set detour.enabled=true`). It acts only once the robot has stood still for
-/// stuck_time_s away from the goal, so runs that never stall are unchanged.
+/// released code (both drive to the fixed goal only): ours, on in the paper profile (the
+/// `dense` world stalls before its first small table without it) and off in upstream's. It
+/// acts only once the robot has stood still for stuck_time_s away from the goal, so runs that
+/// never stall are unchanged.
 
 #include "common/params/param_spec.hpp"
 
@@ -16,7 +17,7 @@ namespace pccbf::pipeline {
 struct DetourConfig {
   static constexpr const char* kSection = "detour";
 
-  bool enabled = false;            ///< Look for a detour when stuck.
+  bool enabled = true;             ///< Look for a detour when stuck.
   double stuck_time_s = 2.0;       ///< Stuck: moved less than stuck_distance_m in this long, s.
   double stuck_distance_m = 0.05;  ///< ... and farther than this from the goal, m.
   double cell_m = 0.05;            ///< Cell of the grid searched, m.

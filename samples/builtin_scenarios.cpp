@@ -65,7 +65,7 @@ pedestrians:
 // Tables (1.2 x 0.7) and chairs (a 0.42 m seat on four legs) in a 10 x 5 m room.
 constexpr const char* kDense = R"(name: dense
 description: "A room of tables and chairs: many thin legs around a TurtleBot4's path"
-duration_s: 40
+duration_s: 70
 floor: {size_m: [20, 12], centre_m: [5, 0]}
 robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [10, 0]}
 obstacles:

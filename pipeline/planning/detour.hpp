@@ -65,6 +65,9 @@ class Detour {
                         const std::vector<Eigen::Vector3d>& static_W);
 
   bool active() const { return active_; }
+  /// Starts the stall watch again: a tick the fallback drove (the NMPC found no plan, so the
+  /// robot brakes) is not a stall of the fixed-goal cost.
+  void RestartStallWatch() { history_.clear(); }
 
  private:
   struct Sample {

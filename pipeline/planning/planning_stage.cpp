@@ -12,6 +12,9 @@
 namespace pccbf::pipeline {
 namespace {
 
+// A detour turn in place ends within this of the sub-goal's heading, rad.
+constexpr double kTurnMetRad = 1e-3;
+
 // One row per dynamic point, and one per static point and step unless it cannot bind
 // (MinBindingDistance: the robot, at most k steps from x_0, is still too far away).
 std::vector<CbfRow> MakeRows(const std::vector<RiskPoint>& points, const UnicycleState& x0,
@@ -98,6 +101,7 @@ struct PlanningStage::Impl {
   NmpcSolver solver;
   Detour detour;
   RecedingHorizon horizon;
+  bool turning_in_place = false;  ///< A detour turn in place is under way.
 };
 
 PlanningStage::PlanningStage(const PlanningConfigs& configs) {
@@ -179,13 +183,19 @@ PlanResult PlanningStage::Step(const PlanningInputs& in) {
   solution.wall_s = wall_s;
   solution.linear_solver_wall_s = linear_solver_wall_s;
   s.horizon.Finish(std::move(solution), problem, in.now_ns, m, c.cbf, c.mpc, &result);
+  if (result.fallback_used) s.detour.RestartStallWatch();
   // A stalled robot facing what stopped it turns in place to the detour first: from rest the
   // NMPC's gradient in omega is only the small heading weight (its plan of standing is a KKT
-  // point), so it would turn at a few hundredths of a rad/s.
+  // point), so it would turn at a few hundredths of a rad/s. A turn once begun ends on the
+  // heading (its last step the rate that meets it): left a little off it, the NMPC may still
+  // face the barrier and stand.
   const double heading_error = WrapAngle(problem.goal.theta_rad - x0.theta_rad);
-  if (result.detour_active && result.command_source != CommandSource::kGoalReached &&
-      std::abs(heading_error) > c.detour.turn_in_place_rad) {
-    result.command = {0.0, std::copysign(c.robot.max_angular_radps, heading_error)};
+  const double stop_turning_rad = s.turning_in_place ? kTurnMetRad : c.detour.turn_in_place_rad;
+  s.turning_in_place = result.detour_active && result.command_source != CommandSource::kGoalReached &&
+                       std::abs(heading_error) > stop_turning_rad;
+  if (s.turning_in_place) {
+    const double max_rate = c.robot.max_angular_radps;
+    result.command = {0.0, std::clamp(heading_error / c.mpc.dt_s, -max_rate, max_rate)};
     result.command_source = CommandSource::kDetourTurn;
   }
   return result;
