@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "pipeline/perception/kd_tree.hpp"
 
@@ -38,8 +39,23 @@ Nearest NearestOf(const TickRecord& r, ClearanceSource source) {
   return n;
 }
 
+// What the fallback did, for the cause's evidence.
+const char* FallbackCommandText(FallbackCommand command) {
+  switch (command) {
+    case FallbackCommand::kPreviousPlan:
+      return "drove the last plan's inputs on (mpc.fallback previous_plan)";
+    case FallbackCommand::kBrake:
+      return "stopped the robot, keeping the last plan's turn (mpc.fallback brake)";
+    case FallbackCommand::kZero:
+      return "stood still, no plan having been found yet";
+    case FallbackCommand::kNone:
+      break;
+  }
+  return "did nothing";
+}
+
 bool InEvent(const TickRecord& r, ClearanceSource source, const ReportConfig& config) {
-  return r.fallback || ClearanceOf(r, source) < config.near_collision_distance_m;
+  return r.fell_back() || ClearanceOf(r, source) < config.near_collision_distance_m;
 }
 
 // The perception's share: the obstacle untracked, tracked late, or its track re-born.
@@ -100,13 +116,13 @@ void PlannerCauses(const std::vector<TickRecord>& records, std::size_t first, st
           truth ? worst.truth_pedestrian_position_m : worst.tracks.at(at_worst.track_id).first;
       const double error_m = (predicted - actual).norm();
       if (error_m > config.prediction_error_m) {
-        causes->push_back({"prediction_off",
-                           fmt::format("the prediction of track #{} made {:.2f} s before the worst tick put it at "
-                                       "({:.2f}, {:.2f}) m; {} it was at ({:.2f}, {:.2f}) m, {:.2f} m off "
-                                       "(report.prediction_error_m = {:g} m)",
-                                       at_worst.track_id, lead_s, predicted.x(), predicted.y(),
-                                       truth ? "ground truth says" : "its track says", actual.x(), actual.y(),
-                                       error_m, config.prediction_error_m)});
+        causes->push_back(
+            {"prediction_off", fmt::format("the prediction of track #{} made {:.2f} s before the worst tick put it at "
+                                           "({:.2f}, {:.2f}) m; {} it was at ({:.2f}, {:.2f}) m, {:.2f} m off "
+                                           "(report.prediction_error_m = {:g} m)",
+                                           at_worst.track_id, lead_s, predicted.x(), predicted.y(),
+                                           truth ? "ground truth says" : "its track says", actual.x(), actual.y(),
+                                           error_m, config.prediction_error_m)});
       }
       break;
     }
@@ -129,16 +145,21 @@ std::vector<EventCause> CausesOf(const std::vector<TickRecord>& records, std::si
   std::vector<EventCause> causes;
   PerceptionCauses(records, first, last, records[worst_index], source, config, &causes);
   PlannerCauses(records, first, last, worst_index, source, config, &causes);
-  int fallbacks = 0;
+  std::map<FallbackCommand, int> fallbacks;
   double max_diff = 0.0;
   for (std::size_t i = first; i <= last; ++i) {
-    fallbacks += records[i].fallback;
+    if (records[i].fell_back()) ++fallbacks[records[i].fallback];
     if (std::isfinite(records[i].field_diff)) max_diff = std::max(max_diff, records[i].field_diff);
   }
-  if (fallbacks > 0) {
-    causes.push_back(
-        {"fallback", fmt::format("the planner failed and the fallback command drove at {} of the event's {} ticks",
-                                 fallbacks, last - first + 1)});
+  if (!fallbacks.empty()) {
+    int failed = 0;
+    std::vector<std::string> commands;
+    for (const auto& [command, ticks] : fallbacks) {
+      failed += ticks;
+      commands.push_back(fmt::format("{} at {}", FallbackCommandText(command), ticks));
+    }
+    causes.push_back({"fallback", fmt::format("the planner failed at {} of the event's {} ticks; the fallback {}",
+                                              failed, last - first + 1, fmt::join(commands, ", "))});
   }
   if (max_diff > config.field_divergence_tolerance) {
     causes.push_back({"field_divergence",
@@ -170,14 +191,22 @@ TickRecorder::TickRecorder(const Parameters& parameters)
     : footprint_radius_m_(parameters.robot.circumscribed_radius_m()),
       track_match_m_(parameters.report.track_match_m),
       delta_s_m_(parameters.cbf.delta_s_m),
-      voxel_m_(parameters.map.resolution_m) {}
+      voxel_m_(parameters.map.resolution_m),
+      fallback_rule_(parameters.mpc.fallback) {}
 
 void TickRecorder::Record(const PlannerTick& tick) {
   TickRecord r;
   r.time_ns = tick.time_ns;
   r.tick = tick.index;
   r.planned = tick.planned;
-  r.fallback = tick.planned && tick.plan.fallback_used;
+  if (tick.planned && tick.plan.fallback_used) {
+    if (tick.plan.command_source == pipeline::CommandSource::kNoSolution) {
+      r.fallback = FallbackCommand::kZero;
+    } else {
+      r.fallback =
+          fallback_rule_ == pipeline::FallbackRule::kBrake ? FallbackCommand::kBrake : FallbackCommand::kPreviousPlan;
+    }
+  }
   if (tick.planned) {
     r.static_clearance_m = tick.figures.static_distance_m - footprint_radius_m_;
     r.dynamic_clearance_m = tick.figures.dynamic_distance_m - footprint_radius_m_;

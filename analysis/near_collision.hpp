@@ -32,7 +32,8 @@
 /// - `unrisked_map_point`: at a tick of the event, the map point nearest to the robot lay
 ///   within delta_s of it, yet no static risk point lay within a voxel (map.resolution_m) of
 ///   that point: the risk-point detection left it out of the constraints;
-/// - `fallback`: the planner failed and the fallback command drove at N ticks;
+/// - `fallback`: the planner failed at N ticks, and what the fallback (mpc.fallback) commanded
+///   at each: the last plan's inputs driven on, the robot stopped, or zero before any plan;
 /// - `field_divergence`: the bag's /cmd_vel differed from the replayed command by up to X
 ///   during the event.
 ///
@@ -50,12 +51,21 @@
 
 namespace pccbf::analysis {
 
+/// What the fallback commanded at a tick whose solve failed.
+enum class FallbackCommand {
+  kNone,          ///< The solve did not fail (or the tick did not plan).
+  kPreviousPlan,  ///< mpc.fallback previous_plan: the last success's input for now.
+  kBrake,         ///< mpc.fallback brake: that input's turn rate, zero speed.
+  kZero,          ///< No success yet: the zero command.
+};
+
 /// What a tick contributes to the events.
 struct TickRecord {
   TimeNs time_ns = 0;
   std::uint64_t tick = 0;
   bool planned = false;
-  bool fallback = false;
+  FallbackCommand fallback = FallbackCommand::kNone;
+  bool fell_back() const { return fallback != FallbackCommand::kNone; }
   /// Clearances as in the file comment, m; +infinity when there is no such point.
   double static_clearance_m = std::numeric_limits<double>::infinity();
   double dynamic_clearance_m = std::numeric_limits<double>::infinity();
@@ -123,6 +133,7 @@ class TickRecorder {
   double track_match_m_;
   double delta_s_m_;
   double voxel_m_;
+  pipeline::FallbackRule fallback_rule_;
   std::map<int, TimeNs> first_seen_;  // Track id -> the first planner tick that saw it.
   std::vector<TickRecord> records_;
 };

@@ -143,6 +143,7 @@ risk:
   history_removal: x_ahead     # §6.2: drop when o.x < x_robot + 0.3
   history_margin_m: 0.3
   dynamic_source: kf_centre    # §6.3
+  dynamic_rows: per_step       # eq. (11), should dynamic_source be point_cloud
   plan_rechecks: 0             # §6.3: risk points from the previous prediction only
 mpc:
   fallback: previous_plan      # §6.5

@@ -32,7 +32,7 @@ Json Series(const ReplaySummary& summary, const std::vector<TickRecord>& records
     solve.push_back(r.planned ? Json(r.solve_ms) : Json(nullptr));
     field.push_back(NumberOrNull(r.field_diff));
     status.push_back(r.status);
-    fallback.push_back(r.fallback);
+    fallback.push_back(r.fell_back());
     truth_static_m.push_back(NumberOrNull(r.truth_static_clearance_m));
     truth_pedestrian_m.push_back(NumberOrNull(r.truth_pedestrian_clearance_m));
   }

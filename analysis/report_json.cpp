@@ -43,7 +43,7 @@ Json ReportJson(const std::string& bag_path, const ReplaySummary& summary, const
   const TickRecord* closest = nullptr;
   for (const TickRecord& r : records) {
     planned += r.planned;
-    fallbacks += r.fallback;
+    fallbacks += r.fell_back();
     const double clearance = ClearanceOf(r, source);
     if (std::isfinite(clearance) && (closest == nullptr || clearance < ClearanceOf(*closest, source))) closest = &r;
   }

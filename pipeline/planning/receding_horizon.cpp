@@ -80,7 +80,8 @@ void RecedingHorizon::Finish(NmpcSolution solution, const NmpcProblem& problem, 
       result->states.assign(1, x0);
       for (int k = 0; k < N; ++k) {
         result->inputs[k].v_mps = 0.0;
-        result->states.push_back({x0.x_m, x0.y_m, result->states.back().theta_rad + mpc.dt_s * result->inputs[k].omega_radps});
+        const double theta_rad = result->states.back().theta_rad + mpc.dt_s * result->inputs[k].omega_radps;
+        result->states.push_back({x0.x_m, x0.y_m, theta_rad});
       }
     } else {
       result->states = ShiftedStates(last_success_->states, m);

@@ -57,7 +57,7 @@ TEST(NearCollisions, ALateTrackComesFirstThenTheFallbackAndTheFieldDivergence) {
     records[i].nearest_track_first_ns = i < 6 ? 4 * kTickNs : 6 * kTickNs;
     records[i].field_diff = 0.0;
   }
-  records[7].fallback = true;
+  records[7].fallback = FallbackCommand::kBrake;
   records[7].field_diff = 0.4;
   const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
   ASSERT_EQ(events.size(), 1u);
@@ -71,6 +71,9 @@ TEST(NearCollisions, ALateTrackComesFirstThenTheFallbackAndTheFieldDivergence) {
   EXPECT_EQ(e.causes[0].evidence,
             "track #4 was first tracked 0.00 s before the closest approach (report.late_track_s = 1 s)");
   EXPECT_EQ(e.causes[1].code, "fallback");
+  EXPECT_EQ(e.causes[1].evidence,
+            "the planner failed at 1 of the event's 2 ticks; the fallback stopped the robot, keeping the last "
+            "plan's turn (mpc.fallback brake) at 1");
   EXPECT_EQ(e.causes[2].code, "field_divergence");
   EXPECT_NE(e.causes[2].evidence.find("0.4"), std::string::npos);
 
@@ -102,7 +105,7 @@ TEST(NearCollisions, GroundTruthRulesWhenTheBagHasItAndAnUntrackedPedestrianIsTh
   // The map saw nothing near (2 m static, no dynamic point); the truth has the walker at 0.05 m.
   std::vector<TickRecord> records = WithTruth(Ticks(std::vector<double>(8, 2.0), std::vector<double>(8, kInf)),
                                               {1.5, 0.9, 0.15, 0.05, 0.0, 0.1, 0.6, 1.2});
-  records[4].fallback = true;
+  records[4].fallback = FallbackCommand::kPreviousPlan;
   const std::vector<NearCollisionEvent> events = FindNearCollisions(records, ReportConfig{});
   ASSERT_EQ(events.size(), 1u);
   const NearCollisionEvent& e = events[0];
@@ -120,6 +123,9 @@ TEST(NearCollisions, GroundTruthRulesWhenTheBagHasItAndAnUntrackedPedestrianIsTh
             "ground truth puts pedestrian walker 0.000 m from the footprint at the worst tick, but no tracked "
             "obstacle lay within 0.5 m of it (report.track_match_m); a track matched it at 0 of the event's 4 ticks");
   EXPECT_EQ(e.causes[1].code, "fallback");
+  EXPECT_EQ(e.causes[1].evidence,
+            "the planner failed at 1 of the event's 4 ticks; the fallback drove the last plan's inputs on "
+            "(mpc.fallback previous_plan) at 1");
 
   // A track on the walker, born a tick before the worst: tracked late instead.
   for (int i = 3; i <= 5; ++i) {
@@ -190,6 +196,31 @@ TEST(TickRecorder, MatchesThePedestrianToTheNearestTrackWithinTheMatchDistance) 
   EXPECT_EQ(records[0].truth_track_id, 9);  // 0.1 m from the truth; track 4 is 0.3 m.
   EXPECT_EQ(records[0].truth_track_first_ns, 3 * kTickNs);
   EXPECT_EQ(records[1].truth_track_id, -1);
+}
+
+TEST(TickRecorder, RecordsWhatTheFallbackRuleCommanded) {
+  pipeline::PlanResult failed;
+  failed.fallback_used = true;
+  failed.command_source = pipeline::CommandSource::kFallback;
+  pipeline::PlanResult first_failed = failed;
+  first_failed.command_source = pipeline::CommandSource::kNoSolution;
+  pipeline::PlanResult solved;
+  solved.command_source = pipeline::CommandSource::kSolution;
+  for (const pipeline::FallbackRule rule : {pipeline::FallbackRule::kPreviousPlan, pipeline::FallbackRule::kBrake}) {
+    Parameters parameters;
+    parameters.mpc.fallback = rule;
+    TickRecorder recorder(parameters);
+    recorder.Record(PlannerTick{kTickNs, 1, true, "", nullptr, first_failed});
+    recorder.Record(PlannerTick{2 * kTickNs, 2, true, "", nullptr, solved});
+    recorder.Record(PlannerTick{3 * kTickNs, 3, true, "", nullptr, failed});
+    const std::vector<TickRecord>& r = recorder.records();
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_EQ(r[0].fallback, FallbackCommand::kZero);
+    EXPECT_EQ(r[1].fallback, FallbackCommand::kNone);
+    EXPECT_FALSE(r[1].fell_back());
+    EXPECT_EQ(r[2].fallback,
+              rule == pipeline::FallbackRule::kBrake ? FallbackCommand::kBrake : FallbackCommand::kPreviousPlan);
+  }
 }
 
 // A walker tracked for 2 s at (1, 0) m/s turns away at 1.5 s: the prediction made 1 s before
