@@ -1,10 +1,10 @@
 #pragma once
 
 /// @file
-/// DBSCAN clustering of 3-D points (Ester et al. 1996), with KD-tree neighbour queries.
+/// DBSCAN clustering of 3-D points (Ester et al. 1996), with grid neighbour queries.
 ///
-/// A point is a core point if at least `min_points` points (itself included) lie within
-/// `radius_m` of it. Clusters grow from core points; a non-core point within reach of a core
+/// A point is a core point if at least `min_points` points (itself included) lie strictly
+/// within `radius_m` of it. Clusters grow from core points; a non-core point within reach of a core
 /// point joins its cluster (border point); the rest is noise. Points are visited in index
 /// order, so the result is deterministic. Cost O(n log n) for bounded density.
 ///

@@ -26,12 +26,10 @@ void CountUp(std::uint16_t* count) {
 double LogOdds(double probability) { return std::log(probability / (1.0 - probability)); }
 
 Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config) {
-  const Eigen::Vector3d lo = box.min_m() - Eigen::Vector3d(config.free_margin_x_m,
-                                                           config.free_margin_y_m, 0.0);
+  const Eigen::Vector3d lo = box.min_m() - Eigen::Vector3d(config.free_margin_x_m, config.free_margin_y_m, 0.0);
   // Upstream measures the top from the box's centre with the box's full height.
   const double over_cover_m = config.upstream_free_region ? 0.5 * (box.max_m().z() - box.min_m().z()) : 0.0;
-  const Eigen::Vector3d hi = box.max_m() + Eigen::Vector3d(config.free_margin_x_m,
-                                                           config.free_margin_y_m,
+  const Eigen::Vector3d hi = box.max_m() + Eigen::Vector3d(config.free_margin_x_m, config.free_margin_y_m,
                                                            config.free_margin_z_m + over_cover_m);
   return BoxFromCorners({lo.x(), lo.y(), std::min(0.0, lo.z())}, hi);
 }
@@ -43,8 +41,8 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
                           static_cast<int>(std::ceil(config.size_z_m / res - 1e-9)));
   const double count = double(dims_.x()) * dims_.y() * dims_.z();
   PCCBF_THROW_UNLESS(count <= double(std::numeric_limits<std::int32_t>::max()), kConfig,
-                     "map.size_*_m / map.resolution_m: the map would hold " +
-                         std::to_string(count) + " voxels; at most 2^31 are allowed");
+                     "map.size_*_m / map.resolution_m: the map would hold " + std::to_string(count) +
+                         " voxels; at most 2^31 are allowed");
   // A window's grid is anchored at the world origin, whatever its size; a fixed box's at its
   // own corner (upstream's arithmetic).
   if (config.follow_robot) {
@@ -64,9 +62,9 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
   std::memcpy(&unknown_bits_, &l_unknown_, sizeof unknown_bits_);
   voxel_count_ = n;
   voxels_.reset(static_cast<Voxel*>(std::calloc(n, sizeof(Voxel))));
-  PCCBF_THROW_UNLESS(voxels_ != nullptr, kConfig,
-                     "map.size_*_m / map.resolution_m: cannot allocate " + std::to_string(n * sizeof(Voxel)) +
-                         " bytes for the map");
+  PCCBF_THROW_UNLESS(
+      voxels_ != nullptr, kConfig,
+      "map.size_*_m / map.resolution_m: cannot allocate " + std::to_string(n * sizeof(Voxel)) + " bytes for the map");
   occupied_in_row_.assign(static_cast<std::size_t>(dims_.y()) * dims_.z(), 0);
   explored_min_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
   explored_max_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
@@ -157,13 +155,11 @@ void OccupancyMap::StoreLogOdds(std::int64_t index, float l) {
   if (was_occupied != occupied) occupied_in_row_[index / dims_.x()] += occupied ? 1 : -1;
 }
 
-std::uint32_t OccupancyMap::Touch(std::int64_t index, const Eigen::Vector3i& voxel) {
+std::uint32_t OccupancyMap::AddTouched(std::int64_t index, const Eigen::Vector3i& voxel) {
   Voxel& v = voxels_[index];
-  if (v.frame != frame_) {
-    v.frame = frame_;
-    v.slot = static_cast<std::uint32_t>(touched_.size());
-    touched_.push_back({index, voxel, 0, 0, false, false});
-  }
+  v.frame = frame_;
+  v.slot = static_cast<std::uint32_t>(touched_.size());
+  touched_.push_back({index, voxel, 0, 0, false, false});
   return v.slot;
 }
 
@@ -171,8 +167,7 @@ namespace {
 
 // Shortens the segment cam -> *end so that *end lies inside the box [lo, hi] (cam is inside).
 // Returns true if it had to.
-bool ClipToBox(const Eigen::Vector3d& cam, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-               Eigen::Vector3d* end) {
+bool ClipToBox(const Eigen::Vector3d& cam, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Eigen::Vector3d* end) {
   const Eigen::Vector3d d = *end - cam;
   double t = 1.0;
   for (int k = 0; k < 3; ++k) {
@@ -205,6 +200,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d window_lo = origin_m_ + window_min_.cast<double>() * res;
   const Eigen::Vector3d lo = window_lo + Eigen::Vector3d::Constant(inset);
   const Eigen::Vector3d hi = window_lo + dims_.cast<double>() * res - Eigen::Vector3d::Constant(inset);
+  const Eigen::Vector3i window_max = window_min_ + dims_ - Eigen::Vector3i::Ones();
   const double max_len = config_.raycast_max_m;
   const bool upstream_counting = config_.upstream_ray_counting;
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -225,7 +221,8 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
       hit = false;
     }
     ++summary.num_rays;
-    const Eigen::Vector3i end_voxel = ClampedVoxelOf(end);
+    // Clipped, the end lies in the window but for round-off, which the clamp takes back.
+    const Eigen::Vector3i end_voxel = VoxelOf(end).cwiseMax(window_min_).cwiseMin(window_max);
     const std::uint32_t end_slot = Touch(IndexOf(end_voxel), end_voxel);
     if (hit) {
       CountUp(&touched_[end_slot].hits);
@@ -253,14 +250,13 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     });
   }
   // Log-odds update of the touched voxels inside the local update box.
-  const Eigen::Vector3d half(config_.local_update_x_m, config_.local_update_y_m,
-                             config_.local_update_z_m);
+  const Eigen::Vector3d half(config_.local_update_x_m, config_.local_update_y_m, config_.local_update_z_m);
   const Eigen::Vector3d box_lo = cam - half, box_hi = cam + half;
   // The returns a voxel at c needs this frame (the voxel filter); asked only of voxels hit.
   const auto min_hits_at = [&](const Eigen::Vector3d& c) {
     if (!config_.use_voxel_filter) return 1;
-    return VoxelCountThreshold(config_.voxel_filter_min_points, config_.voxel_filter_range_fraction,
-                               res, (c - cam).norm(), scan.samples_per_radian);
+    return VoxelCountThreshold(config_.voxel_filter_min_points, config_.voxel_filter_range_fraction, res,
+                               (c - cam).norm(), scan.samples_per_radian);
   };
   const double near_margin_m = 0.5 * std::sqrt(3.0) * res;  // A voxel's half diagonal.
   for (const Touched& t : touched_) {
@@ -273,7 +269,8 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     } else if (const int min_hits = has_hits ? min_hits_at(c) : 0; has_hits && t.hits < min_hits) {
       // Too few returns to trust either way (the voxel filter), or as a share of a hit.
       if (!config_.voxel_filter_partial_hits || t.hits < t.misses) continue;
-      if (l < l_max_) l = std::clamp(l + l_hit_ * static_cast<float>(t.hits) / static_cast<float>(min_hits), l_min_, l_max_);
+      if (l < l_max_)
+        l = std::clamp(l + l_hit_ * static_cast<float>(t.hits) / static_cast<float>(min_hits), l_min_, l_max_);
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
     } else if (config_.clear_only_in_view && !scan.view.Contains(c, near_margin_m)) {

@@ -44,13 +44,12 @@
 /// pages of voxels ever touched are resident. A run of any length needs no more than that.
 /// Move-only; not thread-safe.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <cstdlib>
-#include <memory>
 #include <deque>
+#include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "pipeline/occupancy_map_config.hpp"
 #include "pipeline/perception/depth_projection.hpp"
@@ -71,11 +70,11 @@ Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config);
 
 /// What one Integrate() call did, for diagnostics and tests.
 struct IntegrateSummary {
-  bool camera_in_map = false;  ///< False: the camera was outside the map and nothing changed.
-  int num_rays = 0;            ///< Ray ends used.
+  bool camera_in_map = false;       ///< False: the camera was outside the map and nothing changed.
+  int num_rays = 0;                 ///< Ray ends used.
   int num_dropped_free_region = 0;  ///< Ends dropped inside a recent free region.
-  int num_floor_ends = 0;      ///< Hits below the map floor turned into free ends.
-  int num_voxels_updated = 0;  ///< Voxels whose log-odds were (re)computed.
+  int num_floor_ends = 0;           ///< Hits below the map floor turned into free ends.
+  int num_voxels_updated = 0;       ///< Voxels whose log-odds were (re)computed.
 };
 
 class OccupancyMap {
@@ -101,8 +100,7 @@ class OccupancyMap {
   /// Centres of all occupied voxels in the window, in index order.
   std::vector<Eigen::Vector3d> OccupiedCentres() const;
   /// Same, restricted to voxels whose centre lies in [min_m, max_m].
-  std::vector<Eigen::Vector3d> OccupiedCentresIn(const Eigen::Vector3d& min_m,
-                                                 const Eigen::Vector3d& max_m) const;
+  std::vector<Eigen::Vector3d> OccupiedCentresIn(const Eigen::Vector3d& min_m, const Eigen::Vector3d& max_m) const;
 
   Eigen::Vector3i VoxelOf(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3d CentreOf(const Eigen::Vector3i& voxel) const;
@@ -137,7 +135,12 @@ class OccupancyMap {
   void ForgetVoxels(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi);
   bool InFreeRegion(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3i ClampedVoxelOf(const Eigen::Vector3d& p_W) const;
-  std::uint32_t Touch(std::int64_t index, const Eigen::Vector3i& voxel);
+  // The slot in touched_ of the voxel at `index` this frame, added on its first touch.
+  std::uint32_t Touch(std::int64_t index, const Eigen::Vector3i& voxel) {
+    const Voxel& v = voxels_[index];
+    return v.frame == frame_ ? v.slot : AddTouched(index, voxel);
+  }
+  std::uint32_t AddTouched(std::int64_t index, const Eigen::Vector3i& voxel);
   // Every log-odds write goes here, to keep occupied_in_row_ true.
   void StoreLogOdds(std::int64_t index, float l);
   void SetFreeInBox(const Box3& region);
@@ -170,8 +173,8 @@ class OccupancyMap {
     Eigen::Vector3i voxel;
     std::uint16_t hits;
     std::uint16_t misses;
-    bool ended;      // A ray of this frame ended here.
-    bool crossed;    // A ray of this frame was walked through here.
+    bool ended;    // A ray of this frame ended here.
+    bool crossed;  // A ray of this frame was walked through here.
   };
   std::vector<Touched> touched_;
   std::deque<std::vector<Box3>> free_history_;

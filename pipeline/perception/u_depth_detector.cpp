@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -107,8 +106,7 @@ std::vector<UMapBox> BoxesOfUMap(const cv::Mat& umap, const DetectorConfig& conf
   return boxes;
 }
 
-std::vector<UMapBox> UMapBoxesOf(const cv::Mat& resized, const DetectorConfig& config,
-                                 double* bin_size_m) {
+std::vector<UMapBox> UMapBoxesOf(const cv::Mat& resized, const DetectorConfig& config, double* bin_size_m) {
   const int bins = std::max(1, resized.rows / config.uv_row_downsample);
   const double range = config.uv_max_depth_m - config.uv_min_depth_m;
   // Upstream uses whole millimetres per bin: ceil(4990 mm / 120) = 42 mm.
@@ -125,22 +123,20 @@ std::vector<UMapBox> UMapBoxesOf(const cv::Mat& resized, const DetectorConfig& c
       if (cell < 255) ++cell;
     }
   }
-  cv::GaussianBlur(umap, umap, cv::Size(config.uv_blur_cols, config.uv_blur_rows),
-                   config.uv_blur_sigma, config.uv_blur_sigma);
+  cv::GaussianBlur(umap, umap, cv::Size(config.uv_blur_cols, config.uv_blur_rows), config.uv_blur_sigma,
+                   config.uv_blur_sigma);
   return BoxesOfUMap(umap, config);
 }
 
 }  // namespace
 
-std::vector<UMapBox> FindUMapBoxes(const DepthFrame& depth, const DetectorConfig& config,
-                                   double depth_scale, double* bin_size_m) {
+std::vector<UMapBox> FindUMapBoxes(const DepthFrame& depth, const DetectorConfig& config, double depth_scale,
+                                   double* bin_size_m) {
   return UMapBoxesOf(ResizedDepth(depth, config, depth_scale), config, bin_size_m);
 }
 
-std::vector<DetectedBox> DetectUDepthBoxes(const DepthFrame& depth,
-                                           const CameraIntrinsics& intrinsics,
-                                           const Eigen::Isometry3d& X_WC,
-                                           const DetectorConfig& config,
+std::vector<DetectedBox> DetectUDepthBoxes(const DepthFrame& depth, const CameraIntrinsics& intrinsics,
+                                           const Eigen::Isometry3d& X_WC, const DetectorConfig& config,
                                            double depth_scale) {
   const cv::Mat resized = ResizedDepth(depth, config, depth_scale);
   double bin = 0.0;
@@ -149,22 +145,24 @@ std::vector<DetectedBox> DetectUDepthBoxes(const DepthFrame& depth,
   const double col_scale = double(resized.cols) / depth.width_px;
   const int run = config.uv_vertical_run_px;
   std::vector<DetectedBox> result;
+  std::vector<int> in_range_run;  // Per blob column: in-range rows ending at the row.
   for (const UMapBox& blob : blobs) {
     const double near = config.uv_min_depth_m + blob.bin_min * bin;
     const double extent = (blob.bin_max - blob.bin_min) * bin;
     const double far = near + config.uv_occlusion_factor * extent;
-    const auto in_range = [&](int r, int c) {
-      const float d = resized.at<float>(r, c);
-      return d >= near && d <= far;
-    };
+    // The rows r where rows r..r + run of a blob column are all in [near, far]: top is the
+    // least such r, bottom the greatest (or its run's end). A run of in-range rows ending at
+    // row e covers r = e - run once it is run + 1 long.
     int top = resized.rows, bottom = -1;
-    for (int c = blob.col_min; c <= blob.col_max; ++c) {
-      for (int r = 0; r + run < resized.rows; ++r) {
-        bool ok = true;
-        for (int k = 0; k <= run && ok; ++k) ok = in_range(r + k, c);
-        if (!ok) continue;
-        top = std::min(top, r);
-        bottom = std::max(bottom, config.uv_bottom_below_run ? r + run : r);
+    in_range_run.assign(blob.col_max - blob.col_min + 1, 0);
+    for (int e = 0; e < resized.rows; ++e) {
+      const float* row = resized.ptr<float>(e);
+      for (int c = blob.col_min; c <= blob.col_max; ++c) {
+        int& length = in_range_run[c - blob.col_min];
+        length = row[c] >= near && row[c] <= far ? length + 1 : 0;
+        if (length <= run) continue;
+        top = std::min(top, e - run);
+        bottom = std::max(bottom, config.uv_bottom_below_run ? e : e - run);
       }
     }
     if (bottom < top) continue;
@@ -176,8 +174,7 @@ std::vector<DetectedBox> DetectUDepthBoxes(const DepthFrame& depth,
     const double y1 = (bottom + 1 - intrinsics.cy_px) * Y / intrinsics.fy_px;
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
     for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector3d p_C((corner & 1) ? x1 : x0, (corner & 2) ? y1 : y0,
-                                (corner & 4) ? far : near);
+      const Eigen::Vector3d p_C((corner & 1) ? x1 : x0, (corner & 2) ? y1 : y0, (corner & 4) ? far : near);
       const Eigen::Vector3d p_W = X_WC * p_C;
       lo = lo.cwiseMin(p_W);
       hi = hi.cwiseMax(p_W);
