@@ -9,11 +9,13 @@
 namespace pccbf::pipeline {
 namespace {
 constexpr int kUnvisited = -2;
+// Grid cells per radius: half-radius cells leave fewer points to test than radius-wide ones.
+constexpr int kCellsPerRadius = 2;
 
 // The points strictly within a fixed radius of a point of the set, from a uniform grid of
-// cells at least the radius wide: a query looks at its cell and the 26 around it. DBSCAN asks
-// once per point, and on a frame's cloud building (a counting sort) and asking this way take a
-// third of a KD tree's time. The distance is summed as nanoflann sums it, so the sets agree.
+// cells 1 / kCellsPerRadius of the radius wide: a query looks at the cells the radius reaches.
+// DBSCAN asks once per point; on a frame's cloud, building (a counting sort) and asking take
+// 60 % of a KD tree's time. The distance is summed as nanoflann sums it, so the sets agree.
 class NeighbourGrid {
  public:
   NeighbourGrid(const std::vector<Eigen::Vector3d>& points, double radius_m)
@@ -24,11 +26,11 @@ class NeighbourGrid {
       hi = hi.cwiseMax(p);
     }
     PCCBF_DEMAND(lo.allFinite() && hi.allFinite());
-    // A hair wider than the radius, so that rounding never puts a neighbour two cells away; and
-    // doubled while a spread-out cloud would need more cells than a few per point.
+    // A hair wider than its share of the radius, so that rounding never puts a neighbour a cell
+    // further away; doubled while a spread-out cloud would need more cells than a few per point.
     const double max_cells = std::max(65536.0, 8.0 * static_cast<double>(points.size()));
     const auto cells_along = [&](double cell_m) { return (((hi - lo) / cell_m).array().floor() + 1.0).matrix(); };
-    cell_m_ = radius_m * (1.0 + 1e-9);
+    cell_m_ = radius_m / kCellsPerRadius * (1.0 + 1e-9);
     while (cells_along(cell_m_).prod() > max_cells) cell_m_ *= 2.0;
     lo_ = lo;
     dims_ = cells_along(cell_m_).cast<int>();
@@ -48,8 +50,9 @@ class NeighbourGrid {
   void Find(std::size_t i, std::vector<std::uint32_t>* found) const {
     found->clear();
     const Eigen::Vector3d& q = points_[i];
-    const Eigen::Vector3i lo = (cell_of_[i] - Eigen::Vector3i::Ones()).cwiseMax(0);
-    const Eigen::Vector3i hi = (cell_of_[i] + Eigen::Vector3i::Ones()).cwiseMin(dims_ - Eigen::Vector3i::Ones());
+    const Eigen::Vector3i lo = (cell_of_[i].array() - kCellsPerRadius).matrix().cwiseMax(0);
+    const Eigen::Vector3i hi =
+        (cell_of_[i].array() + kCellsPerRadius).matrix().cwiseMin(dims_ - Eigen::Vector3i::Ones());
     for (int z = lo.z(); z <= hi.z(); ++z)
       for (int y = lo.y(); y <= hi.y(); ++y) {
         const std::size_t row = KeyOf({0, y, z});

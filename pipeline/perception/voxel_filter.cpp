@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "common/error.hpp"
+#include "pipeline/perception/voxel_raycast.hpp"
 
 namespace pccbf::pipeline {
 
@@ -48,9 +49,7 @@ FilteredPoints FilterVoxels(const DepthPoints& points, const VoxelFilterSettings
     const Eigen::Vector3d& p = points.points_W[i];
     if (p.z() < s.ground_height_m) continue;
     const Eigen::Vector3d q = (p - lo) * inv;
-    const int x = static_cast<int>(std::floor(q.x()));
-    const int y = static_cast<int>(std::floor(q.y()));
-    const int z = static_cast<int>(std::floor(q.z()));
+    const int x = FloorToInt(q.x()), y = FloorToInt(q.y()), z = FloorToInt(q.z());
     if (x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n) continue;
     const std::int32_t key = (z * n + y) * n + x;
     voxel_of[i] = key;
