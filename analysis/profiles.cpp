@@ -22,6 +22,7 @@ map:
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
+  yolo_static_map_max_ratio: 0.5  # ours: a box on mapped structure is a false detection
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -105,6 +106,7 @@ detector:
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
   yolo_cluster_top_ratio: 0.0  # §3.5: the largest cluster
   yolo_person_min_height_m: 0.0
+  yolo_static_map_max_ratio: 1.0  # §3.5: every box's cluster is a person
   keep_stale_yolo_boxes: true  # §3.5
   person_boxes_reuse_s: 1.0e9  # §3.5: the latest message's boxes, whatever their age
   uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows

@@ -96,6 +96,11 @@ struct DetectorConfig {
   /// not the person (it stands in front of a farther one, beyond the depth's reach), m; boxes
   /// cut by the image's top or bottom edge are exempt. 0 = no such test.
   double yolo_person_min_height_m = 1.0;
+  /// YOLO-Fusion: a person cluster with more than this share of its points in voxels the static
+  /// map holds occupied is mapped structure (a wall, a table) under a false box, not a person,
+  /// and gives no person box. A walker's points land in space the map saw free or never saw,
+  /// since person boxes keep their points out of the map. 1 = no such test (paper, upstream).
+  double yolo_static_map_max_ratio = 0.5;
   double min_box_width_m = 0.1;   ///< x and y box widths are floored at this, m.
   double iou_threshold = 0.05;    ///< Ensemble match needs a 3-D IoU above this (upstream 0.05).
   /// A YOLO box matching nothing is kept as a new obstacle only this far or farther, m (upstream 3).
@@ -200,6 +205,8 @@ struct DetectorConfig {
              "YOLO-Fusion keeps the nearest cluster reaching this near the box top; 0 = the largest (paper, upstream)");
     a->Visit("yolo_person_min_height_m", &yolo_person_min_height_m, Unit::kMeters, Range(0, 5),
              "YOLO-Fusion: a cluster where the box spans less than this height is not the person");
+    a->Visit("yolo_static_map_max_ratio", &yolo_static_map_max_ratio, Unit::kRatio, Range(0, 1),
+             "YOLO-Fusion: a cluster with more of its points in occupied static-map voxels is structure; 1 = off");
     a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");
     a->Visit("yolo_box_shrink_ratio", &yolo_box_shrink_ratio, Unit::kRatio, Range(0, 0.45), "... or by this share of its width and height, if more");
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");

@@ -168,7 +168,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
       DetectUDepthBoxes(*depth, in.camera.intrinsics, X_WC, c.detector, c.camera.detector_depth_scale);
   const std::vector<DetectedBox> yolo =
       DetectYoloFusionBoxes(people, points, kept, in.depth.width_px, in.depth.height_px, color_w,
-                            color_h, c.detector);
+                            color_h, c.detector, &impl_->map);
   impl_->fused = FuseDetections(u_depth, dbscan, yolo, X_WC.translation(), c.detector);
   summary.num_projected = static_cast<int>(points.size());
   summary.num_filtered = static_cast<int>(kept.size());

@@ -24,8 +24,7 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
                                                const DepthPoints& points, int depth_height_px,
                                                const DetectorConfig& config) {
   const double shrink = ShrinkOf(box.height_px, config.yolo_box_shrink_px, config.yolo_box_shrink_ratio);
-  const double head_row_limit =
-      box.y_min_px + shrink + config.yolo_cluster_top_ratio * (box.height_px - 2.0 * shrink);
+  const double head_row_limit = box.y_min_px + shrink + config.yolo_cluster_top_ratio * (box.height_px - 2.0 * shrink);
   const bool cut_by_image = box.y_min_px <= 1.0 || box.y_min_px + box.height_px >= depth_height_px - 1.0;
   const bool test_height = config.yolo_person_min_height_m > 0.0 && !cut_by_image && points.view.fy_px > 0.0;
   const std::vector<int>* person = nullptr;
@@ -47,53 +46,59 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
   return person;
 }
 
+// Whether more than max_ratio of the cluster's points lie in voxels `map` holds occupied (in its
+// bounds: outside them the map answers occupied for the planner's sake).
+bool MostlyMappedStructure(const std::vector<int>& cluster, const std::vector<Eigen::Vector3d>& pts,
+                           const OccupancyMap& map, double max_ratio) {
+  const auto occupied = std::count_if(cluster.begin(), cluster.end(), [&](int k) {
+    const Eigen::Vector3i voxel = map.VoxelOf(pts[k]);
+    return map.Contains(voxel) && map.StateOf(voxel) == VoxelState::kOccupied;
+  });
+  return static_cast<double>(occupied) > max_ratio * static_cast<double>(cluster.size());
+}
+
 }  // namespace
 
-int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
-                double shrink_px, double shrink_ratio) {
+int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px, double shrink_px,
+                double shrink_ratio) {
   for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
     const Detection2D& b = people[j];
     const double su = ShrinkOf(b.width_px, shrink_px, shrink_ratio);
     const double sv = ShrinkOf(b.height_px, shrink_px, shrink_ratio);
-    if (u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su &&
-        v_px >= b.y_min_px + sv && v_px <= b.y_min_px + b.height_px - sv) {
+    if (u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su && v_px >= b.y_min_px + sv &&
+        v_px <= b.y_min_px + b.height_px - sv) {
       return j;
     }
   }
   return -1;
 }
 
-std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, int depth_width_px,
-                                                  int depth_height_px, int color_width_px,
-                                                  int color_height_px, int person_class_id) {
+std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, int depth_width_px, int depth_height_px,
+                                                  int color_width_px, int color_height_px, int person_class_id) {
   const double sx = color_width_px > 0 ? double(depth_width_px) / color_width_px : 1.0;
   const double sy = color_height_px > 0 ? double(depth_height_px) / color_height_px : 1.0;
   std::vector<Detection2D> boxes;
   for (const Detection2D& d : people.boxes) {
     if (d.class_id != person_class_id) continue;
-    boxes.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy,
-                     d.score, d.class_id});
+    boxes.push_back({d.x_min_px * sx, d.y_min_px * sy, d.width_px * sx, d.height_px * sy, d.score, d.class_id});
   }
   return boxes;
 }
 
-std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
-                                               const DepthPoints& points,
-                                               const FilteredPoints& filtered,
-                                               int depth_width_px, int depth_height_px,
-                                               int color_width_px, int color_height_px,
-                                               const DetectorConfig& config) {
-  const std::vector<Detection2D> boxes =
-      PersonBoxesInDepthPixels(people, depth_width_px, depth_height_px, color_width_px,
-                               color_height_px, config.person_class_id);
+std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people, const DepthPoints& points,
+                                               const FilteredPoints& filtered, int depth_width_px, int depth_height_px,
+                                               int color_width_px, int color_height_px, const DetectorConfig& config,
+                                               const OccupancyMap* static_map) {
+  const std::vector<Detection2D> boxes = PersonBoxesInDepthPixels(
+      people, depth_width_px, depth_height_px, color_width_px, color_height_px, config.person_class_id);
   if (boxes.empty()) return {};
   // Each box's points, with the pixel row of the return that filled their voxel.
   std::vector<std::vector<Eigen::Vector3d>> tagged(boxes.size());
   std::vector<std::vector<double>> rows_px(boxes.size());
   for (std::size_t k = 0; k < filtered.size(); ++k) {
     const int i = filtered.indices[k];
-    const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i],
-                              config.yolo_box_shrink_px, config.yolo_box_shrink_ratio);
+    const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i], config.yolo_box_shrink_px,
+                              config.yolo_box_shrink_ratio);
     if (j < 0) continue;
     tagged[j].push_back(filtered.points_W[k]);
     rows_px[j].push_back(points.pixel_v[i]);
@@ -108,10 +113,14 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
     const std::vector<int>* person =
         config.yolo_cluster_top_ratio > 0.0
             ? ClusterReachingTheHead(clusters, pts, rows_px[j], boxes[j], points, depth_height_px, config)
-            : &*std::max_element(clusters.begin(), clusters.end(), [](const std::vector<int>& a, const std::vector<int>& b) {
-                return a.size() < b.size();
-              });
+            : &*std::max_element(
+                  clusters.begin(), clusters.end(),
+                  [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() < b.size(); });
     if (person == nullptr) continue;  // No cluster reaches up to the head: the person is not in these points.
+    if (static_map != nullptr && config.yolo_static_map_max_ratio < 1.0 &&
+        MostlyMappedStructure(*person, pts, *static_map, config.yolo_static_map_max_ratio)) {
+      continue;
+    }
     std::vector<Eigen::Vector3d> member;
     member.reserve(person->size());
     for (const int k : *person) member.push_back(pts[k]);

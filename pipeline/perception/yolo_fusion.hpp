@@ -7,13 +7,16 @@
 /// clustered with DBSCAN (detector.yolo_dbscan_*). The person is the largest cluster (paper),
 /// or with detector.yolo_cluster_top_ratio the nearest one whose top reaches the box's top, as
 /// a head does; its axis-aligned box (x, y widths floored at detector.min_box_width_m) is the
-/// detection. A box with no point or no cluster yields nothing.
+/// detection. A box with no point or no cluster yields nothing, and neither does one whose
+/// person lies mostly in voxels the static map holds occupied
+/// (detector.yolo_static_map_max_ratio).
 
 #include <vector>
 
 #include "pipeline/detector_config.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/perception/depth_projection.hpp"
+#include "pipeline/perception/occupancy_map.hpp"
 #include "pipeline/perception/perception_types.hpp"
 #include "pipeline/perception/voxel_filter.hpp"
 
@@ -37,12 +40,14 @@ std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, in
 /// point's pixel and contributes its representative. Person boxes are given in colour-image pixels
 /// of a color_width_px x color_height_px image and scaled to the depth image (same optical
 /// frame, K = C); pass 0 for both when the two images have the same size. Only boxes of
-/// detector.person_class_id are used.
+/// detector.person_class_id are used. `static_map` is the map before this frame's person
+/// boxes (null: no static-map test).
 std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people,
                                                const DepthPoints& points,
                                                const FilteredPoints& filtered,
                                                int depth_width_px, int depth_height_px,
                                                int color_width_px, int color_height_px,
-                                               const DetectorConfig& config);
+                                               const DetectorConfig& config,
+                                               const OccupancyMap* static_map = nullptr);
 
 }  // namespace pccbf::pipeline

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "pipeline/perception/occupancy_map.hpp"
 #include "pipeline/perception/voxel_filter.hpp"
 #include "tests/pipeline/perception/synthetic_depth.hpp"
 
@@ -19,8 +20,8 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
   DetectorConfig config;  // Upstream's fixed 10 px rim.
   config.yolo_box_shrink_px = 10;
   config.yolo_box_shrink_ratio = 0.0;
-  const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
-                                          DetectorDepthSampling(config, CameraConfig{}));
+  const DepthPoints points =
+      ProjectDepth(depth, camera.intrinsics, camera.X_BC, DetectorDepthSampling(config, CameraConfig{}));
   VoxelFilterSettings filter;
   const FilteredPoints kept = FilterVoxels(points, filter);
   ASSERT_GT(kept.size(), 0u);
@@ -32,8 +33,8 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
   ASSERT_EQ(boxes.size(), 1u);
   int wall_points_in_box = 0;
   for (const int i : kept.indices) {
-    wall_points_in_box += points.points_W[i].x() > 2.8 &&
-                          PersonBoxAt(people.boxes, points.pixel_u[i], points.pixel_v[i], 10) == 0;
+    wall_points_in_box +=
+        points.points_W[i].x() > 2.8 && PersonBoxAt(people.boxes, points.pixel_u[i], points.pixel_v[i], 10) == 0;
   }
   EXPECT_GT(wall_points_in_box, 20);  // the wall was there to be picked
   const Box3& b = boxes[0].box;
@@ -55,8 +56,8 @@ std::vector<DetectedBox> FusedBoxes(const std::vector<Box3>& solids, const Detec
   const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, solids, 0, 0.0, 1, 8.0);
   DetectorConfig config;
   config.yolo_cluster_top_ratio = top_ratio;
-  const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
-                                          DetectorDepthSampling(config, CameraConfig{}));
+  const DepthPoints points =
+      ProjectDepth(depth, camera.intrinsics, camera.X_BC, DetectorDepthSampling(config, CameraConfig{}));
   const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(config, CameraConfig{}));
   return DetectYoloFusionBoxes(people, points, kept, 640, 360, 0, 0, config);
 }
@@ -88,11 +89,46 @@ TEST(YoloFusion, ThePersonIsTheNearestClusterThatReachesTheBoxTopNotTheLargest) 
   EXPECT_TRUE(FusedBoxes({cylinder_like}, far, 0.15).empty());
 }
 
+TEST(YoloFusion, ABoxOnStructureTheMapHoldsIsNoPerson) {
+  // A false person box on a wall 2.5 m ahead that the map has seen for 10 frames without a
+  // box; then a person 1.5 m ahead before the same wall, in a box of its own.
+  const CameraModel camera = testing::TestCamera(640, 360, 264.0, 0.3);
+  const Box3 wall = BoxFromCorners({2.5, -3.0, 0.0}, {2.6, 3.0, 2.0});
+  const Box3 person = BoxFromCorners({1.5, -0.2, 0.0}, {1.8, 0.2, 1.7});
+  OccupancyMapConfig map_config;
+  map_config.size_x_m = 12.0;
+  map_config.size_y_m = 8.0;
+  OccupancyMap map(map_config);
+  const DepthSampling map_sampling = MapDepthSampling(DepthProjectionConfig{}, CameraConfig{}, map_config);
+  for (int frame = 0; frame < 10; ++frame) {
+    const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, {wall}, frame, 0.0, 1, 8.0);
+    map.Integrate(ProjectDepth(depth, camera.intrinsics, camera.X_BC, map_sampling));
+  }
+  const DetectorConfig config;
+  const auto fused = [&](const std::vector<Box3>& solids, const Detections2D& people, const OccupancyMap* static_map) {
+    const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, solids, 0, 0.0, 1, 8.0);
+    const DepthPoints points =
+        ProjectDepth(depth, camera.intrinsics, camera.X_BC, DetectorDepthSampling(config, CameraConfig{}));
+    const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(config, CameraConfig{}));
+    return DetectYoloFusionBoxes(people, points, kept, 640, 360, 0, 0, config, static_map);
+  };
+  Detections2D on_wall;  // 0.4 x 1.7 m of the wall at 2.5 m: 42 x 180 px.
+  on_wall.boxes.push_back({360.0, 60.0, 42.0, 180.0, 0.55, 0});
+  EXPECT_EQ(fused({wall}, on_wall, nullptr).size(), 1u);  // Without the map it passes for a person.
+  EXPECT_TRUE(fused({wall}, on_wall, &map).empty());
+  Detections2D walker;  // The person spans u = 320 +- 264 * 0.2 / 1.5 and rows 49 to 233.
+  walker.boxes.push_back({274.0, 40.0, 92.0, 205.0, 0.9, 0});
+  const std::vector<DetectedBox> boxes = fused({wall, person}, walker, &map);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_TRUE(boxes[0].is_human);
+  EXPECT_LT(boxes[0].box.max_m().x(), 1.9);
+}
+
 TEST(YoloFusion, PixelTestShrinksBoxesAndLaterBoxesWin) {
   const std::vector<Detection2D> boxes = {{0, 0, 100, 100, 1, 0}, {50, 50, 100, 100, 1, 0}};
-  EXPECT_EQ(PersonBoxAt(boxes, 5, 5, 10), -1);     // inside box 0 but within its 10 px rim
+  EXPECT_EQ(PersonBoxAt(boxes, 5, 5, 10), -1);  // inside box 0 but within its 10 px rim
   EXPECT_EQ(PersonBoxAt(boxes, 20, 20, 10), 0);
-  EXPECT_EQ(PersonBoxAt(boxes, 70, 70, 10), 1);    // in both: the later one
+  EXPECT_EQ(PersonBoxAt(boxes, 70, 70, 10), 1);  // in both: the later one
   EXPECT_EQ(PersonBoxAt(boxes, 95, 30, 10), -1);
   // A rim of 5 % of the size: 2 px on a 40 x 200 px person, 10 px top and bottom.
   const std::vector<Detection2D> far = {{100, 0, 40, 200, 1, 0}};
@@ -108,8 +144,8 @@ TEST(YoloFusion, ColourBoxesAreScaledToTheDepthImage) {
   const Box3 person = BoxFromCorners({2.0, -0.2, 0.0}, {2.3, 0.2, 1.7});
   const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, {person}, 0, 0.0, 1, 8.0);
   const DetectorConfig config;
-  const DepthPoints points = ProjectDepth(depth, camera.intrinsics, camera.X_BC,
-                                          DetectorDepthSampling(config, CameraConfig{}));
+  const DepthPoints points =
+      ProjectDepth(depth, camera.intrinsics, camera.X_BC, DetectorDepthSampling(config, CameraConfig{}));
   const FilteredPoints kept = FilterVoxels(points, VoxelFilterSettings{});
   Detections2D people;
   people.boxes.push_back({2 * 253.6, 2 * 40.0, 2 * 132.8, 2 * 320.0, 0.9, 0});
