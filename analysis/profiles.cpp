@@ -108,6 +108,7 @@ detector:
   yolo_person_min_height_m: 0.0
   yolo_static_map_max_ratio: 1.0  # §3.5: every box's cluster is a person
   keep_stale_yolo_boxes: true  # §3.5
+  person_boxes_without_points: true  # §3.6: emptyPoints, emptyPcFeat
   person_boxes_reuse_s: 1.0e9  # §3.5: the latest message's boxes, whatever their age
   uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows
   uv_blur_cols: 5

@@ -124,8 +124,13 @@ struct DetectorConfig {
   /// Upstream quirk (§3.1): YOLO rectangles are drawn into the depth image as zero depth with
   /// this thickness before detection, px; 0 = off (paper).
   int yolo_border_erase_px = 0;
-  /// Upstream quirk (§3.5): an empty YOLO message keeps the previous boxes.
+  /// Upstream quirk (§3.5): through an empty YOLO message the previous YOLO-Fusion boxes stay,
+  /// as they were lifted (in W, with their points), until a message with boxes.
   bool keep_stale_yolo_boxes = false;
+  /// Upstream (§3.6): a person box the fusion makes from a YOLO box carries no points and a zero
+  /// point spread, which the association's features (0.5 #points, 0.5 spread) and later point
+  /// voting see; ours keeps the YOLO-Fusion or depth box's points.
+  bool person_boxes_without_points = false;
   /// Recorded person boxes also serve the ticks after the one they arrived for while they are
   /// at most this old (depth stamp - their stamp), s; 0 = only the tick after they arrive.
   /// Upstream uses the latest message whatever its age (1e9). 0.2 s bridges a tick without a
@@ -213,7 +218,8 @@ struct DetectorConfig {
     a->Visit("yolo_confirms_single_depth_box", &yolo_confirms_single_depth_box,
              "A near YOLO box matching one unpaired U-depth or DBSCAN box is a person (upstream: dropped)");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
-    a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old boxes");
+    a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old 3-D boxes");
+    a->Visit("person_boxes_without_points", &person_boxes_without_points, "Upstream: a fused person box carries no points");
     a->Visit("person_boxes_reuse_s", &person_boxes_reuse_s, Unit::kSeconds, Range(0, 1e9),
              "Recorded person boxes serve later ticks up to this age; 0 = only the tick after they arrive");
     a->Visit("person_source", &person_source,

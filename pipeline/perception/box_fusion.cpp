@@ -34,8 +34,7 @@ int BestIouMatch(const Box3& box, const std::vector<DetectedBox>& candidates) {
 namespace {
 
 // Index of the mutual best match of a[i] in b with an IoU above the threshold, or -1.
-int MutualMatch(const std::vector<DetectedBox>& a, int i, const std::vector<DetectedBox>& b,
-                double iou_threshold) {
+int MutualMatch(const std::vector<DetectedBox>& a, int i, const std::vector<DetectedBox>& b, double iou_threshold) {
   const int j = BestIouMatch(a[i].box, b);
   if (j < 0 || BestIouMatch(b[j].box, a) != i) return -1;
   return Iou3D(a[i].box, b[j].box) > iou_threshold ? j : -1;
@@ -45,8 +44,7 @@ int MutualMatch(const std::vector<DetectedBox>& a, int i, const std::vector<Dete
 
 std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_boxes,
                                         const std::vector<DetectedBox>& dbscan_boxes,
-                                        const std::vector<DetectedBox>& yolo_boxes,
-                                        const Eigen::Vector3d& camera_W,
+                                        const std::vector<DetectedBox>& yolo_boxes, const Eigen::Vector3d& camera_W,
                                         const DetectorConfig& config) {
   std::vector<DetectedBox> fused;
   std::vector<bool> dbscan_paired(dbscan_boxes.size(), false);
@@ -78,6 +76,13 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
     merged.is_human = true;
     return merged;
   };
+  const auto without_points = [&config](DetectedBox box) {
+    if (config.person_boxes_without_points) {
+      box.points_W.clear();
+      box.point_std_m.setZero();
+    }
+    return box;
+  };
   const std::vector<DetectedBox> depth_fused = fused;
   for (int i = 0; i < static_cast<int>(yolo_boxes.size()); ++i) {
     const DetectedBox& yolo = yolo_boxes[i];
@@ -88,15 +93,15 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
       if (distance >= config.yolo_overwrite_distance_m) {
         DetectedBox far_person = yolo;
         far_person.is_human = true;
-        fused.push_back(std::move(far_person));
+        fused.push_back(without_points(std::move(far_person)));
       } else if (config.yolo_confirms_single_depth_box) {
         const int k = MutualMatch(yolo_boxes, i, unpaired, config.iou_threshold);
-        if (k >= 0) fused.push_back(person(yolo, unpaired[k]));
+        if (k >= 0) fused.push_back(without_points(person(yolo, unpaired[k])));
       }
       continue;
     }
     if (MutualMatch(yolo_boxes, i, depth_fused, config.iou_threshold) != j) continue;
-    fused[j] = person(yolo, fused[j]);
+    fused[j] = without_points(person(yolo, fused[j]));
   }
   return fused;
 }

@@ -34,13 +34,13 @@ struct PerceptionStage::Impl {
   ObstacleTracker tracker;
   std::optional<FastestDet> fastestdet;
   Detections2D last_people;
-  Detections2D mask_people;  // The latest person boxes received, in depth pixels.
+  std::vector<DetectedBox> yolo;  // The latest YOLO-Fusion boxes.
+  Detections2D mask_people;       // The latest person boxes received, in depth pixels.
   DetectionSummary summary;
   std::vector<DetectedBox> fused;
 };
 
-PerceptionStage::PerceptionStage(const PerceptionConfigs& configs)
-    : impl_(std::make_unique<Impl>(configs)) {}
+PerceptionStage::PerceptionStage(const PerceptionConfigs& configs) : impl_(std::make_unique<Impl>(configs)) {}
 PerceptionStage::~PerceptionStage() = default;
 PerceptionStage::PerceptionStage(PerceptionStage&&) noexcept = default;
 PerceptionStage& PerceptionStage::operator=(PerceptionStage&&) noexcept = default;
@@ -60,8 +60,8 @@ DepthFrame EraseBoxBorders(const DepthFrame& depth, const Detections2D& people, 
     for (int v = v0 - half; v <= v1 + half; ++v) {
       for (int u = u0 - half; u <= u1 + half; ++u) {
         if (u < 0 || v < 0 || u >= copy.width_px || v >= copy.height_px) continue;
-        const bool on_border = std::abs(u - u0) <= half || std::abs(u - u1) <= half ||
-                               std::abs(v - v0) <= half || std::abs(v - v1) <= half;
+        const bool on_border = std::abs(u - u0) <= half || std::abs(u - u1) <= half || std::abs(v - v0) <= half ||
+                               std::abs(v - v1) <= half;
         if (on_border) copy.depth_m[static_cast<std::size_t>(v) * copy.width_px + u] = nan;
       }
     }
@@ -72,9 +72,7 @@ DepthFrame EraseBoxBorders(const DepthFrame& depth, const Detections2D& people, 
 // Wall time since construction, for DetectionSummary's costs only.
 class SectionClock {
  public:
-  double Seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double Seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
  private:
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
@@ -104,8 +102,7 @@ void DropPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* point
 IntegrateSummary PerceptionStage::UpdateMap(const PerceptionInputs& in) {
   const PerceptionConfigs& c = impl_->configs;
   const Eigen::Isometry3d X_WC = in.odometry.X_WB * in.camera.X_BC;
-  DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC,
-                                    MapDepthSampling(c.depth, c.camera, c.map));
+  DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC, MapDepthSampling(c.depth, c.camera, c.map));
   const Detections2D& people = impl_->mask_people;
   const double age_s = 1e-9 * static_cast<double>(in.depth.stamp_ns - people.stamp_ns);
   if (c.map.people_mask_max_age_s > 0.0 && !people.boxes.empty() && std::abs(age_s) <= c.map.people_mask_max_age_s) {
@@ -127,10 +124,9 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   people.stamp_ns = in.depth.stamp_ns;
   int color_w = 0, color_h = 0;
   bool fresh = false;  // Boxes of this tick, not an absence of them.
-  const bool boxes_serve =
-      in.people != nullptr &&
-      (in.people_are_new ||
-       1e-9 * static_cast<double>(in.depth.stamp_ns - in.people->stamp_ns) <= c.detector.person_boxes_reuse_s);
+  const bool boxes_serve = in.people != nullptr &&
+                           (in.people_are_new || 1e-9 * static_cast<double>(in.depth.stamp_ns - in.people->stamp_ns) <=
+                                                     c.detector.person_boxes_reuse_s);
   if (c.detector.person_source == PersonSource::kBag && boxes_serve) {
     people = *in.people;
     fresh = true;
@@ -142,12 +138,13 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
     color_w = in.color->width_px;
     color_h = in.color->height_px;
   }
-  if (c.detector.keep_stale_yolo_boxes && people.boxes.empty()) people = impl_->last_people;
+  // Upstream (§3.5) keeps the last YOLO-Fusion boxes, in W, through an empty message.
+  const bool keep_stale_yolo = c.detector.keep_stale_yolo_boxes && people.boxes.empty();
   impl_->last_people = people;
   if (fresh) {
     impl_->mask_people.stamp_ns = people.stamp_ns;
-    impl_->mask_people.boxes = PersonBoxesInDepthPixels(people, in.depth.width_px, in.depth.height_px,
-                                                        color_w, color_h, c.detector.person_class_id);
+    impl_->mask_people.boxes = PersonBoxesInDepthPixels(people, in.depth.width_px, in.depth.height_px, color_w, color_h,
+                                                        c.detector.person_class_id);
   }
   summary.num_people_2d = static_cast<int>(people.boxes.size());
 
@@ -158,17 +155,19 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
     erased = EraseBoxBorders(in.depth, people, c.detector.yolo_border_erase_px);
     depth = &erased;
   }
-  const DepthPoints points = ProjectDepth(*depth, in.camera.intrinsics, X_WC,
-                                          DetectorDepthSampling(c.detector, c.camera));
+  const DepthPoints points =
+      ProjectDepth(*depth, in.camera.intrinsics, X_WC, DetectorDepthSampling(c.detector, c.camera));
   const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(c.detector, c.camera));
   const std::vector<Eigen::Vector3d>& filtered_W = kept.points_W;
 
   const std::vector<DetectedBox> dbscan = DetectDbscanBoxes(filtered_W, c.detector);
   const std::vector<DetectedBox> u_depth =
       DetectUDepthBoxes(*depth, in.camera.intrinsics, X_WC, c.detector, c.camera.detector_depth_scale);
-  const std::vector<DetectedBox> yolo =
-      DetectYoloFusionBoxes(people, points, kept, in.depth.width_px, in.depth.height_px, color_w,
-                            color_h, c.detector, &impl_->map);
+  if (!keep_stale_yolo) {
+    impl_->yolo = DetectYoloFusionBoxes(people, points, kept, in.depth.width_px, in.depth.height_px, color_w, color_h,
+                                        c.detector, &impl_->map);
+  }
+  const std::vector<DetectedBox>& yolo = impl_->yolo;
   impl_->fused = FuseDetections(u_depth, dbscan, yolo, X_WC.translation(), c.detector);
   summary.num_projected = static_cast<int>(points.size());
   summary.num_filtered = static_cast<int>(kept.size());
@@ -189,8 +188,7 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
 
   PerceptionOutput out;
   out.stamp_ns = in.depth.stamp_ns;
-  out.dynamic_obstacles =
-      ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker);
+  out.dynamic_obstacles = ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker);
   std::vector<Box3> dynamic_boxes;
   for (const DynamicObstacle& o : out.dynamic_obstacles) {
     // A coasting box is out of view: no point of it reaches the map to be kept out.

@@ -5,8 +5,7 @@
 namespace pccbf::pipeline {
 namespace {
 
-DetectedBox Detected(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::uint8_t detector,
-                     int num_points = 0) {
+DetectedBox Detected(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::uint8_t detector, int num_points = 0) {
   DetectedBox d;
   d.box = BoxFromCorners(lo, hi);
   d.detectors = detector;
@@ -19,7 +18,7 @@ TEST(BoxFusion, IouOfKnownBoxes) {
   const Box3 b = BoxFromCorners({1, 0, 0}, {3, 1, 1});
   EXPECT_NEAR(Iou3D(a, b), 1.0 / 3.0, 1e-12);  // overlap 1, union 2 + 2 - 1
   const Box3 inner = BoxFromCorners({0.5, 0.25, 0.25}, {1.5, 0.75, 0.75});
-  EXPECT_NEAR(Iou3D(a, inner), 0.25 / 2.0, 1e-12);  // contained: the smaller volume over the larger
+  EXPECT_NEAR(Iou3D(a, inner), 0.25 / 2.0, 1e-12);                 // contained: the smaller volume over the larger
   EXPECT_EQ(Iou3D(a, BoxFromCorners({2, 0, 0}, {3, 1, 1})), 0.0);  // touching faces
   EXPECT_TRUE(UnionBox(a, b).max_m().isApprox(Eigen::Vector3d(3, 1, 1)));
 }
@@ -47,10 +46,10 @@ TEST(BoxFusion, YoloMarksPeopleAndFarOnesAreAdded) {
   const std::vector<DetectedBox> uv = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.7}, kDetectorUDepth)};
   const std::vector<DetectedBox> db = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.7}, kDetectorDbscan, 30)};
   const std::vector<DetectedBox> yolo = {
-      Detected({2.05, -0.25, 0.1}, {2.3, 0.25, 1.7}, kDetectorYolo, 20),   // on the pair
-      Detected({1.0, 1.0, 0.1}, {1.3, 1.4, 1.7}, kDetectorYolo, 20),       // 1.5 m, alone: dropped
-      Detected({3.8, -1.0, 0.1}, {4.1, -0.6, 1.7}, kDetectorYolo, 20),     // 4 m, alone: added
-      Detected({5.5, 0.0, 0.1}, {5.8, 0.4, 1.7}, kDetectorYolo, 20)};      // beyond 5 m: ignored
+      Detected({2.05, -0.25, 0.1}, {2.3, 0.25, 1.7}, kDetectorYolo, 20),  // on the pair
+      Detected({1.0, 1.0, 0.1}, {1.3, 1.4, 1.7}, kDetectorYolo, 20),      // 1.5 m, alone: dropped
+      Detected({3.8, -1.0, 0.1}, {4.1, -0.6, 1.7}, kDetectorYolo, 20),    // 4 m, alone: added
+      Detected({5.5, 0.0, 0.1}, {5.8, 0.4, 1.7}, kDetectorYolo, 20)};     // beyond 5 m: ignored
   const auto fused = FuseDetections(uv, db, yolo, cam, config);
   ASSERT_EQ(fused.size(), 2u);
   EXPECT_TRUE(fused[0].is_human);
@@ -58,6 +57,30 @@ TEST(BoxFusion, YoloMarksPeopleAndFarOnesAreAdded) {
   EXPECT_TRUE(fused[1].is_human);
   EXPECT_NEAR(fused[1].box.center_m.x(), 3.95, 1e-12);
   EXPECT_EQ(fused[1].detectors, kDetectorYolo);
+}
+
+TEST(BoxFusion, UpstreamPersonBoxesCarryNoPoints) {
+  // As above: a person on the UV-DBSCAN pair and a far one alone. Ours keeps YOLO-Fusion's
+  // points; upstream empties them (§3.6), so the association sees no points and no spread.
+  const Eigen::Vector3d cam(0, 0, 0.3);
+  const std::vector<DetectedBox> uv = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.7}, kDetectorUDepth)};
+  const std::vector<DetectedBox> db = {Detected({2.0, -0.3, 0}, {2.3, 0.3, 1.7}, kDetectorDbscan, 30)};
+  std::vector<DetectedBox> yolo = {Detected({2.05, -0.25, 0.1}, {2.3, 0.25, 1.7}, kDetectorYolo, 20),
+                                   Detected({3.8, -1.0, 0.1}, {4.1, -0.6, 1.7}, kDetectorYolo, 20)};
+  for (DetectedBox& y : yolo) y.point_std_m = {0.1, 0.1, 0.4};
+  DetectorConfig config;
+  for (const DetectedBox& person : FuseDetections(uv, db, yolo, cam, config)) {
+    EXPECT_EQ(person.points_W.size(), 20u);
+    EXPECT_GT(person.point_std_m.norm(), 0.0);
+  }
+  config.person_boxes_without_points = true;
+  const std::vector<DetectedBox> upstream = FuseDetections(uv, db, yolo, cam, config);
+  ASSERT_EQ(upstream.size(), 2u);
+  for (const DetectedBox& person : upstream) {
+    EXPECT_TRUE(person.is_human);
+    EXPECT_TRUE(person.points_W.empty());
+    EXPECT_EQ(person.point_std_m, Eigen::Vector3d::Zero());
+  }
 }
 
 TEST(BoxFusion, AMatchedPersonTakesYoloFusionsBoxOrTheUnion) {

@@ -1,8 +1,8 @@
 #include "pipeline/perception/perception_stage.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tests/pipeline/perception/synthetic_depth.hpp"
 
@@ -26,14 +26,12 @@ PerceptionConfigs SmallConfigs() {
 }
 
 // The 2-D box a world box projects to, for simulated recorded person detections.
-Detections2D ProjectBox(const CameraModel& camera, const Eigen::Isometry3d& X_WC, const Box3& box,
-                        TimeNs stamp_ns) {
+Detections2D ProjectBox(const CameraModel& camera, const Eigen::Isometry3d& X_WC, const Box3& box, TimeNs stamp_ns) {
   const Eigen::Isometry3d X_CW = X_WC.inverse();
   double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
   for (int k = 0; k < 8; ++k) {
     const Eigen::Vector3d lo = box.min_m(), hi = box.max_m();
-    const Eigen::Vector3d p_W((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(),
-                              (k & 4) ? hi.z() : lo.z());
+    const Eigen::Vector3d p_W((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(), (k & 4) ? hi.z() : lo.z());
     const Eigen::Vector3d p_C = X_CW * p_W;
     const double u = camera.intrinsics.fx_px * p_C.x() / p_C.z() + camera.intrinsics.cx_px;
     const double v = camera.intrinsics.fy_px * p_C.y() / p_C.z() + camera.intrinsics.cy_px;
@@ -46,7 +44,7 @@ Detections2D ProjectBox(const CameraModel& camera, const Eigen::Isometry3d& X_WC
 }
 
 struct RunResult {
-  int max_dynamic = 0;            // Most dynamic obstacles in one frame.
+  int max_dynamic = 0;  // Most dynamic obstacles in one frame.
   int first_dynamic_frame = -1;
   PerceptionOutput last;
   std::vector<PerceptionOutput> outputs;
@@ -55,7 +53,7 @@ struct RunResult {
 // Runs `frames` frames; `scene(t_s)` gives the boxes at time t, the robot drives along +x.
 template <typename Scene>
 RunResult RunScene(const PerceptionConfigs& configs, int frames, double robot_speed_mps, Scene scene,
-              bool with_people = false) {
+                   bool with_people = false) {
   const CameraModel camera = ZedCamera();
   PerceptionStage stage(configs);
   RunResult result;
@@ -88,8 +86,7 @@ std::vector<Box3> Walker(double t) {
 TEST(PerceptionStage, StaticPillarNeverBecomesDynamic) {
   // The robot drives towards a pillar at 0.2 m/s for 2 s; ego-motion must not look dynamic.
   const Box3 pillar = BoxFromCorners({2.5, -0.25, 0.0}, {2.9, 0.25, 1.2});
-  const RunResult r =
-      RunScene(SmallConfigs(), 30, 0.2, [&](double) { return std::vector<Box3>{pillar}; });
+  const RunResult r = RunScene(SmallConfigs(), 30, 0.2, [&](double) { return std::vector<Box3>{pillar}; });
   EXPECT_EQ(r.max_dynamic, 0);
   // The static map holds the pillar's front and nothing on the floor or elsewhere.
   ASSERT_GE(r.last.static_occupied_W.size(), 30u);
@@ -136,8 +133,7 @@ TEST(PerceptionStage, UpstreamNeedsYoloToCallAWalkerDynamic) {
   EXPECT_LE(r.first_dynamic_frame, 10);
   ASSERT_EQ(r.last.dynamic_obstacles.size(), 1u);
   EXPECT_TRUE(r.last.dynamic_obstacles[0].is_human);
-  EXPECT_EQ(r.last.dynamic_obstacles[0].detectors,
-            kDetectorUDepth | kDetectorDbscan | kDetectorYolo);
+  EXPECT_EQ(r.last.dynamic_obstacles[0].detectors, kDetectorUDepth | kDetectorDbscan | kDetectorYolo);
   // The paper profile's range-normalised voxel filter and proportional rim lift it at once.
   PerceptionConfigs paper = SmallConfigs();
   paper.detector.person_source = PersonSource::kBag;
@@ -160,7 +156,6 @@ TEST(PerceptionStage, PixelsInRecentPersonBoxesStayOutOfTheMap) {
   const RunResult unmasked = RunScene(c, 10, 0.0, scene, /*with_people=*/true);
   EXPECT_GE(unmasked.last.static_occupied_W.size(), 30u);
 }
-
 
 // Boxes of the latest message serve a tick without a new one while they are at most
 // detector.person_boxes_reuse_s old.
@@ -187,10 +182,45 @@ TEST(PerceptionStage, TheLatestPersonBoxesServeTicksWithoutANewMessageUpToTheirA
     return stage.last_detection().num_people_2d;
   };
   EXPECT_EQ(people_used(0.2, 1), 1);
-  EXPECT_EQ(people_used(0.2, 2), 1);   // 0.13 s
-  EXPECT_EQ(people_used(0.2, 4), 0);   // 0.27 s
+  EXPECT_EQ(people_used(0.2, 2), 1);  // 0.13 s
+  EXPECT_EQ(people_used(0.2, 4), 0);  // 0.27 s
   EXPECT_EQ(people_used(0.0, 1), 0);
   EXPECT_EQ(people_used(1e9, 100), 1);  // Upstream: the latest, whatever its age.
+}
+
+// Upstream (§3.5): through an empty message the last YOLO-Fusion boxes stay where they were
+// lifted; ours lifts only the boxes of a message. A person 3.5 m ahead (beyond the 3 m from
+// which a lone YOLO box is a person) has a box at frame 0, then steps 1.5 m aside with an
+// empty message.
+TEST(PerceptionStage, UpstreamKeepsTheLastYoloFusionBoxesThroughAnEmptyMessage) {
+  const CameraModel camera = ZedCamera();
+  const Box3 person = BoxFromCorners({3.5, -0.2, 0.0}, {3.8, 0.2, 1.7});
+  const Box3 aside = BoxFromCorners({3.5, 1.3, 0.0}, {3.8, 1.7, 1.7});
+  OdometrySample odom;
+  const Eigen::Isometry3d X_WC = odom.X_WB * camera.X_BC;
+  const Detections2D boxes = ProjectBox(camera, X_WC, person, 0);
+  // The y of each person box fused at the second frame.
+  const auto people_at_second_frame = [&](bool keep_stale) {
+    PerceptionConfigs c = SmallConfigs();
+    c.detector.person_source = PersonSource::kBag;
+    c.detector.keep_stale_yolo_boxes = keep_stale;
+    PerceptionStage stage(c);
+    stage.Step({RenderDepth(camera, X_WC, {person}, 0, 0.005, 1, 8.0), camera, odom, &boxes});
+    Detections2D empty;
+    empty.stamp_ns = kPeriodNs;
+    OdometrySample later = odom;
+    later.stamp_ns = kPeriodNs;
+    stage.Step({RenderDepth(camera, X_WC, {aside}, kPeriodNs, 0.005, 2, 8.0), camera, later, &empty});
+    std::vector<double> y_m;
+    for (const DetectedBox& b : stage.last_fused_boxes()) {
+      if (b.is_human) y_m.push_back(b.box.center_m.y());
+    }
+    return y_m;
+  };
+  EXPECT_TRUE(people_at_second_frame(false).empty());
+  const std::vector<double> stale = people_at_second_frame(true);
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_NEAR(stale[0], 0.0, 0.15);  // Where the person was, not where they are (y = 1.5).
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ map:
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
+  yolo_static_map_max_ratio: 0.5  # ours: a box on mapped structure is a false detection
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -23,9 +24,15 @@ risk:
   static_detection: barrier    # eq. (9)
   history_dedup: true          # DESIGN §3: a de-duplicated historical set
   history_removal: behind_robot
-  dynamic_source: point_cloud  # eq. (11): per-step dynamic point cloud risk points
+  dynamic_source: point_cloud  # eq. (11): dynamic point cloud risk points
+  dynamic_rows: whole_track    # ours: a track nearer than delta_d at one step constrains every step, held 2 s
+  dynamic_hold_s: 2.0
+  plan_rechecks: 3             # ours: a plan that meets a risk point its rows lack is solved again
 mpc:
   horizon: 30                  # §IV: N = 30
+  fallback: brake              # ours: §III-D's input with zero speed; the paper's keeps driving the old plan
+detour:
+  enabled: true                # ours: a way round when the fixed-goal cost holds the robot before an obstacle
 cbf:
   gamma: 0.9                   # §IV-A: gamma = 0.9
   delta_s_m: 0.271             # §IV-A: delta = 0.271 m

@@ -38,7 +38,9 @@ detector:
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
   yolo_cluster_top_ratio: 0.0  # §3.5: the largest cluster
   yolo_person_min_height_m: 0.0
+  yolo_static_map_max_ratio: 1.0  # §3.5: every box's cluster is a person
   keep_stale_yolo_boxes: true  # §3.5
+  person_boxes_without_points: true  # §3.6: emptyPoints, emptyPcFeat
   person_boxes_reuse_s: 1.0e9  # §3.5: the latest message's boxes, whatever their age
   uv_blur_rows: 9              # §3.4: cv::Size(5,9) is 5 columns x 9 rows
   uv_blur_cols: 5
@@ -76,6 +78,12 @@ risk:
   history_removal: x_ahead     # §6.2: drop when o.x < x_robot + 0.3
   history_margin_m: 0.3
   dynamic_source: kf_centre    # §6.3
+  dynamic_rows: per_step       # eq. (11), should dynamic_source be point_cloud
+  plan_rechecks: 0             # §6.3: risk points from the previous prediction only
+mpc:
+  fallback: previous_plan      # §6.5
+detour:
+  enabled: false               # §6.6: the fixed goal only
 cbf:
   gamma: 0.7                   # §6.1
   delta_s_m: 0.333
