@@ -259,6 +259,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
                                (c - cam).norm(), scan.samples_per_radian);
   };
   const double near_margin_m = 0.5 * std::sqrt(3.0) * res;  // A voxel's half diagonal.
+  const float l_confirmed = l_occ_ + l_hit_;
   for (const Touched& t : touched_) {
     const Eigen::Vector3d c = CentreOf(t.voxel);
     if ((c.array() < box_lo.array()).any() || (c.array() > box_hi.array()).any()) continue;
@@ -273,9 +274,12 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
         l = std::clamp(l + l_hit_ * static_cast<float>(t.hits) / static_cast<float>(min_hits), l_min_, l_max_);
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
-    } else if (config_.clear_only_in_view && !scan.view.Contains(c, near_margin_m)) {
-      // Cut by the edge of the view, or partly nearer than the camera sees: the ray may have
-      // passed beside what the voxel holds, which could not have returned it.
+    } else if (config_.clear_only_in_view && !scan.view.Contains(c, -scan.view.min_depth_m)) {
+      continue;  // Cut by the edge of the view: the ray may have passed beside what the voxel holds.
+    } else if (config_.clear_only_in_view && l >= l_confirmed && !scan.view.Contains(c, near_margin_m)) {
+      // Partly nearer than the camera sees, what the voxel holds could not have returned the ray
+      // that passed beside it. Kept only when hit more than once: a voxel a single noisy frame
+      // made occupied (stereo mismatches by the floor) would stay behind the robot for good.
       continue;
     } else if (l < l_min_) {
       l = l_min_;  // A miss on an unknown voxel makes it free.

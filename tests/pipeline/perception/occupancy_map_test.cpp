@@ -1,11 +1,11 @@
 #include "pipeline/perception/occupancy_map.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 
-#include "pipeline/perception/depth_projection.hpp"
+#include <cmath>
+
 #include "common/error.hpp"
+#include "pipeline/perception/depth_projection.hpp"
 #include "pipeline/perception/voxel_raycast.hpp"
 #include "tests/pipeline/perception/synthetic_depth.hpp"
 
@@ -29,8 +29,7 @@ DepthSampling Sampling(const OccupancyMapConfig& map) {
 }
 
 // Integrates `frames` renders of `boxes` seen from the origin.
-OccupancyMap MapOf(const std::vector<Box3>& boxes, int frames, const OccupancyMapConfig& config,
-                   double noise_m = 0.0) {
+OccupancyMap MapOf(const std::vector<Box3>& boxes, int frames, const OccupancyMapConfig& config, double noise_m = 0.0) {
   const CameraModel camera = TestCamera();
   const Eigen::Isometry3d X_WC = camera.X_BC;  // Robot at the origin.
   OccupancyMap map(config);
@@ -124,8 +123,8 @@ TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
   OccupancyMapConfig config = SmallMap();
   const CameraModel camera = TestCamera();
   OccupancyMap map(config);
-  const DepthPoints scan = ProjectDepth(RenderDepth(camera, camera.X_BC, {person}),
-                                        camera.intrinsics, camera.X_BC, Sampling(config));
+  const DepthPoints scan =
+      ProjectDepth(RenderDepth(camera, camera.X_BC, {person}), camera.intrinsics, camera.X_BC, Sampling(config));
   for (int f = 0; f < 4; ++f) map.Integrate(scan);
   ASSERT_EQ(map.StateAt({2.05, 0.05, 0.85}), VoxelState::kOccupied);
   map.AddDynamicBoxes({person});
@@ -211,7 +210,7 @@ TEST(OccupancyMap, TheWindowFollowsTheRobotAndForgetsWhatItLeaves) {
     window = map.window_min_voxel();
     ASSERT_EQ(static_cast<std::size_t>(map.num_voxels().prod()), voxels);
   }
-  EXPECT_EQ(moves, 13);  // At the first 0.2 m frame more than 2 m (20 voxels) on: every 2.2 m.
+  EXPECT_EQ(moves, 13);                // At the first 0.2 m frame more than 2 m (20 voxels) on: every 2.2 m.
   EXPECT_GT(frames_outside_box, 100);  // The fixed 12 m box sees nothing past x = 6 m.
   const std::vector<Eigen::Vector3d> occupied = map.OccupiedCentres();
   EXPECT_EQ(occupied, OccupiedByScan(map));
@@ -312,11 +311,12 @@ TEST(OccupancyMap, AMissClearsOnlyVoxelsWhoseCentreIsInView) {
   }
 }
 
-TEST(OccupancyMap, AMissDoesNotClearAVoxelNearerThanTheCameraSees) {
+TEST(OccupancyMap, AMissDoesNotClearAConfirmedVoxelNearerThanTheCameraSees) {
   // A leg 0.35 m ahead and another 0.65 m ahead are mapped; then the camera sees nothing
   // nearer than 0.3 m (a ZED's minimum depth) and only rays beside the legs cross their
   // voxels. The near voxel reaches within the blind depth (its centre at 0.35 m less its half
-  // diagonal, 0.087 m), where the leg could not have returned a ray: it keeps its evidence.
+  // diagonal, 0.087 m), where the leg could not have returned a ray: hit in 6 frames, it keeps
+  // its evidence; made occupied by its 4th hit only (one noisy frame more), it is cleared.
   const Eigen::Vector3d camera = ViewEverywhere().camera_W;
   const Eigen::Vector3d near_leg = camera + Eigen::Vector3d(0.35, 0.0, 0.0);
   const Eigen::Vector3d far_leg = camera + Eigen::Vector3d(0.65, 0.0, 0.0);
@@ -331,13 +331,15 @@ TEST(OccupancyMap, AMissDoesNotClearAVoxelNearerThanTheCameraSees) {
   passing.points_W = {camera + Eigen::Vector3d(3.0, 0.0, 0.0)};  // A free end behind both.
   passing.is_hit = {0};
   passing.view.min_depth_m = 0.3;
-  OccupancyMap map(SmallMap());
-  for (int f = 0; f < 4; ++f) map.Integrate(hits);
-  ASSERT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
-  ASSERT_EQ(map.StateAt(far_leg), VoxelState::kOccupied);
-  for (int f = 0; f < 4; ++f) map.Integrate(passing);
-  EXPECT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
-  EXPECT_EQ(map.StateAt(far_leg), VoxelState::kFree);
+  for (const int hit_frames : {6, 4}) {
+    OccupancyMap map(SmallMap());
+    for (int f = 0; f < hit_frames; ++f) map.Integrate(hits);
+    ASSERT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
+    ASSERT_EQ(map.StateAt(far_leg), VoxelState::kOccupied);
+    for (int f = 0; f < 4; ++f) map.Integrate(passing);
+    EXPECT_EQ(map.StateAt(near_leg), hit_frames == 6 ? VoxelState::kOccupied : VoxelState::kFree) << hit_frames;
+    EXPECT_EQ(map.StateAt(far_leg), VoxelState::kFree);
+  }
 }
 
 TEST(OccupancyMap, UpstreamRayCountingAddsTheMissesOfFreeEndsAndWalkStops) {
@@ -403,7 +405,7 @@ TEST(DepthProjection, BackProjectsWithMarginAndSkip) {
   DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, {});
   for (float& d : frame.depth_m) d = 2.0f;
   frame.depth_m[3 * 20 + 5] = std::numeric_limits<float>::quiet_NaN();  // (u 5, v 3): no return.
-  frame.depth_m[5 * 20 + 7] = 0.1f;                                    // too near: skipped.
+  frame.depth_m[5 * 20 + 7] = 0.1f;                                     // too near: skipped.
   DepthSampling s;
   s.margin_px = 3;
   s.skip_px = 2;
