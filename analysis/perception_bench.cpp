@@ -472,8 +472,12 @@ std::vector<BenchGoal> EvaluateGoals(const PerceptionBenchResult& r) {
        r.footprint_voxels == 0},
       {"static recall", 100.0 * r.static_recall, "%", ">= 90", r.surface_voxels_seen > 0 && r.static_recall >= 0.9},
       {"false occupied", 100.0 * r.false_occupied_rate, "%", "< 2", r.false_occupied_rate < 0.02},
-      {"all stages per frame, median", 1e3 * r.total_cost_s.median, "ms", "<= 10",
-       r.total_cost_s.count > 0 && r.total_cost_s.median <= 0.010},
+      {"false dynamic tracks", static_cast<double>(r.num_false_dynamic_tracks), "tracks", "= 0",
+       r.num_false_dynamic_tracks == 0},
+      {"all stages per frame, median", 1e3 * r.total_cost_s.median, "ms", "<= 4",
+       r.total_cost_s.count > 0 && r.total_cost_s.median <= 0.004},
+      {"all stages per frame, p95", 1e3 * r.total_cost_s.p95, "ms", "<= 6",
+       r.total_cost_s.count > 0 && r.total_cost_s.p95 <= 0.006},
   };
 }
 

@@ -79,17 +79,20 @@ TEST(EvaluateGoals, EachGoalChecksItsFigure) {
   r.surface_voxels_seen = 10;
   r.static_recall = 0.9;
   r.false_occupied_rate = 0.02;
-  r.total_cost_s = Summarize({0.004});
+  r.num_false_dynamic_tracks = 1;
+  r.total_cost_s = Summarize({0.004, 0.004, 0.004, 0.007});
   const std::vector<BenchGoal> goals = EvaluateGoals(r);
-  ASSERT_EQ(goals.size(), 6u);
+  ASSERT_EQ(goals.size(), 8u);
   EXPECT_TRUE(goals[0].met);    // 0.11 m <= 0.15 m.
   EXPECT_FALSE(goals[1].met);   // 0.3 m/s > 0.25 m/s.
   EXPECT_TRUE(goals[2].met);    // No footprint.
   EXPECT_TRUE(goals[3].met);    // 90 % >= 90 %.
   EXPECT_DOUBLE_EQ(goals[3].value, 90.0);
   EXPECT_FALSE(goals[4].met);   // 2 % is not < 2 %.
-  EXPECT_TRUE(goals[5].met);    // 4 ms.
-  EXPECT_DOUBLE_EQ(goals[5].value, 4.0);
+  EXPECT_FALSE(goals[5].met);   // One false dynamic track.
+  EXPECT_TRUE(goals[6].met);    // A 4 ms median.
+  EXPECT_DOUBLE_EQ(goals[6].value, 4.0);
+  EXPECT_FALSE(goals[7].met);   // A p95 above 6 ms.
   // Nothing tracked: the tracking goals cannot be met by zeros.
   EXPECT_FALSE(EvaluateGoals(PerceptionBenchResult{})[0].met);
 }

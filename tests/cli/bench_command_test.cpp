@@ -46,7 +46,7 @@ TEST(BenchCommand, JsonHasOneRunPerDefaultProfileWithEveryFigure) {
     EXPECT_GE(recall, 0.0);
     EXPECT_LE(recall, 1.0);
     EXPECT_GT(r.at("wall_time_ms").at("total").at("median").get<double>(), 0.0);
-    ASSERT_EQ(r.at("goals").size(), 6u);
+    ASSERT_EQ(r.at("goals").size(), 8u);
     EXPECT_EQ(r.at("goals")[0].at("name"), "position error median");
     EXPECT_EQ(r.at("goals")[3].at("goal"), ">= 90");
   }
