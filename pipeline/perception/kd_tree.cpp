@@ -1,6 +1,7 @@
 #include "pipeline/perception/kd_tree.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include <nanoflann.hpp>
@@ -41,20 +42,6 @@ KdTree3::KdTree3(std::vector<Eigen::Vector3d> points) : impl_(std::make_unique<I
 KdTree3::~KdTree3() = default;
 KdTree3::KdTree3(KdTree3&&) noexcept = default;
 KdTree3& KdTree3::operator=(KdTree3&&) noexcept = default;
-
-void KdTree3::RadiusSearch(const Eigen::Vector3d& query, double radius_m,
-                           std::vector<std::uint32_t>* indices) const {
-  indices->clear();
-  if (impl_->points.empty()) return;
-  // nanoflann 1.4 takes the squared radius and fills (index, squared distance) pairs. DBSCAN
-  // asks hundreds of thousands of these per frame: no sort, and one buffer per thread.
-  thread_local std::vector<std::pair<std::uint32_t, double>> matches;
-  nanoflann::SearchParams params;
-  params.sorted = false;
-  impl_->tree->radiusSearch(query.data(), radius_m * radius_m, matches, params);
-  indices->reserve(matches.size());
-  for (const auto& match : matches) indices->push_back(match.first);
-}
 
 KdTree3::Nearest KdTree3::FindNearest(const Eigen::Vector3d& query) const {
   Nearest nearest;

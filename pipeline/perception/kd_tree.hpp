@@ -1,15 +1,14 @@
 #pragma once
 
 /// @file
-/// A static 3-D KD-tree over a point set (nanoflann 1.4 underneath), for DBSCAN neighbours,
-/// nearest-point matching in the dynamic classifier, and the FTD map's queries.
+/// A static 3-D KD-tree over a point set (nanoflann 1.4 underneath), for nearest-point
+/// matching in the dynamic classifier and the FTD map's queries.
 ///
 /// The tree copies the points at construction, so the caller's vector may change afterwards.
 /// Queries are const and thread-safe. Usage:
 ///   KdTree3 tree(points_W);
-///   tree.RadiusSearch(q, 0.3, &neighbours);     // indices into points_W
+///   const KdTree3::Nearest n = tree.FindNearest(q);  // n.index into points_W, or -1
 
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -25,11 +24,6 @@ class KdTree3 {
   ~KdTree3();
   KdTree3(KdTree3&&) noexcept;
   KdTree3& operator=(KdTree3&&) noexcept;
-
-  /// Indices of all points within `radius_m` (Euclidean, inclusive) of `query`, in the tree's
-  /// order (the same for the same points and query), into *indices (cleared first). radius_m >= 0.
-  void RadiusSearch(const Eigen::Vector3d& query, double radius_m,
-                    std::vector<std::uint32_t>* indices) const;
 
   /// Index of the point nearest to `query` and its distance, or index -1 when the tree is empty.
   struct Nearest {

@@ -112,21 +112,13 @@ TEST(Dbscan, LabelsMatchBruteForceNeighboursOnDenseAndSpreadClouds) {
   }
 }
 
-TEST(KdTree3, RadiusSearchMatchesBruteForce) {
+TEST(KdTree3, FindNearestMatchesBruteForce) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uniform(-2.0, 2.0);
   std::vector<Eigen::Vector3d> points(537);
   for (auto& p : points) p = {uniform(rng), uniform(rng), uniform(rng)};
   const KdTree3 tree(points);
-  std::vector<std::uint32_t> found;
   const Eigen::Vector3d query(0.3, -0.2, 0.1);
-  tree.RadiusSearch(query, 0.9, &found);
-  std::vector<std::uint32_t> expected;
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    if ((points[i] - query).norm() <= 0.9) expected.push_back(i);
-  }
-  std::sort(found.begin(), found.end());
-  EXPECT_EQ(found, expected);
   int best = 0;
   for (int i = 1; i < static_cast<int>(points.size()); ++i)
     if ((points[i] - query).norm() < (points[best] - query).norm()) best = i;
