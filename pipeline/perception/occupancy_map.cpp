@@ -86,7 +86,7 @@ void OccupancyMap::FollowCamera(const Eigen::Vector3i& camera_voxel) {
     window_slot_[axis] = SlotOf(new_min, size);
   }
   explored_min_ = explored_min_.cwiseMax(window_min_);
-  explored_max_ = explored_max_.cwiseMin(window_min_ + dims_ - Eigen::Vector3i::Ones());
+  explored_max_ = explored_max_.cwiseMin(WindowMax());
 }
 
 void OccupancyMap::ForgetVoxels(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) {
@@ -110,7 +110,7 @@ Eigen::Vector3i OccupancyMap::ClampedVoxelOf(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector3d lo = origin_m_ + window_min_.cast<double>() * config_.resolution_m;
   const Eigen::Vector3d hi = lo + dims_.cast<double>() * config_.resolution_m;
   const Eigen::Vector3i v = VoxelOf(p_W.cwiseMax(lo).cwiseMin(hi));
-  return v.cwiseMax(window_min_).cwiseMin(window_min_ + dims_ - Eigen::Vector3i::Ones());
+  return ClampToWindow(v);
 }
 
 Eigen::Vector3d OccupancyMap::CentreOf(const Eigen::Vector3i& voxel) const {
@@ -200,7 +200,6 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d window_lo = origin_m_ + window_min_.cast<double>() * res;
   const Eigen::Vector3d lo = window_lo + Eigen::Vector3d::Constant(inset);
   const Eigen::Vector3d hi = window_lo + dims_.cast<double>() * res - Eigen::Vector3d::Constant(inset);
-  const Eigen::Vector3i window_max = window_min_ + dims_ - Eigen::Vector3i::Ones();
   const double max_len = config_.raycast_max_m;
   const bool upstream_counting = config_.upstream_ray_counting;
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -222,7 +221,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     }
     ++summary.num_rays;
     // Clipped, the end lies in the window but for round-off, which the clamp takes back.
-    const Eigen::Vector3i end_voxel = VoxelOf(end).cwiseMax(window_min_).cwiseMin(window_max);
+    const Eigen::Vector3i end_voxel = ClampToWindow(VoxelOf(end));
     const std::uint32_t end_slot = Touch(IndexOf(end_voxel), end_voxel);
     if (hit) {
       CountUp(&touched_[end_slot].hits);

@@ -135,6 +135,11 @@ class OccupancyMap {
   void ForgetVoxels(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi);
   bool InFreeRegion(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3i ClampedVoxelOf(const Eigen::Vector3d& p_W) const;
+  // The window's highest voxel, and `voxel` moved to the nearest voxel of the window.
+  Eigen::Vector3i WindowMax() const { return window_min_ + dims_ - Eigen::Vector3i::Ones(); }
+  Eigen::Vector3i ClampToWindow(const Eigen::Vector3i& voxel) const {
+    return voxel.cwiseMax(window_min_).cwiseMin(WindowMax());
+  }
   // The slot in touched_ of the voxel at `index` this frame, added on its first touch.
   std::uint32_t Touch(std::int64_t index, const Eigen::Vector3i& voxel) {
     const Voxel& v = voxels_[index];
