@@ -30,6 +30,20 @@ struct ClassifierConfig {
   /// U-depth/DBSCAN tracks may become dynamic by voting: the paper's "universal" ensemble.
   /// Upstream never outputs them (§3.9): only YOLO-confirmed persons are dynamic.
   bool dynamic_from_voting = true;
+  /// Free-space evidence (ours, issue 15): a track whose points, on each of its newest
+  /// free_space_frames entries, land mostly (free_space_ratio) in voxels that rays cleared
+  /// within free_space_max_age_frames map frames and that are not occupied is a mover, dynamic
+  /// whatever voting says: a walker the person detector misses, or one who stood and walks on.
+  /// Static structure lands in voxels rays stop at, never in space they crossed.
+  bool dynamic_from_free_space = true;
+  double free_space_ratio = 0.7;     ///< Share of a cluster's points in recently cleared voxels.
+  int free_space_frames = 3;         ///< Consecutive entries with that evidence.
+  int free_space_max_age_frames = 45;  ///< A voxel cleared at most this many map frames ago counts.
+  int free_space_min_points = 10;    ///< A cluster with fewer points gives no evidence.
+  /// Static-map veto (ours, issue 15): a voting candidate with more than this share of its
+  /// points in voxels the static map holds occupied is mapped structure (a table seen from a
+  /// new side), not a mover; 1 = no veto (the paper's voting alone).
+  double voting_static_map_max_ratio = 0.5;
   /// Upstream quirk (§3.9): only box 0 is re-shaped to the dynamic points' AABB.
   bool reshape_first_box_only = false;
   bool use_size_filter = true;   ///< Keep only boxes near the target size (constrain_size).
@@ -58,6 +72,12 @@ struct ClassifierConfig {
     a->Visit("fov_max_depth_m", &fov_max_depth_m, Unit::kMeters, Range::AboveTo(0, 100), "In-view test: depth limit");
     a->Visit("dynamic_from_yolo", &dynamic_from_yolo, "YOLO-confirmed persons are dynamic");
     a->Visit("dynamic_from_voting", &dynamic_from_voting, "U-depth/DBSCAN tracks may become dynamic by voting (upstream: never)");
+    a->Visit("dynamic_from_free_space", &dynamic_from_free_space, "Tracks whose points land in space rays recently cleared are dynamic");
+    a->Visit("free_space_ratio", &free_space_ratio, Unit::kRatio, Range::AboveTo(0, 1), "Free-space evidence: share of a cluster's points in recently cleared voxels");
+    a->Visit("free_space_frames", &free_space_frames, Unit::kCount, Range(1, 1000), "Free-space evidence: consecutive entries needed");
+    a->Visit("free_space_max_age_frames", &free_space_max_age_frames, Unit::kCount, Range(0, 100000), "Free-space evidence: a voxel cleared at most this many map frames ago counts");
+    a->Visit("free_space_min_points", &free_space_min_points, Unit::kCount, Range(1, 100000), "Free-space evidence: fewest points a cluster needs to give it");
+    a->Visit("voting_static_map_max_ratio", &voting_static_map_max_ratio, Unit::kRatio, Range(0, 1), "A voting candidate mostly on occupied map voxels is static (1 = off)");
     a->Visit("reshape_first_box_only", &reshape_first_box_only, "Upstream quirk: only box 0 is re-shaped to its points");
     a->Visit("use_size_filter", &use_size_filter, "Keep only dynamic boxes near the target size");
     a->Visit("target_size_x_m", &target_size_x_m, Unit::kMeters, kSize, "Target dynamic box size x");
@@ -68,8 +88,8 @@ struct ClassifierConfig {
     a->Visit("size_tolerance_z_m", &size_tolerance_z_m, Unit::kMeters, kSize, "Size filter tolerance z");
   }
 
-  /// Rules: force_dynamic_frames <= force_dynamic_range; at least one of dynamic_from_yolo and
-  /// dynamic_from_voting (otherwise nothing can ever be dynamic).
+  /// Rules: force_dynamic_frames <= force_dynamic_range; at least one of dynamic_from_yolo,
+  /// dynamic_from_voting and dynamic_from_free_space (otherwise nothing can ever be dynamic).
   /// @throws pccbf::Error (kConfig).
   void Validate() const;
 };

@@ -94,13 +94,15 @@ struct DetectorConfig {
   double yolo_cluster_top_ratio = 0.15;
   /// With yolo_cluster_top_ratio: a cluster at whose depth the box would be shorter than this is
   /// not the person (it stands in front of a farther one, beyond the depth's reach), m; boxes
-  /// cut by the image's top or bottom edge are exempt. 0 = no such test.
-  double yolo_person_min_height_m = 1.0;
+  /// cut by the image's top or bottom edge are exempt. 0 = no such test. 1.2 m: a standing
+  /// adult or older child; FastestDet boxes 0.9-1.0 m cylinders as people, which 1.0 let pass.
+  double yolo_person_min_height_m = 1.2;
   /// YOLO-Fusion: a person cluster with more than this share of its points in voxels the static
   /// map holds occupied is mapped structure (a wall, a table) under a false box, not a person,
   /// and gives no person box. A walker's points land in space the map saw free or never saw,
-  /// since person boxes keep their points out of the map. 1 = no such test (paper, upstream).
-  double yolo_static_map_max_ratio = 0.5;
+  /// since person boxes keep their points out of the map (their share is 0 as measured on the
+  /// built-in worlds; a cylinder under a FastestDet box had 0.47). 1 = no such test (upstream).
+  double yolo_static_map_max_ratio = 0.3;
   double min_box_width_m = 0.1;   ///< x and y box widths are floored at this, m.
   double iou_threshold = 0.05;    ///< Ensemble match needs a 3-D IoU above this (upstream 0.05).
   /// A YOLO box matching nothing is kept as a new obstacle only this far or farther, m (upstream 3).

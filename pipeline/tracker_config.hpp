@@ -47,6 +47,11 @@ struct TrackerConfig {
   /// (upstream). The cosine of the features ignores scale, so without a gate a chair met after
   /// a frame without it continued the track of a table 1.3 m away, which then looked dynamic.
   double max_match_distance_m = 0.6;
+  /// Each track continues at most one box, its most similar; the other boxes start tracks of
+  /// their own. Upstream (§3.7, false) lets several boxes continue one track, each copy with
+  /// its whole history: a table's edge found beside a walker took the walker's dynamic
+  /// entries, and with them force-dynamic.
+  bool one_box_per_track = true;
   int fix_size_history = 10;    ///< Sticky size applies after this many frames.
   double fix_size_ratio = 0.4;  ///< Keep the old size if every dimension changed <= this ratio.
   /// Upstream bug (§3.7, §7.2.12): a tracking tick without a fresh detection wipes all tracks.
@@ -83,6 +88,7 @@ struct TrackerConfig {
              "A detection continues only tracks this near; 0 = any (upstream)");
     a->Visit("fix_size_history", &fix_size_history, Unit::kCount, Range(0, 100000), "Sticky box size after this many frames");
     a->Visit("fix_size_ratio", &fix_size_ratio, Unit::kRatio, Range(0, 10), "Sticky size if every dimension changed <= this");
+    a->Visit("one_box_per_track", &one_box_per_track, "Each track continues at most its most similar box (upstream: several)");
     a->Visit("clear_on_missed_tick", &clear_on_missed_tick, "Upstream bug: a tick with no fresh detection wipes tracks");
     a->Visit("coast_out_of_view_s", &coast_out_of_view_s, Unit::kSeconds, Range(0, 10),
              "A dynamic track not wholly in view lives on, predicted, this long; 0 = ends at once");

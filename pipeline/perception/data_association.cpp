@@ -21,11 +21,12 @@ double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b
 std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
                                 const std::vector<DetectedBox>& propagated,
                                 const Eigen::Vector3d& camera_W, double similarity_threshold,
-                                double max_distance_m) {
+                                double max_distance_m, bool one_box_per_track) {
   std::vector<AssociationFeature> track_features;
   track_features.reserve(propagated.size());
   for (const DetectedBox& p : propagated) track_features.push_back(AssociationFeatureOf(p, camera_W));
   std::vector<int> match(current.size(), -1);
+  std::vector<double> similarity(current.size(), 0.0);
   for (std::size_t i = 0; i < current.size(); ++i) {
     const AssociationFeature f = AssociationFeatureOf(current[i], camera_W);
     int best = -1;
@@ -43,7 +44,18 @@ std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
     if (best >= 0 && best_similarity > similarity_threshold &&
         Iou3D(current[i].box, propagated[best].box) > 0.0) {
       match[i] = best;
+      similarity[i] = best_similarity;
     }
+  }
+  if (!one_box_per_track) return match;
+  // Per track, the box of highest similarity keeps it (ties: the first box).
+  std::vector<int> keeper(propagated.size(), -1);
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    const int j = match[i];
+    if (j >= 0 && (keeper[j] < 0 || similarity[i] > similarity[keeper[j]])) keeper[j] = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    if (match[i] >= 0 && keeper[match[i]] != static_cast<int>(i)) match[i] = -1;
   }
   return match;
 }

@@ -29,10 +29,11 @@ double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b
 /// For each current box, the index into `propagated` of the track it continues, or -1: the
 /// track of highest cosine similarity among those whose propagated centre (x, y) lies within
 /// max_distance_m (0 = every track, upstream), if that similarity exceeds
-/// similarity_threshold and the two boxes overlap.
+/// similarity_threshold and the two boxes overlap. With one_box_per_track, of several boxes
+/// that chose one track only the most similar (the first of equals) keeps it; the others get -1.
 std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
                                 const std::vector<DetectedBox>& propagated,
                                 const Eigen::Vector3d& camera_W, double similarity_threshold,
-                                double max_distance_m);
+                                double max_distance_m, bool one_box_per_track);
 
 }  // namespace pccbf::pipeline

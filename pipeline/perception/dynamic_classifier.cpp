@@ -59,10 +59,22 @@ bool PassesSizeFilter(const Box3& box, const ClassifierConfig& c) {
 
 namespace {
 
-// Classifies the newest entry of one track.
-bool IsDynamic(const Track& track, const ClassifierConfig& config, const TrackerConfig& tracker) {
+// Whether the newest classifier.free_space_frames entries all carry free-space evidence.
+bool MovesThroughFreeSpace(const Track& track, const ClassifierConfig& config) {
+  const int frames = config.free_space_frames;
+  if (static_cast<int>(track.history.size()) < frames) return false;
+  for (int k = 0; k < frames; ++k) {
+    if (!track.history[k].free_space_evidence) return false;
+  }
+  return true;
+}
+
+// Classifies the newest entry of one track; `map` is the static map after this frame, or null.
+bool IsDynamic(const Track& track, const ClassifierConfig& config, const TrackerConfig& tracker,
+               const OccupancyMap* map) {
   const TrackEntry& now = track.history.front();
   if (now.detection.is_human && config.dynamic_from_yolo) return true;
+  if (config.dynamic_from_free_space && MovesThroughFreeSpace(track, config)) return true;
   if (!config.dynamic_from_voting) return false;
   const int size = static_cast<int>(track.history.size());
   if (size > config.force_dynamic_range) {
@@ -78,10 +90,11 @@ bool IsDynamic(const Track& track, const ClassifierConfig& config, const Tracker
                                 : static_cast<double>(now.stamp_ns - old.stamp_ns) * 1e-9;
   const Eigen::Vector2d displacement =
       now.detection.box.center_m.head<2>() - old.detection.box.center_m.head<2>();
-  return VotePointVelocities(now.detection.points_W, old.detection.points_W, old.X_WC,
-                             interval_s, displacement, track.filter.velocity_mps().norm(),
-                             config)
-      .is_candidate;
+  const bool candidate = VotePointVelocities(now.detection.points_W, old.detection.points_W, old.X_WC, interval_s,
+                                             displacement, track.filter.velocity_mps().norm(), config)
+                             .is_candidate;
+  if (!candidate || map == nullptr || config.voting_static_map_max_ratio >= 1.0) return candidate;
+  return map->EvidenceOf(now.detection.points_W, 0).OccupiedShare() <= config.voting_static_map_max_ratio;
 }
 
 std::vector<Eigen::Vector3d> PointsInside(const Box3& box,
@@ -106,12 +119,18 @@ Box3 BoundsOf(const std::vector<Eigen::Vector3d>& points) {
 
 std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
                                             const std::vector<Eigen::Vector3d>& filtered_W,
-                                            const ClassifierConfig& config,
-                                            const TrackerConfig& tracker) {
+                                            const ClassifierConfig& config, const TrackerConfig& tracker,
+                                            const OccupancyMap* map) {
   std::vector<DynamicObstacle> obstacles;
   for (Track& track : *tracks) {
     TrackEntry& now = track.history.front();
-    now.is_dynamic = now.coasting || IsDynamic(track, config, tracker);  // Only dynamic tracks coast.
+    const std::vector<Eigen::Vector3d>& points = now.detection.points_W;
+    if (map != nullptr && config.dynamic_from_free_space && !now.coasting &&
+        static_cast<int>(points.size()) >= config.free_space_min_points) {
+      now.free_space_evidence =
+          map->EvidenceOf(points, config.free_space_max_age_frames).RecentlyFreeShare() >= config.free_space_ratio;
+    }
+    now.is_dynamic = now.coasting || IsDynamic(track, config, tracker, map);  // Only dynamic tracks coast.
     if (!now.is_dynamic) continue;
     DynamicObstacle o;
     o.track_id = track.id;

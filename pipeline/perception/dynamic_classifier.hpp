@@ -15,6 +15,9 @@
 ///   a candidate if votes / remaining >= V_vote, the filter speed >= V_dyn and skipped /
 ///   remaining < T_ratio; a candidate with at least consistency_threshold entries is dynamic.
 ///   Voting decides only when classifier.dynamic_from_voting (paper); upstream never lets it.
+/// - Ours (issue 15), given the static map: free-space evidence (classifier.dynamic_from_free_space)
+///   makes a track dynamic when its points kept landing in space rays had just cleared; a voting
+///   candidate mostly on occupied map voxels (classifier.voting_static_map_max_ratio) is not.
 /// The points of the frame's voxel-filtered cloud inside a dynamic box are that obstacle's
 /// points; the box is then re-shaped to their bounding box (upstream: box 0 only, to all
 /// dynamic points), and the size filter keeps boxes near the target size.
@@ -25,6 +28,7 @@
 
 #include "pipeline/classifier_config.hpp"
 #include "pipeline/perception/obstacle_tracker.hpp"
+#include "pipeline/perception/occupancy_map.hpp"
 #include "pipeline/perception/perception_types.hpp"
 #include "pipeline/tracker_config.hpp"
 
@@ -55,12 +59,14 @@ VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
 /// True if `box` passes the size filter (or the filter is off).
 bool PassesSizeFilter(const Box3& box, const ClassifierConfig& config);
 
-/// Classifies every track's newest entry (setting its is_dynamic) and returns the dynamic
-/// obstacles, with their points taken from `filtered_W` (this frame's voxel-filtered points),
-/// in track order. `tracker` gives the time base of the voting interval.
+/// Classifies every track's newest entry (setting its is_dynamic and free_space_evidence) and
+/// returns the dynamic obstacles, with their points taken from `filtered_W` (this frame's
+/// voxel-filtered points), in track order. `tracker` gives the time base of the voting
+/// interval; `map`, the static map with this frame integrated, the free-space evidence and the
+/// static-map veto (without it, neither applies).
 std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
                                             const std::vector<Eigen::Vector3d>& filtered_W,
-                                            const ClassifierConfig& config,
-                                            const TrackerConfig& tracker);
+                                            const ClassifierConfig& config, const TrackerConfig& tracker,
+                                            const OccupancyMap* map = nullptr);
 
 }  // namespace pccbf::pipeline

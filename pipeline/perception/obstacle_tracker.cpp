@@ -69,6 +69,7 @@ void ObstacleTracker::Coast(TimeNs stamp_ns, const Eigen::Isometry3d& X_WC, Trac
   for (Eigen::Vector3d& p : entry.detection.points_W) p.head<2>() += moved;
   for (Eigen::Vector3d& p : entry.dynamic_points_W) p.head<2>() += moved;
   entry.detection.is_human = false;  // Nothing confirmed it this frame.
+  entry.free_space_evidence = false;
   PushEntry(std::move(entry), config_.history_size, track);
 }
 
@@ -86,9 +87,8 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     p.box.center_m.head<2>() += track.filter.velocity_mps() * dt;
     propagated.push_back(std::move(p));
   }
-  const std::vector<int> match = AssociateBoxes(detections, propagated, camera_W,
-                                                config_.similarity_threshold,
-                                                config_.max_match_distance_m);
+  const std::vector<int> match = AssociateBoxes(detections, propagated, camera_W, config_.similarity_threshold,
+                                                config_.max_match_distance_m, config_.one_box_per_track);
   std::vector<Track> next;
   next.reserve(detections.size());
   std::vector<bool> taken(tracks_.size(), false);

@@ -37,6 +37,9 @@ struct TrackEntry {
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< Filter velocity after this frame.
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< Camera pose of this frame.
   bool is_dynamic = false;   ///< Set by the classifier for this frame.
+  /// Set by the classifier: the detection's points landed in space rays had recently cleared
+  /// (classifier.free_space_*).
+  bool free_space_evidence = false;
   /// Predicted, not detected: the track coasted through this frame out of view; `detection`
   /// is the last one seen, moved with the filter.
   bool coasting = false;

@@ -130,6 +130,29 @@ float OccupancyMap::LogOddsOf(const Eigen::Vector3i& voxel) const {
   return LogOddsAt(IndexOf(voxel));
 }
 
+int OccupancyMap::FramesSinceCleared(const Eigen::Vector3i& voxel) const {
+  if (!Contains(voxel)) return -1;
+  const std::uint32_t cleared = voxels_[IndexOf(voxel)].cleared_frame;
+  return cleared == 0 ? -1 : static_cast<int>(frame_ - cleared);
+}
+
+MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames) const {
+  MapEvidence evidence;
+  evidence.num_points = static_cast<int>(points_W.size());
+  for (const Eigen::Vector3d& p : points_W) {
+    const Eigen::Vector3i voxel = VoxelOf(p);
+    if (!Contains(voxel)) continue;
+    const std::int64_t index = IndexOf(voxel);
+    if (LogOddsAt(index) >= l_occ_) {
+      ++evidence.num_occupied;
+      continue;
+    }
+    const std::uint32_t cleared = voxels_[index].cleared_frame;
+    if (cleared != 0 && frame_ - cleared <= static_cast<std::uint32_t>(max_age_frames)) ++evidence.num_recently_free;
+  }
+  return evidence;
+}
+
 bool OccupancyMap::InFreeRegion(const Eigen::Vector3d& p_W) const {
   if ((p_W.array() < free_lo_.array()).any() || (p_W.array() > free_hi_.array()).any()) return false;
   for (const auto& regions : free_history_) {
@@ -190,7 +213,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   summary.camera_in_map = true;
   ++frame_;
   if (frame_ == 0) {  // The counter wrapped: forget old frame marks.
-    for (std::size_t i = 0; i < voxel_count_; ++i) voxels_[i].frame = 0;
+    for (std::size_t i = 0; i < voxel_count_; ++i) voxels_[i].frame = voxels_[i].cleared_frame = 0;
     frame_ = 1;
   }
   touched_.clear();
@@ -280,10 +303,10 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
       // that passed beside it. Kept only when hit more than once: a voxel a single noisy frame
       // made occupied (stereo mismatches by the floor) would stay behind the robot for good.
       continue;
-    } else if (l < l_min_) {
-      l = l_min_;  // A miss on an unknown voxel makes it free.
     } else {
-      l = std::max(l_min_, l + l_miss_);
+      // A miss on an unknown voxel makes it free.
+      l = l < l_min_ ? l_min_ : std::max(l_min_, l + l_miss_);
+      voxels_[t.index].cleared_frame = frame_;
     }
     StoreLogOdds(t.index, l);
     ++summary.num_voxels_updated;

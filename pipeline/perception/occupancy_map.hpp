@@ -39,8 +39,8 @@
 /// anything that rises above ground_height_m (a 0.15 m step, a chair's legs) is hit. An
 /// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
 ///
-/// Memory: 12 bytes per voxel (20 x 20 x 3 m at 0.1 m: 1.2 M voxels, 14 MB; upstream's fixed
-/// 40 x 40 x 3 m: 58 MB), 4 per row of x; the voxel array is allocated zeroed, so only the
+/// Memory: 16 bytes per voxel (20 x 20 x 3 m at 0.1 m: 1.2 M voxels, 19 MB; upstream's fixed
+/// 40 x 40 x 3 m: 77 MB), 4 per row of x; the voxel array is allocated zeroed, so only the
 /// pages of voxels ever touched are resident. A run of any length needs no more than that.
 /// Move-only; not thread-safe.
 
@@ -67,6 +67,15 @@ double LogOdds(double probability);
 /// §3.11): the box grown by map.free_margin_x_m / free_margin_y_m on each side in x and y,
 /// from the floor (z = 0) up to the box top plus map.free_margin_z_m.
 Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config);
+
+/// Where a cluster's points land in the map (OccupancyMap::EvidenceOf).
+struct MapEvidence {
+  int num_points = 0;
+  int num_occupied = 0;       ///< In occupied voxels inside the window.
+  int num_recently_free = 0;  ///< In voxels not occupied that a ray cleared recently.
+  double OccupiedShare() const { return num_points > 0 ? double(num_occupied) / num_points : 0.0; }
+  double RecentlyFreeShare() const { return num_points > 0 ? double(num_recently_free) / num_points : 0.0; }
+};
 
 /// What one Integrate() call did, for diagnostics and tests.
 struct IntegrateSummary {
@@ -96,6 +105,13 @@ class OccupancyMap {
   VoxelState StateAt(const Eigen::Vector3d& p_W) const { return StateOf(VoxelOf(p_W)); }
   /// Log-odds of a voxel inside the window (demanded).
   float LogOddsOf(const Eigen::Vector3i& voxel) const;
+  /// Free-space evidence: how many Integrate() calls ago a ray last cleared the voxel (a miss
+  /// applied, 0 for the latest call); -1 when no ray has cleared it since it entered the window,
+  /// or it lies outside. Free regions (AddDynamicBoxes) are not rays and leave no evidence.
+  int FramesSinceCleared(const Eigen::Vector3i& voxel) const;
+  /// Counts the points in occupied voxels and in voxels not occupied whose FramesSinceCleared
+  /// is in [0, max_age_frames]. Points outside the window count in neither.
+  MapEvidence EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames) const;
 
   /// Centres of all occupied voxels in the window, in index order.
   std::vector<Eigen::Vector3d> OccupiedCentres() const;
@@ -158,10 +174,12 @@ class OccupancyMap {
   // cache line: frame == frame_ means the voxel was touched this frame, at touched_[slot].
   // The log-odds is kept as its bits XOR those of the unknown value, so that zeroed memory is
   // an unknown voxel: the array comes from calloc, and pages no ray reaches are never written.
+  // cleared_frame is the frame_ of the latest miss applied (0: none).
   struct Voxel {
     std::uint32_t log_odds_key;
     std::uint32_t frame;
     std::uint32_t slot;
+    std::uint32_t cleared_frame;
   };
   struct FreeVoxels {
     void operator()(Voxel* voxels) const { std::free(voxels); }

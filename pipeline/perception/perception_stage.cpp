@@ -188,7 +188,8 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
 
   PerceptionOutput out;
   out.stamp_ns = in.depth.stamp_ns;
-  out.dynamic_obstacles = ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker);
+  out.dynamic_obstacles =
+      ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker, &impl_->map);
   std::vector<Box3> dynamic_boxes;
   for (const DynamicObstacle& o : out.dynamic_obstacles) {
     // A coasting box is out of view: no point of it reaches the map to be kept out.

@@ -46,17 +46,6 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
   return person;
 }
 
-// Whether more than max_ratio of the cluster's points lie in voxels `map` holds occupied (in its
-// bounds: outside them the map answers occupied for the planner's sake).
-bool MostlyMappedStructure(const std::vector<int>& cluster, const std::vector<Eigen::Vector3d>& pts,
-                           const OccupancyMap& map, double max_ratio) {
-  const auto occupied = std::count_if(cluster.begin(), cluster.end(), [&](int k) {
-    const Eigen::Vector3i voxel = map.VoxelOf(pts[k]);
-    return map.Contains(voxel) && map.StateOf(voxel) == VoxelState::kOccupied;
-  });
-  return static_cast<double>(occupied) > max_ratio * static_cast<double>(cluster.size());
-}
-
 }  // namespace
 
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px, double shrink_px,
@@ -117,13 +106,13 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people, const
                   clusters.begin(), clusters.end(),
                   [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() < b.size(); });
     if (person == nullptr) continue;  // No cluster reaches up to the head: the person is not in these points.
-    if (static_map != nullptr && config.yolo_static_map_max_ratio < 1.0 &&
-        MostlyMappedStructure(*person, pts, *static_map, config.yolo_static_map_max_ratio)) {
-      continue;
-    }
     std::vector<Eigen::Vector3d> member;
     member.reserve(person->size());
     for (const int k : *person) member.push_back(pts[k]);
+    if (static_map != nullptr && config.yolo_static_map_max_ratio < 1.0 &&
+        static_map->EvidenceOf(member, 0).OccupiedShare() > config.yolo_static_map_max_ratio) {
+      continue;
+    }
     DetectedBox box = BoxOfPoints(std::move(member), config.min_box_width_m, kDetectorYolo);
     box.is_human = true;
     result.push_back(std::move(box));

@@ -70,24 +70,29 @@ TEST(DynamicClassifier, SizeFilterKeepsPersonSizedBoxes) {
   EXPECT_FALSE(PassesSizeFilter(wall, config));  // |3.0 - 0.4| >= 0.7
 }
 
+// Entry `f` of a track seen at 15 Hz from the origin, with `points` as its cluster.
+TrackEntry EntryOf(const std::vector<Eigen::Vector3d>& points, int f, bool human) {
+  TrackEntry e;
+  e.stamp_ns = static_cast<TimeNs>(f) * 66'666'667;
+  e.detection.points_W = points;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  e.detection.box.center_m = mean;
+  e.detection.box.size_m = {0.2, 0.5, 1.5};
+  e.detection.is_human = human;
+  e.box = e.detection.box;
+  e.X_WC = kCamera;
+  return e;
+}
+
 // Builds a track from clusters seen at 15 Hz from the origin.
 Track TrackOf(const std::vector<std::vector<Eigen::Vector3d>>& clusters_oldest_first,
               const Eigen::Vector2d& velocity, bool human) {
   const TrackerConfig tracker;
   Track track{0, {}, TrackKalmanFilter(tracker, {2.5, 0.0})};
   for (std::size_t f = 0; f < clusters_oldest_first.size(); ++f) {
-    TrackEntry e;
-    e.stamp_ns = static_cast<TimeNs>(f) * 66'666'667;
-    e.detection.points_W = clusters_oldest_first[f];
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : e.detection.points_W) mean += p;
-    mean /= static_cast<double>(e.detection.points_W.size());
-    e.detection.box.center_m = mean;
-    e.detection.box.size_m = {0.2, 0.5, 1.5};
-    e.detection.is_human = human;
-    e.box = e.detection.box;
-    e.X_WC = kCamera;
-    track.history.push_front(e);
+    track.history.push_front(EntryOf(clusters_oldest_first[f], static_cast<int>(f), human));
   }
   // The filter velocity as the tracker would have it.
   const Eigen::Vector2d end = track.history.front().box.center_m.head<2>();
@@ -129,6 +134,94 @@ TEST(DynamicClassifier, StaticTrackNeverBecomesDynamicMovingOneDoes) {
   EXPECT_FALSE(again[0].history.front().is_dynamic);
   EXPECT_TRUE(again[1].history.front().is_dynamic);
   EXPECT_EQ(yolo_only.size(), 1u);
+}
+
+// A map frame of rays from the camera through each point: to 1.6 times as far, free (the
+// point's voxel is crossed and cleared), or ending on it as a hit. The view holds everything.
+DepthPoints RaysAt(const std::vector<Eigen::Vector3d>& points, bool hit) {
+  DepthPoints rays;
+  rays.camera_W = kCamera.translation();
+  rays.view.X_CW = kCamera.inverse();
+  rays.view.fx_px = rays.view.fy_px = 200.0;
+  rays.view.u_min_px = rays.view.v_min_px = -1e9;
+  rays.view.u_max_px = rays.view.v_max_px = 1e9;
+  for (const Eigen::Vector3d& p : points) {
+    rays.points_W.push_back(hit ? p : rays.camera_W + 1.6 * (p - rays.camera_W));
+    rays.is_hit.push_back(hit ? 1 : 0);
+  }
+  return rays;
+}
+
+OccupancyMapConfig UnfilteredMap() {
+  OccupancyMapConfig config;
+  config.size_x_m = config.size_y_m = 12.0;
+  config.size_z_m = 2.0;
+  config.use_voxel_filter = false;
+  return config;
+}
+
+TEST(DynamicClassifier, AClusterInSpaceRaysJustClearedIsAMoverAfterThreeFrames) {
+  ClassifierConfig config;
+  config.dynamic_from_voting = false;  // Free-space evidence alone.
+  const TrackerConfig tracker;
+  std::vector<std::vector<Eigen::Vector3d>> walking, still;
+  for (int f = 0; f < 12; ++f) {
+    walking.push_back(Slab(3.5 - f / 15.0, 0.0, 0.01, 30 + f));
+    still.push_back(Slab(2.5, 1.0, 0.01, 10 + f));
+  }
+  // Rays crossed where the walker goes; the still slab's voxels only ever end rays.
+  OccupancyMap map(UnfilteredMap());
+  for (const auto& cluster : walking) map.Integrate(RaysAt(cluster, false));
+  for (int f = 0; f < 4; ++f) map.Integrate(RaysAt(still.back(), true));
+  std::vector<Track> tracks = {TrackOf({walking.begin(), walking.begin() + 9}, {-1.0, 0.0}, false),
+                               TrackOf({still.begin(), still.begin() + 9}, {0.0, 0.0}, false)};
+  tracks[1].id = 1;
+  for (int f = 9; f < 12; ++f) {
+    if (f > 9) {
+      tracks[0].history.push_front(EntryOf(walking[f], f, false));
+      tracks[1].history.push_front(EntryOf(still[f], f, false));
+    }
+    const auto obstacles = ClassifyTracks(&tracks, walking[f], config, tracker, &map);
+    EXPECT_TRUE(tracks[0].history.front().free_space_evidence) << f;
+    EXPECT_FALSE(tracks[1].history.front().free_space_evidence) << f;
+    EXPECT_EQ(tracks[0].history.front().is_dynamic, f == 11) << f;  // classifier.free_space_frames = 3
+    EXPECT_FALSE(tracks[1].history.front().is_dynamic) << f;
+    EXPECT_EQ(obstacles.size(), f == 11 ? 1u : 0u) << f;
+  }
+  // Without the map there is no evidence, and neither track moves.
+  std::vector<Track> blind = {TrackOf(walking, {-1.0, 0.0}, false)};
+  EXPECT_TRUE(ClassifyTracks(&blind, walking.back(), config, tracker).empty());
+  // Long after the rays crossed, the space is no longer evidence.
+  config.free_space_max_age_frames = 2;
+  for (int f = 0; f < 3; ++f) map.Integrate(RaysAt(still.back(), true));
+  std::vector<Track> stale = {TrackOf(walking, {-1.0, 0.0}, false)};
+  ClassifyTracks(&stale, walking.back(), config, tracker, &map);
+  EXPECT_FALSE(stale[0].history.front().free_space_evidence);
+}
+
+TEST(DynamicClassifier, AVotingCandidateOnMappedStructureIsStatic) {
+  const ClassifierConfig config;
+  const TrackerConfig tracker;
+  std::vector<std::vector<Eigen::Vector3d>> walking;
+  for (int f = 0; f < 12; ++f) walking.push_back(Slab(3.5 - f / 15.0, 0.0, 0.01, 30 + f));
+  // Voting alone finds the cluster moving (as a table seen from a new side can); the map holds
+  // the voxels of its newest points occupied.
+  OccupancyMap map(UnfilteredMap());
+  for (int f = 0; f < 4; ++f) map.Integrate(RaysAt(walking.back(), true));
+  ASSERT_GT(map.EvidenceOf(walking.back(), 0).OccupiedShare(), 0.5);
+  for (const double max_ratio : {0.5, 1.0}) {
+    ClassifierConfig veto = config;
+    veto.voting_static_map_max_ratio = max_ratio;
+    std::vector<Track> tracks = {TrackOf(walking, {-1.0, 0.0}, false)};
+    ClassifyTracks(&tracks, walking.back(), veto, tracker, &map);
+    EXPECT_EQ(tracks[0].history.front().is_dynamic, max_ratio >= 1.0) << max_ratio;
+  }
+  // Beside mapped structure, not on it, the same votes make it dynamic.
+  OccupancyMap beside(UnfilteredMap());
+  for (int f = 0; f < 4; ++f) beside.Integrate(RaysAt(Slab(3.5, 1.5, 0.0, 1), true));
+  std::vector<Track> tracks = {TrackOf(walking, {-1.0, 0.0}, false)};
+  ClassifyTracks(&tracks, walking.back(), config, tracker, &beside);
+  EXPECT_TRUE(tracks[0].history.front().is_dynamic);
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ TEST(DataAssociation, FeatureAndCosineSimilarity) {
 TEST(DataAssociation, OverlapIsRequired) {
   const std::vector<DetectedBox> tracks = {BoxAt(2.0, 0.0), BoxAt(2.0, 1.5)};
   const std::vector<DetectedBox> now = {BoxAt(2.0, 1.45), BoxAt(2.05, 0.02), BoxAt(4.0, -2.0)};
-  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, 0.02, 0.0);
+  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, 0.02, 0.0, false);
   EXPECT_EQ(match, (std::vector<int>{1, 0, -1}));
 }
 
@@ -67,8 +67,38 @@ TEST(DataAssociation, TheGateKeepsAFarTrackOfTheSameShapeAway) {
   far.points_W.assign(56, far.box.center_m);
   const std::vector<DetectedBox> tracks = {far, BoxAt(2.1, 0.0, 1.2)};
   ASSERT_NEAR(CosineSimilarity(AssociationFeatureOf(now, camera), AssociationFeatureOf(far, camera)), 1.0, 1e-12);
-  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.0), (std::vector<int>{0}));  // upstream
-  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.6), (std::vector<int>{1}));
+  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.0, false), (std::vector<int>{0}));  // upstream
+  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.6, false), (std::vector<int>{1}));
+}
+
+// A walker's track, and this frame the walker and a table's edge beside him, 8 points, both
+// overlapping the walker's propagated box.
+TEST(DataAssociation, OneBoxPerTrackLeavesTheLessSimilarBoxATrackOfItsOwn) {
+  const std::vector<DetectedBox> tracks = {BoxAt(2.0, 0.0)};
+  DetectedBox edge = BoxAt(2.1, 0.25, 0.2);
+  edge.points_W.resize(8);
+  const std::vector<DetectedBox> now = {edge, BoxAt(2.05, 0.0)};
+  const Eigen::Vector3d camera(0, 0, 0.3);
+  EXPECT_EQ(AssociateBoxes(now, tracks, camera, 0.02, 0.6, false), (std::vector<int>{0, 0}));  // upstream
+  EXPECT_EQ(AssociateBoxes(now, tracks, camera, 0.02, 0.6, true), (std::vector<int>{-1, 0}));
+}
+
+TEST(ObstacleTracker, ASecondBoxOnATrackStartsAfreshOrTakesACopyUpstream) {
+  for (const bool one_box_per_track : {true, false}) {
+    TrackerConfig config;
+    config.one_box_per_track = one_box_per_track;
+    ObstacleTracker tracker(config);
+    for (int k = 0; k < 5; ++k) tracker.Update(k * 66'000'000, {BoxAt(2.0 - 0.066 * k, 0.0)}, Camera(), View());
+    DetectedBox edge = BoxAt(1.75, 0.25, 0.2);
+    edge.points_W.resize(8);
+    tracker.Update(5 * 66'000'000, {edge, BoxAt(1.67, 0.0)}, Camera(), View());
+    ASSERT_EQ(tracker.tracks().size(), 2u);
+    const Track& walker = tracker.tracks()[1];
+    const Track& beside = tracker.tracks()[0];
+    EXPECT_EQ(walker.history.size(), 6u);
+    EXPECT_EQ(beside.history.size(), one_box_per_track ? 1u : 6u) << one_box_per_track;
+    EXPECT_NE(beside.id, walker.id);
+  }
 }
 
 TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {

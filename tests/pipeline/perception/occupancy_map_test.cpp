@@ -311,6 +311,37 @@ TEST(OccupancyMap, AMissClearsOnlyVoxelsWhoseCentreIsInView) {
   }
 }
 
+TEST(OccupancyMap, RaysThatClearAVoxelLeaveFreeSpaceEvidenceUntilItIsOccupied) {
+  OccupancyMapConfig config = SmallMap();
+  config.use_voxel_filter = false;
+  OccupancyMap map(config);
+  const Eigen::Vector3d walked(2.05, 0.05, 0.55), beside(2.05, 1.05, 0.55), far_away(50.0, 0.0, 0.55);
+  const Eigen::Vector3i voxel = map.VoxelOf(walked);
+  map.Integrate(RaysAlongX(0, 0.0, 1, 4.0));  // A free ray along y = 0.05 crosses it.
+  EXPECT_EQ(map.FramesSinceCleared(voxel), 0);
+  EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(beside)), -1);  // No ray went there.
+  EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(far_away)), -1);  // Outside the window.
+  // Something steps in: hit once, the voxel is still free, and rays had cleared it a frame ago.
+  map.Integrate(RaysAlongX(1, 2.05, 0, 0.0));
+  EXPECT_EQ(map.FramesSinceCleared(voxel), 1);
+  EXPECT_EQ(map.StateAt(walked), VoxelState::kFree);
+  MapEvidence evidence = map.EvidenceOf({walked, beside, far_away}, 1);
+  EXPECT_EQ(evidence.num_points, 3);
+  EXPECT_EQ(evidence.num_recently_free, 1);
+  EXPECT_EQ(evidence.num_occupied, 0);
+  EXPECT_EQ(map.EvidenceOf({walked}, 0).num_recently_free, 0);  // Older than the age asked.
+  // Hit for good, it is occupied: structure, not evidence of a mover.
+  for (int f = 0; f < 4; ++f) map.Integrate(RaysAlongX(1, 2.05, 0, 0.0));
+  evidence = map.EvidenceOf({walked, beside, far_away}, 100);
+  EXPECT_EQ(evidence.num_occupied, 1);
+  EXPECT_EQ(evidence.num_recently_free, 0);
+  EXPECT_DOUBLE_EQ(evidence.OccupiedShare(), 1.0 / 3.0);
+  // A free region is no ray: it frees the voxel without evidence.
+  map.AddDynamicBoxes({BoxFromCorners({1.9, 0.9, 0.0}, {2.2, 1.2, 1.0})});
+  EXPECT_EQ(map.StateAt(beside), VoxelState::kFree);
+  EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(beside)), -1);
+}
+
 TEST(OccupancyMap, AMissDoesNotClearAConfirmedVoxelNearerThanTheCameraSees) {
   // A leg 0.35 m ahead and another 0.65 m ahead are mapped; then the camera sees nothing
   // nearer than 0.3 m (a ZED's minimum depth) and only rays beside the legs cross their

@@ -119,10 +119,16 @@ TEST(PerceptionStage, WalkerBecomesDynamicByVotingWithItsVelocity) {
 TEST(PerceptionStage, UpstreamNeedsYoloToCallAWalkerDynamic) {
   PerceptionConfigs upstream = SmallConfigs();
   upstream.classifier.dynamic_from_voting = false;
+  upstream.classifier.dynamic_from_free_space = false;
   upstream.detector.voxel_range_fraction = 0.0;
   upstream.detector.yolo_box_shrink_px = 10;
   upstream.detector.yolo_box_shrink_ratio = 0.0;
   EXPECT_EQ(RunScene(upstream, 20, 0.0, Walker).max_dynamic, 0);
+  // Ours: without a box, and without voting, the walker's points land where rays had seen
+  // free space, and free-space evidence calls the walker dynamic.
+  PerceptionConfigs free_space = upstream;
+  free_space.classifier.dynamic_from_free_space = true;
+  EXPECT_EQ(RunScene(free_space, 20, 0.0, Walker).max_dynamic, 1);
   // With recorded person boxes the walker is a person, dynamic as soon as YOLO-Fusion lifts
   // its box: the voxel filter's 15 points per 0.1 m voxel at f = 264 px and skip 2 are
   // reached only within 0.1 x 264 / (2 sqrt 15) = 3.4 m, which the walker crosses at about

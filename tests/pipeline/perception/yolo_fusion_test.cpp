@@ -116,8 +116,10 @@ TEST(YoloFusion, ABoxOnStructureTheMapHoldsIsNoPerson) {
   on_wall.boxes.push_back({360.0, 60.0, 42.0, 180.0, 0.55, 0});
   EXPECT_EQ(fused({wall}, on_wall, nullptr).size(), 1u);  // Without the map it passes for a person.
   EXPECT_TRUE(fused({wall}, on_wall, &map).empty());
-  Detections2D walker;  // The person spans u = 320 +- 264 * 0.2 / 1.5 and rows 49 to 233.
-  walker.boxes.push_back({274.0, 40.0, 92.0, 205.0, 0.9, 0});
+  // The person spans u = 320 +- 264 * 0.2 / 1.5, and rows from above the image (the head is
+  // 1.4 m over the camera) to 180 + 264 * 0.3 / 1.5 = 233.
+  Detections2D walker;
+  walker.boxes.push_back({274.0, 0.0, 92.0, 245.0, 0.9, 0});
   const std::vector<DetectedBox> boxes = fused({wall, person}, walker, &map);
   ASSERT_EQ(boxes.size(), 1u);
   EXPECT_TRUE(boxes[0].is_human);

@@ -6,15 +6,19 @@ map:
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
-  yolo_static_map_max_ratio: 0.5  # ours: a box on mapped structure is a false detection
+  yolo_static_map_max_ratio: 0.3  # ours: a box on mapped structure is a false detection
+  yolo_person_min_height_m: 1.2  # ours: a person cluster at least this tall at its depth
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
   max_skip_ratio: 0.5          # §IV: T_ratio = 0.5
   dynamic_from_yolo: true      # §III-A: YOLO-Fusion plus the U-depth/DBSCAN ensemble
   dynamic_from_voting: true
+  dynamic_from_free_space: true  # ours: points landing in space rays had just cleared are a mover's
+  voting_static_map_max_ratio: 0.5  # ours: a voting candidate on mapped structure is static
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
+  one_box_per_track: true      # ours: a second box beside a track starts its own
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds

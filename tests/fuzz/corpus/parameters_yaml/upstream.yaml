@@ -56,8 +56,11 @@ tracker:
   clear_on_missed_tick: true   # §3.7
   coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
+  one_box_per_track: false     # §3.7: no one-to-one constraint
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
+  dynamic_from_free_space: false
+  voting_static_map_max_ratio: 1.0
   reshape_first_box_only: true # §3.9
 ftd:
   model: obs_kf                # §4.1
