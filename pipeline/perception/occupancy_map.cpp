@@ -62,9 +62,10 @@ OccupancyMap::OccupancyMap(const OccupancyMapConfig& config) : config_(config) {
   std::memcpy(&unknown_bits_, &l_unknown_, sizeof unknown_bits_);
   voxel_count_ = n;
   voxels_.reset(static_cast<Voxel*>(std::calloc(n, sizeof(Voxel))));
-  PCCBF_THROW_UNLESS(
-      voxels_ != nullptr, kConfig,
-      "map.size_*_m / map.resolution_m: cannot allocate " + std::to_string(n * sizeof(Voxel)) + " bytes for the map");
+  cleared_frames_.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
+  PCCBF_THROW_UNLESS(voxels_ != nullptr && cleared_frames_ != nullptr, kConfig,
+                     "map.size_*_m / map.resolution_m: cannot allocate " +
+                         std::to_string(n * (sizeof(Voxel) + sizeof(std::uint32_t))) + " bytes for the map");
   occupied_in_row_.assign(static_cast<std::size_t>(dims_.y()) * dims_.z(), 0);
   explored_min_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
   explored_max_ = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
@@ -99,6 +100,7 @@ void OccupancyMap::ForgetVoxels(const Eigen::Vector3i& lo, const Eigen::Vector3i
         if (voxel.log_odds_key == 0 && voxel.frame == 0) continue;
         StoreLogOdds(index, l_unknown_);
         voxels_[index] = Voxel{};
+        if (cleared_frames_[index] != 0) cleared_frames_[index] = 0;
       }
 }
 
@@ -132,7 +134,7 @@ float OccupancyMap::LogOddsOf(const Eigen::Vector3i& voxel) const {
 
 int OccupancyMap::FramesSinceCleared(const Eigen::Vector3i& voxel) const {
   if (!Contains(voxel)) return -1;
-  const std::uint32_t cleared = voxels_[IndexOf(voxel)].cleared_frame;
+  const std::uint32_t cleared = cleared_frames_[IndexOf(voxel)];
   return cleared == 0 ? -1 : static_cast<int>(frame_ - cleared);
 }
 
@@ -147,7 +149,7 @@ MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_
       ++evidence.num_occupied;
       continue;
     }
-    const std::uint32_t cleared = voxels_[index].cleared_frame;
+    const std::uint32_t cleared = cleared_frames_[index];
     if (cleared != 0 && frame_ - cleared <= static_cast<std::uint32_t>(max_age_frames)) ++evidence.num_recently_free;
   }
   return evidence;
@@ -213,7 +215,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   summary.camera_in_map = true;
   ++frame_;
   if (frame_ == 0) {  // The counter wrapped: forget old frame marks.
-    for (std::size_t i = 0; i < voxel_count_; ++i) voxels_[i].frame = voxels_[i].cleared_frame = 0;
+    for (std::size_t i = 0; i < voxel_count_; ++i) voxels_[i].frame = cleared_frames_[i] = 0;
     frame_ = 1;
   }
   touched_.clear();
@@ -306,7 +308,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     } else {
       // A miss on an unknown voxel makes it free.
       l = l < l_min_ ? l_min_ : std::max(l_min_, l + l_miss_);
-      voxels_[t.index].cleared_frame = frame_;
+      cleared_frames_[t.index] = frame_;
     }
     StoreLogOdds(t.index, l);
     ++summary.num_voxels_updated;

@@ -39,8 +39,8 @@
 /// anything that rises above ground_height_m (a 0.15 m step, a chair's legs) is hit. An
 /// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
 ///
-/// Memory: 16 bytes per voxel (20 x 20 x 3 m at 0.1 m: 1.2 M voxels, 19 MB; upstream's fixed
-/// 40 x 40 x 3 m: 77 MB), 4 per row of x; the voxel array is allocated zeroed, so only the
+/// Memory: 16 bytes per voxel, 4 of them the free-space evidence (20 x 20 x 3 m at 0.1 m:
+/// 1.2 M voxels, 19 MB; upstream's fixed 40 x 40 x 3 m: 77 MB), 4 per row of x; the voxel array is allocated zeroed, so only the
 /// pages of voxels ever touched are resident. A run of any length needs no more than that.
 /// Move-only; not thread-safe.
 
@@ -174,18 +174,19 @@ class OccupancyMap {
   // cache line: frame == frame_ means the voxel was touched this frame, at touched_[slot].
   // The log-odds is kept as its bits XOR those of the unknown value, so that zeroed memory is
   // an unknown voxel: the array comes from calloc, and pages no ray reaches are never written.
-  // cleared_frame is the frame_ of the latest miss applied (0: none).
   struct Voxel {
     std::uint32_t log_odds_key;
     std::uint32_t frame;
     std::uint32_t slot;
-    std::uint32_t cleared_frame;
   };
-  struct FreeVoxels {
-    void operator()(Voxel* voxels) const { std::free(voxels); }
+  struct FreeMemory {
+    void operator()(void* memory) const { std::free(memory); }
   };
   float LogOddsAt(std::int64_t index) const;
-  std::unique_ptr<Voxel[], FreeVoxels> voxels_;
+  std::unique_ptr<Voxel[], FreeMemory> voxels_;
+  // Per voxel, the frame_ of the latest miss applied (0: none): free-space evidence. Apart from
+  // voxels_, whose cache lines every ray walk reads, as only misses and EvidenceOf need it.
+  std::unique_ptr<std::uint32_t[], FreeMemory> cleared_frames_;
   std::size_t voxel_count_ = 0;
   std::uint32_t unknown_bits_ = 0;
   // Occupied voxels per row of x (index z * ny + y): OccupiedCentresIn() passes over empty rows.
