@@ -24,6 +24,7 @@ detector:
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
   yolo_static_map_max_ratio: 0.3  # ours: a box on mapped structure is a false detection
   yolo_person_min_height_m: 1.2  # ours: a person cluster at least this tall at its depth
+  yolo_pixel_to_nearest_box: true  # ours: where person boxes overlap, the nearest person's pixels
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -35,6 +36,7 @@ classifier:
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
   one_box_per_track: true      # ours: a second box beside a track starts its own
+  overlap_margin_m: 0.1        # ours: a voxel's slack in the overlap test, for small, shifting boxes up close
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
@@ -105,6 +107,7 @@ detector:
   yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
   yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
   yolo_box_shrink_ratio: 0.0
+  yolo_pixel_to_nearest_box: false  # §3.5: later boxes overwrite earlier tags
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
@@ -129,6 +132,7 @@ tracker:
   coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
   one_box_per_track: false     # §3.7: no one-to-one constraint
+  overlap_margin_m: 0.0        # §3.7: the 3-D IoU with the propagated box is non-zero
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
   dynamic_from_free_space: false

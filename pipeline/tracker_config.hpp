@@ -52,6 +52,12 @@ struct TrackerConfig {
   /// its whole history: a table's edge found beside a walker took the walker's dynamic
   /// entries, and with them force-dynamic.
   bool one_box_per_track = true;
+  /// A box continues a track only if it overlaps the track's propagated box grown by this on
+  /// every side, m; 0 = plain overlap (upstream). Boxes of voxel-filtered points have edges on
+  /// a 0.1 m grid, and the propagated box sits at the filter's lagging position: a person at
+  /// arm's length, seen as a 0.14 m patch that shifts each frame, overlapped nothing and started
+  /// a new track every few frames.
+  double overlap_margin_m = 0.1;
   int fix_size_history = 10;    ///< Sticky size applies after this many frames.
   double fix_size_ratio = 0.4;  ///< Keep the old size if every dimension changed <= this ratio.
   /// Upstream bug (§3.7, §7.2.12): a tracking tick without a fresh detection wipes all tracks.
@@ -89,6 +95,8 @@ struct TrackerConfig {
     a->Visit("fix_size_history", &fix_size_history, Unit::kCount, Range(0, 100000), "Sticky box size after this many frames");
     a->Visit("fix_size_ratio", &fix_size_ratio, Unit::kRatio, Range(0, 10), "Sticky size if every dimension changed <= this");
     a->Visit("one_box_per_track", &one_box_per_track, "Each track continues at most its most similar box (upstream: several)");
+    a->Visit("overlap_margin_m", &overlap_margin_m, Unit::kMeters, Range(0, 10),
+             "A box continues a track only overlapping its predicted box grown by this; 0 = plain (upstream)");
     a->Visit("clear_on_missed_tick", &clear_on_missed_tick, "Upstream bug: a tick with no fresh detection wipes tracks");
     a->Visit("coast_out_of_view_s", &coast_out_of_view_s, Unit::kSeconds, Range(0, 10),
              "A dynamic track not wholly in view lives on, predicted, this long; 0 = ends at once");

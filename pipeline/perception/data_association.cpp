@@ -20,11 +20,17 @@ double CosineSimilarity(const AssociationFeature& a, const AssociationFeature& b
 
 std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
                                 const std::vector<DetectedBox>& propagated,
-                                const Eigen::Vector3d& camera_W, double similarity_threshold,
-                                double max_distance_m, bool one_box_per_track) {
+                                const Eigen::Vector3d& camera_W, const TrackerConfig& config) {
+  const double max_distance_m = config.max_match_distance_m;
   std::vector<AssociationFeature> track_features;
+  std::vector<Box3> overlap_boxes;
   track_features.reserve(propagated.size());
-  for (const DetectedBox& p : propagated) track_features.push_back(AssociationFeatureOf(p, camera_W));
+  overlap_boxes.reserve(propagated.size());
+  for (const DetectedBox& p : propagated) {
+    track_features.push_back(AssociationFeatureOf(p, camera_W));
+    overlap_boxes.push_back(p.box);
+    overlap_boxes.back().size_m.array() += 2.0 * config.overlap_margin_m;
+  }
   std::vector<int> match(current.size(), -1);
   std::vector<double> similarity(current.size(), 0.0);
   for (std::size_t i = 0; i < current.size(); ++i) {
@@ -41,13 +47,13 @@ std::vector<int> AssociateBoxes(const std::vector<DetectedBox>& current,
         best = static_cast<int>(j);
       }
     }
-    if (best >= 0 && best_similarity > similarity_threshold &&
-        Iou3D(current[i].box, propagated[best].box) > 0.0) {
+    if (best >= 0 && best_similarity > config.similarity_threshold &&
+        Iou3D(current[i].box, overlap_boxes[best]) > 0.0) {
       match[i] = best;
       similarity[i] = best_similarity;
     }
   }
-  if (!one_box_per_track) return match;
+  if (!config.one_box_per_track) return match;
   // Per track, the box of highest similarity keeps it (ties: the first box).
   std::vector<int> keeper(propagated.size(), -1);
   for (std::size_t i = 0; i < current.size(); ++i) {

@@ -87,8 +87,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     p.box.center_m.head<2>() += track.filter.velocity_mps() * dt;
     propagated.push_back(std::move(p));
   }
-  const std::vector<int> match = AssociateBoxes(detections, propagated, camera_W, config_.similarity_threshold,
-                                                config_.max_match_distance_m, config_.one_box_per_track);
+  const std::vector<int> match = AssociateBoxes(detections, propagated, camera_W, config_);
   std::vector<Track> next;
   next.reserve(detections.size());
   std::vector<bool> taken(tracks_.size(), false);

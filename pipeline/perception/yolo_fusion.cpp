@@ -49,17 +49,29 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
 }  // namespace
 
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px, double shrink_px,
-                double shrink_ratio) {
-  for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
+                double shrink_ratio, bool nearest_claims) {
+  const auto inside = [&](const Detection2D& b, double su, double sv) {
+    return u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su && v_px >= b.y_min_px + sv &&
+           v_px <= b.y_min_px + b.height_px - sv;
+  };
+  const auto inside_shrunk = [&](const Detection2D& b) {
+    return inside(b, ShrinkOf(b.width_px, shrink_px, shrink_ratio), ShrinkOf(b.height_px, shrink_px, shrink_ratio));
+  };
+  if (!nearest_claims) {
+    for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
+      if (inside_shrunk(people[j])) return j;
+    }
+    return -1;
+  }
+  int claimant = -1;
+  for (int j = 0; j < static_cast<int>(people.size()); ++j) {
     const Detection2D& b = people[j];
-    const double su = ShrinkOf(b.width_px, shrink_px, shrink_ratio);
-    const double sv = ShrinkOf(b.height_px, shrink_px, shrink_ratio);
-    if (u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su && v_px >= b.y_min_px + sv &&
-        v_px <= b.y_min_px + b.height_px - sv) {
-      return j;
+    if (inside(b, 0.0, 0.0) &&
+        (claimant < 0 || b.y_min_px + b.height_px >= people[claimant].y_min_px + people[claimant].height_px)) {
+      claimant = j;
     }
   }
-  return -1;
+  return claimant >= 0 && inside_shrunk(people[claimant]) ? claimant : -1;
 }
 
 std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, int depth_width_px, int depth_height_px,
@@ -87,7 +99,7 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people, const
   for (std::size_t k = 0; k < filtered.size(); ++k) {
     const int i = filtered.indices[k];
     const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i], config.yolo_box_shrink_px,
-                              config.yolo_box_shrink_ratio);
+                              config.yolo_box_shrink_ratio, config.yolo_pixel_to_nearest_box);
     if (j < 0) continue;
     tagged[j].push_back(filtered.points_W[k]);
     rows_px[j].push_back(points.pixel_v[i]);

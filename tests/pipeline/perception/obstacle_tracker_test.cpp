@@ -25,6 +25,16 @@ Eigen::Isometry3d Camera() {
   return X;
 }
 
+// The association settings of a test: gate (0 = none), one box per track, overlap margin.
+TrackerConfig Association(double max_distance_m, bool one_box_per_track, double overlap_margin_m = 0.0) {
+  TrackerConfig config;
+  config.similarity_threshold = 0.02;
+  config.max_match_distance_m = max_distance_m;
+  config.one_box_per_track = one_box_per_track;
+  config.overlap_margin_m = overlap_margin_m;
+  return config;
+}
+
 ImageView View() {
   ImageView view;
   view.X_CW = Camera().inverse();
@@ -50,7 +60,7 @@ TEST(DataAssociation, FeatureAndCosineSimilarity) {
 TEST(DataAssociation, OverlapIsRequired) {
   const std::vector<DetectedBox> tracks = {BoxAt(2.0, 0.0), BoxAt(2.0, 1.5)};
   const std::vector<DetectedBox> now = {BoxAt(2.0, 1.45), BoxAt(2.05, 0.02), BoxAt(4.0, -2.0)};
-  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, 0.02, 0.0, false);
+  const auto match = AssociateBoxes(now, tracks, {0, 0, 0.3}, Association(0.0, false));
   EXPECT_EQ(match, (std::vector<int>{1, 0, -1}));
 }
 
@@ -67,8 +77,8 @@ TEST(DataAssociation, TheGateKeepsAFarTrackOfTheSameShapeAway) {
   far.points_W.assign(56, far.box.center_m);
   const std::vector<DetectedBox> tracks = {far, BoxAt(2.1, 0.0, 1.2)};
   ASSERT_NEAR(CosineSimilarity(AssociationFeatureOf(now, camera), AssociationFeatureOf(far, camera)), 1.0, 1e-12);
-  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.0, false), (std::vector<int>{0}));  // upstream
-  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, 0.02, 0.6, false), (std::vector<int>{1}));
+  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, Association(0.0, false)), (std::vector<int>{0}));  // upstream
+  EXPECT_EQ(AssociateBoxes({now}, tracks, camera, Association(0.6, false)), (std::vector<int>{1}));
 }
 
 // A walker's track, and this frame the walker and a table's edge beside him, 8 points, both
@@ -79,8 +89,21 @@ TEST(DataAssociation, OneBoxPerTrackLeavesTheLessSimilarBoxATrackOfItsOwn) {
   edge.points_W.resize(8);
   const std::vector<DetectedBox> now = {edge, BoxAt(2.05, 0.0)};
   const Eigen::Vector3d camera(0, 0, 0.3);
-  EXPECT_EQ(AssociateBoxes(now, tracks, camera, 0.02, 0.6, false), (std::vector<int>{0, 0}));  // upstream
-  EXPECT_EQ(AssociateBoxes(now, tracks, camera, 0.02, 0.6, true), (std::vector<int>{-1, 0}));
+  EXPECT_EQ(AssociateBoxes(now, tracks, camera, Association(0.6, false)), (std::vector<int>{0, 0}));  // upstream
+  EXPECT_EQ(AssociateBoxes(now, tracks, camera, Association(0.6, true)), (std::vector<int>{-1, 0}));
+}
+
+// A person at arm's length: the track's propagated box is a 0.19 m patch at the filter's
+// position, and this frame's box a 0.14 m patch 0.2 m on, 2.5 cm beside it.
+TEST(DataAssociation, TheOverlapMarginKeepsASmallShiftingBoxOnItsTrack) {
+  const std::vector<DetectedBox> tracks = {BoxAt(1.95, 0.40, 0.19)};
+  const std::vector<DetectedBox> now = {BoxAt(2.14, 0.49, 0.14)};
+  const Eigen::Vector3d camera(1.6, 0.2, 0.3);
+  EXPECT_EQ(AssociateBoxes(now, tracks, camera, Association(0.6, true)), (std::vector<int>{-1}));  // upstream
+  EXPECT_EQ(AssociateBoxes(now, tracks, camera, Association(0.6, true, 0.1)), (std::vector<int>{0}));
+  // The margin is no licence to take a neighbour's track: a box 0.2 m beside it starts its own.
+  const std::vector<DetectedBox> apart = {BoxAt(2.32, 0.49, 0.14)};
+  EXPECT_EQ(AssociateBoxes(apart, tracks, camera, Association(0.6, true, 0.1)), (std::vector<int>{-1}));
 }
 
 TEST(ObstacleTracker, ASecondBoxOnATrackStartsAfreshOrTakesACopyUpstream) {

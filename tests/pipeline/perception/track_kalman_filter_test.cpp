@@ -75,7 +75,9 @@ TEST(TrackKalmanFilter, FixedStepReadsTheTrueSpeedAtItsOwnRateFromTheSecondFrame
   for (int f = 0; f < 12; ++f) {
     const TimeNs t = f * 33'000'000;
     const Eigen::Vector2d c(0.033 * f, 0.0);
-    if (f > 0) EXPECT_NEAR(TrackPseudoMeasurement(c, t, previous, config)[2], 1.0, 1e-9) << f;
+    if (f > 0) {
+      EXPECT_NEAR(TrackPseudoMeasurement(c, t, previous, config)[2], 1.0, 1e-9) << f;
+    }
     previous.insert(previous.begin(), {t, c, {1.0, 0.0}});
   }
 }

@@ -140,6 +140,19 @@ TEST(YoloFusion, PixelTestShrinksBoxesAndLaterBoxesWin) {
   EXPECT_EQ(PersonBoxAt(far, 120, 8, 0, 0.05), -1);
 }
 
+// Two people in line: the nearer one's box (bottom edge at row 300) overlaps the farther
+// one's (bottom edge at 200). Where they overlap the nearer person is what the camera sees.
+TEST(YoloFusion, WhereBoxesOverlapTheNearestPersonClaimsThePixel) {
+  const std::vector<Detection2D> boxes = {{100, 50, 120, 250, 1, 0}, {180, 40, 60, 160, 1, 0}};
+  EXPECT_EQ(PersonBoxAt(boxes, 200, 100, 0, 0.05), 1);  // upstream: the later box
+  EXPECT_EQ(PersonBoxAt(boxes, 200, 100, 0, 0.05, true), 0);
+  EXPECT_EQ(PersonBoxAt(boxes, 230, 100, 0, 0.05, true), 1);  // only in the farther box
+  // Within the nearer box's rim (6 px at the right) the pixel is neither person's: the rim is
+  // where a box meets what stands behind it.
+  EXPECT_EQ(PersonBoxAt(boxes, 217, 100, 0, 0.05, true), -1);
+  EXPECT_EQ(PersonBoxAt(boxes, 217, 100, 0, 0.05), 1);
+}
+
 TEST(YoloFusion, ColourBoxesAreScaledToTheDepthImage) {
   // The same person box given on a 1280 x 720 colour image maps onto the 640 x 360 depth.
   const CameraModel camera = testing::TestCamera(640, 360, 264.0, 0.3);

@@ -8,6 +8,7 @@ detector:
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
   yolo_static_map_max_ratio: 0.3  # ours: a box on mapped structure is a false detection
   yolo_person_min_height_m: 1.2  # ours: a person cluster at least this tall at its depth
+  yolo_pixel_to_nearest_box: true  # ours: where person boxes overlap, the nearest person's pixels
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -19,6 +20,7 @@ classifier:
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
   one_box_per_track: true      # ours: a second box beside a track starts its own
+  overlap_margin_m: 0.1        # ours: a voxel's slack in the overlap test, for small, shifting boxes up close
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds

@@ -33,6 +33,7 @@ detector:
   yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
   yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
   yolo_box_shrink_ratio: 0.0
+  yolo_pixel_to_nearest_box: false  # §3.5: later boxes overwrite earlier tags
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
@@ -57,6 +58,7 @@ tracker:
   coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
   one_box_per_track: false     # §3.7: no one-to-one constraint
+  overlap_margin_m: 0.0        # §3.7: the 3-D IoU with the propagated box is non-zero
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
   dynamic_from_free_space: false
