@@ -44,6 +44,12 @@ struct ClassifierConfig {
   /// points in voxels the static map holds occupied is mapped structure (a table seen from a
   /// new side), not a mover; 1 = no veto (the paper's voting alone).
   double voting_static_map_max_ratio = 0.5;
+  /// Ours: a point votes only when its motion exceeds what depth noise explains, sigma_z =
+  /// this * z^2 at its depth z (stereo: sigma_d / (fx B); the simulator's ZED2i measured
+  /// sigma_d = 0.177 px, fx = 264 px, B = 0.12 m), 1/m; 0 = none (the paper). At 4.6 m the
+  /// noise is 0.12 m, which over the 0.33 s voting interval reads 0.36 m/s: every point of a
+  /// stereo-seen cylinder voted.
+  double voting_depth_noise_per_m = 0.0056;
   /// Upstream quirk (§3.9): only box 0 is re-shaped to the dynamic points' AABB.
   bool reshape_first_box_only = false;
   bool use_size_filter = true;   ///< Keep only boxes near the target size (constrain_size).
@@ -78,6 +84,8 @@ struct ClassifierConfig {
     a->Visit("free_space_max_age_frames", &free_space_max_age_frames, Unit::kCount, Range(0, 100000), "Free-space evidence: a voxel cleared at most this many map frames ago counts");
     a->Visit("free_space_min_points", &free_space_min_points, Unit::kCount, Range(1, 100000), "Free-space evidence: fewest points a cluster needs to give it");
     a->Visit("voting_static_map_max_ratio", &voting_static_map_max_ratio, Unit::kRatio, Range(0, 1), "A voting candidate mostly on occupied map voxels is static (1 = off)");
+    a->Visit("voting_depth_noise_per_m", &voting_depth_noise_per_m, Unit::kPerMeter, Range(0, 1),
+             "A point votes only beyond its depth noise sigma_z = this z^2; 0 = none (paper)");
     a->Visit("reshape_first_box_only", &reshape_first_box_only, "Upstream quirk: only box 0 is re-shaped to its points");
     a->Visit("use_size_filter", &use_size_filter, "Keep only dynamic boxes near the target size");
     a->Visit("target_size_x_m", &target_size_x_m, Unit::kMeters, kSize, "Target dynamic box size x");

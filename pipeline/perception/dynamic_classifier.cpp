@@ -7,12 +7,20 @@
 
 namespace pccbf::pipeline {
 
-bool InCameraView(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_WC,
-                  const ClassifierConfig& config) {
-  const Eigen::Vector3d p_C = X_WC.inverse() * p_W;
+namespace {
+
+// InCameraView for a point given in the camera's frame.
+bool InView(const Eigen::Vector3d& p_C, const ClassifierConfig& config) {
   if (!(p_C.z() > 0.0 && p_C.z() < config.fov_max_depth_m)) return false;
   return std::abs(p_C.x() / p_C.z()) < std::tan(config.fov_half_h_rad) &&
          std::abs(p_C.y() / p_C.z()) < std::tan(config.fov_half_v_rad);
+}
+
+}  // namespace
+
+bool InCameraView(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_WC,
+                  const ClassifierConfig& config) {
+  return InView(X_WC.inverse() * p_W, config);
 }
 
 VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
@@ -24,8 +32,10 @@ VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
   result.num_points = static_cast<int>(current_W.size());
   if (current_W.empty() || old_W.empty() || interval_s <= 0.0) return result;
   const KdTree3 old_tree(old_W);
+  const Eigen::Isometry3d X_CW_old = X_WC_old.inverse();
   for (const Eigen::Vector3d& p : current_W) {
-    if (!InCameraView(p, X_WC_old, config)) {
+    const Eigen::Vector3d p_C = X_CW_old * p;
+    if (!InView(p_C, config)) {
       ++result.num_skipped;
       continue;
     }
@@ -40,7 +50,8 @@ VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
       ++result.num_skipped;
       continue;
     }
-    if (v.norm() > config.dynamic_velocity_mps) ++result.num_votes;
+    const double noise_mps = config.voting_depth_noise_per_m * p_C.z() * p_C.z() / interval_s;
+    if (v.norm() - noise_mps > config.dynamic_velocity_mps) ++result.num_votes;
   }
   const int remaining = result.num_points - result.num_skipped;
   result.is_candidate = remaining > 0 &&

@@ -11,7 +11,8 @@
 /// - Point voting (VotePointVelocities): each point of the current cluster is compared with
 ///   the nearest point of the cluster g = min(frame_gap, history - 1) entries back. A point
 ///   not in the old camera's view, without an old point within match_radius_m, or moving
-///   against the box's motion is skipped; the others vote if faster than V_dyn. The track is
+///   against the box's motion is skipped; the others vote if faster than V_dyn (ours: after
+///   taking off what the depth noise at the point's depth explains). The track is
 ///   a candidate if votes / remaining >= V_vote, the filter speed >= V_dyn and skipped /
 ///   remaining < T_ratio; a candidate with at least consistency_threshold entries is dynamic.
 ///   Voting decides only when classifier.dynamic_from_voting (paper); upstream never lets it.

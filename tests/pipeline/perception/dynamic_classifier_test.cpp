@@ -52,6 +52,38 @@ TEST(DynamicClassifier, MovingSlabVotesStaticSlabDoesNot) {
   EXPECT_LT(still.num_votes, 10);
 }
 
+// A slab 4.6 m from the camera seen through stereo depth noise: sigma_z = 0.0056 z^2 = 0.12 m
+// along the line of sight, fresh each frame.
+std::vector<Eigen::Vector3d> StereoSlab(double x, unsigned seed) {
+  std::vector<Eigen::Vector3d> pts = Slab(x, 0.0, 0.0, seed);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> depth_noise(0.0, 0.0056 * x * x);
+  for (Eigen::Vector3d& p : pts) p.x() += depth_noise(rng);
+  return pts;
+}
+
+TEST(DynamicClassifier, StereoDepthNoiseIsNoMotion) {
+  ClassifierConfig paper_voting;
+  paper_voting.voting_depth_noise_per_m = 0.0;
+  const ClassifierConfig config;
+  const auto old_pts = StereoSlab(4.6, 1);
+  // The noisy centre moved 0.05 m towards the camera; the filter read 0.38 m/s.
+  const VotingResult plain = VotePointVelocities(StereoSlab(4.6, 2), old_pts, kCamera, 0.33,
+                                                 {-0.05, 0.0}, 0.38, paper_voting);
+  const int remaining = plain.num_points - plain.num_skipped;
+  EXPECT_GT(plain.num_votes, remaining / 2);  // of the points moving the box's way, most vote
+  const VotingResult allowed = VotePointVelocities(StereoSlab(4.6, 2), old_pts, kCamera, 0.33,
+                                                   {-0.05, 0.0}, 0.38, config);
+  EXPECT_EQ(allowed.num_skipped, plain.num_skipped);
+  EXPECT_LT(allowed.num_votes, remaining / 5);
+  EXPECT_FALSE(allowed.is_candidate);
+  // A walker there at 1 m/s moves 0.33 m, beyond the noise: every point still votes.
+  const VotingResult walker = VotePointVelocities(Slab(4.27, 0.0, 0.01, 2), Slab(4.6, 0.0, 0.01, 1), kCamera,
+                                                  0.33, {-0.33, 0.0}, 1.0, config);
+  EXPECT_EQ(walker.num_votes, 75);
+  EXPECT_TRUE(walker.is_candidate);
+}
+
 TEST(DynamicClassifier, SlowFilterSpeedVetoesTheVote) {
   const ClassifierConfig config;
   const VotingResult r = VotePointVelocities(Slab(2.17, 0.0, 0.0, 2), Slab(2.5, 0.0, 0.0, 1),
