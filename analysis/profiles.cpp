@@ -24,7 +24,7 @@ detector:
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
   yolo_static_map_max_ratio: 0.3  # ours: a box on mapped structure is a false detection
   yolo_person_min_height_m: 1.2  # ours: a person cluster at least this tall at its depth
-  yolo_pixel_to_nearest_box: true  # ours: where person boxes overlap, the nearest person's pixels
+  yolo_merge_duplicate_people: true  # ours: two boxes lifted onto one person are one
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8
@@ -108,7 +108,7 @@ detector:
   yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
   yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
   yolo_box_shrink_ratio: 0.0
-  yolo_pixel_to_nearest_box: false  # §3.5: later boxes overwrite earlier tags
+  yolo_merge_duplicate_people: false  # §3.5: each box lifts its own cluster
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth

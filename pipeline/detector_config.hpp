@@ -112,11 +112,11 @@ struct DetectorConfig {
   /// ... or by this share of the box's width and height, if more: a fixed 10 px keeps only the
   /// middle half of a person 2.5 m away (47 px wide), too few points to cluster in one piece.
   double yolo_box_shrink_ratio = 0.05;
-  /// A pixel inside several person boxes belongs to the one whose bottom edge is lowest in the
-  /// image: on a flat floor that person stands nearest and hides the others there. Upstream
-  /// (false) gives it to the later box, so a walker seen through a farther person's box was
-  /// lifted twice and the second copy became a dynamic track of its own.
-  bool yolo_pixel_to_nearest_box = true;
+  /// Two person boxes lifted onto one body (some point of one within the YOLO DBSCAN radius of
+  /// some point of the other) are one person: the box with more points stays. A walker seen
+  /// through a farther person's box is split between both boxes' pixels; upstream (false) lifts
+  /// him twice, and the smaller copy became a dynamic track of its own.
+  bool yolo_merge_duplicate_people = true;
   /// A person that the depth detectors found too takes YOLO-Fusion's box and points (paper:
   /// the precise person box); upstream unites both boxes, which takes in whatever the depth
   /// clusters merged with the person (a table leg beside them).
@@ -221,8 +221,8 @@ struct DetectorConfig {
              "YOLO-Fusion: a cluster with more of its points in occupied static-map voxels is structure; 1 = off");
     a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");
     a->Visit("yolo_box_shrink_ratio", &yolo_box_shrink_ratio, Unit::kRatio, Range(0, 0.45), "... or by this share of its width and height, if more");
-    a->Visit("yolo_pixel_to_nearest_box", &yolo_pixel_to_nearest_box,
-             "A pixel in several person boxes is the one's whose bottom edge is lowest (upstream: the later box's)");
+    a->Visit("yolo_merge_duplicate_people", &yolo_merge_duplicate_people,
+             "Person boxes lifted onto the same person are one, the one with more points (upstream: both)");
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");
     a->Visit("yolo_confirms_single_depth_box", &yolo_confirms_single_depth_box,
              "A near YOLO box matching one unpaired U-depth or DBSCAN box is a person (upstream: dropped)");

@@ -46,32 +46,50 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
   return person;
 }
 
+// Whether some point of `a` lies within radius_m of some point of `b`.
+bool Touch(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, double radius_m) {
+  for (const Eigen::Vector3d& p : a) {
+    for (const Eigen::Vector3d& q : b) {
+      if ((p - q).squaredNorm() <= radius_m * radius_m) return true;
+    }
+  }
+  return false;
+}
+
+// Drops every person whose points touch (within radius_m) those of a person with more points
+// (of equals, the earlier stays): two 2-D boxes lifted onto one body, split where they meet.
+std::vector<DetectedBox> WithoutDuplicatePeople(std::vector<DetectedBox> people, double radius_m) {
+  const auto outranks = [&](std::size_t a, std::size_t b) {
+    return people[a].points_W.size() > people[b].points_W.size() ||
+           (people[a].points_W.size() == people[b].points_W.size() && a < b);
+  };
+  std::vector<bool> duplicate(people.size(), false);
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    for (std::size_t j = 0; j < people.size() && !duplicate[i]; ++j) {
+      duplicate[i] = j != i && outranks(j, i) && Touch(people[i].points_W, people[j].points_W, radius_m);
+    }
+  }
+  std::vector<DetectedBox> kept;
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    if (!duplicate[i]) kept.push_back(std::move(people[i]));
+  }
+  return kept;
+}
+
 }  // namespace
 
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px, double shrink_px,
-                double shrink_ratio, bool nearest_claims) {
-  const auto inside = [&](const Detection2D& b, double su, double sv) {
-    return u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su && v_px >= b.y_min_px + sv &&
-           v_px <= b.y_min_px + b.height_px - sv;
-  };
-  const auto inside_shrunk = [&](const Detection2D& b) {
-    return inside(b, ShrinkOf(b.width_px, shrink_px, shrink_ratio), ShrinkOf(b.height_px, shrink_px, shrink_ratio));
-  };
-  if (!nearest_claims) {
-    for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
-      if (inside_shrunk(people[j])) return j;
-    }
-    return -1;
-  }
-  int claimant = -1;
-  for (int j = 0; j < static_cast<int>(people.size()); ++j) {
+                double shrink_ratio) {
+  for (int j = static_cast<int>(people.size()) - 1; j >= 0; --j) {
     const Detection2D& b = people[j];
-    if (inside(b, 0.0, 0.0) &&
-        (claimant < 0 || b.y_min_px + b.height_px >= people[claimant].y_min_px + people[claimant].height_px)) {
-      claimant = j;
+    const double su = ShrinkOf(b.width_px, shrink_px, shrink_ratio);
+    const double sv = ShrinkOf(b.height_px, shrink_px, shrink_ratio);
+    if (u_px >= b.x_min_px + su && u_px <= b.x_min_px + b.width_px - su && v_px >= b.y_min_px + sv &&
+        v_px <= b.y_min_px + b.height_px - sv) {
+      return j;
     }
   }
-  return claimant >= 0 && inside_shrunk(people[claimant]) ? claimant : -1;
+  return -1;
 }
 
 std::vector<Detection2D> PersonBoxesInDepthPixels(const Detections2D& people, int depth_width_px, int depth_height_px,
@@ -99,7 +117,7 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people, const
   for (std::size_t k = 0; k < filtered.size(); ++k) {
     const int i = filtered.indices[k];
     const int j = PersonBoxAt(boxes, points.pixel_u[i], points.pixel_v[i], config.yolo_box_shrink_px,
-                              config.yolo_box_shrink_ratio, config.yolo_pixel_to_nearest_box);
+                              config.yolo_box_shrink_ratio);
     if (j < 0) continue;
     tagged[j].push_back(filtered.points_W[k]);
     rows_px[j].push_back(points.pixel_v[i]);
@@ -129,7 +147,7 @@ std::vector<DetectedBox> DetectYoloFusionBoxes(const Detections2D& people, const
     box.is_human = true;
     result.push_back(std::move(box));
   }
-  return result;
+  return config.yolo_merge_duplicate_people ? WithoutDuplicatePeople(std::move(result), radius) : result;
 }
 
 }  // namespace pccbf::pipeline

@@ -9,7 +9,9 @@
 /// a head does; its axis-aligned box (x, y widths floored at detector.min_box_width_m) is the
 /// detection. A box with no point or no cluster yields nothing, and neither does one whose
 /// person lies mostly in voxels the static map holds occupied
-/// (detector.yolo_static_map_max_ratio).
+/// (detector.yolo_static_map_max_ratio). With detector.yolo_merge_duplicate_people, of two
+/// boxes whose persons' points touch (within the DBSCAN radius) only the one with more points
+/// stays.
 
 #include <vector>
 
@@ -24,12 +26,9 @@ namespace pccbf::pipeline {
 
 /// Index of the person box (in `people`) containing pixel (u, v) after shrinking, or -1.
 /// Boxes are in depth-image pixels. Each side moves in by shrink_px or by shrink_ratio of the
-/// box's width (left, right) or height (top, bottom), whichever is more. A pixel in several
-/// boxes goes to the later one (upstream), or with nearest_claims to the box whose bottom edge
-/// is lowest in the image (ties: the later one), whose person stands nearest on a flat floor
-/// and hides the others there; within that box's rim it goes to none.
+/// box's width (left, right) or height (top, bottom), whichever is more.
 int PersonBoxAt(const std::vector<Detection2D>& people, double u_px, double v_px,
-                double shrink_px, double shrink_ratio = 0.0, bool nearest_claims = false);
+                double shrink_px, double shrink_ratio = 0.0);
 
 /// The boxes of detector.person_class_id in `people`, given on a color_width_px x
 /// color_height_px image, in the pixels of the depth image (same optical frame, K = C); pass 0

@@ -1,5 +1,7 @@
 #include "pipeline/perception/yolo_fusion.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "pipeline/perception/occupancy_map.hpp"
@@ -50,16 +52,40 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
 }
 
 // YOLO-Fusion's boxes for `people` over a depth render of `solids` (TestCamera, 640 x 360,
-// f = 264 px, 0.3 m up), with `top_ratio` as detector.yolo_cluster_top_ratio.
-std::vector<DetectedBox> FusedBoxes(const std::vector<Box3>& solids, const Detections2D& people, double top_ratio) {
+// f = 264 px, 0.3 m up), with `top_ratio` as detector.yolo_cluster_top_ratio and
+// detector.yolo_merge_duplicate_people as given.
+std::vector<DetectedBox> FusedBoxes(const std::vector<Box3>& solids, const Detections2D& people, double top_ratio,
+                                    bool merge_duplicate_people = true) {
   const CameraModel camera = testing::TestCamera(640, 360, 264.0, 0.3);
   const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, solids, 0, 0.0, 1, 8.0);
   DetectorConfig config;
   config.yolo_cluster_top_ratio = top_ratio;
+  config.yolo_merge_duplicate_people = merge_duplicate_people;
   const DepthPoints points =
       ProjectDepth(depth, camera.intrinsics, camera.X_BC, DetectorDepthSampling(config, CameraConfig{}));
   const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(config, CameraConfig{}));
   return DetectYoloFusionBoxes(people, points, kept, 640, 360, 0, 0, config);
+}
+
+// A walker 2.5 m ahead (columns 299 to 341, rows 32 to 212) hides a person 3.2 m ahead whose
+// box (columns 315 to 356, rows 64 to 204) comes later: its pixels on the walker go to it, and
+// the walker's right side, which reaches its top and is tall enough there, is lifted again.
+TEST(YoloFusion, TwoBoxesLiftedOntoOneBodyAreOnePerson) {
+  const Box3 walker = BoxFromCorners({2.5, -0.2, 0.0}, {2.8, 0.2, 1.7});
+  Detections2D people;
+  people.boxes.push_back({289.0, 22.0, 62.0, 200.0, 0.9, 0});
+  people.boxes.push_back({315.0, 64.5, 41.0, 140.0, 0.9, 0});
+  const std::vector<DetectedBox> upstream = FusedBoxes({walker}, people, 0.15, false);
+  ASSERT_EQ(upstream.size(), 2u);
+  const std::vector<DetectedBox> merged = FusedBoxes({walker}, people, 0.15);
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_EQ(merged[0].points_W.size(), std::max(upstream[0].points_W.size(), upstream[1].points_W.size()));
+  // Two people side by side, 1 m apart, stay two.
+  const Box3 beside = BoxFromCorners({2.5, -1.2, 0.0}, {2.8, -0.8, 1.7});
+  Detections2D both;
+  both.boxes.push_back({289.0, 22.0, 62.0, 200.0, 0.9, 0});
+  both.boxes.push_back({394.5, 22.0, 63.0, 200.0, 0.9, 0});
+  EXPECT_EQ(FusedBoxes({walker, beside}, both, 0.15).size(), 2u);
 }
 
 TEST(YoloFusion, ThePersonIsTheNearestClusterThatReachesTheBoxTopNotTheLargest) {
@@ -138,19 +164,6 @@ TEST(YoloFusion, PixelTestShrinksBoxesAndLaterBoxesWin) {
   EXPECT_EQ(PersonBoxAt(far, 101, 100, 0, 0.05), -1);
   EXPECT_EQ(PersonBoxAt(far, 103, 100, 10, 0.05), -1);  // the larger of the two rims
   EXPECT_EQ(PersonBoxAt(far, 120, 8, 0, 0.05), -1);
-}
-
-// Two people in line: the nearer one's box (bottom edge at row 300) overlaps the farther
-// one's (bottom edge at 200). Where they overlap the nearer person is what the camera sees.
-TEST(YoloFusion, WhereBoxesOverlapTheNearestPersonClaimsThePixel) {
-  const std::vector<Detection2D> boxes = {{100, 50, 120, 250, 1, 0}, {180, 40, 60, 160, 1, 0}};
-  EXPECT_EQ(PersonBoxAt(boxes, 200, 100, 0, 0.05), 1);  // upstream: the later box
-  EXPECT_EQ(PersonBoxAt(boxes, 200, 100, 0, 0.05, true), 0);
-  EXPECT_EQ(PersonBoxAt(boxes, 230, 100, 0, 0.05, true), 1);  // only in the farther box
-  // Within the nearer box's rim (6 px at the right) the pixel is neither person's: the rim is
-  // where a box meets what stands behind it.
-  EXPECT_EQ(PersonBoxAt(boxes, 217, 100, 0, 0.05, true), -1);
-  EXPECT_EQ(PersonBoxAt(boxes, 217, 100, 0, 0.05), 1);
 }
 
 TEST(YoloFusion, ColourBoxesAreScaledToTheDepthImage) {

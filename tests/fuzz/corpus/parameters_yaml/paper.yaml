@@ -8,7 +8,7 @@ detector:
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
   yolo_static_map_max_ratio: 0.3  # ours: a box on mapped structure is a false detection
   yolo_person_min_height_m: 1.2  # ours: a person cluster at least this tall at its depth
-  yolo_pixel_to_nearest_box: true  # ours: where person boxes overlap, the nearest person's pixels
+  yolo_merge_duplicate_people: true  # ours: two boxes lifted onto one person are one
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
   voting_ratio: 0.8            # §IV: V_vote = 0.8

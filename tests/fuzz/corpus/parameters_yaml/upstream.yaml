@@ -33,7 +33,7 @@ detector:
   yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
   yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
   yolo_box_shrink_ratio: 0.0
-  yolo_pixel_to_nearest_box: false  # §3.5: later boxes overwrite earlier tags
+  yolo_merge_duplicate_people: false  # §3.5: each box lifts its own cluster
   dbscan_epsilon: 0.1
   yolo_dbscan_epsilon: 0.05
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
