@@ -69,14 +69,6 @@ bool HasDistortion(const CameraIntrinsics& intrinsics) {
   return false;
 }
 
-bool ImageView::Contains(const Eigen::Vector3d& p_W, double near_margin_m) const {
-  const Eigen::Vector3d p_C = X_CW * p_W;
-  if (!(p_C.z() > 0.0) || p_C.z() < min_depth_m + near_margin_m) return false;
-  const double u = fx_px * p_C.x() / p_C.z() + cx_px;
-  const double v = fy_px * p_C.y() / p_C.z() + cy_px;
-  return u >= u_min_px && u <= u_max_px && v >= v_min_px && v <= v_max_px;
-}
-
 DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrinsics,
                          const Eigen::Isometry3d& X_WC, const DepthSampling& s) {
   PCCBF_THROW_UNLESS(frame.width_px == intrinsics.width_px &&
@@ -112,14 +104,15 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   if (s.too_near == DepthPixelRule::kSkip) out.view.min_depth_m = s.min_depth_m;
   const int cols = (frame.width_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
   const int rows = (frame.height_px - 2 * s.margin_px + s.skip_px - 1) / s.skip_px;
-  if (cols > 0 && rows > 0) {
-    const std::size_t capacity = static_cast<std::size_t>(cols) * rows;
-    out.points_W.reserve(capacity);
-    out.is_hit.reserve(capacity);
-    out.depth_m.reserve(capacity);
-    out.pixel_u.reserve(capacity);
-    out.pixel_v.reserve(capacity);
-  }
+  // Written by index into buffers sized for every sampled pixel, then cut to the points kept:
+  // five push_backs a pixel cost as much as the projection itself.
+  const std::size_t capacity = cols > 0 && rows > 0 ? static_cast<std::size_t>(cols) * rows : 0;
+  out.points_W.resize(capacity);
+  out.is_hit.resize(capacity);
+  out.depth_m.resize(capacity);
+  out.pixel_u.resize(capacity);
+  out.pixel_v.resize(capacity);
+  std::size_t n = 0;
   const Eigen::Matrix3d R = X_WC.rotation();
   const Eigen::Vector3d t = X_WC.translation();
   const double inv_fx = 1.0 / intrinsics.fx_px, inv_fy = 1.0 / intrinsics.fy_px;
@@ -148,13 +141,19 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
         }
       }
       const Eigen::Vector3d p_C((u - intrinsics.cx_px) * inv_fx * d, ry * d, d);
-      out.points_W.push_back(R * p_C + t);
-      out.is_hit.push_back(hit ? 1 : 0);
-      out.depth_m.push_back(static_cast<float>(d));
-      out.pixel_u.push_back(u);
-      out.pixel_v.push_back(v);
+      out.points_W[n] = R * p_C + t;
+      out.is_hit[n] = hit ? 1 : 0;
+      out.depth_m[n] = static_cast<float>(d);
+      out.pixel_u[n] = u;
+      out.pixel_v[n] = v;
+      ++n;
     }
   }
+  out.points_W.resize(n);
+  out.is_hit.resize(n);
+  out.depth_m.resize(n);
+  out.pixel_u.resize(n);
+  out.pixel_v.resize(n);
   return out;
 }
 

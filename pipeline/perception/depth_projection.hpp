@@ -77,8 +77,14 @@ struct ImageView {
   double min_depth_m = 0.0;
 
   /// True when p_W lies at least min_depth_m + near_margin_m deep and projects inside the
-  /// sampled pixel area.
-  bool Contains(const Eigen::Vector3d& p_W, double near_margin_m = 0.0) const;
+  /// sampled pixel area. Inline: the map asks it of every voxel a frame's rays touch.
+  bool Contains(const Eigen::Vector3d& p_W, double near_margin_m = 0.0) const {
+    const Eigen::Vector3d p_C = X_CW * p_W;
+    if (!(p_C.z() > 0.0) || p_C.z() < min_depth_m + near_margin_m) return false;
+    const double u = fx_px * p_C.x() / p_C.z() + cx_px;
+    const double v = fy_px * p_C.y() / p_C.z() + cy_px;
+    return u >= u_min_px && u <= u_max_px && v >= v_min_px && v <= v_max_px;
+  }
 };
 
 /// The projected points of one depth frame, in sampling order (row by row).
