@@ -7,8 +7,9 @@
 /// 0.5 point_std (3)]. A current box continues the track whose propagated box (its last box
 /// moved by the filter velocity over the frame step) has the highest cosine similarity with
 /// it (ties: the later track), provided the similarity exceeds tracker.similarity_threshold
-/// and the two boxes overlap (3-D IoU > 0, with tracker.overlap_margin_m of slack); otherwise it starts a new track. As upstream, two
-/// current boxes may continue the same track.
+/// and the two boxes overlap (3-D IoU > 0, with tracker.overlap_margin_m of slack); otherwise
+/// it starts a new track. Upstream lets two current boxes continue the same track;
+/// tracker.one_box_per_track keeps only the most similar.
 
 #include <vector>
 

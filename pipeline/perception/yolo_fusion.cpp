@@ -47,7 +47,7 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
 }
 
 // Whether some point of `a` lies within radius_m of some point of `b`.
-bool Touch(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, double radius_m) {
+bool PointsTouch(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, double radius_m) {
   for (const Eigen::Vector3d& p : a) {
     for (const Eigen::Vector3d& q : b) {
       if ((p - q).squaredNorm() <= radius_m * radius_m) return true;
@@ -66,7 +66,7 @@ std::vector<DetectedBox> WithoutDuplicatePeople(std::vector<DetectedBox> people,
   std::vector<bool> duplicate(people.size(), false);
   for (std::size_t i = 0; i < people.size(); ++i) {
     for (std::size_t j = 0; j < people.size() && !duplicate[i]; ++j) {
-      duplicate[i] = j != i && outranks(j, i) && Touch(people[i].points_W, people[j].points_W, radius_m);
+      duplicate[i] = j != i && outranks(j, i) && PointsTouch(people[i].points_W, people[j].points_W, radius_m);
     }
   }
   std::vector<DetectedBox> kept;
