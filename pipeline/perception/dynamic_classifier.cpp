@@ -80,9 +80,10 @@ bool MovesThroughFreeSpace(const Track& track, const ClassifierConfig& config) {
   return true;
 }
 
-// Classifies the newest entry of one track; `map` is the static map after this frame, or null.
+// Classifies the newest entry of one track; `evidence` is where its points land in the static
+// map after this frame, or null without a map.
 bool IsDynamic(const Track& track, const ClassifierConfig& config, const TrackerConfig& tracker,
-               const OccupancyMap* map) {
+               const MapEvidence* evidence) {
   const TrackEntry& now = track.history.front();
   if (now.detection.is_human && config.dynamic_from_yolo) return true;
   if (config.dynamic_from_free_space && MovesThroughFreeSpace(track, config)) return true;
@@ -104,8 +105,8 @@ bool IsDynamic(const Track& track, const ClassifierConfig& config, const Tracker
   const bool candidate = VotePointVelocities(now.detection.points_W, old.detection.points_W, old.X_WC, interval_s,
                                              displacement, track.filter.velocity_mps().norm(), config)
                              .is_candidate;
-  if (!candidate || map == nullptr || config.voting_static_map_max_ratio >= 1.0) return candidate;
-  return map->EvidenceOf(now.detection.points_W, 0).OccupiedShare() <= config.voting_static_map_max_ratio;
+  if (!candidate || evidence == nullptr || config.voting_static_map_max_ratio >= 1.0) return candidate;
+  return evidence->OccupiedShare() <= config.voting_static_map_max_ratio;
 }
 
 std::vector<Eigen::Vector3d> PointsInside(const Box3& box,
@@ -136,12 +137,17 @@ std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
   for (Track& track : *tracks) {
     TrackEntry& now = track.history.front();
     const std::vector<Eigen::Vector3d>& points = now.detection.points_W;
-    if (map != nullptr && config.dynamic_from_free_space && !now.coasting &&
+    // One pass over the map serves both rules: the occupied count does not depend on the age.
+    const bool with_evidence = map != nullptr && !now.coasting &&
+                               (config.dynamic_from_free_space || config.voting_static_map_max_ratio < 1.0);
+    MapEvidence evidence;
+    if (with_evidence) evidence = map->EvidenceOf(points, config.free_space_max_age_frames);
+    if (with_evidence && config.dynamic_from_free_space &&
         static_cast<int>(points.size()) >= config.free_space_min_points) {
-      now.free_space_evidence =
-          map->EvidenceOf(points, config.free_space_max_age_frames).RecentlyFreeShare() >= config.free_space_ratio;
+      now.free_space_evidence = evidence.RecentlyFreeShare() >= config.free_space_ratio;
     }
-    now.is_dynamic = now.coasting || IsDynamic(track, config, tracker, map);  // Only dynamic tracks coast.
+    now.is_dynamic = now.coasting ||  // Only dynamic tracks coast.
+                     IsDynamic(track, config, tracker, with_evidence ? &evidence : nullptr);
     if (!now.is_dynamic) continue;
     DynamicObstacle o;
     o.track_id = track.id;

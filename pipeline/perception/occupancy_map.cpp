@@ -132,10 +132,13 @@ float OccupancyMap::LogOddsOf(const Eigen::Vector3i& voxel) const {
   return LogOddsAt(IndexOf(voxel));
 }
 
-int OccupancyMap::FramesSinceCleared(const Eigen::Vector3i& voxel) const {
-  if (!Contains(voxel)) return -1;
-  const std::uint32_t cleared = cleared_frames_[IndexOf(voxel)];
+int OccupancyMap::FramesSinceClearedAt(std::int64_t index) const {
+  const std::uint32_t cleared = cleared_frames_[index];
   return cleared == 0 ? -1 : static_cast<int>(frame_ - cleared);
+}
+
+int OccupancyMap::FramesSinceCleared(const Eigen::Vector3i& voxel) const {
+  return Contains(voxel) ? FramesSinceClearedAt(IndexOf(voxel)) : -1;
 }
 
 MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames) const {
@@ -149,8 +152,8 @@ MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_
       ++evidence.num_occupied;
       continue;
     }
-    const std::uint32_t cleared = cleared_frames_[index];
-    if (cleared != 0 && frame_ - cleared <= static_cast<std::uint32_t>(max_age_frames)) ++evidence.num_recently_free;
+    const int age = FramesSinceClearedAt(index);
+    if (age >= 0 && age <= max_age_frames) ++evidence.num_recently_free;
   }
   return evidence;
 }

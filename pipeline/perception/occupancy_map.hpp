@@ -40,8 +40,9 @@
 /// obstacle lower than ground_height_m is not mapped: choose it just above the floor noise.
 ///
 /// Memory: 16 bytes per voxel, 4 of them the free-space evidence (20 x 20 x 3 m at 0.1 m:
-/// 1.2 M voxels, 19 MB; upstream's fixed 40 x 40 x 3 m: 77 MB), 4 per row of x; the voxel array is allocated zeroed, so only the
-/// pages of voxels ever touched are resident. A run of any length needs no more than that.
+/// 1.2 M voxels, 19 MB; upstream's fixed 40 x 40 x 3 m: 77 MB), 4 per row of x; the voxel
+/// arrays are allocated zeroed, so only the pages of voxels ever touched are resident. A run
+/// of any length needs no more than that.
 /// Move-only; not thread-safe.
 
 #include <Eigen/Core>
@@ -183,6 +184,7 @@ class OccupancyMap {
     void operator()(void* memory) const { std::free(memory); }
   };
   float LogOddsAt(std::int64_t index) const;
+  int FramesSinceClearedAt(std::int64_t index) const;  // FramesSinceCleared of a voxel in the window.
   std::unique_ptr<Voxel[], FreeMemory> voxels_;
   // Per voxel, the frame_ of the latest miss applied (0: none): free-space evidence. Apart from
   // voxels_, whose cache lines every ray walk reads, as only misses and EvidenceOf need it.
