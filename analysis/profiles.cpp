@@ -19,6 +19,7 @@ map:
   resolution_m: 0.1            # §IV: "a resolution of 0.1 meter"
   local_update_x_m: 5.0        # §IV: local perception range 5 x 5 m
   local_update_y_m: 5.0
+  p_miss: 0.4                  # ours: OctoMap's miss; upstream's 0.25 lets a stereo frame's stray rays clear a surface
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
@@ -93,6 +94,7 @@ map:
   follow_robot: false          # §2.2: a fixed box, x, y in [-20, 20] m around the odometry origin
   size_x_m: 40.0
   size_y_m: 40.0
+  p_miss: 0.25                 # §2.1: dynamic_map_param.yaml
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other

@@ -32,7 +32,10 @@ struct OccupancyMapConfig {
   double local_update_z_m = 5.0;  ///< Half-size in z of the update box, m.
   double raycast_max_m = 5.0;   ///< Rays longer than this are cut and end free, m.
   double p_hit = 0.70;          ///< P(occupied | hit), (0.5, 1).
-  double p_miss = 0.25;         ///< P(occupied | miss), (0, 0.5).
+  /// P(occupied | miss), (0, 0.5). 0.4 is OctoMap's sensor model: six missed frames clear a
+  /// saturated voxel, so the few wrong rays a stereo frame casts past a depth edge or along a
+  /// grazing surface cannot clear what hits held for seconds. Upstream 0.25: two frames.
+  double p_miss = 0.4;
   double p_min = 0.12;          ///< Lower clamp; also the "free" level.
   double p_max = 0.97;          ///< Upper clamp.
   double p_occ = 0.80;          ///< A voxel at or above this is occupied.

@@ -367,9 +367,29 @@ TEST(OccupancyMap, AMissDoesNotClearAConfirmedVoxelNearerThanTheCameraSees) {
     for (int f = 0; f < hit_frames; ++f) map.Integrate(hits);
     ASSERT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
     ASSERT_EQ(map.StateAt(far_leg), VoxelState::kOccupied);
-    for (int f = 0; f < 4; ++f) map.Integrate(passing);
+    for (int f = 0; f < 6; ++f) map.Integrate(passing);  // Six misses clear what six hits made (p_miss 0.4).
     EXPECT_EQ(map.StateAt(near_leg), hit_frames == 6 ? VoxelState::kOccupied : VoxelState::kFree) << hit_frames;
     EXPECT_EQ(map.StateAt(far_leg), VoxelState::kFree);
+  }
+}
+
+TEST(OccupancyMap, StrayRaysForTwoFramesDoNotClearASurfaceSeenForASecond) {
+  // A surface hit for 15 frames (a second at 15 Hz), then two frames in which the rays pass
+  // through its voxel (a stereo matcher's wrong depths at an edge). The paper profile's miss
+  // (OctoMap's 0.4) keeps it; upstream's 0.25 clears it in those two frames.
+  const Eigen::Vector3d surface(2.05, 0.05, 0.55);
+  const DepthPoints hits = RaysAlongX(20, 2.05, 0, 0.0);
+  const DepthPoints passing = RaysAlongX(0, 0.0, 1, 4.0);
+  for (const double p_miss : {0.4, 0.25}) {
+    OccupancyMapConfig config = SmallMap();
+    config.p_miss = p_miss;
+    OccupancyMap map(config);
+    for (int f = 0; f < 15; ++f) map.Integrate(hits);
+    ASSERT_EQ(map.StateAt(surface), VoxelState::kOccupied);
+    for (int f = 0; f < 2; ++f) map.Integrate(passing);
+    EXPECT_EQ(map.StateAt(surface), p_miss == 0.4 ? VoxelState::kOccupied : VoxelState::kFree) << p_miss;
+    for (int f = 0; f < 4; ++f) map.Integrate(passing);  // Six frames of misses clear it.
+    EXPECT_EQ(map.StateAt(surface), VoxelState::kFree) << p_miss;
   }
 }
 

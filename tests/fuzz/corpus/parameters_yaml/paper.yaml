@@ -3,6 +3,7 @@ map:
   resolution_m: 0.1            # §IV: "a resolution of 0.1 meter"
   local_update_x_m: 5.0        # §IV: local perception range 5 x 5 m
   local_update_y_m: 5.0
+  p_miss: 0.4                  # ours: OctoMap's miss; upstream's 0.25 lets a stereo frame's stray rays clear a surface
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person

@@ -18,6 +18,7 @@ map:
   follow_robot: false          # §2.2: a fixed box, x, y in [-20, 20] m around the odometry origin
   size_x_m: 40.0
   size_y_m: 40.0
+  p_miss: 0.25                 # §2.1: dynamic_map_param.yaml
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
