@@ -20,6 +20,9 @@ map:
   local_update_x_m: 5.0        # §IV: local perception range 5 x 5 m
   local_update_y_m: 5.0
   p_miss: 0.4                  # ours: OctoMap's miss; upstream's 0.25 lets a stereo frame's stray rays clear a surface
+  free_sweep_s: 0.5            # ours: a mover's free region covers where it was 0.5 s ago, with a voxel's margin
+  free_margin_x_m: 0.1
+  free_margin_y_m: 0.1
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
@@ -100,6 +103,9 @@ map:
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
   upstream_ray_counting: true  # §2.2: free ends and walk stops count their misses (occupancyMap.cpp 642-652, 858-888)
   upstream_free_region: true   # §3.11: top at centre + height + 0.3, every voxel touched set free
+  free_sweep_s: 0.0            # §3.11: the box itself, with wide margins
+  free_margin_x_m: 0.3
+  free_margin_y_m: 0.5         # §3.11: 0.3 + 2 resolutions
 detector:
   too_far: clamp               # §3.1: d > 5.0 becomes 5.0 and counts
   ground_height_m: 0.0         # §3 ground_height

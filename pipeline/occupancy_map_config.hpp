@@ -73,8 +73,13 @@ struct OccupancyMapConfig {
   /// height plus free_margin_z_m (over-covering by half the height), and it frees every voxel
   /// it touches. Ours: the box top plus the margin, and voxels whose centre it holds.
   bool upstream_free_region = false;
-  double free_margin_x_m = 0.3;  ///< Free region around a dynamic box, x margin, m (upstream §3.11).
-  double free_margin_y_m = 0.5;  ///< Free region y margin, m (upstream 0.3 + 2 resolution).
+  /// The free region also covers the box moved back along its velocity over this time, s:
+  /// where the mover was while the tracker took it for static or lagged behind it, so its
+  /// trail leaves no footprint while a table or a wall beside it keeps its voxels. 0: the box
+  /// only, with upstream's wide margins (0.3, 0.5 m) to cover the lag instead.
+  double free_sweep_s = 0.5;
+  double free_margin_x_m = 0.1;  ///< Free region around a dynamic box, x margin, m (upstream §3.11: 0.3).
+  double free_margin_y_m = 0.1;  ///< Free region y margin, m (upstream 0.3 + 2 resolution = 0.5).
   double free_margin_z_m = 0.3;  ///< Free region margin above the box, m.
   int free_history_frames = 6;   ///< How many past free-region lists stay in force, [0, 1000].
 
@@ -117,6 +122,8 @@ struct OccupancyMapConfig {
              "Free ray ends count a miss of their own and a walk counts one where it stops (upstream)");
     a->Visit("upstream_free_region", &upstream_free_region,
              "Free region top at centre + height + margin, freeing every voxel it touches (upstream)");
+    a->Visit("free_sweep_s", &free_sweep_s, Unit::kSeconds, Range(0, 10),
+             "Free region: the box swept back along its velocity over this time");
     a->Visit("free_margin_x_m", &free_margin_x_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: x margin");
     a->Visit("free_margin_y_m", &free_margin_y_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: y margin");
     a->Visit("free_margin_z_m", &free_margin_z_m, Unit::kMeters, Range(0, 10), "Free region around a dynamic box: margin above");

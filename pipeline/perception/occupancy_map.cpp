@@ -25,12 +25,16 @@ void CountUp(std::uint16_t* count) {
 
 double LogOdds(double probability) { return std::log(probability / (1.0 - probability)); }
 
-Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config) {
-  const Eigen::Vector3d lo = box.min_m() - Eigen::Vector3d(config.free_margin_x_m, config.free_margin_y_m, 0.0);
+Box3 FreeRegionOfBox(const MovingBox& moving, const OccupancyMapConfig& config) {
+  const Box3& box = moving.box;
+  Eigen::Vector3d back = Eigen::Vector3d::Zero();
+  back.head<2>() = -config.free_sweep_s * moving.velocity_mps;
+  const Eigen::Vector3d margin(config.free_margin_x_m, config.free_margin_y_m, 0.0);
+  const Eigen::Vector3d lo = box.min_m().cwiseMin(box.min_m() + back) - margin;
   // Upstream measures the top from the box's centre with the box's full height.
   const double over_cover_m = config.upstream_free_region ? 0.5 * (box.max_m().z() - box.min_m().z()) : 0.0;
-  const Eigen::Vector3d hi = box.max_m() + Eigen::Vector3d(config.free_margin_x_m, config.free_margin_y_m,
-                                                           config.free_margin_z_m + over_cover_m);
+  const Eigen::Vector3d hi = box.max_m().cwiseMax(box.max_m() + back) + margin +
+                             Eigen::Vector3d(0.0, 0.0, config.free_margin_z_m + over_cover_m);
   return BoxFromCorners({lo.x(), lo.y(), std::min(0.0, lo.z())}, hi);
 }
 
@@ -332,10 +336,10 @@ void OccupancyMap::SetFreeInBox(const Box3& region) {
       }
 }
 
-void OccupancyMap::AddDynamicBoxes(const std::vector<Box3>& boxes_W) {
+void OccupancyMap::AddDynamicBoxes(const std::vector<MovingBox>& boxes_W) {
   std::vector<Box3> regions;
   regions.reserve(boxes_W.size());
-  for (const Box3& box : boxes_W) {
+  for (const MovingBox& box : boxes_W) {
     regions.push_back(FreeRegionOfBox(box, config_));
     SetFreeInBox(regions.back());
   }

@@ -64,10 +64,17 @@ enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
 /// Log-odds of a probability: log(p / (1 - p)), p in (0, 1).
 double LogOdds(double probability);
 
-/// The free region that keeps a dynamic obstacle's box out of the static map (upstream
-/// §3.11): the box grown by map.free_margin_x_m / free_margin_y_m on each side in x and y,
-/// from the floor (z = 0) up to the box top plus map.free_margin_z_m.
-Box3 FreeRegionOfBox(const Box3& box, const OccupancyMapConfig& config);
+/// A dynamic obstacle's box and its planar velocity in W, m/s.
+struct MovingBox {
+  Box3 box;
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+};
+
+/// The free region that keeps a dynamic obstacle out of the static map (upstream §3.11): the
+/// box together with itself moved back by velocity x map.free_sweep_s (where the mover was),
+/// grown by map.free_margin_x_m / free_margin_y_m on each side in x and y, from the floor
+/// (z = 0) up to the box top plus map.free_margin_z_m.
+Box3 FreeRegionOfBox(const MovingBox& moving, const OccupancyMapConfig& config);
 
 /// Where a cluster's points land in the map (OccupancyMap::EvidenceOf).
 struct MapEvidence {
@@ -99,7 +106,7 @@ class OccupancyMap {
   /// Removes dynamic obstacles from the map (upstream §3.11): each box becomes a free region
   /// (FreeRegionOfBox) whose voxels are set free now, and the list stays in force for the next
   /// map.free_history_frames calls of this function (ends inside are dropped, voxels forced free).
-  void AddDynamicBoxes(const std::vector<Box3>& boxes_W);
+  void AddDynamicBoxes(const std::vector<MovingBox>& boxes_W);
 
   /// Unknown, free or occupied; occupied outside the window.
   VoxelState StateOf(const Eigen::Vector3i& voxel) const;

@@ -190,10 +190,10 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   out.stamp_ns = in.depth.stamp_ns;
   out.dynamic_obstacles =
       ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker, &impl_->map);
-  std::vector<Box3> dynamic_boxes;
+  std::vector<MovingBox> dynamic_boxes;
   for (const DynamicObstacle& o : out.dynamic_obstacles) {
     // A coasting box is out of view: no point of it reaches the map to be kept out.
-    if (!o.coasting) dynamic_boxes.push_back(o.box);
+    if (!o.coasting) dynamic_boxes.push_back({o.box, o.velocity_mps});
     out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
   }
   impl_->map.AddDynamicBoxes(dynamic_boxes);

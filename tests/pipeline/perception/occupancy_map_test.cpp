@@ -127,7 +127,7 @@ TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
       ProjectDepth(RenderDepth(camera, camera.X_BC, {person}), camera.intrinsics, camera.X_BC, Sampling(config));
   for (int f = 0; f < 4; ++f) map.Integrate(scan);
   ASSERT_EQ(map.StateAt({2.05, 0.05, 0.85}), VoxelState::kOccupied);
-  map.AddDynamicBoxes({person});
+  map.AddDynamicBoxes({MovingBox{person}});
   EXPECT_TRUE(map.OccupiedCentres().empty());
   // The person's returns are dropped while the region is in force.
   for (int f = 0; f < 4; ++f) {
@@ -135,10 +135,15 @@ TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
     EXPECT_GT(summary.num_dropped_free_region, 0);
   }
   EXPECT_TRUE(map.OccupiedCentres().empty());
-  const Box3 region = FreeRegionOfBox(person, config);
-  EXPECT_NEAR(region.min_m().x(), 2.03 - 0.3, 1e-12);
-  EXPECT_NEAR(region.max_m().y(), 0.25 + 0.5, 1e-12);
+  const Box3 region = FreeRegionOfBox({person}, config);
+  EXPECT_NEAR(region.min_m().x(), 2.03 - 0.1, 1e-12);
+  EXPECT_NEAR(region.max_m().y(), 0.25 + 0.1, 1e-12);
   EXPECT_NEAR(region.max_m().z(), 1.7 + 0.3, 1e-12);
+  // Walking at 1 m/s along +x, the region reaches back to where the box was 0.5 s ago.
+  const Box3 swept = FreeRegionOfBox({person, Eigen::Vector2d(1.0, 0.0)}, config);
+  EXPECT_NEAR(swept.min_m().x(), 2.03 - 0.5 - 0.1, 1e-12);
+  EXPECT_NEAR(swept.max_m().x(), 2.43 + 0.1, 1e-12);
+  EXPECT_NEAR(swept.max_m().y(), 0.25 + 0.1, 1e-12);
 }
 
 // Every occupied voxel's centre, by asking each voxel of the map.
@@ -168,7 +173,7 @@ TEST(OccupancyMap, OccupiedCentresAreEveryOccupiedVoxelAsTheMapChanges) {
                                      BoxFromCorners({1.0, 1.0, 0.0}, {6.0, 1.1, 1.5})};
     const DepthFrame depth = RenderDepth(camera, camera.X_BC, boxes, f, 0.01, 40 + f);
     map.Integrate(ProjectDepth(depth, camera.intrinsics, camera.X_BC, Sampling(config)));
-    if (f == 12) map.AddDynamicBoxes({boxes[1]});
+    if (f == 12) map.AddDynamicBoxes({MovingBox{boxes[1]}});
     const std::vector<Eigen::Vector3d> listed = map.OccupiedCentres();
     EXPECT_EQ(listed, OccupiedByScan(map)) << "frame " << f;
     most = std::max(most, listed.size());
@@ -337,7 +342,7 @@ TEST(OccupancyMap, RaysThatClearAVoxelLeaveFreeSpaceEvidenceUntilItIsOccupied) {
   EXPECT_EQ(evidence.num_recently_free, 0);
   EXPECT_DOUBLE_EQ(evidence.OccupiedShare(), 1.0 / 3.0);
   // A free region is no ray: it frees the voxel without evidence.
-  map.AddDynamicBoxes({BoxFromCorners({1.9, 0.9, 0.0}, {2.2, 1.2, 1.0})});
+  map.AddDynamicBoxes({MovingBox{BoxFromCorners({1.9, 0.9, 0.0}, {2.2, 1.2, 1.0})}});
   EXPECT_EQ(map.StateAt(beside), VoxelState::kFree);
   EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(beside)), -1);
 }
@@ -393,6 +398,35 @@ TEST(OccupancyMap, StrayRaysForTwoFramesDoNotClearASurfaceSeenForASecond) {
   }
 }
 
+TEST(OccupancyMap, AWalkersFreeRegionClearsHisTrailAndSparesTheTableBesideHim) {
+  // A voxel the walker left 0.25 m behind him (his trail, before he was tracked) and a table
+  // top 0.35 m to his side. The swept region frees the trail and keeps the table; upstream's
+  // region (the box with 0.3 / 0.5 m margins) frees both.
+  const Box3 walker = BoxFromCorners({2.8, -0.2, 0.0}, {3.2, 0.2, 1.7});
+  const Eigen::Vector3d trail(2.55, 0.05, 0.55), table(3.05, 0.55, 0.55);
+  OccupancyMapConfig config = SmallMap();
+  config.use_voxel_filter = false;
+  DepthPoints hits = ViewEverywhere();
+  for (const Eigen::Vector3d& p : {trail, table}) {
+    hits.points_W.push_back(p);
+    hits.is_hit.push_back(1);
+  }
+  for (const bool upstream : {false, true}) {
+    if (upstream) {
+      config.free_sweep_s = 0.0;
+      config.free_margin_x_m = 0.3;
+      config.free_margin_y_m = 0.5;
+    }
+    OccupancyMap map(config);
+    for (int f = 0; f < 4; ++f) map.Integrate(hits);
+    ASSERT_EQ(map.StateAt(trail), VoxelState::kOccupied);
+    ASSERT_EQ(map.StateAt(table), VoxelState::kOccupied);
+    map.AddDynamicBoxes({{walker, Eigen::Vector2d(1.0, 0.0)}});
+    EXPECT_EQ(map.StateAt(trail), VoxelState::kFree) << upstream;
+    EXPECT_EQ(map.StateAt(table), upstream ? VoxelState::kFree : VoxelState::kOccupied);
+  }
+}
+
 TEST(OccupancyMap, UpstreamRayCountingAddsTheMissesOfFreeEndsAndWalkStops) {
   const Eigen::Vector3d voxel(2.05, 0.05, 0.55);
   OccupancyMapConfig config = SmallMap();
@@ -440,13 +474,16 @@ TEST(OccupancyMap, UpstreamFreeRegionOverCoversAndFreesEveryVoxelItTouches) {
   const Eigen::Vector3d partly_covered(1.75, 0.05, 0.55);
   OccupancyMapConfig config = SmallMap();
   config.use_voxel_filter = false;
+  config.free_sweep_s = 0.0;  // Upstream's region: the box with 0.3 / 0.5 m margins.
+  config.free_margin_x_m = 0.3;
+  config.free_margin_y_m = 0.5;
   for (const bool upstream : {false, true}) {
     config.upstream_free_region = upstream;
-    EXPECT_NEAR(FreeRegionOfBox(person, config).max_m().z(), upstream ? 0.85 + 1.7 + 0.3 : 1.7 + 0.3, 1e-12);
+    EXPECT_NEAR(FreeRegionOfBox({person}, config).max_m().z(), upstream ? 0.85 + 1.7 + 0.3 : 1.7 + 0.3, 1e-12);
     OccupancyMap map(config);
     for (int f = 0; f < 4; ++f) map.Integrate(RaysAlongX(1, partly_covered.x(), 0, 0.0));
     ASSERT_EQ(map.StateAt(partly_covered), VoxelState::kOccupied);
-    map.AddDynamicBoxes({person});
+    map.AddDynamicBoxes({MovingBox{person}});
     EXPECT_EQ(map.StateAt(partly_covered), upstream ? VoxelState::kFree : VoxelState::kOccupied);
   }
 }

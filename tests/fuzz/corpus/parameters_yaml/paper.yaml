@@ -4,6 +4,9 @@ map:
   local_update_x_m: 5.0        # §IV: local perception range 5 x 5 m
   local_update_y_m: 5.0
   p_miss: 0.4                  # ours: OctoMap's miss; upstream's 0.25 lets a stereo frame's stray rays clear a surface
+  free_sweep_s: 0.5            # ours: a mover's free region covers where it was 0.5 s ago, with a voxel's margin
+  free_margin_x_m: 0.1
+  free_margin_y_m: 0.1
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person

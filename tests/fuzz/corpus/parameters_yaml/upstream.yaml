@@ -24,6 +24,9 @@ map:
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
   upstream_ray_counting: true  # §2.2: free ends and walk stops count their misses (occupancyMap.cpp 642-652, 858-888)
   upstream_free_region: true   # §3.11: top at centre + height + 0.3, every voxel touched set free
+  free_sweep_s: 0.0            # §3.11: the box itself, with wide margins
+  free_margin_x_m: 0.3
+  free_margin_y_m: 0.5         # §3.11: 0.3 + 2 resolutions
 detector:
   too_far: clamp               # §3.1: d > 5.0 becomes 5.0 and counts
   ground_height_m: 0.0         # §3 ground_height
