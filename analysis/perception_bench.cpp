@@ -118,6 +118,7 @@ struct SurfaceVoxel {
   std::vector<Eigen::Vector3d> normals_W;    // Outward, one per point.
   std::string type;                          // "<type> box|cylinder" of the first solid sampled into it.
   bool seen = false;
+  int ticks_seen = 0;                        // Ticks at which at least one of its points was seen.
   double nearest_view_m = 0.0;               // Once seen: the nearest distance it was seen from.
   double best_view_cos = 0.0;                // Once seen: cos of the smallest viewing angle.
 };
@@ -213,6 +214,7 @@ class BenchRecorder {
     MatchPedestrians(tick, X_CW, k);
     const Eigen::Vector3d p_WC = X_CW.inverse().translation();
     for (SurfaceVoxel& voxel : surface_) {
+      bool seen_now = false;
       for (std::size_t i = 0; i < voxel.points_W.size(); ++i) {
         const Eigen::Vector3d to_camera = p_WC - voxel.points_W[i];
         const double distance_m = to_camera.norm();
@@ -223,7 +225,9 @@ class BenchRecorder {
         voxel.nearest_view_m = voxel.seen ? std::min(voxel.nearest_view_m, distance_m) : distance_m;
         voxel.best_view_cos = voxel.seen ? std::max(voxel.best_view_cos, view_cos) : view_cos;
         voxel.seen = true;
+        seen_now = true;
       }
+      voxel.ticks_seen += seen_now ? 1 : 0;
     }
     RecordMap(map);
   }
@@ -382,6 +386,7 @@ class BenchRecorder {
     std::vector<RecallGroup> by_distance(num_distance_bands);
     for (int b = 0; b < num_distance_bands; ++b) by_distance[b].label = std::to_string(b) + "-" + std::to_string(b + 1) + " m";
     std::vector<RecallGroup> by_angle = {{"0-30 deg"}, {"30-60 deg"}, {"60-90 deg"}};
+    std::vector<RecallGroup> by_ticks = {{"1 tick"}, {"2-3 ticks"}, {"4-9 ticks"}, {"10+ ticks"}};
     for (const SurfaceVoxel& voxel : surface_) {
       if (!voxel.seen) continue;
       ++result->surface_voxels_seen;
@@ -391,9 +396,10 @@ class BenchRecorder {
       const double angle_deg = std::acos(std::min(1.0, voxel.best_view_cos)) * 180.0 / kPi;
       const int distance_band = std::min(num_distance_bands - 1, static_cast<int>(voxel.nearest_view_m));
       const int angle_band = std::min(2, static_cast<int>(angle_deg / 30.0));
+      const int ticks_band = voxel.ticks_seen >= 10 ? 3 : voxel.ticks_seen >= 4 ? 2 : voxel.ticks_seen >= 2 ? 1 : 0;
       RecallGroup& type = by_type[voxel.type];
       type.label = voxel.type;
-      for (RecallGroup* group : {&type, &by_distance[distance_band], &by_angle[angle_band]}) {
+      for (RecallGroup* group : {&type, &by_distance[distance_band], &by_angle[angle_band], &by_ticks[ticks_band]}) {
         ++group->seen;
         group->occupied += occupied ? 1 : 0;
       }
@@ -401,6 +407,7 @@ class BenchRecorder {
     for (auto& entry : by_type) result->recall_by_type.push_back(std::move(entry.second));
     result->recall_by_distance = std::move(by_distance);
     result->recall_by_view_angle = std::move(by_angle);
+    result->recall_by_ticks_seen = std::move(by_ticks);
     auto ratio = [](int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; };
     result->static_recall = ratio(result->surface_voxels_occupied, result->surface_voxels_seen);
     result->false_occupied_rate = ratio(result->false_occupied_voxels, result->occupied_voxels);

@@ -33,8 +33,10 @@
 ///   surface_depth_tolerance_m of the point's depth. Recall = seen surface voxels occupied at
 ///   the end (the voxel itself or the one half a voxel outside along the surface normal) / seen
 ///   surface voxels. It is also given per solid type, per band of the nearest distance the voxel
-///   was seen from (1 m bands) and per band of the smallest angle it was seen at between the
-///   surface normal and the line of sight (30 degree bands).
+///   was seen from (1 m bands), per band of the smallest angle it was seen at between the
+///   surface normal and the line of sight (30 degree bands) and per band of the number of ticks
+///   it was seen in (1, 2-3, 4-9, 10 or more): stereo depth sees a plain wall at a stray pixel
+///   or two, which the map's noise filter is meant to drop.
 /// - False occupied: occupied static voxels at the end whose centre is farther than
 ///   false_occupied_margin_m from every static solid and every pedestrian sweep, over all
 ///   occupied static voxels at the end.
@@ -132,6 +134,7 @@ struct PerceptionBenchResult {
   std::vector<RecallGroup> recall_by_type;
   std::vector<RecallGroup> recall_by_distance;    ///< By nearest viewing distance, 1 m bands.
   std::vector<RecallGroup> recall_by_view_angle;  ///< By smallest viewing angle, 30 degree bands.
+  std::vector<RecallGroup> recall_by_ticks_seen;  ///< By the number of ticks seen in: 1, 2-3, 4-9, 10+.
   int occupied_voxels = 0;              ///< As the map last held them (at the end, or when its window left them).
   int false_occupied_voxels = 0;
   double false_occupied_rate = 0.0;     ///< false_occupied_voxels / occupied_voxels (0 if none).

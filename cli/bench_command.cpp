@@ -103,6 +103,7 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
             {"recall_by_type", RecallGroupsJson(r.recall_by_type)},
             {"recall_by_nearest_view", RecallGroupsJson(r.recall_by_distance)},
             {"recall_by_best_view_angle", RecallGroupsJson(r.recall_by_view_angle)},
+            {"recall_by_ticks_seen", RecallGroupsJson(r.recall_by_ticks_seen)},
             {"occupied_voxels", r.occupied_voxels},
             {"false_occupied_voxels", r.false_occupied_voxels},
             {"false_occupied_rate", r.false_occupied_rate}}},
@@ -163,6 +164,7 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
   print_groups("by type", r.recall_by_type);
   print_groups("by nearest view", r.recall_by_distance);
   print_groups("by best view angle", r.recall_by_view_angle);
+  print_groups("by ticks seen", r.recall_by_ticks_seen);
   PrintDistribution("map update (wall)", r.map_cost_s, 1e3, "ms");
   PrintDistribution("detection (wall)", r.detection_cost_s, 1e3, "ms");
   PrintDistribution("tracking (wall)", r.tracking_cost_s, 1e3, "ms");

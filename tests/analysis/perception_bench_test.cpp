@@ -128,7 +128,8 @@ TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   EXPECT_GT(r.surface_voxels_seen, 0);
   EXPECT_LE(r.surface_voxels_seen, r.surface_voxels);
   // Each grouping splits the same seen voxels.
-  for (const auto* groups : {&r.recall_by_type, &r.recall_by_distance, &r.recall_by_view_angle}) {
+  for (const auto* groups :
+       {&r.recall_by_type, &r.recall_by_distance, &r.recall_by_view_angle, &r.recall_by_ticks_seen}) {
     int seen = 0, occupied = 0;
     for (const RecallGroup& g : *groups) {
       EXPECT_LE(g.occupied, g.seen) << g.label;
@@ -141,6 +142,9 @@ TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   ASSERT_EQ(r.recall_by_type.size(), 1u);  // The scenario's one box.
   EXPECT_EQ(r.recall_by_type[0].label, "box box");
   EXPECT_EQ(r.recall_by_distance.size(), 4u);  // 0-1 m to 3-4 m.
+  // The box stands in view for the whole run: most of its face is seen in 10 ticks or more.
+  ASSERT_EQ(r.recall_by_ticks_seen.size(), 4u);
+  EXPECT_GT(r.recall_by_ticks_seen[3].seen, r.surface_voxels_seen / 2);
   EXPECT_GT(r.static_recall, 0.0);
   EXPECT_LE(r.static_recall, 1.0);
   EXPECT_GE(r.false_occupied_rate, 0.0);
