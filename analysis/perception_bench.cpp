@@ -396,7 +396,7 @@ class BenchRecorder {
       const double angle_deg = std::acos(std::min(1.0, voxel.best_view_cos)) * 180.0 / kPi;
       const int distance_band = std::min(num_distance_bands - 1, static_cast<int>(voxel.nearest_view_m));
       const int angle_band = std::min(2, static_cast<int>(angle_deg / 30.0));
-      const int ticks_band = voxel.ticks_seen >= 10 ? 3 : voxel.ticks_seen >= 4 ? 2 : voxel.ticks_seen >= 2 ? 1 : 0;
+      const int ticks_band = TicksSeenBand(voxel.ticks_seen);
       RecallGroup& type = by_type[voxel.type];
       type.label = voxel.type;
       for (RecallGroup* group : {&type, &by_distance[distance_band], &by_angle[angle_band], &by_ticks[ticks_band]}) {
@@ -468,6 +468,8 @@ Distribution Summarize(std::vector<double> values) {
   d.max = values.back();
   return d;
 }
+
+int TicksSeenBand(int ticks) { return ticks >= 10 ? 3 : ticks >= 4 ? 2 : ticks >= 2 ? 1 : 0; }
 
 std::vector<BenchGoal> EvaluateGoals(const PerceptionBenchResult& r) {
   const bool tracked = r.position_error_m.count > 0;

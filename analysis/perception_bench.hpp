@@ -158,9 +158,14 @@ struct BenchGoal {
   bool met = false;
 };
 
-/// The goals (position median <= 0.15 m, velocity median <= 0.25 m/s, footprint 0,
-/// recall >= 90 %, false occupied < 2 %, total cost median <= 10 ms) checked on `result`.
+/// The issues' goals (position median <= 0.15 m, velocity median <= 0.25 m/s, footprint 0,
+/// recall >= 90 %, false occupied < 2 %, no false dynamic track, all stages <= 4 ms median and
+/// <= 6 ms p95) checked on `result`.
 std::vector<BenchGoal> EvaluateGoals(const PerceptionBenchResult& result);
+
+/// The index in recall_by_ticks_seen of a voxel seen in `ticks` ticks (>= 1): 0 for 1 tick,
+/// 1 for 2-3, 2 for 4-9, 3 for 10 or more.
+int TicksSeenBand(int ticks);
 
 /// Replays `bag_path` with `parameters` (resolved from `request`) and measures every figure.
 /// `out_dir` receives the replay's timeline.csv. `progress` may be empty.

@@ -73,10 +73,10 @@ struct OccupancyMapConfig {
   /// height plus free_margin_z_m (over-covering by half the height), and it frees every voxel
   /// it touches. Ours: the box top plus the margin, and voxels whose centre it holds.
   bool upstream_free_region = false;
-  /// The free region also covers the box moved back along its velocity over this time, s:
-  /// where the mover was while the tracker took it for static or lagged behind it, so its
-  /// trail leaves no footprint while a table or a wall beside it keeps its voxels. 0: the box
-  /// only, with upstream's wide margins (0.3, 0.5 m) to cover the lag instead.
+  /// The free region also covers the box moved back along its velocity over this time, s,
+  /// [0, 10]: where the mover was while the tracker took it for static or lagged behind it, so
+  /// its trail leaves no footprint while a table or a wall beside it keeps its voxels. 0: the
+  /// box only (upstream, which covers the lag with margins of 0.3 and 0.5 m instead).
   double free_sweep_s = 0.5;
   double free_margin_x_m = 0.1;  ///< Free region around a dynamic box, x margin, m (upstream §3.11: 0.3).
   double free_margin_y_m = 0.1;  ///< Free region y margin, m (upstream 0.3 + 2 resolution = 0.5).

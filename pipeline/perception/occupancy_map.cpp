@@ -339,8 +339,8 @@ void OccupancyMap::SetFreeInBox(const Box3& region) {
 void OccupancyMap::AddDynamicBoxes(const std::vector<MovingBox>& boxes_W) {
   std::vector<Box3> regions;
   regions.reserve(boxes_W.size());
-  for (const MovingBox& box : boxes_W) {
-    regions.push_back(FreeRegionOfBox(box, config_));
+  for (const MovingBox& mover : boxes_W) {
+    regions.push_back(FreeRegionOfBox(mover, config_));
     SetFreeInBox(regions.back());
   }
   if (config_.free_history_frames <= 0) return;

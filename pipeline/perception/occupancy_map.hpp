@@ -64,16 +64,11 @@ enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
 /// Log-odds of a probability: log(p / (1 - p)), p in (0, 1).
 double LogOdds(double probability);
 
-/// A dynamic obstacle's box and its planar velocity in W, m/s.
-struct MovingBox {
-  Box3 box;
-  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
-};
-
 /// The free region that keeps a dynamic obstacle out of the static map (upstream §3.11): the
-/// box together with itself moved back by velocity x map.free_sweep_s (where the mover was),
-/// grown by map.free_margin_x_m / free_margin_y_m on each side in x and y, from the floor
-/// (z = 0) up to the box top plus map.free_margin_z_m.
+/// smallest box holding the box and its copy moved back by velocity x map.free_sweep_s (where
+/// the mover was), grown by map.free_margin_x_m / free_margin_y_m on each side in x and y, from
+/// the floor (z = 0) up to the box top plus map.free_margin_z_m. The sweep trusts the tracker's
+/// velocity, which the one-box-per-track association and the filter keep to a walker's.
 Box3 FreeRegionOfBox(const MovingBox& moving, const OccupancyMapConfig& config);
 
 /// Where a cluster's points land in the map (OccupancyMap::EvidenceOf).

@@ -27,6 +27,12 @@ struct Box3 {
   }
 };
 
+/// A dynamic obstacle's box with its velocity, as the map's free regions take it.
+struct MovingBox {
+  Box3 box;                                                ///< In W.
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< Planar velocity (x, y) in W, m/s.
+};
+
 /// Makes a box from its corners (min <= max per axis).
 inline Box3 BoxFromCorners(const Eigen::Vector3d& min_m, const Eigen::Vector3d& max_m) {
   Box3 box;

@@ -67,6 +67,8 @@ TEST(Parameters, PaperIsTheDefaultProfileWithThePublishedValues) {
   const Parameters& p = resolved.values();
   EXPECT_EQ(p.mpc.horizon, 30);                       // §IV: N = 30.
   EXPECT_DOUBLE_EQ(p.map.resolution_m, 0.1);          // §IV: resolution 0.1 m.
+  EXPECT_DOUBLE_EQ(p.map.p_miss, 0.4);                // Ours: OctoMap's miss.
+  EXPECT_DOUBLE_EQ(p.map.free_sweep_s, 0.5);          // Ours: free regions follow the mover.
   EXPECT_DOUBLE_EQ(p.classifier.dynamic_velocity_mps, 0.1);  // V_dyn.
   EXPECT_DOUBLE_EQ(p.classifier.voting_ratio, 0.8);   // V_vote.
   EXPECT_DOUBLE_EQ(p.classifier.max_skip_ratio, 0.5); // T_ratio.
@@ -89,6 +91,10 @@ TEST(Parameters, PaperIsTheDefaultProfileWithThePublishedValues) {
 
 TEST(Parameters, UpstreamProfileHoldsTheCodeValues) {
   const Parameters p = Resolve({"upstream"}).values();
+  EXPECT_DOUBLE_EQ(p.map.p_miss, 0.25);
+  EXPECT_DOUBLE_EQ(p.map.free_sweep_s, 0.0);
+  EXPECT_DOUBLE_EQ(p.map.free_margin_x_m, 0.3);
+  EXPECT_DOUBLE_EQ(p.map.free_margin_y_m, 0.5);
   EXPECT_DOUBLE_EQ(p.cbf.gamma, 0.7);
   EXPECT_DOUBLE_EQ(p.cbf.delta_s_m, 0.333);
   EXPECT_DOUBLE_EQ(p.cbf.delta_d_m, 0.533);

@@ -97,6 +97,11 @@ TEST(EvaluateGoals, EachGoalChecksItsFigure) {
   EXPECT_FALSE(EvaluateGoals(PerceptionBenchResult{})[0].met);
 }
 
+TEST(PerceptionBench, TicksSeenBandsAreOneTwoToThreeFourToNineAndTenOrMore) {
+  const std::vector<std::pair<int, int>> ticks_and_band = {{1, 0}, {2, 1}, {3, 1}, {4, 2}, {9, 2}, {10, 3}, {300, 3}};
+  for (const auto& [ticks, band] : ticks_and_band) EXPECT_EQ(TicksSeenBand(ticks), band) << ticks;
+}
+
 TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   TempDir dir;
   const std::string bag = WriteWalkBag(dir);

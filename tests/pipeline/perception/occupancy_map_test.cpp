@@ -144,6 +144,14 @@ TEST(OccupancyMap, DynamicBoxBecomesFreeAndStaysOut) {
   EXPECT_NEAR(swept.min_m().x(), 2.03 - 0.5 - 0.1, 1e-12);
   EXPECT_NEAR(swept.max_m().x(), 2.43 + 0.1, 1e-12);
   EXPECT_NEAR(swept.max_m().y(), 0.25 + 0.1, 1e-12);
+  // Walking towards -x and +y, it reaches back towards +x and -y; the height is the box's.
+  const Box3 diagonal = FreeRegionOfBox({person, Eigen::Vector2d(-0.6, 0.8)}, config);
+  EXPECT_NEAR(diagonal.min_m().x(), 2.03 - 0.1, 1e-12);
+  EXPECT_NEAR(diagonal.max_m().x(), 2.43 + 0.3 + 0.1, 1e-12);
+  EXPECT_NEAR(diagonal.min_m().y(), -0.25 - 0.4 - 0.1, 1e-12);
+  EXPECT_NEAR(diagonal.max_m().y(), 0.25 + 0.1, 1e-12);
+  EXPECT_NEAR(diagonal.min_m().z(), 0.0, 1e-12);
+  EXPECT_NEAR(diagonal.max_m().z(), 1.7 + 0.3, 1e-12);
 }
 
 // Every occupied voxel's centre, by asking each voxel of the map.
@@ -372,7 +380,7 @@ TEST(OccupancyMap, AMissDoesNotClearAConfirmedVoxelNearerThanTheCameraSees) {
     for (int f = 0; f < hit_frames; ++f) map.Integrate(hits);
     ASSERT_EQ(map.StateAt(near_leg), VoxelState::kOccupied);
     ASSERT_EQ(map.StateAt(far_leg), VoxelState::kOccupied);
-    for (int f = 0; f < 6; ++f) map.Integrate(passing);  // Six misses clear what six hits made (p_miss 0.4).
+    for (int f = 0; f < 6; ++f) map.Integrate(passing);  // Enough misses to clear six hits (p_miss 0.4).
     EXPECT_EQ(map.StateAt(near_leg), hit_frames == 6 ? VoxelState::kOccupied : VoxelState::kFree) << hit_frames;
     EXPECT_EQ(map.StateAt(far_leg), VoxelState::kFree);
   }
