@@ -43,6 +43,7 @@ tracker:
   one_box_per_track: true      # ours: a second box beside a track starts its own
   overlap_margin_m: 0.1        # ours: a voxel's slack in the overlap test, for small, shifting boxes up close
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
+  velocity_noise_by_window: true  # ours: a young track's velocity, from few frames, is trusted less
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
   model: constant_velocity     # §III-B: constant velocity Kalman filter
@@ -142,6 +143,7 @@ tracker:
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
   one_box_per_track: false     # §3.7: no one-to-one constraint
   overlap_margin_m: 0.0        # §3.7: the 3-D IoU with the propagated box is non-zero
+  velocity_noise_by_window: false  # §3.8: e_r_vel whatever the window
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
   dynamic_from_free_space: false

@@ -42,6 +42,12 @@ struct TrackerConfig {
   double fixed_dt_s = 0.033;    ///< Step when time_base is fixed, s (upstream time_difference).
   int history_size = 100;       ///< Boxes kept per track, [1, 100000].
   int averaging_frames = 10;    ///< Frames for the velocity pseudo-measurement (kalman_filter_averaging_frames).
+  /// A young track's velocity pseudo-measurement is the difference of two box centres over
+  /// k < averaging_frames frames, and its noise grows as 1 / k^2: r_vel and r_acc are scaled by
+  /// (averaging_frames / k)^2 (and averaging_frames^2 with no earlier box). A box centre that
+  /// shifts as a walker emerges from behind a pillar then no longer reads as 2 m/s. false:
+  /// r_vel whatever the window (upstream).
+  bool velocity_noise_by_window = true;
   double similarity_threshold = 0.02;  ///< Association needs a cosine similarity above this.
   /// A detection continues only tracks whose propagated centre is this near, m; 0 = any track
   /// (upstream). The cosine of the features ignores scale, so without a gate a chair met after
@@ -89,6 +95,8 @@ struct TrackerConfig {
     a->Visit("fixed_dt_s", &fixed_dt_s, Unit::kSeconds, Range::AboveTo(0, 10), "Kalman step when time_base is fixed");
     a->Visit("history_size", &history_size, Unit::kCount, Range(1, 100000), "Boxes kept per track");
     a->Visit("averaging_frames", &averaging_frames, Unit::kCount, Range(1, 1000), "Frames for the velocity pseudo-measurement");
+    a->Visit("velocity_noise_by_window", &velocity_noise_by_window,
+             "A young track's velocity pseudo-measurement is trusted less (upstream: r_vel always)");
     a->Visit("similarity_threshold", &similarity_threshold, Unit::kRatio, Range(-1, 1), "Association needs cosine similarity above this");
     a->Visit("max_match_distance_m", &max_match_distance_m, Unit::kMeters, Range(0, 100),
              "A detection continues only tracks this near; 0 = any (upstream)");

@@ -112,7 +112,8 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     }
     const Eigen::Vector2d center = detection.box.center_m.head<2>();
     track.filter.Step(KalmanStep(last.stamp_ns, stamp_ns, config_),
-                      TrackPseudoMeasurement(center, stamp_ns, previous, config_));
+                      TrackPseudoMeasurement(center, stamp_ns, previous, config_),
+                      VelocityNoiseScale(previous.size(), config_));
     TrackEntry entry;
     entry.stamp_ns = stamp_ns;
     entry.detection = detection;

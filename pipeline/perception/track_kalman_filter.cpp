@@ -33,6 +33,13 @@ Vector6d TrackPseudoMeasurement(const Eigen::Vector2d& center_m, TimeNs stamp_ns
   return z;
 }
 
+double VelocityNoiseScale(std::size_t num_previous, const TrackerConfig& config) {
+  if (!config.velocity_noise_by_window) return 1.0;
+  const double k = static_cast<double>(std::min<std::size_t>(config.averaging_frames, num_previous));
+  const double window = static_cast<double>(config.averaging_frames) / std::max(1.0, k);
+  return window * window;
+}
+
 TrackKalmanFilter::TrackKalmanFilter(const TrackerConfig& config,
                                      const Eigen::Vector2d& position_m)
     : model_(config.motion_model) {
@@ -63,10 +70,12 @@ void TrackKalmanFilter::Predict(double dt_s) {
   if (model_ == TrackMotionModel::kConstantVelocity) P_.bottomRightCorner<2, 2>().setZero();
 }
 
-void TrackKalmanFilter::Step(double dt_s, const Vector6d& z) {
+void TrackKalmanFilter::Step(double dt_s, const Vector6d& z, double velocity_noise_scale) {
+  PCCBF_DEMAND(velocity_noise_scale >= 1.0);
   Predict(dt_s);
   // H = I: S = P + R, K = P S^-1.
-  const Matrix6d S = P_ + R_;
+  Matrix6d S = P_ + R_;
+  S.bottomRightCorner<4, 4>() += (velocity_noise_scale - 1.0) * R_.bottomRightCorner<4, 4>();
   const Matrix6d K = S.ldlt().solve(P_).transpose();  // P symmetric: (S^-1 P)^T = P S^-1.
   x_ += K * (z - x_);
   P_ = (Matrix6d::Identity() - K) * P_;

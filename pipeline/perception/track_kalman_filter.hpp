@@ -13,6 +13,7 @@
 /// dt: the `paper` profile uses the difference of the frames' stamps, `upstream` a fixed
 /// 0.033 s (tracker.time_base); KalmanStep() picks it.
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,14 +48,20 @@ Vector6d TrackPseudoMeasurement(const Eigen::Vector2d& center_m, TimeNs stamp_ns
                                 const std::vector<TrackSample>& previous,
                                 const TrackerConfig& config);
 
+/// The factor on r_vel and r_acc for a pseudo-measurement over min(averaging_frames,
+/// num_previous) frames: (averaging_frames / k)^2, averaging_frames^2 for k = 0; 1 without
+/// tracker.velocity_noise_by_window.
+double VelocityNoiseScale(std::size_t num_previous, const TrackerConfig& config);
+
 /// The filter. Copyable.
 class TrackKalmanFilter {
  public:
   /// Starts at `position_m` with zero velocity and acceleration, P = p0 I.
   TrackKalmanFilter(const TrackerConfig& config, const Eigen::Vector2d& position_m);
 
-  /// Predicts over dt_s (> 0) and updates with measurement z.
-  void Step(double dt_s, const Vector6d& z);
+  /// Predicts over dt_s (> 0) and updates with measurement z, whose velocity and acceleration
+  /// noise is R's times velocity_noise_scale (>= 1, VelocityNoiseScale).
+  void Step(double dt_s, const Vector6d& z, double velocity_noise_scale = 1.0);
   /// Predicts over dt_s without a measurement (for look-ahead; the filter changes).
   void Predict(double dt_s);
 

@@ -20,11 +20,36 @@ TrackKalmanFilter Follow(const Eigen::Vector2d& start, const Eigen::Vector2d& ve
     const TimeNs t = f * period_ns;
     const Eigen::Vector2d c = start + velocity * (t * 1e-9);
     const Vector6d z = TrackPseudoMeasurement(c, t, previous, config);
-    kf.Step(KalmanStep(previous.front().stamp_ns, t, config), z);
+    kf.Step(KalmanStep(previous.front().stamp_ns, t, config), z, VelocityNoiseScale(previous.size(), config));
     previous.insert(previous.begin(), {t, c, kf.velocity_mps()});
     if (peak_speed_mps != nullptr) *peak_speed_mps = std::max(*peak_speed_mps, kf.velocity_mps().norm());
   }
   return kf;
+}
+
+TEST(TrackKalmanFilter, AYoungTracksShiftingCentreIsNotReadAsSpeed) {
+  // A walker emerging from behind a pillar: his second box's centre is 0.14 m from his first,
+  // 1/15 s later, because more of him is in view, and then it stays. Taken at face value the
+  // one-frame difference reads 2.1 m/s; scaled by the window it is trusted 81 times less.
+  for (const bool by_window : {true, false}) {
+    TrackerConfig config;
+    config.averaging_frames = 9;
+    config.velocity_noise_by_window = by_window;
+    EXPECT_DOUBLE_EQ(VelocityNoiseScale(1, config), by_window ? 81.0 : 1.0);
+    EXPECT_DOUBLE_EQ(VelocityNoiseScale(3, config), by_window ? 9.0 : 1.0);
+    EXPECT_DOUBLE_EQ(VelocityNoiseScale(20, config), 1.0);
+    const Eigen::Vector2d first(10.35, -0.56), second(10.21, -0.56);
+    TrackKalmanFilter kf(config, first);
+    const std::vector<TrackSample> previous = {{0, first, Eigen::Vector2d::Zero()}};
+    const TimeNs t = 66'666'667;
+    kf.Step(KalmanStep(0, t, config), TrackPseudoMeasurement(second, t, previous, config),
+            VelocityNoiseScale(previous.size(), config));
+    if (by_window) {
+      EXPECT_LT(kf.velocity_mps().norm(), 0.5);
+    } else {
+      EXPECT_GT(kf.velocity_mps().norm(), 1.0);
+    }
+  }
 }
 
 TEST(TrackKalmanFilter, ConstantVelocityTargetGivesItsVelocity) {
@@ -52,6 +77,7 @@ TEST(TrackKalmanFilter, ConstantVelocityDoesNotOvershootAWalkerItPicksUp) {
   EXPECT_NEAR(cv.velocity_mps().x(), 1.0, 0.02);
   EXPECT_EQ(cv.state().tail<2>(), Eigen::Vector2d::Zero());
   config.motion_model = TrackMotionModel::kConstantAcceleration;
+  config.velocity_noise_by_window = false;  // Upstream's filter.
   double ca_peak = 0.0;
   Follow({0.0, 0.0}, {1.0, 0.0}, 66'666'667, 45, config, &ca_peak);
   EXPECT_GT(ca_peak, 1.2);

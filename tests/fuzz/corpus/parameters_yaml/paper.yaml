@@ -27,6 +27,7 @@ tracker:
   one_box_per_track: true      # ours: a second box beside a track starts its own
   overlap_margin_m: 0.1        # ours: a voxel's slack in the overlap test, for small, shifting boxes up close
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
+  velocity_noise_by_window: true  # ours: a young track's velocity, from few frames, is trusted less
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
   model: constant_velocity     # §III-B: constant velocity Kalman filter

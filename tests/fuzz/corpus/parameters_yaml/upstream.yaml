@@ -63,6 +63,7 @@ tracker:
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
   one_box_per_track: false     # §3.7: no one-to-one constraint
   overlap_margin_m: 0.0        # §3.7: the 3-D IoU with the propagated box is non-zero
+  velocity_noise_by_window: false  # §3.8: e_r_vel whatever the window
 classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
   dynamic_from_free_space: false
