@@ -68,7 +68,7 @@ double LogOdds(double probability);
 /// smallest box holding the box and its copy moved back by velocity x map.free_sweep_s (where
 /// the mover was), grown by map.free_margin_x_m / free_margin_y_m on each side in x and y, from
 /// the floor (z = 0) up to the box top plus map.free_margin_z_m. The sweep trusts the tracker's
-/// velocity, which the one-box-per-track association and the filter keep to a walker's.
+/// velocity: a wrong one frees static voxels behind the box.
 Box3 FreeRegionOfBox(const MovingBox& moving, const OccupancyMapConfig& config);
 
 /// Where a cluster's points land in the map (OccupancyMap::EvidenceOf).

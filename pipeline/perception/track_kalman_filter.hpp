@@ -8,7 +8,9 @@
 /// v += a dt (upstream). The measurement is the full state (H = I): the detected
 /// box centre and velocity/acceleration pseudo-measurements from the track's history
 /// (TrackPseudoMeasurement). P0 = p0 I, Q = diag(q_pos, q_pos, q_vel, q_vel, q_acc, q_acc),
-/// R = diag(r_pos, r_pos, r_vel, r_vel, r_acc, r_acc) (tracker.* keys).
+/// R = diag(r_pos, r_pos, r_vel, r_vel, r_acc, r_acc) (tracker.* keys), its velocity and
+/// acceleration entries scaled up for a track younger than its averaging window
+/// (VelocityNoiseScale).
 ///
 /// dt: the `paper` profile uses the difference of the frames' stamps, `upstream` a fixed
 /// 0.033 s (tracker.time_base); KalmanStep() picks it.
