@@ -37,6 +37,7 @@ classifier:
   dynamic_from_voting: true
   dynamic_from_free_space: true  # ours: points landing in space rays had just cleared are a mover's
   voting_static_map_max_ratio: 0.5  # ours: a voting candidate on mapped structure is static
+  voting_static_map_slack_m: 0.2   # ours: ... or within stereo's error in front of it
   voting_depth_noise_per_m: 0.0056  # ours: a point's motion counts beyond its stereo depth noise
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
@@ -148,6 +149,7 @@ classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
   dynamic_from_free_space: false
   voting_static_map_max_ratio: 1.0
+  voting_static_map_slack_m: 0.0
   voting_depth_noise_per_m: 0.0
   reshape_first_box_only: true # §3.9
 ftd:

@@ -44,6 +44,10 @@ struct ClassifierConfig {
   /// points in voxels the static map holds occupied is mapped structure (a table seen from a
   /// new side), not a mover; 1 = no veto (the paper's voting alone).
   double voting_static_map_max_ratio = 0.5;
+  /// A point counts as on mapped structure also when it lies at most this far in front of an
+  /// occupied voxel along its camera ray, m: stereo puts a grazing face's points and an edge's
+  /// flying points just in front of the surface, in space rays crossed. 0: its voxel only.
+  double voting_static_map_slack_m = 0.2;
   /// Ours: a point votes only when its motion exceeds what depth noise explains, sigma_z =
   /// this * z^2 at its depth z (stereo: sigma_d / (fx B); the simulator's ZED2i measured
   /// sigma_d = 0.177 px, fx = 264 px, B = 0.12 m), 1/m; 0 = none (the paper). At 4.6 m the
@@ -84,6 +88,8 @@ struct ClassifierConfig {
     a->Visit("free_space_max_age_frames", &free_space_max_age_frames, Unit::kCount, Range(0, 100000), "Free-space evidence: a voxel cleared at most this many map frames ago counts");
     a->Visit("free_space_min_points", &free_space_min_points, Unit::kCount, Range(1, 100000), "Free-space evidence: fewest points a cluster needs to give it");
     a->Visit("voting_static_map_max_ratio", &voting_static_map_max_ratio, Unit::kRatio, Range(0, 1), "A voting candidate mostly on occupied map voxels is static (1 = off)");
+    a->Visit("voting_static_map_slack_m", &voting_static_map_slack_m, Unit::kMeters, Range(0, 2),
+             "Static-map veto: a point this near in front of an occupied voxel along its ray is on it");
     a->Visit("voting_depth_noise_per_m", &voting_depth_noise_per_m, Unit::kPerMeter, Range(0, 1),
              "A point votes only beyond its depth noise sigma_z = this z^2; 0 = none (paper)");
     a->Visit("reshape_first_box_only", &reshape_first_box_only, "Upstream quirk: only box 0 is re-shaped to its points");

@@ -106,7 +106,7 @@ bool IsDynamic(const Track& track, const ClassifierConfig& config, const Tracker
                                              displacement, track.filter.velocity_mps().norm(), config)
                              .is_candidate;
   if (!candidate || evidence == nullptr || config.voting_static_map_max_ratio >= 1.0) return candidate;
-  return evidence->OccupiedShare() <= config.voting_static_map_max_ratio;
+  return evidence->StaticShare() <= config.voting_static_map_max_ratio;
 }
 
 std::vector<Eigen::Vector3d> PointsInside(const Box3& box,
@@ -141,7 +141,10 @@ std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
     const bool with_evidence = map != nullptr && !now.coasting &&
                                (config.dynamic_from_free_space || config.voting_static_map_max_ratio < 1.0);
     MapEvidence evidence;
-    if (with_evidence) evidence = map->EvidenceOf(points, config.free_space_max_age_frames);
+    if (with_evidence) {
+      evidence = map->EvidenceOf(points, config.free_space_max_age_frames, now.X_WC.translation(),
+                                 config.voting_static_map_slack_m);
+    }
     if (with_evidence && config.dynamic_from_free_space &&
         static_cast<int>(points.size()) >= config.free_space_min_points) {
       now.free_space_evidence = evidence.RecentlyFreeShare() >= config.free_space_ratio;

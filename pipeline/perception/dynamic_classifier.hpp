@@ -18,7 +18,8 @@
 ///   Voting decides only when classifier.dynamic_from_voting (paper); upstream never lets it.
 /// - Ours (issue 15), given the static map: free-space evidence (classifier.dynamic_from_free_space)
 ///   makes a track dynamic when its points kept landing in space rays had just cleared; a voting
-///   candidate mostly on occupied map voxels (classifier.voting_static_map_max_ratio) is not.
+///   candidate mostly on occupied map voxels, or just in front of them along the camera's rays
+///   (classifier.voting_static_map_max_ratio, voting_static_map_slack_m), is not.
 /// The points of the frame's voxel-filtered cloud inside a dynamic box are that obstacle's
 /// points; the box is then re-shaped to their bounding box (upstream: box 0 only, to all
 /// dynamic points), and the size filter keeps boxes near the target size.

@@ -145,9 +145,11 @@ int OccupancyMap::FramesSinceCleared(const Eigen::Vector3i& voxel) const {
   return Contains(voxel) ? FramesSinceClearedAt(IndexOf(voxel)) : -1;
 }
 
-MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames) const {
+MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames,
+                                     const Eigen::Vector3d& camera_W, double slack_m) const {
   MapEvidence evidence;
   evidence.num_points = static_cast<int>(points_W.size());
+  const double step_m = config_.resolution_m;
   for (const Eigen::Vector3d& p : points_W) {
     const Eigen::Vector3i voxel = VoxelOf(p);
     if (!Contains(voxel)) continue;
@@ -158,6 +160,15 @@ MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_
     }
     const int age = FramesSinceClearedAt(index);
     if (age >= 0 && age <= max_age_frames) ++evidence.num_recently_free;
+    if (slack_m < step_m) continue;
+    const Eigen::Vector3d away = (p - camera_W).normalized();
+    for (double s = step_m; s <= slack_m + 1e-9; s += step_m) {
+      const Eigen::Vector3i behind = VoxelOf(p + s * away);
+      if (Contains(behind) && LogOddsAt(IndexOf(behind)) >= l_occ_) {
+        ++evidence.num_in_front_of_occupied;
+        break;
+      }
+    }
   }
   return evidence;
 }

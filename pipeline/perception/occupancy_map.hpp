@@ -76,7 +76,14 @@ struct MapEvidence {
   int num_points = 0;
   int num_occupied = 0;       ///< In occupied voxels inside the window.
   int num_recently_free = 0;  ///< In voxels not occupied that a ray cleared recently.
+  /// In voxels not occupied with an occupied voxel right behind them along the camera's ray
+  /// (EvidenceOf's slack_m): as far as depth noise goes, on the mapped surface.
+  int num_in_front_of_occupied = 0;
   double OccupiedShare() const { return num_points > 0 ? double(num_occupied) / num_points : 0.0; }
+  /// Share on mapped structure: occupied voxels, or just in front of one.
+  double StaticShare() const {
+    return num_points > 0 ? double(num_occupied + num_in_front_of_occupied) / num_points : 0.0;
+  }
   double RecentlyFreeShare() const { return num_points > 0 ? double(num_recently_free) / num_points : 0.0; }
 };
 
@@ -113,8 +120,11 @@ class OccupancyMap {
   /// or it lies outside. Free regions (AddDynamicBoxes) are not rays and leave no evidence.
   int FramesSinceCleared(const Eigen::Vector3i& voxel) const;
   /// Counts the points in occupied voxels and in voxels not occupied whose FramesSinceCleared
-  /// is in [0, max_age_frames]. Points outside the window count in neither.
-  MapEvidence EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames) const;
+  /// is in [0, max_age_frames]. Points outside the window count in neither. With slack_m > 0,
+  /// a point in a voxel not occupied also counts in num_in_front_of_occupied when its ray from
+  /// camera_W meets an occupied voxel within slack_m beyond it (sampled a voxel apart).
+  MapEvidence EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames,
+                         const Eigen::Vector3d& camera_W = Eigen::Vector3d::Zero(), double slack_m = 0.0) const;
 
   /// Centres of all occupied voxels in the window, in index order.
   std::vector<Eigen::Vector3d> OccupiedCentres() const;

@@ -72,6 +72,7 @@ TEST(Parameters, PaperIsTheDefaultProfileWithThePublishedValues) {
   EXPECT_DOUBLE_EQ(p.classifier.dynamic_velocity_mps, 0.1);  // V_dyn.
   EXPECT_DOUBLE_EQ(p.classifier.voting_ratio, 0.8);   // V_vote.
   EXPECT_DOUBLE_EQ(p.classifier.max_skip_ratio, 0.5); // T_ratio.
+  EXPECT_DOUBLE_EQ(p.classifier.voting_static_map_slack_m, 0.2);  // Ours: stereo's error before a face.
   EXPECT_DOUBLE_EQ(p.cbf.gamma, 0.9);                 // §IV-A.
   EXPECT_DOUBLE_EQ(p.cbf.delta_s_m, 0.271);           // §IV-A.
   EXPECT_GE(p.cbf.delta_d_m, p.cbf.delta_s_m);        // Eq. (12).
@@ -95,6 +96,7 @@ TEST(Parameters, UpstreamProfileHoldsTheCodeValues) {
   EXPECT_DOUBLE_EQ(p.map.free_sweep_s, 0.0);
   EXPECT_DOUBLE_EQ(p.map.free_margin_x_m, 0.3);
   EXPECT_DOUBLE_EQ(p.map.free_margin_y_m, 0.5);
+  EXPECT_DOUBLE_EQ(p.classifier.voting_static_map_slack_m, 0.0);
   EXPECT_DOUBLE_EQ(p.cbf.gamma, 0.7);
   EXPECT_DOUBLE_EQ(p.cbf.delta_s_m, 0.333);
   EXPECT_DOUBLE_EQ(p.cbf.delta_d_m, 0.533);

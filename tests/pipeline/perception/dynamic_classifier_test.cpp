@@ -248,6 +248,19 @@ TEST(DynamicClassifier, AVotingCandidateOnMappedStructureIsStatic) {
     ClassifyTracks(&tracks, walking.back(), veto, tracker, &map);
     EXPECT_EQ(tracks[0].history.front().is_dynamic, max_ratio >= 1.0) << max_ratio;
   }
+  // Stereo puts a face's points up to a voxel or two in front of it, in space rays crossed:
+  // on the mapped surface within voting_static_map_slack_m, they are still structure.
+  std::vector<Eigen::Vector3d> in_front = walking.back();
+  for (Eigen::Vector3d& p : in_front) p.x() -= 0.15;
+  std::vector<std::vector<Eigen::Vector3d>> shifted = walking;
+  shifted.back() = in_front;
+  for (const double slack_m : {0.0, 0.2}) {
+    ClassifierConfig veto = config;
+    veto.voting_static_map_slack_m = slack_m;
+    std::vector<Track> tracks = {TrackOf(shifted, {-1.0, 0.0}, false)};
+    ClassifyTracks(&tracks, in_front, veto, tracker, &map);
+    EXPECT_EQ(tracks[0].history.front().is_dynamic, slack_m == 0.0) << slack_m;
+  }
   // Beside mapped structure, not on it, the same votes make it dynamic.
   OccupancyMap beside(UnfilteredMap());
   for (int f = 0; f < 4; ++f) beside.Integrate(RaysAt(Slab(3.5, 1.5, 0.0, 1), true));

@@ -355,6 +355,24 @@ TEST(OccupancyMap, RaysThatClearAVoxelLeaveFreeSpaceEvidenceUntilItIsOccupied) {
   EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(beside)), -1);
 }
 
+TEST(OccupancyMap, APointJustInFrontOfAnOccupiedVoxelAlongItsRayCountsAsOnIt) {
+  OccupancyMapConfig config = SmallMap();
+  config.use_voxel_filter = false;
+  OccupancyMap map(config);
+  for (int f = 0; f < 4; ++f) map.Integrate(RaysAlongX(1, 2.05, 0, 0.0));  // A face at x = 2.05.
+  const Eigen::Vector3d camera = ViewEverywhere().camera_W;
+  const Eigen::Vector3d in_front(1.87, 0.05, 0.55), farther_in_front(1.65, 0.05, 0.55), beside(2.05, 0.25, 0.55);
+  ASSERT_EQ(map.StateAt(in_front), VoxelState::kFree);
+  ASSERT_EQ(map.StateAt(beside), VoxelState::kUnknown);
+  const MapEvidence slack = map.EvidenceOf({in_front, farther_in_front, beside}, 0, camera, 0.2);
+  EXPECT_EQ(slack.num_occupied, 0);
+  EXPECT_EQ(slack.num_in_front_of_occupied, 1);  // Not 0.4 m short of it, nor beside it.
+  EXPECT_DOUBLE_EQ(slack.StaticShare(), 1.0 / 3.0);
+  EXPECT_EQ(map.EvidenceOf({in_front}, 0, camera, 0.0).num_in_front_of_occupied, 0);
+  // Behind the face, seen from beyond it, the face is not behind the point.
+  EXPECT_EQ(map.EvidenceOf({in_front}, 0, {4.0, 0.05, 0.55}, 0.2).num_in_front_of_occupied, 0);
+}
+
 TEST(OccupancyMap, AMissDoesNotClearAConfirmedVoxelNearerThanTheCameraSees) {
   // A leg 0.35 m ahead and another 0.65 m ahead are mapped; then the camera sees nothing
   // nearer than 0.3 m (a ZED's minimum depth) and only rays beside the legs cross their

@@ -68,6 +68,7 @@ classifier:
   dynamic_from_voting: false   # §3.9: only YOLO-confirmed persons are dynamic
   dynamic_from_free_space: false
   voting_static_map_max_ratio: 1.0
+  voting_static_map_slack_m: 0.0
   voting_depth_noise_per_m: 0.0
   reshape_first_box_only: true # §3.9
 ftd:
