@@ -149,7 +149,8 @@ MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_
                                      const Eigen::Vector3d& camera_W, double slack_m) const {
   MapEvidence evidence;
   evidence.num_points = static_cast<int>(points_W.size());
-  const double step_m = config_.resolution_m;
+  // Samples at most a voxel apart up to slack_m: num_steps of slack_m / num_steps.
+  const int num_steps = slack_m > 0.0 ? static_cast<int>(std::ceil(slack_m / config_.resolution_m - 1e-9)) : 0;
   for (const Eigen::Vector3d& p : points_W) {
     const Eigen::Vector3i voxel = VoxelOf(p);
     if (!Contains(voxel)) continue;
@@ -160,10 +161,10 @@ MapEvidence OccupancyMap::EvidenceOf(const std::vector<Eigen::Vector3d>& points_
     }
     const int age = FramesSinceClearedAt(index);
     if (age >= 0 && age <= max_age_frames) ++evidence.num_recently_free;
-    if (slack_m < step_m) continue;
-    const Eigen::Vector3d away = (p - camera_W).normalized();
-    for (double s = step_m; s <= slack_m + 1e-9; s += step_m) {
-      const Eigen::Vector3i behind = VoxelOf(p + s * away);
+    if (num_steps == 0) continue;
+    const Eigen::Vector3d step = (slack_m / num_steps) * (p - camera_W).normalized();
+    for (int k = 1; k <= num_steps; ++k) {
+      const Eigen::Vector3i behind = VoxelOf(p + k * step);
       if (Contains(behind) && LogOddsAt(IndexOf(behind)) >= l_occ_) {
         ++evidence.num_in_front_of_occupied;
         break;

@@ -122,7 +122,7 @@ class OccupancyMap {
   /// Counts the points in occupied voxels and in voxels not occupied whose FramesSinceCleared
   /// is in [0, max_age_frames]. Points outside the window count in neither. With slack_m > 0,
   /// a point in a voxel not occupied also counts in num_in_front_of_occupied when its ray from
-  /// camera_W meets an occupied voxel within slack_m beyond it (sampled a voxel apart).
+  /// camera_W meets an occupied voxel within slack_m beyond it (sampled at most a voxel apart).
   MapEvidence EvidenceOf(const std::vector<Eigen::Vector3d>& points_W, int max_age_frames,
                          const Eigen::Vector3d& camera_W = Eigen::Vector3d::Zero(), double slack_m = 0.0) const;
 

@@ -369,6 +369,11 @@ TEST(OccupancyMap, APointJustInFrontOfAnOccupiedVoxelAlongItsRayCountsAsOnIt) {
   EXPECT_EQ(slack.num_in_front_of_occupied, 1);  // Not 0.4 m short of it, nor beside it.
   EXPECT_DOUBLE_EQ(slack.StaticShare(), 1.0 / 3.0);
   EXPECT_EQ(map.EvidenceOf({in_front}, 0, camera, 0.0).num_in_front_of_occupied, 0);
+  // 0.13 m before the occupied voxel [2.0, 2.1): a slack of 0.1 m does not reach it, 0.15 m
+  // does (sampled at 0.075 m, not only at a whole voxel).
+  EXPECT_EQ(map.EvidenceOf({in_front}, 0, camera, 0.1).num_in_front_of_occupied, 0);
+  EXPECT_EQ(map.EvidenceOf({in_front}, 0, camera, 0.15).num_in_front_of_occupied, 1);
+
   // Behind the face, seen from beyond it, the face is not behind the point.
   EXPECT_EQ(map.EvidenceOf({in_front}, 0, {4.0, 0.05, 0.55}, 0.2).num_in_front_of_occupied, 0);
 }
