@@ -157,7 +157,9 @@ Detections2D DetectPeople(const Scene& scene, const CameraModel& camera,
     const double draws[4] = {side(rng), side(rng), side(rng), side(rng)};
     const double miss = unit(rng);
     const double score = 0.6 + 0.39 * unit(rng);
-    const std::optional<Detection2D> box = scene.ProjectPedestrianBox(i, t_s, k, X_WC);
+    const std::optional<PedestrianSighting> sighting = scene.SeePedestrian(i, t_s, k, X_WC);
+    const Detection2D* box =
+        sighting && sighting->visible_share >= noise.min_visible_share ? &sighting->box : nullptr;
     const Eigen::Vector3d p_W(scene.PedestrianAt(i, t_s).position_m.x(),
                               scene.PedestrianAt(i, t_s).position_m.y(), 0.0);
     const double range_m = (X_WC.inverse() * p_W).z();
@@ -252,6 +254,9 @@ void FieldRunConfig::Validate() const {
   check(cmd_vel_rate_hz > 0.0, "cmd_vel_rate_hz must be > 0, got " + std::to_string(cmd_vel_rate_hz));
   check(detections.side_sigma_px >= 0.0,
         "detections.side_sigma_px must be >= 0, got " + std::to_string(detections.side_sigma_px));
+  check(detections.min_visible_share > 0.0 && detections.min_visible_share <= 1.0,
+        "detections.min_visible_share must be in (0, 1], got " +
+            std::to_string(detections.min_visible_share));
   check(detections.miss_rate >= 0.0 && detections.miss_rate <= 1.0,
         "detections.miss_rate must be in [0, 1], got " + std::to_string(detections.miss_rate));
   check(detections.false_positive_rate >= 0.0 && detections.false_positive_rate <= 1.0,

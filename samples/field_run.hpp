@@ -27,8 +27,10 @@
 /// time is its stamp plus a seeded transport delay (images 5-25 ms, other topics 1-5 ms), made
 /// monotonic per topic.
 ///
-/// Person detections, per colour frame: each pedestrian's projected body box
-/// (Scene::ProjectPedestrianBox) farther than 0.3 m and nearer than the simulator's max range,
+/// Person detections, per colour frame: the box of each pedestrian's visible part
+/// (Scene::SeePedestrian: the projected body box, cut where static parts or other pedestrians
+/// hide it, as a detector on the image boxes the person it sees), for each pedestrian at least
+/// min_visible_share visible, farther than 0.3 m and nearer than the simulator's max range;
 /// each side moved by N(0, side_sigma_px), clipped to the image, dropped with miss_rate; then
 /// with false_positive_rate one box of a random person-like size at a random place. Scores lie
 /// in [0.5, 1) (false positives below 0.6).
@@ -54,6 +56,9 @@ struct DetectionNoiseConfig {
   double side_sigma_px = 2.0;         ///< Pixel noise per box side, px, >= 0.
   double miss_rate = 0.05;            ///< Chance a visible person is not detected, [0, 1].
   double false_positive_rate = 0.02;  ///< Chance of one false box per frame, [0, 1].
+  /// A person less visible than this share of the body's silhouette is not seen, (0, 1]:
+  /// with 0.2 a head and shoulders above a desk are, a head alone is not.
+  double min_visible_share = 0.2;
 };
 
 /// Settings of a run.

@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "samples/internal/planar_overlap.hpp"
+#include "samples/internal/ray_entry.hpp"
 
 namespace pccbf::samples {
 namespace {
@@ -111,6 +112,29 @@ std::vector<SolidPart> PedestrianBodyParts(const Pedestrian& person) {
   parts.push_back(Cylinder(0.3 * std::min(width, depth), height - torso_top,
                            Eigen::Vector2d::Zero(), torso_top, skin, person.texture));
   return parts;
+}
+
+// The first and last column and row of a set of grid cells.
+struct CellBounds {
+  int first_column = std::numeric_limits<int>::max();
+  int last_column = -1;
+  int first_row = std::numeric_limits<int>::max();
+  int last_row = -1;
+
+  void Add(int column, int row) {
+    first_column = std::min(first_column, column);
+    last_column = std::max(last_column, column);
+    first_row = std::min(first_row, row);
+    last_row = std::max(last_row, row);
+  }
+};
+
+// Where the ray first enters any of the parts (RayEntry), +infinity if it misses them all.
+double NearestEntry(const std::vector<SolidPart>& parts, const Eigen::Vector3d& origin_W,
+                    const Eigen::Vector3d& direction_W) {
+  double t = std::numeric_limits<double>::infinity();
+  for (const SolidPart& part : parts) t = std::min(t, internal::RayEntry(part, origin_W, direction_W));
+  return t;
 }
 
 render::Mesh MeshOf(const SolidPart& part) {
@@ -312,6 +336,55 @@ std::optional<Detection2D> Scene::ProjectPedestrianBox(std::size_t index, double
   box.score = 1.0;
   box.class_id = 0;
   return box;
+}
+
+std::optional<PedestrianSighting> Scene::SeePedestrian(std::size_t index, double t_s,
+                                                       const CameraIntrinsics& k,
+                                                       const Eigen::Isometry3d& X_WC) const {
+  const std::optional<Detection2D> projected = ProjectPedestrianBox(index, t_s, k, X_WC);
+  if (!projected) return std::nullopt;
+  const std::vector<SolidPart> body = PedestrianParts(index, t_s);
+  std::vector<SolidPart> others = static_parts_;
+  for (std::size_t p = 0; p < num_pedestrians(); ++p) {
+    if (p == index) continue;
+    const std::vector<SolidPart> parts = PedestrianParts(p, t_s);
+    others.insert(others.end(), parts.begin(), parts.end());
+  }
+  const int columns = std::clamp(static_cast<int>(std::ceil(0.5 * projected->width_px)), 1, 48);
+  const int rows = std::clamp(static_cast<int>(std::ceil(0.5 * projected->height_px)), 1, 96);
+  const double cell_u = projected->width_px / columns;
+  const double cell_v = projected->height_px / rows;
+  CellBounds silhouette, seen;
+  int num_on_body = 0, num_seen = 0;
+  const Eigen::Vector3d origin_W = X_WC.translation();
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      const double u = projected->x_min_px + (c + 0.5) * cell_u;
+      const double v = projected->y_min_px + (r + 0.5) * cell_v;
+      const Eigen::Vector3d direction_W =
+          X_WC.linear() * Eigen::Vector3d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
+      const double t_body = NearestEntry(body, origin_W, direction_W);
+      if (!std::isfinite(t_body)) continue;
+      ++num_on_body;
+      silhouette.Add(c, r);
+      if (NearestEntry(others, origin_W, direction_W) < t_body) continue;
+      ++num_seen;
+      seen.Add(c, r);
+    }
+  }
+  if (num_seen == 0) return std::nullopt;
+  PedestrianSighting sighting;
+  sighting.visible_share = static_cast<double>(num_seen) / num_on_body;
+  const double left = (seen.first_column - silhouette.first_column) * cell_u;
+  const double right = (silhouette.last_column - seen.last_column) * cell_u;
+  const double top = (seen.first_row - silhouette.first_row) * cell_v;
+  const double bottom = (silhouette.last_row - seen.last_row) * cell_v;
+  sighting.box = *projected;
+  sighting.box.x_min_px += left;
+  sighting.box.width_px -= left + right;
+  sighting.box.y_min_px += top;
+  sighting.box.height_px -= top + bottom;
+  return sighting;
 }
 
 bool Scene::FootprintCollides(const Pose2D& pose, const RobotFootprint& footprint,

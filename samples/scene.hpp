@@ -48,6 +48,12 @@ struct PedestrianState {
   bool walking = false;         ///< False before start_time_s and after a final stop.
 };
 
+/// The visible part of a pedestrian in an image (Scene::SeePedestrian).
+struct PedestrianSighting {
+  Detection2D box;             ///< The box around what is seen of the body, image pixels.
+  double visible_share = 0.0;  ///< Share of the body's silhouette that nothing hides, (0, 1].
+};
+
 /// The robot's body for collision checks: a disc or a rectangle centred on the base origin,
 /// from the floor up to height_m.
 struct RobotFootprint {
@@ -116,6 +122,17 @@ class Scene {
   /// coordinates follow scene_renderer.hpp (u = fx x / z + cx). Occlusion is not considered.
   /// @return nullopt when the body is wholly behind that plane or outside the image.
   std::optional<Detection2D> ProjectPedestrianBox(std::size_t index, double t_s,
+                                                  const CameraIntrinsics& intrinsics,
+                                                  const Eigen::Isometry3d& X_WC) const;
+
+  /// What a camera at X_WC sees of pedestrian `index` at t_s, as a person detector boxes it:
+  /// the visible part. The body's silhouette (its parts) is sampled on a grid of at most 48 x 96
+  /// rays over its projected box, about 2 px apart; a ray sees the body when no static part and
+  /// no other pedestrian's part lies nearer along it (the floor hides nothing from a camera
+  /// above it). Each side of the projected box moves in by as much as occlusion cuts the
+  /// silhouette on that side, so an unhidden body keeps ProjectPedestrianBox's box exactly.
+  /// @return nullopt when ProjectPedestrianBox gives none or no ray sees the body.
+  std::optional<PedestrianSighting> SeePedestrian(std::size_t index, double t_s,
                                                   const CameraIntrinsics& intrinsics,
                                                   const Eigen::Isometry3d& X_WC) const;
 

@@ -233,6 +233,14 @@ TEST(FieldRun, RejectsBadConfigs) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "field run: detections.miss_rate must be in [0, 1], got 1.500000");
   }
+  config.detections.miss_rate = 0.05;
+  config.detections.min_visible_share = 0.0;
+  try {
+    config.Validate();
+    FAIL() << "min visible share 0 accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "field run: detections.min_visible_share must be in (0, 1], got 0.000000");
+  }
 }
 
 TEST(DeriveSeed, DependsOnEveryPart) {

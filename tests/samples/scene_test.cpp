@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "samples/scenario.hpp"
@@ -167,6 +169,77 @@ TEST(Scene, ProjectedBoxOfABodyAcrossTheCameraPlaneIsCutThere) {
   EXPECT_GE(box->x_min_px, 0.0);
   EXPECT_LE(box->x_min_px + box->width_px, 640.0);
   EXPECT_NEAR(box->width_px, 640.0, 1e-9);  // So close that it fills the image's width.
+}
+
+// A person standing 5 m ahead of a Jackal's camera, behind a 0.8 m box at 3 m and beside a wall
+// that hides a second person.
+constexpr const char* kHidingWorld = R"(name: hiding
+robot: {profile: jackal, goal_m: [8, 0]}
+obstacles:
+  - {type: box, centre_m: [3, 0], size_m: [0.4, 1.5, 0.8]}
+  - {type: wall, from_m: [3, 0.9], to_m: [3, 4.0], height_m: 2.5, thickness_m: 0.1}
+pedestrians:
+  - {name: behind_box, waypoints_m: [[5, 0], [5, -3]], speed_mps: 1.0, start_time_s: 100}
+  - {name: behind_wall, waypoints_m: [[5, 2.5], [5, 4]], speed_mps: 1.0, start_time_s: 100}
+  - {name: in_the_open, waypoints_m: [[5, -2], [5, -3]], speed_mps: 1.0, start_time_s: 100}
+)";
+
+// Pedestrian `index` of kHidingWorld at t = 0, seen from a robot at the origin facing +x.
+struct HidingWorldView {
+  CameraIntrinsics k = Zed2iIntrinsics640x360();
+  Eigen::Isometry3d X_WC;
+  std::optional<Detection2D> projected;
+  std::optional<PedestrianSighting> seen;
+};
+
+HidingWorldView ViewInHidingWorld(std::size_t index) {
+  const Scene scene(ParseScenario(kHidingWorld, "hiding.yaml"));
+  HidingWorldView view;
+  view.X_WC = scene.scenario().camera.X_BC();
+  view.projected = scene.ProjectPedestrianBox(index, 0.0, view.k, view.X_WC);
+  view.seen = scene.SeePedestrian(index, 0.0, view.k, view.X_WC);
+  return view;
+}
+
+TEST(Scene, SeenPedestrianKeepsTheProjectedBoxWhenNothingHidesIt) {
+  const HidingWorldView view = ViewInHidingWorld(2);
+  ASSERT_TRUE(view.projected.has_value());
+  ASSERT_TRUE(view.seen.has_value());
+  EXPECT_EQ(view.seen->visible_share, 1.0);
+  EXPECT_EQ(view.seen->box.x_min_px, view.projected->x_min_px);
+  EXPECT_EQ(view.seen->box.y_min_px, view.projected->y_min_px);
+  EXPECT_EQ(view.seen->box.width_px, view.projected->width_px);
+  EXPECT_EQ(view.seen->box.height_px, view.projected->height_px);
+}
+
+TEST(Scene, SeenPedestrianBehindALowBoxIsBoxedAboveIt) {
+  const HidingWorldView view = ViewInHidingWorld(0);
+  ASSERT_TRUE(view.projected.has_value());
+  ASSERT_TRUE(view.seen.has_value());
+  const Detection2D& box = view.seen->box;
+  // The head shows, so the top stays; the bottom is where the box's top outline hides the
+  // body: the higher in the image of its near and far top edges (x = 2.8 and 3.2, z = 0.8).
+  EXPECT_EQ(box.y_min_px, view.projected->y_min_px);
+  const auto row_of = [&](double x_m) {
+    const Eigen::Vector3d p_C = view.X_WC.inverse() * Eigen::Vector3d(x_m, 0.0, 0.8);
+    return view.k.fy_px * p_C.y() / p_C.z() + view.k.cy_px;
+  };
+  const double outline_row = std::min(row_of(2.8), row_of(3.2));
+  const double cell_px =
+      view.projected->height_px / std::min(96.0, std::ceil(0.5 * view.projected->height_px));
+  EXPECT_NEAR(box.y_min_px + box.height_px, outline_row, 1.5 * cell_px);
+  EXPECT_LT(box.height_px, 0.6 * view.projected->height_px);
+  EXPECT_GT(view.seen->visible_share, 0.2);
+  EXPECT_LT(view.seen->visible_share, 0.6);
+  // The box is 1.5 m wide, the person 0.5 m: the sides stay.
+  EXPECT_EQ(box.x_min_px, view.projected->x_min_px);
+  EXPECT_EQ(box.width_px, view.projected->width_px);
+}
+
+TEST(Scene, APedestrianBehindAWallIsNotSeen) {
+  const HidingWorldView view = ViewInHidingWorld(1);
+  ASSERT_TRUE(view.projected.has_value());
+  EXPECT_FALSE(view.seen.has_value());
 }
 
 TEST(Scene, FootprintCollidesWithLegsButPassesUnderTopsAndBoards) {
