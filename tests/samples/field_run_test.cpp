@@ -134,6 +134,48 @@ TEST(FieldRun, PedestrianTruthProjectsInsideItsBox) {
   EXPECT_EQ(checked, 15);
 }
 
+// The walker of kWalker, first behind a wall that ends at y = 0.2 on the line x = 3.
+constexpr const char* kWalkerBehindAWall = R"(name: walker_behind_a_wall
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [0.5, 0]}
+obstacles:
+  - {type: box, centre_m: [3, 1.5], size_m: [0.2, 2.6, 2.5]}
+pedestrians:
+  - {name: walker, waypoints_m: [[4, 1.2], [4, -1.2]], speed_mps: 1.2}
+)";
+
+TEST(FieldRun, APersonIsDetectedOnlyWhereTheCameraSeesHim) {
+  testing::TempDir dir;
+  const std::string path = (dir / "hidden.bag").string();
+  FieldRunConfig config = ShortRun(2.0, 3);
+  config.detections.miss_rate = 0.0;
+  config.detections.false_positive_rate = 0.0;
+  RunFieldRun(ParseScenario(kWalkerBehindAWall, "walker_behind_a_wall"), config, path);
+  std::map<TimeNs, double> truth_y;
+  for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kSimPedestrians)) {
+    const auto pedestrian = replay::DecodeOdometry(m);
+    ASSERT_TRUE(pedestrian.ok()) << pedestrian.message();
+    truth_y[pedestrian.value().stamp_ns] = pedestrian.value().X_WB.translation().y();
+  }
+  replay::DetectionDecoder decoder;
+  int hidden = 0, seen = 0;
+  for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kDetections)) {
+    const auto detections = decoder.Decode(m);
+    ASSERT_TRUE(detections.ok()) << detections.message();
+    const double y = truth_y.at(detections.value().stamp_ns);
+    // From the camera near the origin, the wall hides the whole body beyond y = 0.6 and none
+    // of it below y = 0.
+    if (y > 0.65) {
+      EXPECT_TRUE(detections.value().boxes.empty()) << "y = " << y;
+      ++hidden;
+    } else if (y < -0.05) {
+      EXPECT_EQ(detections.value().boxes.size(), 1u) << "y = " << y;
+      ++seen;
+    }
+  }
+  EXPECT_GE(hidden, 5);
+  EXPECT_GE(seen, 10);
+}
+
 // A wall 3 m ahead: the centre pixel of the first depth frame sees it at 3 - 0.25 = 2.75 m.
 constexpr const char* kWall = R"(name: wall_ahead
 robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [5, 0]}
