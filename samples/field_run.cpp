@@ -157,15 +157,14 @@ Detections2D DetectPeople(const Scene& scene, const CameraModel& camera,
     const double draws[4] = {side(rng), side(rng), side(rng), side(rng)};
     const double miss = unit(rng);
     const double score = 0.6 + 0.39 * unit(rng);
-    const std::optional<PedestrianSighting> sighting = scene.SeePedestrian(i, t_s, k, X_WC);
-    const Detection2D* box =
-        sighting && sighting->visible_share >= noise.min_visible_share ? &sighting->box : nullptr;
     const Eigen::Vector3d p_W(scene.PedestrianAt(i, t_s).position_m.x(),
                               scene.PedestrianAt(i, t_s).position_m.y(), 0.0);
     const double range_m = (X_WC.inverse() * p_W).z();
-    if (!box || range_m < kNearestDetectionM || range_m > max_range_m || miss < noise.miss_rate) {
-      continue;
-    }
+    if (range_m < kNearestDetectionM || range_m > max_range_m || miss < noise.miss_rate) continue;
+    // The ray casts last: only for a person in range and not missed.
+    const std::optional<PedestrianSighting> sighting = scene.SeePedestrian(i, t_s, k, X_WC);
+    if (!sighting || sighting->visible_share < noise.min_visible_share) continue;
+    const Detection2D* box = &sighting->box;
     const double sigma = noise.side_sigma_px;
     const double u0 = std::clamp(box->x_min_px + sigma * draws[0], 0.0, double(k.width_px));
     const double u1 = std::clamp(box->x_min_px + box->width_px + sigma * draws[1], 0.0, double(k.width_px));

@@ -49,6 +49,25 @@ FieldRunConfig ShortRun(double seconds, std::uint64_t seed) {
   return config;
 }
 
+// A run whose person detector neither misses nor makes up a box.
+FieldRunConfig ExactDetectorRun(double seconds, std::uint64_t seed) {
+  FieldRunConfig config = ShortRun(seconds, seed);
+  config.detections.miss_rate = 0.0;
+  config.detections.false_positive_rate = 0.0;
+  return config;
+}
+
+// The bag's /sim/pedestrians positions by stamp (one pedestrian).
+std::map<TimeNs, Eigen::Vector3d> PedestrianTruthByStamp(const std::string& path) {
+  std::map<TimeNs, Eigen::Vector3d> truth;
+  for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kSimPedestrians)) {
+    const auto pedestrian = replay::DecodeOdometry(m);
+    EXPECT_TRUE(pedestrian.ok()) << pedestrian.message();
+    if (pedestrian.ok()) truth[pedestrian.value().stamp_ns] = pedestrian.value().X_WB.translation();
+  }
+  return truth;
+}
+
 TEST(FieldRun, SameSeedGivesTheSameBagAndAnotherSeedAnother) {
   testing::TempDir dir;
   const Scenario scenario = LoadBuiltinScenario("comparison");
@@ -90,11 +109,8 @@ pedestrians:
 TEST(FieldRun, PedestrianTruthProjectsInsideItsBox) {
   testing::TempDir dir;
   const std::string path = (dir / "walker.bag").string();
-  FieldRunConfig config = ShortRun(1.0, 3);
-  config.detections.miss_rate = 0.0;
-  config.detections.false_positive_rate = 0.0;
   const Scenario scenario = ParseScenario(kWalker, "walker");
-  RunFieldRun(scenario, config, path);
+  RunFieldRun(scenario, ExactDetectorRun(1.0, 3), path);
 
   std::map<TimeNs, Eigen::Isometry3d> robot;  // By stamp.
   for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kOdom)) {
@@ -102,12 +118,7 @@ TEST(FieldRun, PedestrianTruthProjectsInsideItsBox) {
     ASSERT_TRUE(odometry.ok()) << odometry.message();
     robot[odometry.value().stamp_ns] = odometry.value().X_WB;
   }
-  std::map<TimeNs, Eigen::Vector3d> truth;
-  for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kSimPedestrians)) {
-    const auto pedestrian = replay::DecodeOdometry(m);
-    ASSERT_TRUE(pedestrian.ok()) << pedestrian.message();
-    truth[pedestrian.value().stamp_ns] = pedestrian.value().X_WB.translation();
-  }
+  std::map<TimeNs, Eigen::Vector3d> truth = PedestrianTruthByStamp(path);
   const Eigen::Isometry3d X_BC = scenario.camera.X_BC();
   const CameraIntrinsics& k = scenario.camera.intrinsics;
   replay::DetectionDecoder decoder;
@@ -146,22 +157,14 @@ pedestrians:
 TEST(FieldRun, APersonIsDetectedOnlyWhereTheCameraSeesHim) {
   testing::TempDir dir;
   const std::string path = (dir / "hidden.bag").string();
-  FieldRunConfig config = ShortRun(2.0, 3);
-  config.detections.miss_rate = 0.0;
-  config.detections.false_positive_rate = 0.0;
-  RunFieldRun(ParseScenario(kWalkerBehindAWall, "walker_behind_a_wall"), config, path);
-  std::map<TimeNs, double> truth_y;
-  for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kSimPedestrians)) {
-    const auto pedestrian = replay::DecodeOdometry(m);
-    ASSERT_TRUE(pedestrian.ok()) << pedestrian.message();
-    truth_y[pedestrian.value().stamp_ns] = pedestrian.value().X_WB.translation().y();
-  }
+  RunFieldRun(ParseScenario(kWalkerBehindAWall, "walker_behind_a_wall"), ExactDetectorRun(2.0, 3), path);
+  const std::map<TimeNs, Eigen::Vector3d> truth = PedestrianTruthByStamp(path);
   replay::DetectionDecoder decoder;
   int hidden = 0, seen = 0;
   for (const replay::RawMessage& m : ReadTopic(path, BagTopics::kDetections)) {
     const auto detections = decoder.Decode(m);
     ASSERT_TRUE(detections.ok()) << detections.message();
-    const double y = truth_y.at(detections.value().stamp_ns);
+    const double y = truth.at(detections.value().stamp_ns).y();
     // From the camera near the origin, the wall hides the whole body beyond y = 0.6 and none
     // of it below y = 0.
     if (y > 0.65) {
