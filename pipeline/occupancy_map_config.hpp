@@ -63,6 +63,9 @@ struct OccupancyMapConfig {
   /// Pixels inside the latest person boxes, when those are at most this old at the depth
   /// frame's stamp, are left out of the map: people are dynamic (paper §III-A), even where
   /// YOLO-Fusion cannot place them (too few points at the edge of the view), s. 0 = off (upstream).
+  /// The voxels their returns land in are not cleared that frame: a false person
+  /// box on a pillar must not let the rays grazing past it clear the pillar (and make it a
+  /// mover by its free-space evidence).
   double people_mask_max_age_s = 0.2;
   /// Ray counting (upstream occupancyMap.cpp 642-652, 858-888): every free ray end counts a
   /// miss of its own, also where another ray ended (its walk, if any, counts another), and a

@@ -99,6 +99,10 @@ struct DepthPoints {
   std::vector<float> depth_m;              ///< Depth used for the point, m.
   std::vector<std::int32_t> pixel_u;       ///< Column of the point's pixel.
   std::vector<std::int32_t> pixel_v;       ///< Row of the point's pixel.
+  /// Returns taken out of the map (the people mask): they hit nothing, and the voxels they
+  /// land in are not cleared this frame, so that rays grazing past what the mask hides cannot
+  /// erase it.
+  std::vector<Eigen::Vector3d> held_W;
 
   std::size_t size() const { return points_W.size(); }
 };

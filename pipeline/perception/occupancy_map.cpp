@@ -203,7 +203,7 @@ std::uint32_t OccupancyMap::AddTouched(std::int64_t index, const Eigen::Vector3i
   Voxel& v = voxels_[index];
   v.frame = frame_;
   v.slot = static_cast<std::uint32_t>(touched_.size());
-  touched_.push_back({index, voxel, 0, 0, false, false});
+  touched_.push_back({index, voxel, 0, 0, false, false, false});
   return v.slot;
 }
 
@@ -246,6 +246,11 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d hi = window_lo + dims_.cast<double>() * res - Eigen::Vector3d::Constant(inset);
   const double max_len = config_.raycast_max_m;
   const bool upstream_counting = config_.upstream_ray_counting;
+  for (const Eigen::Vector3d& held : scan.held_W) {
+    const Eigen::Vector3i v = VoxelOf(held);
+    if (held.z() < config_.ground_height_m || (held - cam).norm() > max_len || !Contains(v)) continue;
+    touched_[Touch(IndexOf(v), v)].held = true;
+  }
   for (std::size_t i = 0; i < scan.size(); ++i) {
     Eigen::Vector3d end = scan.points_W[i];
     bool hit = scan.is_hit[i] != 0;
@@ -317,6 +322,8 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
         l = std::clamp(l + l_hit_ * static_cast<float>(t.hits) / static_cast<float>(min_hits), l_min_, l_max_);
     } else if (has_hits && t.hits >= t.misses) {
       if (l < l_max_) l = std::clamp(l + l_hit_, l_min_, l_max_);
+    } else if (t.held) {
+      continue;  // What the people mask hides may stand here: the rays beside it cannot tell.
     } else if (config_.clear_only_in_view && !scan.view.Contains(c, -scan.view.min_depth_m)) {
       continue;  // Cut by the edge of the view: the ray may have passed beside what the voxel holds.
     } else if (config_.clear_only_in_view && l >= l_confirmed && !scan.view.Contains(c, near_margin_m)) {

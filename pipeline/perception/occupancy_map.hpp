@@ -29,7 +29,9 @@
 ///    filter asks, no change, or with map.voxel_filter_partial_hits and hits >= misses, that
 ///    share of a hit (l_hit x hits / minimum: thin and oblique surfaces). Then
 ///    l <- clamp(l + l_hit or l_miss, l_min, l_max); a miss on an unknown voxel makes it free
-///    (l_min); a voxel inside a recent free region is set free.
+///    (l_min); a voxel inside a recent free region is set free. A voxel where a held return
+///    of the scan lies (DepthPoints::held_W, above the floor, within map.raycast_max_m, in
+///    the window) takes its hits but no miss.
 /// States: occupied iff l >= l_occ, free iff l_min <= l < l_occ, unknown iff l < l_min (the
 /// initial value is l_min - 0.01); outside the window is occupied.
 ///
@@ -213,6 +215,7 @@ class OccupancyMap {
     std::uint16_t misses;
     bool ended;    // A ray of this frame ended here.
     bool crossed;  // A ray of this frame was walked through here.
+    bool held;     // A held return of this frame lies here: hits count, misses do not.
   };
   std::vector<Touched> touched_;
   std::deque<std::vector<Box3>> free_history_;

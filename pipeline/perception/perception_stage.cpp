@@ -78,11 +78,14 @@ class SectionClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Removes the points whose pixel lies in one of the boxes.
-void DropPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* points) {
+// Takes out the points whose pixel lies in one of the boxes; their returns are held.
+void HoldPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* points) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < points->size(); ++i) {
-    if (PersonBoxAt(boxes, points->pixel_u[i], points->pixel_v[i], 0.0) >= 0) continue;
+    if (PersonBoxAt(boxes, points->pixel_u[i], points->pixel_v[i], 0.0) >= 0) {
+      if (points->is_hit[i] != 0) points->held_W.push_back(points->points_W[i]);
+      continue;
+    }
     points->points_W[kept] = points->points_W[i];
     points->is_hit[kept] = points->is_hit[i];
     points->depth_m[kept] = points->depth_m[i];
@@ -106,7 +109,7 @@ IntegrateSummary PerceptionStage::UpdateMap(const PerceptionInputs& in) {
   const Detections2D& people = impl_->mask_people;
   const double age_s = 1e-9 * static_cast<double>(in.depth.stamp_ns - people.stamp_ns);
   if (c.map.people_mask_max_age_s > 0.0 && !people.boxes.empty() && std::abs(age_s) <= c.map.people_mask_max_age_s) {
-    DropPointsInBoxes(people.boxes, &points);
+    HoldPointsInBoxes(people.boxes, &points);
   }
   return impl_->map.Integrate(points);
 }

@@ -429,6 +429,26 @@ TEST(OccupancyMap, StrayRaysForTwoFramesDoNotClearASurfaceSeenForASecond) {
   }
 }
 
+TEST(OccupancyMap, AHeldReturnKeepsItsVoxelFromTheRaysThatPassThrough) {
+  // A pillar mapped for a second; then a person box covers it (the people mask holds its
+  // returns) while rays pass through its voxel. Held, it stays occupied and no ray clears it;
+  // dropped, as before, those rays clear it and leave free-space evidence where it stands.
+  const Eigen::Vector3d pillar(2.05, 0.05, 0.55);
+  const DepthPoints hits = RaysAlongX(20, 2.05, 0, 0.0);
+  DepthPoints masked = RaysAlongX(0, 0.0, 1, 4.0);
+  for (const bool held : {true, false}) {
+    masked.held_W = held ? hits.points_W : std::vector<Eigen::Vector3d>{};
+    OccupancyMap map(SmallMap());
+    for (int f = 0; f < 15; ++f) map.Integrate(hits);
+    ASSERT_EQ(map.StateAt(pillar), VoxelState::kOccupied);
+    for (int f = 0; f < 8; ++f) map.Integrate(masked);
+    EXPECT_EQ(map.StateAt(pillar), held ? VoxelState::kOccupied : VoxelState::kFree) << held;
+    EXPECT_EQ(map.EvidenceOf({pillar}, 45).num_recently_free, held ? 0 : 1) << held;
+    // The ray still clears the space in front of what is held.
+    EXPECT_EQ(map.StateAt({1.05, 0.05, 0.55}), VoxelState::kFree) << held;
+  }
+}
+
 TEST(OccupancyMap, AWalkersFreeRegionClearsHisTrailAndSparesTheTableBesideHim) {
   // A voxel the walker left 0.25 m behind him (his trail, before he was tracked) and a table
   // top 0.35 m to his side. The swept region frees the trail and keeps the table; upstream's
