@@ -83,7 +83,9 @@ struct BagWriter::Impl {
   replay::BagOutput bag;
   BagWriterOptions options;
   std::int64_t num_messages = 0;
-  std::uint32_t seq = 0;
+  // Header seq numbers, per topic as each ROS publisher keeps its own.
+  std::map<std::string, std::uint32_t> seq_by_topic;
+  std::uint32_t NextSeq(const std::string& topic) { return seq_by_topic[topic]++; }
   // Reused per frame, so that the image buffers are not reallocated.
   sensor_msgs::Image image;
   sensor_msgs::CompressedImage compressed;
@@ -131,7 +133,7 @@ BagWriter::BagWriter(BagWriter&&) noexcept = default;
 BagWriter& BagWriter::operator=(BagWriter&&) noexcept = default;
 
 void BagWriter::WriteDepth(const DepthFrame& frame, TimeNs receive_ns) {
-  const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->seq++);
+  const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->NextSeq(BagTopics::kDepth));
   if (impl_->options.compressed) {
     replay::CompressedDepthImage payload = EncodeCompressedDepth(frame, impl_->options.depth_codec);
     sensor_msgs::CompressedImage& msg = impl_->compressed;
@@ -149,7 +151,7 @@ void BagWriter::WriteDepth(const DepthFrame& frame, TimeNs receive_ns) {
 }
 
 void BagWriter::WriteColor(const ColorFrame& frame, TimeNs receive_ns) {
-  const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->seq++);
+  const std_msgs::Header header = MakeHeader(frame.stamp_ns, frame.frame_id, impl_->NextSeq(BagTopics::kColor));
   if (impl_->options.compressed) {
     sensor_msgs::CompressedImage& msg = impl_->compressed;
     msg.header = header;
@@ -177,7 +179,7 @@ void BagWriter::WriteColor(const ColorFrame& frame, TimeNs receive_ns) {
 void BagWriter::WriteCameraInfo(bool depth, const CameraIntrinsics& k, const std::string& frame_id,
                                 TimeNs stamp_ns, TimeNs receive_ns) {
   sensor_msgs::CameraInfo msg;
-  msg.header = MakeHeader(stamp_ns, frame_id, impl_->seq++);
+  msg.header = MakeHeader(stamp_ns, frame_id, impl_->NextSeq(depth ? BagTopics::kDepthInfo : BagTopics::kColorInfo));
   msg.height = static_cast<std::uint32_t>(k.height_px);
   msg.width = static_cast<std::uint32_t>(k.width_px);
   msg.distortion_model = "plumb_bob";
@@ -190,7 +192,7 @@ void BagWriter::WriteCameraInfo(bool depth, const CameraIntrinsics& k, const std
 
 void BagWriter::WriteOdometry(const OdometrySample& odometry, TimeNs receive_ns) {
   nav_msgs::Odometry msg;
-  msg.header = MakeHeader(odometry.stamp_ns, kOdomFrame, impl_->seq++);
+  msg.header = MakeHeader(odometry.stamp_ns, kOdomFrame, impl_->NextSeq(BagTopics::kOdom));
   msg.child_frame_id = kBaseFrame;
   msg.pose.pose = PoseOf(odometry.X_WB);
   msg.twist.twist.linear.x = odometry.v_B_mps.x();
@@ -232,7 +234,7 @@ void BagWriter::WriteCmdVel(const VelocityCommand& command, TimeNs receive_ns) {
 
 void BagWriter::WritePath(const PlannedPath& path, TimeNs receive_ns) {
   nav_msgs::Path msg;
-  msg.header = MakeHeader(path.stamp_ns, kOdomFrame, impl_->seq++);
+  msg.header = MakeHeader(path.stamp_ns, kOdomFrame, impl_->NextSeq(BagTopics::kPath));
   for (const Pose2D& pose : path.poses) {
     geometry_msgs::PoseStamped stamped;
     stamped.header = msg.header;
@@ -245,7 +247,7 @@ void BagWriter::WritePath(const PlannedPath& path, TimeNs receive_ns) {
 void BagWriter::WriteRiskPoints(const std::vector<pipeline::RiskPoint>& points, TimeNs stamp_ns,
                                 TimeNs receive_ns) {
   sensor_msgs::PointCloud2 msg;
-  msg.header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
+  msg.header = MakeHeader(stamp_ns, kOdomFrame, impl_->NextSeq(BagTopics::kRiskPoints));
   using replay::PointFieldOf;
   using sensor_msgs::PointField;
   msg.fields = {PointFieldOf("x", 0, PointField::FLOAT32),  PointFieldOf("y", 4, PointField::FLOAT32),
@@ -274,12 +276,12 @@ void BagWriter::WriteRiskPoints(const std::vector<pipeline::RiskPoint>& points, 
 void BagWriter::WriteDetections(const Detections2D& detections, const std::string& frame_id,
                                 TimeNs receive_ns) {
   impl_->Write(BagTopics::kDetections, receive_ns,
-               internal::SerializeDetections(detections, frame_id, impl_->seq++));
+               internal::SerializeDetections(detections, frame_id, impl_->NextSeq(BagTopics::kDetections)));
 }
 
 void BagWriter::WritePedestrianTruth(const PedestrianTruth& truth, TimeNs receive_ns) {
   nav_msgs::Odometry msg;
-  msg.header = MakeHeader(truth.stamp_ns, kOdomFrame, impl_->seq++);
+  msg.header = MakeHeader(truth.stamp_ns, kOdomFrame, impl_->NextSeq(BagTopics::kSimPedestrians));
   msg.child_frame_id = truth.name;
   msg.pose.pose = PoseOf(PlanarPose(truth.position_m.x(), truth.position_m.y(),
                                     truth.position_m.z(), truth.yaw_rad));
@@ -290,7 +292,7 @@ void BagWriter::WritePedestrianTruth(const PedestrianTruth& truth, TimeNs receiv
 void BagWriter::WriteObjects(const std::vector<GroundTruthSolid>& solids, TimeNs stamp_ns,
                              TimeNs receive_ns) {
   visualization_msgs::MarkerArray msg;
-  const std_msgs::Header header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
+  const std_msgs::Header header = MakeHeader(stamp_ns, kOdomFrame, impl_->NextSeq(BagTopics::kSimObjects));
   for (const GroundTruthSolid& solid : solids) {
     visualization_msgs::Marker marker;
     marker.header = header;
@@ -316,7 +318,7 @@ void BagWriter::WriteObjects(const std::vector<GroundTruthSolid>& solids, TimeNs
 void BagWriter::WriteCollision(const Eigen::Vector3d& position_m, const std::string& what,
                                TimeNs stamp_ns, TimeNs receive_ns) {
   visualization_msgs::Marker marker;
-  marker.header = MakeHeader(stamp_ns, kOdomFrame, impl_->seq++);
+  marker.header = MakeHeader(stamp_ns, kOdomFrame, impl_->NextSeq(BagTopics::kSimCollisions));
   marker.ns = "collision";
   marker.id = static_cast<int>(impl_->num_messages % 1000000);
   marker.type = visualization_msgs::Marker::SPHERE;

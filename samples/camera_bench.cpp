@@ -270,8 +270,11 @@ void MeasureSpeed(const CameraBenchConfig& config, CameraBenchResult* result) {
   Zed2iSimulator zed(&scene, config.simulator);
   DepthFrame depth;
   ColorFrame color;
+  ColorFrame first_color;
   std::uint64_t hash = 0xcbf29ce484222325ULL;
-  // Frame 0 warms up (and may write images); the clock runs from frame 1 on.
+  const auto hash_depth = [&]() { hash = Fnv1a(hash, depth.depth_m.data(), depth.depth_m.size() * sizeof(float)); };
+  // Frame 0 warms up (and may write images); the clock runs from frame 1 on. Frames are made
+  // as `pccbf sample` makes them, each matched while the next is drawn.
   auto start = std::chrono::steady_clock::now();
   std::clock_t cpu_start = std::clock();
   for (int k = 0; k < config.speed_frames; ++k) {
@@ -282,11 +285,14 @@ void MeasureSpeed(const CameraBenchConfig& config, CameraBenchResult* result) {
     const double t_s = k / 15.0;
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
     X_WB.translation().x() = t_s;
-    zed.Render(X_WB, t_s, k, &depth, &color);
-    if (k == 0) WriteImages(config, "comparison", color, depth);
-    hash = Fnv1a(hash, depth.depth_m.data(), depth.depth_m.size() * sizeof(float));
+    if (zed.RenderOverlapped(X_WB, t_s, k, true, &color, &depth)) {
+      if (k == 1) WriteImages(config, "comparison", first_color, depth);
+      hash_depth();
+    }
+    if (k == 0) first_color = color;
     hash = Fnv1a(hash, color.bgr.data(), color.bgr.size());
   }
+  if (zed.FinishOverlapped(&depth)) hash_depth();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   result->speed_frames = config.speed_frames - 1;

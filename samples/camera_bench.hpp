@@ -20,7 +20,8 @@
 ///   both surfaces is a flying point. Counted with each left-right check: off, opencv,
 ///   two_way (stereo_depth.hpp);
 /// - speed: the built-in `comparison` scenario with the stereo model, the robot driving along
-///   +x at 1 m/s, speed_frames frames of depth and colour: wall time per frame and the
+///   +x at 1 m/s, speed_frames frames of depth and colour made as `pccbf sample` makes them
+///   (Zed2iSimulator::RenderOverlapped: each frame matched while the next is drawn): wall time per frame and the
 ///   multiple of real time at 15 Hz, with a hash of every output byte to show that runs on
 ///   one or two cores give the same frames; then the two renders and the noise and matching
 ///   apart, each over as many frames.

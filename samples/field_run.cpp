@@ -308,6 +308,20 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
   TimeNs t_ns = 0;
   DepthFrame depth;
   ColorFrame color;
+  // A depth frame's stamp and receive times. A scripted run writes each depth frame at the
+  // next one's tick, so that its stereo matching overlaps the next frame's rendering; the
+  // closed loop needs it at once.
+  struct DepthWrite {
+    TimeNs stamp_ns;
+    TimeNs receive_ns;
+    TimeNs info_receive_ns;
+  };
+  std::optional<DepthWrite> held_write;
+  const auto write_depth = [&](const DepthWrite& write, DepthFrame* frame) {
+    frame->stamp_ns = write.stamp_ns;
+    writer.WriteDepth(*frame, write.receive_ns);
+    writer.WriteCameraInfo(true, camera.intrinsics, camera.frame_id, write.stamp_ns, write.info_receive_ns);
+  };
 
   writer.WriteTransforms(true, CameraChain(scenario.camera, camera), epoch,
                          delays.Receive(kDelayTfStatic, epoch));
@@ -407,15 +421,21 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     const bool depth_due = depth_stream.next_ns() == t_ns;
     const bool color_due = color_stream.next_ns() == t_ns;
     if (!depth_due && !color_due) continue;
-    zed.Render(X_WB, t_s, depth_due ? depth_stream.index : color_stream.index,
-               depth_due ? &depth : nullptr, color_due ? &color : nullptr);
+    const std::int64_t frame_index = depth_due ? depth_stream.index : color_stream.index;
+    ColorFrame* color_out = color_due ? &color : nullptr;
     if (depth_due) {
-      depth.stamp_ns = stamp_ns;
-      writer.WriteDepth(depth, delays.Receive(kDelayDepth, stamp_ns));
-      writer.WriteCameraInfo(true, camera.intrinsics, camera.frame_id, stamp_ns,
-                             delays.Receive(kDelayDepthInfo, stamp_ns));
+      const DepthWrite write{stamp_ns, delays.Receive(kDelayDepth, stamp_ns), delays.Receive(kDelayDepthInfo, stamp_ns)};
+      if (closed_loop) {
+        zed.Render(X_WB, t_s, frame_index, &depth, color_out);
+        write_depth(write, &depth);
+      } else if (zed.RenderOverlapped(X_WB, t_s, frame_index, true, color_out, &depth)) {
+        write_depth(*held_write, &depth);
+      }
+      held_write = write;
       ++depth_stream.index;
       ++summary.num_depth_frames;
+    } else {
+      zed.Render(X_WB, t_s, frame_index, nullptr, color_out);
     }
     if (!color_due) continue;
     color.stamp_ns = stamp_ns;
@@ -457,6 +477,7 @@ FieldRunSummary RunFieldRun(const Scenario& scenario, const FieldRunConfig& conf
     ++summary.num_color_frames;
     if (progress) progress(t_s);
   }
+  if (zed.FinishOverlapped(&depth)) write_depth(*held_write, &depth);
   if (loop) {
     // The last ticks fall after the last event: recorded, but the run is over.
     for (const ClosedLoopTick& tick : loop->Finish()) apply_tick(tick, false);

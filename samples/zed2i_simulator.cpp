@@ -1,6 +1,7 @@
 #include "samples/zed2i_simulator.hpp"
 
 #include <cmath>
+#include <future>
 #include <limits>
 #include <random>
 #include <string>
@@ -90,10 +91,20 @@ Zed2iSimulator::Zed2iSimulator(const Scene* scene, Zed2iSimulatorConfig config)
   config_.Validate();
   context_ = std::make_unique<render::EglContext>();
   renderer_ = std::make_unique<render::SceneRenderer>(context_.get(), config_.renderer);
+  held_ = std::make_unique<HeldDepth>();
   if (scene_->scenario().camera.depth_model == DepthModel::kStereo) {
     matcher_ = std::make_unique<StereoMatcher>(config_.stereo);
   }
 }
+
+// The depth of RenderOverlapped's latest frame with depth: being matched (job) or ready.
+struct Zed2iSimulator::HeldDepth {
+  bool held = false;
+  std::future<void> job;
+  ColorFrame left;
+  ColorFrame right;
+  DepthFrame depth;
+};
 
 Zed2iSimulator::~Zed2iSimulator() = default;
 Zed2iSimulator::Zed2iSimulator(Zed2iSimulator&&) noexcept = default;
@@ -114,38 +125,95 @@ Eigen::Isometry3d Zed2iSimulator::X_CR() const {
   return X;
 }
 
-void Zed2iSimulator::Render(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index,
-                            DepthFrame* depth, ColorFrame* color) {
+namespace {
+
+template <typename Frame>
+void StampFrame(double t_s, const std::string& frame_id, Frame* frame) {
+  frame->stamp_ns = std::llround(t_s * 1e9);
+  frame->frame_id = frame_id;
+}
+
+// The stereo depth of a drawn pair, stamped at t_s.
+void MatchPair(StereoMatcher* matcher, const Zed2iSimulatorConfig& config, double fx_px, const ColorFrame& left,
+               const ColorFrame& right, double t_s, DepthFrame* depth) {
+  matcher->ComputeDepth(left, right, fx_px, config.baseline_m, config.min_range_m, config.max_range_m, depth);
+  StampFrame(t_s, config.frame_id, depth);
+}
+
+}  // namespace
+
+void Zed2iSimulator::Draw(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index, DepthFrame* depth,
+                          ColorFrame* color, ColorFrame* right) {
   const CameraSetup& camera = scene_->scenario().camera;
   const Eigen::Isometry3d X_WC = X_WB * camera.X_BC();
   const std::vector<render::MeshInstance> meshes = scene_->MeshesAt(t_s);
-  if (matcher_ != nullptr) {
-    ColorFrame* left = color != nullptr ? color : &left_;
-    if (depth != nullptr || color != nullptr) {
-      renderer_->Render(camera.intrinsics, X_WC, meshes, nullptr, left);
-      ExposeAndAddNoise(config_.stereo, config_.seed, frame_index, 0, left);
-    }
-    if (depth != nullptr) {
-      renderer_->Render(camera.intrinsics, X_WC * X_CR(), meshes, nullptr, &right_);
-      ExposeAndAddNoise(config_.stereo, config_.seed, frame_index, 1, &right_);
-      matcher_->ComputeDepth(*left, right_, camera.intrinsics.fx_px, config_.baseline_m,
-                             config_.min_range_m, config_.max_range_m, depth);
-    }
-  } else {
+  if (matcher_ == nullptr) {
     renderer_->Render(camera.intrinsics, X_WC, meshes, depth, color);
-    if (depth != nullptr) {
-      ApplyStereoDepthModel(config_, camera.intrinsics.fx_px, frame_index, depth);
-    }
+    if (depth != nullptr) ApplyStereoDepthModel(config_, camera.intrinsics.fx_px, frame_index, depth);
+    return;
   }
-  const TimeNs stamp_ns = std::llround(t_s * 1e9);
-  if (depth != nullptr) {
-    depth->stamp_ns = stamp_ns;
-    depth->frame_id = config_.frame_id;
+  renderer_->Render(camera.intrinsics, X_WC, meshes, nullptr, color);
+  ExposeAndAddNoise(config_.stereo, config_.seed, frame_index, 0, color);
+  if (right == nullptr) return;
+  renderer_->Render(camera.intrinsics, X_WC * X_CR(), meshes, nullptr, right);
+  ExposeAndAddNoise(config_.stereo, config_.seed, frame_index, 1, right);
+}
+
+void Zed2iSimulator::Render(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index,
+                            DepthFrame* depth, ColorFrame* color) {
+  if (depth == nullptr && color == nullptr) return;
+  if (matcher_ == nullptr) {
+    Draw(X_WB, t_s, frame_index, depth, color, nullptr);
+    if (depth != nullptr) StampFrame(t_s, config_.frame_id, depth);
+  } else {
+    ColorFrame* left = color != nullptr ? color : &left_;
+    Draw(X_WB, t_s, frame_index, nullptr, left, depth != nullptr ? &right_ : nullptr);
+    if (depth != nullptr) MatchPair(matcher_.get(), config_, fx_px(), *left, right_, t_s, depth);
   }
+  if (color != nullptr) StampFrame(t_s, config_.frame_id, color);
+}
+
+bool Zed2iSimulator::RenderOverlapped(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index,
+                                      bool with_depth, ColorFrame* color, DepthFrame* finished) {
+  if (!with_depth) {
+    Render(X_WB, t_s, frame_index, nullptr, color);
+    return false;
+  }
+  if (matcher_ == nullptr) {
+    DepthFrame depth;
+    Render(X_WB, t_s, frame_index, &depth, color);
+    const bool had = FinishOverlapped(finished);
+    held_->depth = std::move(depth);
+    held_->held = true;
+    return had;
+  }
+  // This frame's pair is drawn while the previous one may still be matched.
+  ColorFrame left, right;
+  Draw(X_WB, t_s, frame_index, nullptr, &left, &right);
   if (color != nullptr) {
-    color->stamp_ns = stamp_ns;
-    color->frame_id = config_.frame_id;
+    *color = left;
+    StampFrame(t_s, config_.frame_id, color);
   }
+  const bool had = FinishOverlapped(finished);
+  HeldDepth& next = *held_;
+  next.left = std::move(left);
+  next.right = std::move(right);
+  // The job holds no pointer into *this, which may move; the matcher and HeldDepth are on the heap.
+  next.job = std::async(std::launch::async, [matcher = matcher_.get(), config = config_, fx = fx_px(), &next, t_s]() {
+    MatchPair(matcher, config, fx, next.left, next.right, t_s, &next.depth);
+  });
+  next.held = true;
+  return had;
+}
+
+bool Zed2iSimulator::FinishOverlapped(DepthFrame* finished) {
+  HeldDepth& held = *held_;
+  if (!held.held) return false;
+  held.held = false;
+  if (held.job.valid()) held.job.get();
+  *finished = std::move(held.depth);
+  held.depth = DepthFrame{};
+  return true;
 }
 
 }  // namespace pccbf::samples

@@ -128,6 +128,20 @@ class Zed2iSimulator {
   void Render(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index,
               DepthFrame* depth, ColorFrame* color);
 
+  /// Render with the depth handed out one frame late, so that a stereo frame's matching
+  /// overlaps the caller's next frame (its rendering on this thread, the matching on a
+  /// worker): the colour, if asked, is ready on return; the depth of this frame (when
+  /// with_depth) comes out of the next call with depth, or of FinishOverlapped. Returns true
+  /// and moves into *finished the depth of the previous frame with depth, if one is still
+  /// held. The same frames give the same bytes as Render. Not to be mixed with Render while
+  /// a depth is held.
+  bool RenderOverlapped(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index, bool with_depth,
+                        ColorFrame* color, DepthFrame* finished);
+
+  /// Waits for the depth still held by RenderOverlapped, if any, and moves it into *finished.
+  /// @throws what the matching threw.
+  bool FinishOverlapped(DepthFrame* finished);
+
   /// The pose of the right camera of the stereo pair in the left camera's frame C: a
   /// translation by (baseline_m, 0, 0).
   Eigen::Isometry3d X_CR() const;
@@ -135,6 +149,12 @@ class Zed2iSimulator {
   const Zed2iSimulatorConfig& config() const { return config_; }
 
  private:
+  // Draws frame `frame_index`: exact_noise, the colour and the modelled depth; stereo, the
+  // left view into *color and, when right is not null, the right view into *right.
+  void Draw(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index, DepthFrame* depth,
+            ColorFrame* color, ColorFrame* right);
+  double fx_px() const { return scene_->scenario().camera.intrinsics.fx_px; }
+
   const Scene* scene_;
   Zed2iSimulatorConfig config_;
   std::unique_ptr<render::EglContext> context_;
@@ -142,6 +162,8 @@ class Zed2iSimulator {
   std::unique_ptr<StereoMatcher> matcher_;  // Only for the stereo depth model.
   ColorFrame left_;                         // The stereo model's images when not returned.
   ColorFrame right_;
+  struct HeldDepth;                         // RenderOverlapped's frame; last, so it ends first.
+  std::unique_ptr<HeldDepth> held_;
 };
 
 }  // namespace pccbf::samples

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "common/error.hpp"
 #include "replay/bag_reader.hpp"
@@ -71,6 +75,30 @@ TEST(BagWriter, RawImagesDecodeBackExactly) {
   const auto color = replay::DecodeColor(color_messages[0]);
   ASSERT_TRUE(color.ok()) << color.message();
   EXPECT_EQ(color.value().bgr, SmallColor().bgr);  // bgra8 -> BGR loses nothing.
+}
+
+TEST(BagWriter, HeaderSeqCountsPerTopicAsEachPublisherKeepsItsOwn) {
+  testing::TempDir dir;
+  const std::string path = (dir / "seq.bag").string();
+  {
+    BagWriter writer(path, BagWriterOptions{});
+    writer.WriteDepth(SmallDepth(), kStampNs + 1);
+    writer.WriteColor(SmallColor(), kStampNs + 2);
+    writer.WriteColor(SmallColor(), kStampNs + 3);
+    writer.WriteDepth(SmallDepth(), kStampNs + 4);
+  }
+  // A message that starts with a std_msgs/Header starts with its uint32 seq.
+  const auto seqs = [&](const std::string& topic) {
+    std::vector<std::uint32_t> out;
+    for (const replay::RawMessage& message : ReadTopic(path, topic)) {
+      std::uint32_t seq = 0;
+      std::memcpy(&seq, message.bytes.data(), sizeof seq);
+      out.push_back(seq);
+    }
+    return out;
+  };
+  EXPECT_EQ(seqs(BagTopics::kDepth), (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_EQ(seqs(BagTopics::kColor), (std::vector<std::uint32_t>{0, 1}));
 }
 
 TEST(BagWriter, CompressedImagesUseTheCompressedTopics) {

@@ -256,6 +256,38 @@ TEST(Zed2iSimulator, StereoFramesAreReproducibleFromSeedAndFrameIndex) {
   EXPECT_NE(a.color.bgr, other_seed.color.bgr);
 }
 
+TEST(Zed2iSimulator, OverlappedFramesHandEachDepthOutAtTheNextCallWithTheSameBytes) {
+  // The robot drives towards the wall, so that every frame differs; frame 1 is colour only.
+  for (const char* model : {"stereo", "exact_noise"}) {
+    const Scene scene(ParseScenario(StereoWallWorld(2.0, "{pattern: wood}", model), "wall.yaml"));
+    const auto pose = [](int k) { return Eigen::Isometry3d(Eigen::Translation3d(0.1 * k, 0.0, 0.0)); };
+    const auto t_s = [](int k) { return 0.5 + 0.1 * k; };
+    Zed2iSimulator reference(&scene, StereoConfig());
+    std::vector<Frames> expected(4);
+    for (int k = 0; k < 4; ++k) {
+      reference.Render(pose(k), t_s(k), k, k == 1 ? nullptr : &expected[k].depth, &expected[k].color);
+    }
+    Zed2iSimulator zed(&scene, StereoConfig());
+    DepthFrame finished;
+    ColorFrame color;
+    const auto expect_frame = [&](int k, const DepthFrame& depth) {
+      EXPECT_TRUE(SameBytes(depth, expected[k].depth)) << model << " frame " << k;
+      EXPECT_EQ(depth.stamp_ns, expected[k].depth.stamp_ns) << model << " frame " << k;
+    };
+    EXPECT_FALSE(zed.RenderOverlapped(pose(0), t_s(0), 0, true, &color, &finished)) << model;
+    EXPECT_EQ(color.bgr, expected[0].color.bgr) << model;
+    EXPECT_FALSE(zed.RenderOverlapped(pose(1), t_s(1), 1, false, &color, &finished)) << model;
+    EXPECT_EQ(color.bgr, expected[1].color.bgr) << model;
+    ASSERT_TRUE(zed.RenderOverlapped(pose(2), t_s(2), 2, true, &color, &finished)) << model;
+    expect_frame(0, finished);
+    ASSERT_TRUE(zed.RenderOverlapped(pose(3), t_s(3), 3, true, nullptr, &finished)) << model;
+    expect_frame(2, finished);
+    ASSERT_TRUE(zed.FinishOverlapped(&finished)) << model;
+    expect_frame(3, finished);
+    EXPECT_FALSE(zed.FinishOverlapped(&finished)) << model;
+  }
+}
+
 TEST(Zed2iSimulator, CameraModelComesFromTheScenario) {
   const Scene scene(ParseScenario(WallWorld(3.0), "wall.yaml"));
   Zed2iSimulator zed(&scene, Zed2iSimulatorConfig{});
