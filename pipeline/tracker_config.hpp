@@ -71,7 +71,9 @@ struct TrackerConfig {
   /// A dynamic track that no box continued lives on for up to this long after its last
   /// detection while its predicted box is not wholly in the detector's view, s; 0 = it ends at
   /// once (paper, upstream). Beside the view, not being seen is no evidence of absence: a
-  /// person the robot drives past leaves the image before the robot has passed them.
+  /// person the robot drives past leaves the image before the robot has passed them. It walks
+  /// on with the velocity it had when its box was last wholly in view (and no acceleration):
+  /// the frames the edge of the image cut the body pulled its box centre sideways.
   double coast_out_of_view_s = 1.0;
 
   template <typename Archive>

@@ -56,6 +56,15 @@ void ObstacleTracker::MissedTick() {
 
 void ObstacleTracker::Coast(TimeNs stamp_ns, const Eigen::Isometry3d& X_WC, Track* track) const {
   const TrackEntry& last = track->history.front();
+  // Leaving the view, the edge of the image cut the body and pulled the box centre sideways:
+  // the track walks on with the velocity it had when last wholly in view.
+  if (!last.coasting) {
+    for (const TrackEntry& e : track->history) {
+      if (e.coasting || !e.box_in_view) continue;
+      track->filter.SetVelocity(e.velocity_mps);
+      break;
+    }
+  }
   track->filter.Predict(KalmanStep(last.stamp_ns, stamp_ns, config_));
   TrackEntry entry = last;
   const Eigen::Vector2d moved = track->filter.position_m() - last.box.center_m.head<2>();
@@ -95,6 +104,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     const DetectedBox& detection = detections[i];
     if (match[i] < 0) {
       next.push_back(StartTrack(stamp_ns, detection, X_WC));
+      next.back().history.front().box_in_view = FootprintInView(detection.box, view, camera_W.z());
       continue;
     }
     // A second box continuing an already continued track gets a copy under a new id.
@@ -128,6 +138,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
         entry.box.size_m = old_size;
       }
     }
+    entry.box_in_view = FootprintInView(entry.box, view, camera_W.z());
     PushEntry(std::move(entry), config_.history_size, &track);
     next.push_back(std::move(track));
   }

@@ -10,7 +10,8 @@
 /// (history pushed front, filter stepped with a pseudo-measurement), an unmatched one starts a
 /// new track, and tracks no box continued end (as upstream), except a dynamic one whose box is
 /// not wholly in the view: it coasts (tracker.coast_out_of_view_s), its filter predicting
-/// and its last box and points moved along, until a box continues it or the time is up.
+/// from the velocity of its newest entry wholly in view (TrackEntry::box_in_view), and its
+/// last box and points moved along, until a box continues it or the time is up.
 /// The tracked box takes x, y from
 /// the filter and z and size from the detection; after tracker.fix_size_history frames, a
 /// size that changed by at most tracker.fix_size_ratio per dimension keeps the previous size.
@@ -43,6 +44,9 @@ struct TrackEntry {
   /// Predicted, not detected: the track coasted through this frame out of view; `detection`
   /// is the last one seen, moved with the filter.
   bool coasting = false;
+  /// The tracked box's footprint lay wholly in the detector's view this frame: its centre was
+  /// not pulled by the edge of the image cutting the body.
+  bool box_in_view = false;
   /// The dynamic obstacle's points this frame (set by the classifier; kept on the newest
   /// entry only): what a coasting track carries on.
   std::vector<Eigen::Vector3d> dynamic_points_W;

@@ -53,6 +53,11 @@ TrackKalmanFilter::TrackKalmanFilter(const TrackerConfig& config,
   R_ = r.asDiagonal();
 }
 
+void TrackKalmanFilter::SetVelocity(const Eigen::Vector2d& velocity_mps) {
+  x_.segment<2>(2) = velocity_mps;
+  x_.segment<2>(4).setZero();
+}
+
 void TrackKalmanFilter::Predict(double dt_s) {
   PCCBF_DEMAND(dt_s > 0.0);
   Matrix6d F = Matrix6d::Identity();

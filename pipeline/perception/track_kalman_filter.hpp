@@ -66,6 +66,8 @@ class TrackKalmanFilter {
   void Step(double dt_s, const Vector6d& z, double velocity_noise_scale = 1.0);
   /// Predicts over dt_s without a measurement (for look-ahead; the filter changes).
   void Predict(double dt_s);
+  /// Sets the velocity, and the acceleration to zero: the motion a coasting track keeps.
+  void SetVelocity(const Eigen::Vector2d& velocity_mps);
 
   const Vector6d& state() const { return x_; }
   const Matrix6d& covariance() const { return P_; }

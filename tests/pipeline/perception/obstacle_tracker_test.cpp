@@ -200,6 +200,32 @@ TEST(ObstacleTracker, ADynamicTrackOutOfViewCoastsAndEnds) {
   EXPECT_FALSE(found.tracks()[0].history.front().coasting);
 }
 
+TEST(ObstacleTracker, ACoastingTrackWalksOnWithTheVelocityItHadWhenLastWhollyInView) {
+  // The walker of TrackerWithAWalkerLeavingTheView, but once the edge of the view cuts his box
+  // (y > 0.77 m at x = 1 m) his measured centre slides back in x, as a cut body's points pull it.
+  const TimeNs period = 66'666'667;
+  TrackerConfig config;
+  config.coast_out_of_view_s = 0.5;
+  ObstacleTracker tracker(config);
+  Eigen::Vector2d last_whole_velocity = Eigen::Vector2d::Zero();
+  for (int f = 0; f <= 16; ++f) {
+    const double y = f * period * 1e-9;
+    const double pull_m = y > 0.77 ? 0.1 * (f - 11) : 0.0;
+    tracker.Update(f * period, {BoxAt(1.0 - pull_m, y, 0.4)}, Camera(), View());
+    ASSERT_EQ(tracker.tracks().size(), 1u) << f;
+    TrackEntry& now = tracker.mutable_tracks().front().history.front();
+    now.is_dynamic = true;
+    if (now.box_in_view) last_whole_velocity = now.velocity_mps;
+  }
+  ASSERT_LT(tracker.tracks()[0].filter.velocity_mps().x(), -0.3);  // What the pull made of it.
+  ASSERT_GT(last_whole_velocity.y(), 0.8);
+  tracker.Update(17 * period, {}, Camera(), View());
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const TrackEntry& coasting = tracker.tracks()[0].history.front();
+  EXPECT_TRUE(coasting.coasting);
+  EXPECT_NEAR((coasting.velocity_mps - last_whole_velocity).norm(), 0.0, 1e-9);
+}
+
 TEST(ObstacleTracker, ATrackUnseenInsideTheViewOrNotDynamicOrUpstreamEndsAtOnce) {
   const TimeNs period = 66'666'667;
   TrackerConfig config;
