@@ -44,6 +44,8 @@ class NeighbourGrid {
     order_.resize(points.size());
     std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < points.size(); ++i) order_[next[KeyOf(cell_of_[i])]++] = static_cast<std::uint32_t>(i);
+    sorted_.reserve(points.size());
+    for (const std::uint32_t i : order_) sorted_.push_back(points[i]);
   }
 
   // The indices of the points within the radius of point `i`, itself included, into *found.
@@ -57,7 +59,7 @@ class NeighbourGrid {
       for (int y = lo.y(); y <= hi.y(); ++y) {
         const std::size_t row = KeyOf({0, y, z});
         for (std::uint32_t k = start_[row + lo.x()]; k < start_[row + hi.x() + 1]; ++k) {
-          const Eigen::Vector3d& p = points_[order_[k]];
+          const Eigen::Vector3d& p = sorted_[k];
           double distance_sq = 0.0;
           for (int axis = 0; axis < 3; ++axis) {
             const double diff = q[axis] - p[axis];
@@ -85,6 +87,7 @@ class NeighbourGrid {
   std::vector<Eigen::Vector3i> cell_of_;
   std::vector<std::uint32_t> start_;  // Cell c's points are order_[start_[c] .. start_[c + 1]).
   std::vector<std::uint32_t> order_;
+  std::vector<Eigen::Vector3d> sorted_;  // points_[order_[k]], in cell order: the scans read memory in turn.
 };
 
 }  // namespace

@@ -100,6 +100,11 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
   std::vector<Track> next;
   next.reserve(detections.size());
   std::vector<bool> taken(tracks_.size(), false);
+  // How many boxes still continue each track: the last one takes it over, the others copy it.
+  std::vector<int> uses_left(tracks_.size(), 0);
+  for (const int m : match) {
+    if (m >= 0) ++uses_left[m];
+  }
   for (std::size_t i = 0; i < detections.size(); ++i) {
     const DetectedBox& detection = detections[i];
     if (match[i] < 0) {
@@ -108,7 +113,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
       continue;
     }
     // A second box continuing an already continued track gets a copy under a new id.
-    Track track = tracks_[match[i]];
+    Track track = --uses_left[match[i]] == 0 ? std::move(tracks_[match[i]]) : tracks_[match[i]];
     if (taken[match[i]]) track.id = next_id_++;
     taken[match[i]] = true;
     const TrackEntry& last = track.history.front();
