@@ -133,8 +133,8 @@ class Zed2iSimulator {
   /// worker): the colour, if asked, is ready on return; the depth of this frame (when
   /// with_depth) comes out of the next call with depth, or of FinishOverlapped. Returns true
   /// and moves into *finished the depth of the previous frame with depth, if one is still
-  /// held. The same frames give the same bytes as Render. Not to be mixed with Render while
-  /// a depth is held.
+  /// held. The same frames give the same bytes as Render. While a depth is held, Render may
+  /// draw colour only (as this does for with_depth false): the matcher is the worker's.
   bool RenderOverlapped(const Eigen::Isometry3d& X_WB, double t_s, std::int64_t frame_index, bool with_depth,
                         ColorFrame* color, DepthFrame* finished);
 
