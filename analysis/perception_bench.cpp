@@ -119,6 +119,7 @@ struct SurfaceVoxel {
   std::string type;                          // "<type> box|cylinder" of the first solid sampled into it.
   bool seen = false;
   int ticks_seen = 0;                        // Ticks at which at least one of its points was seen.
+  bool seen_away_from_people = false;        // Seen at least once farther than beside_person_m from every pedestrian.
   double nearest_view_m = 0.0;               // Once seen: the nearest distance it was seen from.
   double best_view_cos = 0.0;                // Once seen: cos of the smallest viewing angle.
 };
@@ -211,8 +212,18 @@ class BenchRecorder {
     const CameraModel& camera = truth_.camera() ? *truth_.camera() : tick.camera;
     const Eigen::Isometry3d X_CW = (tick.pose.X_WB * camera.X_BC).inverse();
     const CameraIntrinsics& k = camera.intrinsics;
-    MatchPedestrians(tick, X_CW, k);
+    const std::vector<PedestrianTruthSample> people = truth_.PedestriansAt(tick.depth.stamp_ns);
+    MatchPedestrians(tick, people, X_CW, k);
     const Eigen::Vector3d p_WC = X_CW.inverse().translation();
+    const auto beside_person = [&](const Eigen::Vector3d& p_W) {
+      for (const PedestrianTruthSample& person : people) {
+        const Eigen::Vector3d size = truth_.BodySizeOf(person.name);
+        const double radius_m = 0.5 * std::hypot(size.x(), size.y()) + options_.beside_person_m;
+        const double top_m = std::max(size.z(), 2.0 * person.position_m.z()) + options_.beside_person_m;
+        if ((p_W - person.position_m).head<2>().norm() <= radius_m && p_W.z() <= top_m) return true;
+      }
+      return false;
+    };
     for (SurfaceVoxel& voxel : surface_) {
       bool seen_now = false;
       for (std::size_t i = 0; i < voxel.points_W.size(); ++i) {
@@ -226,6 +237,7 @@ class BenchRecorder {
         voxel.best_view_cos = voxel.seen ? std::max(voxel.best_view_cos, view_cos) : view_cos;
         voxel.seen = true;
         seen_now = true;
+        voxel.seen_away_from_people = voxel.seen_away_from_people || !beside_person(voxel.points_W[i]);
       }
       voxel.ticks_seen += seen_now ? 1 : 0;
     }
@@ -294,8 +306,8 @@ class BenchRecorder {
   }
 
  private:
-  void MatchPedestrians(const PerceptionTick& tick, const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k) {
-    const std::vector<PedestrianTruthSample> people = truth_.PedestriansAt(tick.depth.stamp_ns);
+  void MatchPedestrians(const PerceptionTick& tick, const std::vector<PedestrianTruthSample>& people,
+                        const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k) {
     const std::vector<pipeline::DynamicObstacle>& obstacles = tick.output.dynamic_obstacles;
     for (const pipeline::DynamicObstacle& obstacle : obstacles) {
       TrackRecord& record = tracks_[obstacle.track_id];
@@ -387,6 +399,7 @@ class BenchRecorder {
     for (int b = 0; b < num_distance_bands; ++b) by_distance[b].label = std::to_string(b) + "-" + std::to_string(b + 1) + " m";
     std::vector<RecallGroup> by_angle = {{"0-30 deg"}, {"30-60 deg"}, {"60-90 deg"}};
     std::vector<RecallGroup> by_ticks = {{"1 tick"}, {"2-3 ticks"}, {"4-9 ticks"}, {"10+ ticks"}};
+    std::vector<RecallGroup> by_sighting = {{"away from people"}, {"only beside people"}};
     for (const SurfaceVoxel& voxel : surface_) {
       if (!voxel.seen) continue;
       ++result->surface_voxels_seen;
@@ -399,7 +412,9 @@ class BenchRecorder {
       const int ticks_band = TicksSeenBand(voxel.ticks_seen);
       RecallGroup& type = by_type[voxel.type];
       type.label = voxel.type;
-      for (RecallGroup* group : {&type, &by_distance[distance_band], &by_angle[angle_band], &by_ticks[ticks_band]}) {
+      RecallGroup& sighting = by_sighting[voxel.seen_away_from_people ? 0 : 1];
+      for (RecallGroup* group :
+           {&type, &by_distance[distance_band], &by_angle[angle_band], &by_ticks[ticks_band], &sighting}) {
         ++group->seen;
         group->occupied += occupied ? 1 : 0;
       }
@@ -408,6 +423,7 @@ class BenchRecorder {
     result->recall_by_distance = std::move(by_distance);
     result->recall_by_view_angle = std::move(by_angle);
     result->recall_by_ticks_seen = std::move(by_ticks);
+    result->recall_by_sighting = std::move(by_sighting);
     auto ratio = [](int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; };
     result->static_recall = ratio(result->surface_voxels_occupied, result->surface_voxels_seen);
     result->false_occupied_rate = ratio(result->false_occupied_voxels, result->occupied_voxels);

@@ -36,7 +36,13 @@
 ///   was seen from (1 m bands), per band of the smallest angle it was seen at between the
 ///   surface normal and the line of sight (30 degree bands) and per band of the number of ticks
 ///   it was seen in (1, 2-3, 4-9, 10 or more): stereo depth sees a plain wall at a stray pixel
-///   or two, which the map's noise filter is meant to drop.
+///   or two, which the map's noise filter is meant to drop. And by whether it was ever seen
+///   away from people, or only beside them: a sighting is beside a pedestrian when the surface
+///   point lies within beside_person_m of his true body (an upright cylinder of radius
+///   0.5 hypot(w, d), floor to head) at that tick. Stereo sees a plain wall where a person
+///   walking along it gives the matcher an edge, and there the map drops returns as the
+///   mover's (his free region, the people mask), so those voxels count, in the recall too, but
+///   say why they are missed.
 /// - False occupied: occupied static voxels at the end whose centre is farther than
 ///   false_occupied_margin_m from every static solid and every pedestrian sweep, over all
 ///   occupied static voxels at the end.
@@ -64,6 +70,7 @@ struct PerceptionBenchOptions {
   double surface_view_range_m = 4.0;       ///< Surface points count as in view up to this range, m.
   double surface_depth_tolerance_m = 0.2;  ///< Visible surface point: depth within this, m (2 voxels).
   double false_occupied_margin_m = 0.15;   ///< Occupied voxels nearer than this to truth are not false, m.
+  double beside_person_m = 0.5;            ///< A surface sighting this near a pedestrian's body is beside him, m.
   std::string camera_ns;                   ///< The camera's namespace; "" = detected (replay/topic_profile.hpp).
 };
 
@@ -135,6 +142,7 @@ struct PerceptionBenchResult {
   std::vector<RecallGroup> recall_by_distance;    ///< By nearest viewing distance, 1 m bands.
   std::vector<RecallGroup> recall_by_view_angle;  ///< By smallest viewing angle, 30 degree bands.
   std::vector<RecallGroup> recall_by_ticks_seen;  ///< By the number of ticks seen in: 1, 2-3, 4-9, 10+.
+  std::vector<RecallGroup> recall_by_sighting;    ///< "away from people", "only beside people".
   int occupied_voxels = 0;              ///< As the map last held them (at the end, or when its window left them).
   int false_occupied_voxels = 0;
   double false_occupied_rate = 0.0;     ///< false_occupied_voxels / occupied_voxels (0 if none).

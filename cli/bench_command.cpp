@@ -104,6 +104,7 @@ json ResultJson(const analysis::PerceptionBenchResult& r) {
             {"recall_by_nearest_view", RecallGroupsJson(r.recall_by_distance)},
             {"recall_by_best_view_angle", RecallGroupsJson(r.recall_by_view_angle)},
             {"recall_by_ticks_seen", RecallGroupsJson(r.recall_by_ticks_seen)},
+            {"recall_by_sighting", RecallGroupsJson(r.recall_by_sighting)},
             {"occupied_voxels", r.occupied_voxels},
             {"false_occupied_voxels", r.false_occupied_voxels},
             {"false_occupied_rate", r.false_occupied_rate}}},
@@ -165,6 +166,7 @@ void PrintTable(const analysis::PerceptionBenchResult& r) {
   print_groups("by nearest view", r.recall_by_distance);
   print_groups("by best view angle", r.recall_by_view_angle);
   print_groups("by ticks seen", r.recall_by_ticks_seen);
+  print_groups("by sighting", r.recall_by_sighting);
   PrintDistribution("map update (wall)", r.map_cost_s, 1e3, "ms");
   PrintDistribution("detection (wall)", r.detection_cost_s, 1e3, "ms");
   PrintDistribution("tracking (wall)", r.tracking_cost_s, 1e3, "ms");

@@ -39,6 +39,18 @@ pedestrians:
      size_m: [0.5, 0.35, 1.75]}
 )";
 
+// A person standing still the whole run just in front of a wall, in the open view.
+constexpr char kStanderScenario[] = R"(name: benchstander
+duration_s: 3
+floor: {size_m: [20, 20], centre_m: [3, 0]}
+robot: {profile: turtlebot4, start_pose: [0, 0, 0], goal_m: [1, 0]}
+obstacles:
+  - {type: wall, from_m: [2.0, 1.0], to_m: [6.0, 1.0], height_m: 1.5, thickness_m: 0.1}
+pedestrians:
+  - {name: stander, waypoints_m: [[4.0, 0.75], [3.0, 0.75]], speed_mps: 1.0, start_time_s: 100,
+     size_m: [0.5, 0.35, 1.75]}
+)";
+
 // A Jackal drives 6 m past a cylinder and towards a box, so that a small map window leaves
 // the cylinder behind before the run ends.
 constexpr char kDriveByScenario[] = R"(name: benchdriveby
@@ -134,7 +146,8 @@ TEST(PerceptionBench, MeasuresEveryFigureOnAShortSample) {
   EXPECT_LE(r.surface_voxels_seen, r.surface_voxels);
   // Each grouping splits the same seen voxels.
   for (const auto* groups :
-       {&r.recall_by_type, &r.recall_by_distance, &r.recall_by_view_angle, &r.recall_by_ticks_seen}) {
+       {&r.recall_by_type, &r.recall_by_distance, &r.recall_by_view_angle, &r.recall_by_ticks_seen,
+        &r.recall_by_sighting}) {
     int seen = 0, occupied = 0;
     for (const RecallGroup& g : *groups) {
       EXPECT_LE(g.occupied, g.seen) << g.label;
@@ -209,6 +222,23 @@ TEST(PerceptionBench, FootprintIsOfPeopleNotOfTheSolidsBesideTheirPath) {
   const PerceptionBenchResult none = RunPerceptionBench(
       bag, (dir / "none").string(), {{"paper"}, {}, {"detector.person_source=none"}}, truth, {}, {});
   EXPECT_GT(none.footprint_voxels, 10);
+}
+
+// The wall beside the standing person is seen only beside him; the rest of it away from him.
+TEST(PerceptionBench, SurfaceSeenOnlyWithinReachOfAPersonIsGroupedApart) {
+  TempDir dir;
+  const std::string bag = WriteBag(dir, kStanderScenario, "stander");
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  const PerceptionBenchResult r = RunPerceptionBench(bag, (dir / "out").string(), {{"paper"}, {}, {}}, truth, {}, {});
+  ASSERT_EQ(r.recall_by_sighting.size(), 2u);
+  const RecallGroup& away = r.recall_by_sighting[0];
+  const RecallGroup& beside = r.recall_by_sighting[1];
+  EXPECT_EQ(away.label, "away from people");
+  EXPECT_EQ(beside.label, "only beside people");
+  // Within 0.5 m of his 0.61 m wide body: at most 1.6 m of the wall's 4 m, all its height.
+  EXPECT_GT(beside.seen, 20);
+  EXPECT_GT(away.seen, beside.seen);
+  EXPECT_EQ(away.seen + beside.seen, r.surface_voxels_seen);
 }
 
 // What the map's window forgets is scored as the map held it when it left: the cylinder, far
