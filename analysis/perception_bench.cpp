@@ -150,6 +150,19 @@ std::vector<SurfaceVoxel> SurfaceVoxelsOf(const GroundTruth& truth, const Occupa
 
 // The voxels of every pedestrian's swept body: `centres` holds those whose centre lies in a
 // body box; `near` those within `margin_m` of one.
+// A pedestrian's body as the bench scores it: an upright cylinder around his true centre, of
+// radius half his width-depth diagonal, from the floor to his head.
+struct UprightBody {
+  Eigen::Vector2d centre_m;
+  double radius_m;
+  double top_m;
+};
+
+UprightBody BodyOf(const PedestrianTruthSample& sample, const Eigen::Vector3d& size) {
+  return {sample.position_m.head<2>(), 0.5 * std::hypot(size.x(), size.y()),
+          std::max(size.z(), 2.0 * sample.position_m.z())};
+}
+
 struct PedestrianSweep {
   std::unordered_set<std::int64_t> centres;
   std::unordered_set<std::int64_t> near;
@@ -159,11 +172,11 @@ PedestrianSweep SweepOf(const GroundTruth& truth, const OccupancyMap& map, doubl
   PedestrianSweep sweep;
   for (const std::string& name : truth.pedestrian_names()) {
     const Eigen::Vector3d size = truth.BodySizeOf(name);
-    const double half_width = 0.5 * std::hypot(size.x(), size.y());
     for (const PedestrianTruthSample& sample : truth.SamplesOf(name)) {
-      const Eigen::Vector3d lo(sample.position_m.x() - half_width, sample.position_m.y() - half_width, 0.0);
-      const Eigen::Vector3d hi(sample.position_m.x() + half_width, sample.position_m.y() + half_width,
-                               std::max(size.z(), 2.0 * sample.position_m.z()));
+      const UprightBody upright = BodyOf(sample, size);
+      const Eigen::Vector2d half = Eigen::Vector2d::Constant(upright.radius_m);
+      const Eigen::Vector3d lo((upright.centre_m - half).x(), (upright.centre_m - half).y(), 0.0);
+      const Eigen::Vector3d hi((upright.centre_m + half).x(), (upright.centre_m + half).y(), upright.top_m);
       const pipeline::Box3 body = pipeline::BoxFromCorners(lo, hi);
       const Eigen::Vector3d margin = Eigen::Vector3d::Constant(margin_m);
       const Eigen::Vector3i v_lo = map.VoxelOf(lo - margin);
@@ -215,14 +228,13 @@ class BenchRecorder {
     const std::vector<PedestrianTruthSample> people = truth_.PedestriansAt(tick.depth.stamp_ns);
     MatchPedestrians(tick, people, X_CW, k);
     const Eigen::Vector3d p_WC = X_CW.inverse().translation();
+    std::vector<UprightBody> bodies;
+    for (const PedestrianTruthSample& person : people) bodies.push_back(BodyOf(person, truth_.BodySizeOf(person.name)));
+    const double reach_m = options_.beside_person_m;
     const auto beside_person = [&](const Eigen::Vector3d& p_W) {
-      for (const PedestrianTruthSample& person : people) {
-        const Eigen::Vector3d size = truth_.BodySizeOf(person.name);
-        const double radius_m = 0.5 * std::hypot(size.x(), size.y()) + options_.beside_person_m;
-        const double top_m = std::max(size.z(), 2.0 * person.position_m.z()) + options_.beside_person_m;
-        if ((p_W - person.position_m).head<2>().norm() <= radius_m && p_W.z() <= top_m) return true;
-      }
-      return false;
+      return std::any_of(bodies.begin(), bodies.end(), [&](const UprightBody& body) {
+        return (p_W.head<2>() - body.centre_m).norm() <= body.radius_m + reach_m && p_W.z() <= body.top_m + reach_m;
+      });
     };
     for (SurfaceVoxel& voxel : surface_) {
       bool seen_now = false;
