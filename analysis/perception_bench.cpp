@@ -148,10 +148,9 @@ std::vector<SurfaceVoxel> SurfaceVoxelsOf(const GroundTruth& truth, const Occupa
   return out;
 }
 
-// The voxels of every pedestrian's swept body: `centres` holds those whose centre lies in a
-// body box; `near` those within `margin_m` of one.
-// A pedestrian's body as the bench scores it: an upright cylinder around his true centre, of
-// radius half his width-depth diagonal, from the floor to his head.
+// A pedestrian's body as the bench scores it, around his true centre from the floor to his
+// head, reaching half his width-depth diagonal out: a square for the sweep, a circle for the
+// beside-a-person test.
 struct UprightBody {
   Eigen::Vector2d centre_m;
   double radius_m;
@@ -163,6 +162,8 @@ UprightBody BodyOf(const PedestrianTruthSample& sample, const Eigen::Vector3d& s
           std::max(size.z(), 2.0 * sample.position_m.z())};
 }
 
+// The voxels of every pedestrian's swept body: `centres` holds those whose centre lies in a
+// body box; `near` those within `margin_m` of one.
 struct PedestrianSweep {
   std::unordered_set<std::int64_t> centres;
   std::unordered_set<std::int64_t> near;
@@ -174,9 +175,9 @@ PedestrianSweep SweepOf(const GroundTruth& truth, const OccupancyMap& map, doubl
     const Eigen::Vector3d size = truth.BodySizeOf(name);
     for (const PedestrianTruthSample& sample : truth.SamplesOf(name)) {
       const UprightBody upright = BodyOf(sample, size);
-      const Eigen::Vector2d half = Eigen::Vector2d::Constant(upright.radius_m);
-      const Eigen::Vector3d lo((upright.centre_m - half).x(), (upright.centre_m - half).y(), 0.0);
-      const Eigen::Vector3d hi((upright.centre_m + half).x(), (upright.centre_m + half).y(), upright.top_m);
+      const Eigen::Vector2d& c = upright.centre_m;
+      const Eigen::Vector3d lo(c.x() - upright.radius_m, c.y() - upright.radius_m, 0.0);
+      const Eigen::Vector3d hi(c.x() + upright.radius_m, c.y() + upright.radius_m, upright.top_m);
       const pipeline::Box3 body = pipeline::BoxFromCorners(lo, hi);
       const Eigen::Vector3d margin = Eigen::Vector3d::Constant(margin_m);
       const Eigen::Vector3i v_lo = map.VoxelOf(lo - margin);
