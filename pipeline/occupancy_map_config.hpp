@@ -67,6 +67,13 @@ struct OccupancyMapConfig {
   /// box on a pillar must not let the rays grazing past it clear the pillar (and make it a
   /// mover by its free-space evidence).
   double people_mask_max_age_s = 0.2;
+  /// A dynamic obstacle that coasts (tracker.coast_out_of_view_s) is partly out of view, not
+  /// gone: the returns inside its free region, moved on by its velocity to the frame's stamp,
+  /// are held (neither mapped nor cleared), as the people mask holds its pixels. A walker the
+  /// detectors lose at the image's edge as the robot passes (only his legs in view) otherwise
+  /// leaves them in the static map; holding, unlike freeing, erases nothing the map holds.
+  /// false: a coasting obstacle keeps nothing out (no coasting upstream).
+  bool hold_coasting_movers = true;
   /// Ray counting (upstream occupancyMap.cpp 642-652, 858-888): every free ray end counts a
   /// miss of its own, also where another ray ended (its walk, if any, counts another), and a
   /// walk counts its miss on the voxel where it stops, the end voxel included. Ours: a free
@@ -121,6 +128,8 @@ struct OccupancyMapConfig {
     a->Visit("clear_only_in_view", &clear_only_in_view, "A miss clears only voxels whose centre is in view (upstream: any voxel crossed)");
     a->Visit("people_mask_max_age_s", &people_mask_max_age_s, Unit::kSeconds, Range(0, 10),
              "Leave pixels in person boxes this recent out of the map; 0 = off (upstream)");
+    a->Visit("hold_coasting_movers", &hold_coasting_movers,
+             "Returns in a coasting dynamic obstacle's free region are held, neither mapped nor cleared");
     a->Visit("upstream_ray_counting", &upstream_ray_counting,
              "Free ray ends count a miss of their own and a walk counts one where it stops (upstream)");
     a->Visit("upstream_free_region", &upstream_free_region,

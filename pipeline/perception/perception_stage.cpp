@@ -38,6 +38,9 @@ struct PerceptionStage::Impl {
   Detections2D mask_people;       // The latest person boxes received, in depth pixels.
   DetectionSummary summary;
   std::vector<DetectedBox> fused;
+  // The dynamic obstacles coasting at coasting_stamp_ns (the latest tracking tick).
+  std::vector<MovingBox> coasting_movers;
+  TimeNs coasting_stamp_ns = 0;
 };
 
 PerceptionStage::PerceptionStage(const PerceptionConfigs& configs) : impl_(std::make_unique<Impl>(configs)) {}
@@ -78,11 +81,12 @@ class SectionClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Takes out the points whose pixel lies in one of the boxes; their returns are held.
-void HoldPointsInBoxes(const std::vector<Detection2D>& boxes, DepthPoints* points) {
+// Takes out the points for which is_held(i) is true; their returns are held.
+template <typename IsHeld>
+void HoldPoints(const IsHeld& is_held, DepthPoints* points) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < points->size(); ++i) {
-    if (PersonBoxAt(boxes, points->pixel_u[i], points->pixel_v[i], 0.0) >= 0) {
+    if (is_held(i)) {
       if (points->is_hit[i] != 0) points->held_W.push_back(points->points_W[i]);
       continue;
     }
@@ -108,8 +112,27 @@ IntegrateSummary PerceptionStage::UpdateMap(const PerceptionInputs& in) {
   DepthPoints points = ProjectDepth(in.depth, in.camera.intrinsics, X_WC, MapDepthSampling(c.depth, c.camera, c.map));
   const Detections2D& people = impl_->mask_people;
   const double age_s = 1e-9 * static_cast<double>(in.depth.stamp_ns - people.stamp_ns);
-  if (c.map.people_mask_max_age_s > 0.0 && !people.boxes.empty() && std::abs(age_s) <= c.map.people_mask_max_age_s) {
-    HoldPointsInBoxes(people.boxes, &points);
+  const bool mask_people =
+      c.map.people_mask_max_age_s > 0.0 && !people.boxes.empty() && std::abs(age_s) <= c.map.people_mask_max_age_s;
+  // A coasting mover is partly out of view, not gone: what the view still holds of him (a
+  // walker beside the robot, one the detectors lost at the image's edge) is held, neither
+  // mapped nor cleared, in his free region moved on to this frame.
+  std::vector<Box3> coasting_regions;
+  const double coast_dt_s = 1e-9 * static_cast<double>(in.depth.stamp_ns - impl_->coasting_stamp_ns);
+  for (MovingBox mover : impl_->coasting_movers) {
+    mover.box.center_m.head<2>() += coast_dt_s * mover.velocity_mps;
+    coasting_regions.push_back(FreeRegionOfBox(mover, c.map));
+  }
+  if (mask_people || !coasting_regions.empty()) {
+    HoldPoints(
+        [&](std::size_t i) {
+          if (mask_people && PersonBoxAt(people.boxes, points.pixel_u[i], points.pixel_v[i], 0.0) >= 0) return true;
+          for (const Box3& region : coasting_regions) {
+            if (region.Contains(points.points_W[i])) return true;
+          }
+          return false;
+        },
+        &points);
   }
   return impl_->map.Integrate(points);
 }
@@ -194,9 +217,14 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   out.dynamic_obstacles =
       ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker, &impl_->map);
   std::vector<MovingBox> dynamic_boxes;
+  impl_->coasting_movers.clear();
+  impl_->coasting_stamp_ns = in.depth.stamp_ns;
   for (const DynamicObstacle& o : out.dynamic_obstacles) {
-    // A coasting box is out of view: no point of it reaches the map to be kept out.
-    if (!o.coasting) dynamic_boxes.push_back({o.box, o.velocity_mps});
+    if (!o.coasting) {
+      dynamic_boxes.push_back({o.box, o.velocity_mps});
+    } else if (c.map.hold_coasting_movers) {
+      impl_->coasting_movers.push_back({o.box, o.velocity_mps});
+    }
     out.dynamic_points_W.insert(out.dynamic_points_W.end(), o.points_W.begin(), o.points_W.end());
   }
   impl_->map.AddDynamicBoxes(dynamic_boxes);

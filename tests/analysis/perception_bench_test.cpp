@@ -62,6 +62,16 @@ obstacles:
   - {type: box, centre_m: [7.5, 0.8], size_m: [0.5, 0.5, 1.0]}
 )";
 
+// A walker comes towards a Jackal and stops 0.6 m beside its route; the robot drives past him,
+// and he leaves the view at its side, his legs last.
+constexpr char kPassByScenario[] = R"(name: benchpassby
+duration_s: 11
+floor: {size_m: [24, 20], centre_m: [7, 0]}
+robot: {profile: jackal, start_pose: [0, 0, 0], goal_m: [12, 0], route: [[4.0, 0.3, 0.8], [9.0, -0.3, 0.7]]}
+pedestrians:
+  - {name: stopper, waypoints_m: [[14, -0.6], [7.5, -0.9]], speed_mps: 1.0, size_m: [0.5, 0.35, 1.75]}
+)";
+
 std::string WriteBag(const TempDir& dir, const char* scenario, const std::string& name) {
   const std::string yaml = (dir / (name + ".yaml")).string();
   std::ofstream(yaml) << scenario;
@@ -271,6 +281,25 @@ TEST(PerceptionBench, AVoxelTheWindowLeftIsScoredAsTheMapLastHeldIt) {
       bag, (dir / "fixed").string(),
       {{"paper"}, {}, {"map.follow_robot=false", "map.size_x_m=6", "map.size_y_m=6"}}, truth, {}, {});
   EXPECT_EQ(recall_of(fixed, "box box").occupied, 0);
+}
+
+// Passing him, the detectors lose the standing walker at the image's edge and his track coasts:
+// what the view still holds of him is held out of the map, which otherwise keeps his legs.
+TEST(PerceptionBench, AWalkerLostAtTheEdgeOfTheViewLeavesNoFootprintWhileHisTrackCoasts) {
+  TempDir dir;
+  const std::string bag = WriteBag(dir, kPassByScenario, "passby");
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  const auto run = [&](const std::string& hold) {
+    return RunPerceptionBench(bag, (dir / hold).string(),
+                              {{"paper"}, {}, {"detector.person_source=none", "map.hold_coasting_movers=" + hold}},
+                              truth, {}, {});
+  };
+  const PerceptionBenchResult held = run("true");
+  ASSERT_EQ(held.delays.size(), 1u);
+  EXPECT_TRUE(held.delays[0].tracked);
+  EXPECT_EQ(held.footprint_voxels, 0);
+  EXPECT_EQ(held.num_false_dynamic_tracks, 0);
+  EXPECT_GT(run("false").footprint_voxels, 0);
 }
 
 }  // namespace
