@@ -117,6 +117,7 @@ detector:
   voxel_range_fraction: 0.0    # §3.2: a fixed 15 points per voxel
   person_box_from_yolo: false  # §3.6: the union of the YOLO and the depth box
   yolo_confirms_single_depth_box: false  # §3.6: a near YOLO box needs a UV-DBSCAN pair
+  movers_confirm_single_depth_box: false  # §3.6: every unpaired depth box is dropped
   yolo_box_shrink_px: 10       # §3.5: a 10 px rim whatever the box's size
   yolo_box_shrink_ratio: 0.0
   yolo_merge_duplicate_people: false  # §3.5: each box lifts its own cluster

@@ -128,6 +128,17 @@ struct DetectorConfig {
   /// only if UV and DBSCAN also found it"), and the robot goes blind to a person it is about to
   /// touch.
   bool yolo_confirms_single_depth_box = true;
+  /// A DBSCAN box left unpaired still continues a dynamic track when it mutually matches the
+  /// track's box moved on to this frame (IoU > iou_threshold) and its footprint is no larger
+  /// than that box's plus mover_box_margin_m along x and y (heights differ: a YOLO-Fusion box
+  /// may hold only the upper body). The U-depth map loses a lone walker from about 4 m
+  /// on (his blurred cells stay short of uv_min_line_length), so without it a person walking
+  /// ahead of the robot drops out of tracking while DBSCAN still sees him whole. Upstream drops
+  /// every unpaired depth box.
+  bool movers_confirm_single_depth_box = true;
+  /// How much larger along x and y than the mover's box a DBSCAN box may be to continue it, m:
+  /// a cluster that took in the wall he walks beside is not him.
+  double mover_box_margin_m = 0.3;
   /// Upstream quirk (§3.1): YOLO rectangles are drawn into the depth image as zero depth with
   /// this thickness before detection, px; 0 = off (paper).
   int yolo_border_erase_px = 0;
@@ -226,6 +237,10 @@ struct DetectorConfig {
     a->Visit("person_box_from_yolo", &person_box_from_yolo, "A matched person takes YOLO-Fusion's box (upstream: the union with the depth box)");
     a->Visit("yolo_confirms_single_depth_box", &yolo_confirms_single_depth_box,
              "A near YOLO box matching one unpaired U-depth or DBSCAN box is a person (upstream: dropped)");
+    a->Visit("movers_confirm_single_depth_box", &movers_confirm_single_depth_box,
+             "An unpaired DBSCAN box matching a dynamic track's moved-on box continues it (upstream: dropped)");
+    a->Visit("mover_box_margin_m", &mover_box_margin_m, Unit::kMeters, Range(0, 10),
+             "... when its footprint is at most this much larger along x and y than the track's box");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
     a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old 3-D boxes");
     a->Visit("person_boxes_without_points", &person_boxes_without_points, "Upstream: a fused person box carries no points");

@@ -40,12 +40,34 @@ int MutualMatch(const std::vector<DetectedBox>& a, int i, const std::vector<Dete
   return Iou3D(a[i].box, b[j].box) > iou_threshold ? j : -1;
 }
 
+// The DBSCAN boxes of `unpaired` that continue a mover (see the header), moved out of it.
+std::vector<DetectedBox> TakeMoverBoxes(const std::vector<Box3>& mover_boxes, const DetectorConfig& config,
+                                        std::vector<DetectedBox>* unpaired) {
+  std::vector<DetectedBox> movers(mover_boxes.size());
+  for (std::size_t i = 0; i < mover_boxes.size(); ++i) movers[i].box = mover_boxes[i];
+  std::vector<DetectedBox> taken, left;
+  for (int i = 0; i < static_cast<int>(unpaired->size()); ++i) {
+    const DetectedBox& box = (*unpaired)[i];
+    const int j = (box.detectors & kDetectorDbscan) != 0 ? MutualMatch(*unpaired, i, movers, config.iou_threshold) : -1;
+    const bool fits =
+        j >= 0 && (box.box.size_m.head<2>().array() <= movers[j].box.size_m.head<2>().array() + config.mover_box_margin_m).all();
+    if (!fits) {
+      left.push_back(box);
+      continue;
+    }
+    taken.push_back(box);
+    taken.back().continues_mover = true;
+  }
+  *unpaired = std::move(left);
+  return taken;
+}
+
 }  // namespace
 
 std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_boxes,
                                         const std::vector<DetectedBox>& dbscan_boxes,
                                         const std::vector<DetectedBox>& yolo_boxes, const Eigen::Vector3d& camera_W,
-                                        const DetectorConfig& config) {
+                                        const DetectorConfig& config, const std::vector<Box3>& mover_boxes) {
   std::vector<DetectedBox> fused;
   std::vector<bool> dbscan_paired(dbscan_boxes.size(), false);
   std::vector<DetectedBox> unpaired_u_depth;
@@ -67,6 +89,9 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
     if (!dbscan_paired[j]) unpaired.push_back(dbscan_boxes[j]);
   }
   unpaired.insert(unpaired.end(), unpaired_u_depth.begin(), unpaired_u_depth.end());
+  if (config.movers_confirm_single_depth_box && !mover_boxes.empty()) {
+    for (DetectedBox& box : TakeMoverBoxes(mover_boxes, config, &unpaired)) fused.push_back(std::move(box));
+  }
 
   // The person that `yolo` and the depth box `depth` both found.
   const auto person = [&config](const DetectedBox& yolo, const DetectedBox& depth) {

@@ -14,6 +14,11 @@
 ///    and dropped as a likely false positive if nearer, unless
 ///    detector.yolo_confirms_single_depth_box and it mutually matches a U-depth or DBSCAN box
 ///    left unpaired in step 1 (DBSCAN's first): then that person is added (upstream: dropped).
+///
+/// Between the two steps, with detector.movers_confirm_single_depth_box, a DBSCAN box left
+/// unpaired that mutually matches one of `mover_boxes` (the dynamic tracks' boxes moved on to
+/// this frame) and whose footprint is at most detector.mover_box_margin_m larger than its along
+/// x and y is kept too.
 
 #include <vector>
 
@@ -37,6 +42,7 @@ std::vector<DetectedBox> FuseDetections(const std::vector<DetectedBox>& u_depth_
                                         const std::vector<DetectedBox>& dbscan_boxes,
                                         const std::vector<DetectedBox>& yolo_boxes,
                                         const Eigen::Vector3d& camera_W,
-                                        const DetectorConfig& config);
+                                        const DetectorConfig& config,
+                                        const std::vector<Box3>& mover_boxes = {});
 
 }  // namespace pccbf::pipeline

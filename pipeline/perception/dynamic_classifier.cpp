@@ -86,6 +86,7 @@ bool IsDynamic(const Track& track, const ClassifierConfig& config, const Tracker
                const MapEvidence* evidence) {
   const TrackEntry& now = track.history.front();
   if (now.detection.is_human && config.dynamic_from_yolo) return true;
+  if (now.detection.continues_mover) return true;
   if (config.dynamic_from_free_space && MovesThroughFreeSpace(track, config)) return true;
   if (!config.dynamic_from_voting) return false;
   const int size = static_cast<int>(track.history.size());

@@ -6,6 +6,8 @@
 ///
 /// Per track, on its newest entry:
 /// - Case I: a YOLO-confirmed person (classifier.dynamic_from_yolo) is dynamic at once.
+/// - A detection kept only because it continues a dynamic track (DetectedBox::continues_mover,
+///   detector.movers_confirm_single_depth_box) stays dynamic.
 /// - Force-dynamic: a track with more than force_dynamic_range entries of which at least
 ///   force_dynamic_frames of entries 1..range were dynamic stays dynamic.
 /// - Point voting (VotePointVelocities): each point of the current cluster is compared with

@@ -50,6 +50,23 @@ Track ObstacleTracker::StartTrack(TimeNs stamp_ns, const DetectedBox& detection,
   return track;
 }
 
+Box3 ObstacleTracker::Propagated(const Track& track, TimeNs stamp_ns) const {
+  const TrackEntry& last = track.history.front();
+  Box3 box = last.box;
+  box.center_m.head<2>() += track.filter.velocity_mps() * KalmanStep(last.stamp_ns, stamp_ns, config_);
+  return box;
+}
+
+std::vector<Box3> ObstacleTracker::MoverBoxesInView(TimeNs stamp_ns, const ImageView& view, double camera_z_m) const {
+  std::vector<Box3> boxes;
+  for (const Track& track : tracks_) {
+    if (!track.history.front().is_dynamic) continue;
+    const Box3 box = Propagated(track, stamp_ns);
+    if (FootprintInView(box, view, camera_z_m)) boxes.push_back(box);
+  }
+  return boxes;
+}
+
 void ObstacleTracker::MissedTick() {
   if (config_.clear_on_missed_tick) tracks_.clear();
 }
@@ -89,11 +106,8 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
   std::vector<DetectedBox> propagated;
   propagated.reserve(tracks_.size());
   for (const Track& track : tracks_) {
-    const TrackEntry& last = track.history.front();
-    DetectedBox p = last.detection;
-    p.box = last.box;
-    const double dt = KalmanStep(last.stamp_ns, stamp_ns, config_);
-    p.box.center_m.head<2>() += track.filter.velocity_mps() * dt;
+    DetectedBox p = track.history.front().detection;
+    p.box = Propagated(track, stamp_ns);
     propagated.push_back(std::move(p));
   }
   const std::vector<int> match = AssociateBoxes(detections, propagated, camera_W, config_);

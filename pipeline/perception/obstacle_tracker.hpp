@@ -68,6 +68,11 @@ class ObstacleTracker {
   void Update(TimeNs stamp_ns, const std::vector<DetectedBox>& detections,
               const Eigen::Isometry3d& X_WC, const ImageView& view);
 
+  /// The boxes of the tracks that were dynamic at their newest entry, moved on to stamp_ns as
+  /// Update moves them, whose footprint lies wholly in `view` from a camera at camera_z_m:
+  /// the movers a detector could see whole this frame.
+  std::vector<Box3> MoverBoxesInView(TimeNs stamp_ns, const ImageView& view, double camera_z_m) const;
+
   /// A tracking tick that found no fresh detection: upstream (tracker.clear_on_missed_tick)
   /// forgets every track; otherwise nothing happens.
   void MissedTick();
@@ -78,6 +83,8 @@ class ObstacleTracker {
 
  private:
   Track StartTrack(TimeNs stamp_ns, const DetectedBox& detection, const Eigen::Isometry3d& X_WC);
+  // The track's newest box moved by its filter velocity to stamp_ns.
+  Box3 Propagated(const Track& track, TimeNs stamp_ns) const;
   // Moves `track` on to stamp_ns without a detection, as seen from X_WC.
   void Coast(TimeNs stamp_ns, const Eigen::Isometry3d& X_WC, Track* track) const;
 

@@ -57,6 +57,8 @@ struct DetectedBox {
   Eigen::Vector3d point_std_m = Eigen::Vector3d::Zero();   ///< Per-axis std of points_W.
   std::uint8_t detectors = kDetectorNone;  ///< DetectorFlags that produced it.
   bool is_human = false;                   ///< Confirmed by a YOLO person box this frame.
+  /// Kept only because it continues a dynamic track (detector.movers_confirm_single_depth_box).
+  bool continues_mover = false;
 };
 
 /// A dynamic obstacle as the FTD map and planner see it.

@@ -72,6 +72,19 @@ pedestrians:
   - {name: stopper, waypoints_m: [[14, -0.6], [7.5, -0.9]], speed_mps: 1.0, size_m: [0.5, 0.35, 1.75]}
 )";
 
+// A walker waits 4 m ahead of a Jackal, 0.7 m from a wall, and walks off along it at the
+// robot's speed as it comes: he stays 4 m ahead, where the U-depth map no longer boxes him.
+constexpr char kWalkAheadScenario[] = R"(name: benchahead
+duration_s: 12
+floor: {size_m: [30, 12], centre_m: [8, 0]}
+robot: {profile: jackal, start_pose: [0, 0, 0], goal_m: [9.5, 0], route: [[4.0, 0.0, 0.8], [9.0, 0.0, 0.8]]}
+obstacles:
+  - {type: wall, from_m: [-2, -1.3], to_m: [22, -1.3], height_m: 2.4, thickness_m: 0.1}
+pedestrians:
+  - {name: waiter, waypoints_m: [[4.8, -0.55], [20, -0.55]], speed_mps: 0.8,
+     start_when: {robot_within_m: 4.0, of_m: [4.8, 0]}, size_m: [0.45, 0.35, 1.7]}
+)";
+
 std::string WriteBag(const TempDir& dir, const char* scenario, const std::string& name) {
   const std::string yaml = (dir / (name + ".yaml")).string();
   std::ofstream(yaml) << scenario;
@@ -300,6 +313,28 @@ TEST(PerceptionBench, AWalkerLostAtTheEdgeOfTheViewLeavesNoFootprintWhileHisTrac
   EXPECT_EQ(held.footprint_voxels, 0);
   EXPECT_EQ(held.num_false_dynamic_tracks, 0);
   EXPECT_GT(run("false").footprint_voxels, 0);
+}
+
+// With no person boxes, only DBSCAN boxes the walker 4 m ahead; his track goes on through
+// them, where it used to end on every frame the U-depth map missed him.
+TEST(PerceptionBench, AWalkerAheadBeyondTheUDepthMapsReachStaysTracked) {
+  TempDir dir;
+  const std::string bag = WriteBag(dir, kWalkAheadScenario, "ahead");
+  const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
+  const auto run = [&](const std::string& confirm) {
+    return RunPerceptionBench(
+        bag, (dir / confirm).string(),
+        {{"paper"}, {}, {"detector.person_source=none", "detector.movers_confirm_single_depth_box=" + confirm}},
+        truth, {}, {});
+  };
+  const PerceptionBenchResult kept = run("true");
+  ASSERT_GT(kept.visible_pedestrian_frames, 150);
+  EXPECT_GT(kept.matched_pedestrian_frames, 3 * kept.visible_pedestrian_frames / 4);
+  EXPECT_EQ(kept.num_dynamic_tracks, 1);
+  EXPECT_EQ(kept.num_false_dynamic_tracks, 0);
+  EXPECT_LE(kept.velocity_error_mps.median, 0.05);
+  const PerceptionBenchResult dropped = run("false");
+  EXPECT_LT(dropped.matched_pedestrian_frames, kept.visible_pedestrian_frames / 4);
 }
 
 }  // namespace

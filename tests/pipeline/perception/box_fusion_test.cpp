@@ -138,5 +138,35 @@ TEST(BoxFusion, ANearPersonConfirmedByOneDepthDetectorIsKeptUnlessUpstream) {
   EXPECT_TRUE(FuseDetections(uv, db, yolo, cam, config).empty());
 }
 
+
+// A walker 4.5 m ahead: DBSCAN boxes him, the U-depth map does not, so nothing pairs. His
+// track's box moved on to this frame continues him; a cluster that took in the wall beside him
+// does not, nor does DBSCAN's box when no track was there.
+TEST(BoxFusion, AnUnpairedDbscanBoxContinuesAMoverWhenItFitsHisFootprint) {
+  const Eigen::Vector3d cam(0, 0, 0.3);
+  const std::vector<DetectedBox> uv = {Detected({1.0, 1.0, 0}, {2.5, 1.5, 1.9}, kDetectorUDepth)};
+  const std::vector<DetectedBox> db = {Detected({4.4, -0.2, 0.1}, {4.75, 0.2, 1.6}, kDetectorDbscan, 30),
+                                       Detected({4.0, 0.55, 0.1}, {8.0, 0.75, 2.2}, kDetectorDbscan, 90)};
+  const std::vector<Box3> movers = {BoxFromCorners({4.35, -0.2, 0.6}, {4.7, 0.15, 1.4}),
+                                    BoxFromCorners({5.0, 0.4, 0.1}, {5.4, 0.8, 1.7})};
+  DetectorConfig config;
+  ASSERT_TRUE(config.movers_confirm_single_depth_box);  // paper
+  ASSERT_TRUE(FuseDetections(uv, db, {}, cam, config).empty()) << "nothing may pair";
+  const std::vector<DetectedBox> fused = FuseDetections(uv, db, {}, cam, config, movers);
+  ASSERT_EQ(fused.size(), 1u);
+  EXPECT_TRUE(fused[0].continues_mover);
+  EXPECT_FALSE(fused[0].is_human);
+  EXPECT_EQ(fused[0].detectors, kDetectorDbscan);
+  EXPECT_NEAR(fused[0].box.max_m().x(), 4.75, 1e-12);
+  EXPECT_EQ(fused[0].points_W.size(), 30u);
+  config.mover_box_margin_m = 0.0;  // 0.05 m deeper than the mover's box: no longer his
+  EXPECT_TRUE(FuseDetections(uv, db, {}, cam, config, movers).empty());
+  config.mover_box_margin_m = 10.0;  // only the footprint kept the wall's cluster out
+  EXPECT_EQ(FuseDetections(uv, db, {}, cam, config, movers).size(), 2u);
+  config = DetectorConfig{};
+  config.movers_confirm_single_depth_box = false;  // upstream
+  EXPECT_TRUE(FuseDetections(uv, db, {}, cam, config, movers).empty());
+}
+
 }  // namespace
 }  // namespace pccbf::pipeline
