@@ -139,6 +139,10 @@ struct DetectorConfig {
   /// How much larger along x and y than the mover's box a DBSCAN box may be to continue it, m:
   /// a cluster that took in the wall he walks beside is not him.
   double mover_box_margin_m = 0.3;
+  /// A dynamic track that no person box ever named is continued so only while its filter speed
+  /// is at least this, m/s: a box beside a wall that a passing walker's occlusion made look like
+  /// a mover stands still once he has passed, and is not carried on as one.
+  double mover_min_speed_mps = 0.3;
   /// Upstream quirk (§3.1): YOLO rectangles are drawn into the depth image as zero depth with
   /// this thickness before detection, px; 0 = off (paper).
   int yolo_border_erase_px = 0;
@@ -241,6 +245,8 @@ struct DetectorConfig {
              "An unpaired DBSCAN box matching a dynamic track's moved-on box continues it (upstream: dropped)");
     a->Visit("mover_box_margin_m", &mover_box_margin_m, Unit::kMeters, Range(0, 10),
              "... when its footprint is at most this much larger along x and y than the track's box");
+    a->Visit("mover_min_speed_mps", &mover_min_speed_mps, Unit::kMps, Range(0, 10),
+             "... and, for a track no person box named, while it moves at least this fast");
     a->Visit("yolo_border_erase_px", &yolo_border_erase_px, Unit::kPixels, Range(0, 100), "Upstream quirk: zero-depth box borders; 0 = off");
     a->Visit("keep_stale_yolo_boxes", &keep_stale_yolo_boxes, "Upstream quirk: an empty YOLO message keeps the old 3-D boxes");
     a->Visit("person_boxes_without_points", &person_boxes_without_points, "Upstream: a fused person box carries no points");

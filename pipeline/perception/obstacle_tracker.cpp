@@ -57,10 +57,14 @@ Box3 ObstacleTracker::Propagated(const Track& track, TimeNs stamp_ns) const {
   return box;
 }
 
-std::vector<Box3> ObstacleTracker::MoverBoxesInView(TimeNs stamp_ns, const ImageView& view, double camera_z_m) const {
+std::vector<Box3> ObstacleTracker::MoverBoxesInView(TimeNs stamp_ns, const ImageView& view, double camera_z_m,
+                                                   double min_unnamed_speed_mps) const {
   std::vector<Box3> boxes;
   for (const Track& track : tracks_) {
     if (!track.history.front().is_dynamic) continue;
+    const bool named = std::any_of(track.history.begin(), track.history.end(),
+                                   [](const TrackEntry& e) { return e.detection.is_human; });
+    if (!named && track.filter.velocity_mps().norm() < min_unnamed_speed_mps) continue;
     const Box3 box = Propagated(track, stamp_ns);
     if (FootprintInView(box, view, camera_z_m)) boxes.push_back(box);
   }

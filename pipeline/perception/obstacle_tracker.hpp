@@ -70,8 +70,10 @@ class ObstacleTracker {
 
   /// The boxes of the tracks that were dynamic at their newest entry, moved on to stamp_ns as
   /// Update moves them, whose footprint lies wholly in `view` from a camera at camera_z_m:
-  /// the movers a detector could see whole this frame.
-  std::vector<Box3> MoverBoxesInView(TimeNs stamp_ns, const ImageView& view, double camera_z_m) const;
+  /// the movers a detector could see whole this frame. A track no person box ever named counts
+  /// only while its filter speed is at least min_unnamed_speed_mps.
+  std::vector<Box3> MoverBoxesInView(TimeNs stamp_ns, const ImageView& view, double camera_z_m,
+                                     double min_unnamed_speed_mps) const;
 
   /// A tracking tick that found no fresh detection: upstream (tracker.clear_on_missed_tick)
   /// forgets every track; otherwise nothing happens.

@@ -24,13 +24,14 @@ TEST(SampleCommand, ListNamesTheBuiltinScenarios) {
   const testing::ProcessResult result = RunPccbf({"sample", "--list"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const std::vector<std::string> lines = testing::SplitLines(result.out);
-  ASSERT_EQ(lines.size(), 6u) << result.out;
+  ASSERT_EQ(lines.size(), 7u) << result.out;
   EXPECT_EQ(lines[0].rfind("comparison ", 0), 0u);
   EXPECT_EQ(lines[1].rfind("blackboard ", 0), 0u);
   EXPECT_EQ(lines[2].rfind("crossing ", 0), 0u);
   EXPECT_EQ(lines[3].rfind("dense ", 0), 0u);
   EXPECT_EQ(lines[4].rfind("hallway ", 0), 0u);
   EXPECT_EQ(lines[5].rfind("corridor ", 0), 0u);
+  EXPECT_EQ(lines[6].rfind("corner ", 0), 0u);
 }
 
 TEST(SampleCommand, WritesABagThatInfoReadsWithEveryInputPresent) {
@@ -112,7 +113,7 @@ TEST(SampleCommand, UnknownScenarioListsTheKnownOnes) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.err,
             "pccbf: error: scenario 'warehouse' is not a built-in scenario (known: comparison, "
-            "blackboard, crossing, dense, hallway, corridor) nor a .yaml file\n");
+            "blackboard, crossing, dense, hallway, corridor, corner) nor a .yaml file\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "x.bag"));
 }
 

@@ -16,7 +16,7 @@ namespace {
 
 TEST(BuiltinScenarios, AllParse) {
   const std::vector<std::string> names = BuiltinScenarioNames();
-  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense", "hallway", "corridor"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"comparison", "blackboard", "crossing", "dense", "hallway", "corridor", "corner"}));
   for (const std::string& name : names) {
     const Scenario scenario = LoadBuiltinScenario(name);
     EXPECT_EQ(scenario.name, name);
@@ -94,6 +94,20 @@ TEST(BuiltinScenarios, CorridorIsAHundredMetresAndTwoMinutes) {
   for (std::size_t k = 1; k < 4; ++k) EXPECT_TRUE(corridor.pedestrians[k].start_when.has_value());
 }
 
+TEST(BuiltinScenarios, CornerTurnsLeftAndHasWalkersOnBothLegs) {
+  const Scenario corner = LoadBuiltinScenario("corner");
+  EXPECT_EQ(corner.robot.profile, RobotProfile::kJackal);
+  // The route runs along +x, then the goal lies to the left, up the second leg.
+  EXPECT_GT(corner.robot.goal_m.y(), 10.0);
+  EXPECT_LT(std::abs(corner.robot.goal_m.x() - corner.robot.route.back().x()), 0.5);
+  ASSERT_EQ(corner.pedestrians.size(), 3u);
+  // Round the corner towards the robot: from up the second leg back along the first.
+  const Pedestrian& around = corner.pedestrians[0];
+  EXPECT_GT(around.waypoints_m.front().y(), 5.0);
+  EXPECT_LT(around.waypoints_m.back().x(), 2.0);
+  for (const Pedestrian& p : corner.pedestrians) EXPECT_TRUE(p.start_when.has_value()) << p.name;
+}
+
 TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
   try {
     LoadScenarioByNameOrFile("comparsion");
@@ -102,7 +116,7 @@ TEST(BuiltinScenarios, UnknownNameListsTheKnownOnes) {
     EXPECT_EQ(e.kind(), ErrorKind::kConfig);
     EXPECT_STREQ(e.what(),
                  "scenario 'comparsion' is not a built-in scenario (known: comparison, "
-                 "blackboard, crossing, dense, hallway, corridor) nor a .yaml file");
+                 "blackboard, crossing, dense, hallway, corridor, corner) nor a .yaml file");
   }
 }
 

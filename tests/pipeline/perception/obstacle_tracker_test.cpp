@@ -248,6 +248,33 @@ TEST(ObstacleTracker, ATrackUnseenInsideTheViewOrNotDynamicOrUpstreamEndsAtOnce)
   EXPECT_TRUE(upstream.tracks().empty());
 }
 
+// Three dynamic tracks 3 m ahead: a walker at 0.8 m/s, a still one a person box once named,
+// and a still one nothing named. Only the non-dynamic fourth and the tracks below the unnamed
+// speed are left out; the walker's box is moved on to the asked stamp.
+TEST(ObstacleTracker, MoverBoxesAreTheDynamicTracksInViewNamedOrMoving) {
+  const TimeNs period = 66'666'667;
+  ObstacleTracker tracker{TrackerConfig{}};
+  for (int f = 0; f < 20; ++f) {
+    const double t = f * period * 1e-9;
+    DetectedBox named = BoxAt(3.0, 0.8);
+    named.is_human = f == 3;
+    tracker.Update(f * period, {BoxAt(3.0 + 0.8 * t, -0.8), named, BoxAt(3.5, 0.0), BoxAt(4.0, 1.6)}, Camera(),
+                   View());
+    for (std::size_t k = 0; k < 3; ++k) tracker.mutable_tracks()[k].history.front().is_dynamic = true;
+  }
+  ASSERT_EQ(tracker.tracks().size(), 4u);
+  const TimeNs next = 20 * period;
+  const std::vector<Box3> movers = tracker.MoverBoxesInView(next, View(), 0.3, 0.3);
+  ASSERT_EQ(movers.size(), 2u);
+  EXPECT_NEAR(movers[0].center_m.x(), 3.0 + 0.8 * next * 1e-9, 0.05);
+  EXPECT_NEAR(movers[1].center_m.y(), 0.8, 1e-9);
+  EXPECT_EQ(tracker.MoverBoxesInView(next, View(), 0.3, 0.0).size(), 3u);
+  // Out of view (behind the camera) a mover is not asked for.
+  ImageView behind = View();
+  behind.X_CW = (Eigen::Isometry3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())) * Camera()).inverse();
+  EXPECT_TRUE(tracker.MoverBoxesInView(next, behind, 0.3, 0.0).empty());
+}
+
 TEST(ObstacleTracker, UpstreamClearsOnMissedTick) {
   TrackerConfig config;
   ObstacleTracker keep(config);
