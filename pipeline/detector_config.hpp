@@ -129,7 +129,8 @@ struct DetectorConfig {
   /// touch.
   bool yolo_confirms_single_depth_box = true;
   /// A DBSCAN box left unpaired still continues a dynamic track when it mutually matches the
-  /// track's box moved on to this frame (IoU > iou_threshold) and its footprint is no larger
+  /// track's box moved on to this frame and wholly in view (IoU > iou_threshold; a track cut by
+  /// the image's edge coasts instead) and its footprint is no larger
   /// than that box's plus mover_box_margin_m along x and y (heights differ: a YOLO-Fusion box
   /// may hold only the upper body). The U-depth map loses a lone walker from about 4 m
   /// on (his blurred cells stay short of uv_min_line_length), so without it a person walking

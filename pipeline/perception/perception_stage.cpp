@@ -194,9 +194,12 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
                                         c.detector, &impl_->map);
   }
   const std::vector<DetectedBox>& yolo = impl_->yolo;
-  impl_->fused = FuseDetections(u_depth, dbscan, yolo, X_WC.translation(), c.detector,
-                                impl_->tracker.MoverBoxesInView(in.depth.stamp_ns, points.view, X_WC.translation().z(),
-                                                                c.detector.mover_min_speed_mps));
+  const std::vector<Box3> movers =
+      c.detector.movers_confirm_single_depth_box
+          ? impl_->tracker.MoverBoxesInView(in.depth.stamp_ns, points.view, X_WC.translation().z(),
+                                            c.detector.mover_min_speed_mps)
+          : std::vector<Box3>{};
+  impl_->fused = FuseDetections(u_depth, dbscan, yolo, X_WC.translation(), c.detector, movers);
   summary.num_projected = static_cast<int>(points.size());
   summary.num_filtered = static_cast<int>(kept.size());
   summary.num_u_depth = static_cast<int>(u_depth.size());
