@@ -54,6 +54,12 @@ struct ClassifierConfig {
   /// noise is 0.12 m, which over the 0.33 s voting interval reads 0.36 m/s: every point of a
   /// stereo-seen cylinder voted.
   double voting_depth_noise_per_m = 0.0056;
+  /// Ours: a point that would vote but that the old frame saw hidden behind another surface
+  /// (one at least voting_hidden_gap_m nearer along its ray and that far from every old point
+  /// of the cluster) is skipped: a wall strip a walker uncovers would read as a surface sliding
+  /// with him. The paper votes every point.
+  bool voting_skips_hidden_points = true;
+  double voting_hidden_gap_m = 0.3;  ///< Depth gap and distance from the old cluster of a hiding surface, m.
   /// Upstream quirk (§3.9): only box 0 is re-shaped to the dynamic points' AABB.
   bool reshape_first_box_only = false;
   bool use_size_filter = true;   ///< Keep only boxes near the target size (constrain_size).
@@ -92,6 +98,10 @@ struct ClassifierConfig {
              "Static-map veto: a point this near in front of an occupied voxel along its ray is on it");
     a->Visit("voting_depth_noise_per_m", &voting_depth_noise_per_m, Unit::kPerMeter, Range(0, 1),
              "A point votes only beyond its depth noise sigma_z = this z^2; 0 = none (paper)");
+    a->Visit("voting_skips_hidden_points", &voting_skips_hidden_points,
+             "Voting skips a point the old frame saw hidden behind another surface (paper: votes it)");
+    a->Visit("voting_hidden_gap_m", &voting_hidden_gap_m, Unit::kMeters, Range::AboveTo(0, 10),
+             "A hiding surface lies this much nearer along the ray and this far from the old cluster");
     a->Visit("reshape_first_box_only", &reshape_first_box_only, "Upstream quirk: only box 0 is re-shaped to its points");
     a->Visit("use_size_filter", &use_size_filter, "Keep only dynamic boxes near the target size");
     a->Visit("target_size_x_m", &target_size_x_m, Unit::kMeters, kSize, "Target dynamic box size x");

@@ -1,5 +1,6 @@
 #include "pipeline/perception/depth_projection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -112,13 +113,16 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   out.depth_m.resize(capacity);
   out.pixel_u.resize(capacity);
   out.pixel_v.resize(capacity);
+  out.sampled_columns = std::max(cols, 0);
+  out.surface_depth_m.assign(capacity, std::numeric_limits<float>::quiet_NaN());
   std::size_t n = 0;
+  std::size_t sample = 0;  // The pixel's index among the sampled ones.
   const Eigen::Matrix3d R = X_WC.rotation();
   const Eigen::Vector3d t = X_WC.translation();
   const double inv_fx = 1.0 / intrinsics.fx_px, inv_fy = 1.0 / intrinsics.fy_px;
   for (int v = s.margin_px; v < frame.height_px - s.margin_px; v += s.skip_px) {
     const double ry = (v - intrinsics.cy_px) * inv_fy;
-    for (int u = s.margin_px; u < frame.width_px - s.margin_px; u += s.skip_px) {
+    for (int u = s.margin_px; u < frame.width_px - s.margin_px; u += s.skip_px, ++sample) {
       double d = frame.at(u, v);
       bool hit = true;
       if (d == kTooFar) {
@@ -144,6 +148,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
       out.points_W[n] = R * p_C + t;
       out.is_hit[n] = hit ? 1 : 0;
       out.depth_m[n] = static_cast<float>(d);
+      if (hit) out.surface_depth_m[sample] = static_cast<float>(d);
       out.pixel_u[n] = u;
       out.pixel_v[n] = v;
       ++n;

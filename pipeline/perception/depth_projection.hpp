@@ -99,6 +99,10 @@ struct DepthPoints {
   std::vector<float> depth_m;              ///< Depth used for the point, m.
   std::vector<std::int32_t> pixel_u;       ///< Column of the point's pixel.
   std::vector<std::int32_t> pixel_v;       ///< Row of the point's pixel.
+  /// The depth of every sampled pixel, row by row, sampled_columns a row: a hit's depth, NaN
+  /// where the pixel gave no surface return. What the frame saw along each ray, m.
+  std::vector<float> surface_depth_m;
+  int sampled_columns = 0;
   /// Returns taken out of the map (the people mask): they hit nothing, and the voxels they
   /// land in are not cleared this frame, so that rays grazing past what the mask hides cannot
   /// erase it.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "pipeline/perception/kd_tree.hpp"
 
@@ -27,7 +28,8 @@ VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
                                  const std::vector<Eigen::Vector3d>& old_W,
                                  const Eigen::Isometry3d& X_WC_old, double interval_s,
                                  const Eigen::Vector2d& box_displacement_m,
-                                 double filter_speed_mps, const ClassifierConfig& config) {
+                                 double filter_speed_mps, const ClassifierConfig& config,
+                                 const SampledDepthImage* old_depth) {
   VotingResult result;
   result.num_points = static_cast<int>(current_W.size());
   if (current_W.empty() || old_W.empty() || interval_s <= 0.0) return result;
@@ -51,7 +53,19 @@ VotingResult VotePointVelocities(const std::vector<Eigen::Vector3d>& current_W,
       continue;
     }
     const double noise_mps = config.voting_depth_noise_per_m * p_C.z() * p_C.z() / interval_s;
-    if (v.norm() - noise_mps > config.dynamic_velocity_mps) ++result.num_votes;
+    if (v.norm() - noise_mps <= config.dynamic_velocity_mps) continue;
+    // A vote from a point hidden then by another surface, not by the cluster's own old points
+    // (a walker walking away stands where his old self stood in front of him), is no motion.
+    if (old_depth != nullptr && config.voting_skips_hidden_points) {
+      const std::optional<Eigen::Vector3d> seen = old_depth->SeenAlong(p);
+      if (seen && p_C.z() - (X_CW_old * *seen).z() > config.voting_hidden_gap_m &&
+          old_tree.FindNearest(*seen).distance_m > config.voting_hidden_gap_m) {
+        ++result.num_skipped;
+        ++result.num_hidden;
+        continue;
+      }
+    }
+    ++result.num_votes;
   }
   const int remaining = result.num_points - result.num_skipped;
   result.is_candidate = remaining > 0 &&
@@ -83,7 +97,7 @@ bool MovesThroughFreeSpace(const Track& track, const ClassifierConfig& config) {
 // Classifies the newest entry of one track; `evidence` is where its points land in the static
 // map after this frame, or null without a map.
 bool IsDynamic(const Track& track, const ClassifierConfig& config, const TrackerConfig& tracker,
-               const MapEvidence* evidence) {
+               const MapEvidence* evidence, const DepthHistory* depth_history) {
   const TrackEntry& now = track.history.front();
   if (now.detection.is_human && config.dynamic_from_yolo) return true;
   if (now.detection.continues_mover) return true;
@@ -103,8 +117,9 @@ bool IsDynamic(const Track& track, const ClassifierConfig& config, const Tracker
                                 : static_cast<double>(now.stamp_ns - old.stamp_ns) * 1e-9;
   const Eigen::Vector2d displacement =
       now.detection.box.center_m.head<2>() - old.detection.box.center_m.head<2>();
+  const SampledDepthImage* old_depth = depth_history != nullptr ? depth_history->At(old.stamp_ns) : nullptr;
   const bool candidate = VotePointVelocities(now.detection.points_W, old.detection.points_W, old.X_WC, interval_s,
-                                             displacement, track.filter.velocity_mps().norm(), config)
+                                             displacement, track.filter.velocity_mps().norm(), config, old_depth)
                              .is_candidate;
   if (!candidate || evidence == nullptr || config.voting_static_map_max_ratio >= 1.0) return candidate;
   return evidence->StaticShare() <= config.voting_static_map_max_ratio;
@@ -133,7 +148,7 @@ Box3 BoundsOf(const std::vector<Eigen::Vector3d>& points) {
 std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
                                             const std::vector<Eigen::Vector3d>& filtered_W,
                                             const ClassifierConfig& config, const TrackerConfig& tracker,
-                                            const OccupancyMap* map) {
+                                            const OccupancyMap* map, const DepthHistory* depth_history) {
   std::vector<DynamicObstacle> obstacles;
   for (Track& track : *tracks) {
     TrackEntry& now = track.history.front();
@@ -151,7 +166,7 @@ std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
       now.free_space_evidence = evidence.RecentlyFreeShare() >= config.free_space_ratio;
     }
     now.is_dynamic = now.coasting ||  // Only dynamic tracks coast.
-                     IsDynamic(track, config, tracker, with_evidence ? &evidence : nullptr);
+                     IsDynamic(track, config, tracker, with_evidence ? &evidence : nullptr, depth_history);
     if (!now.is_dynamic) continue;
     DynamicObstacle o;
     o.track_id = track.id;

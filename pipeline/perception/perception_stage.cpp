@@ -17,7 +17,8 @@
 namespace pccbf::pipeline {
 
 struct PerceptionStage::Impl {
-  explicit Impl(const PerceptionConfigs& c) : configs(c), map(c.map), tracker(c.tracker) {
+  explicit Impl(const PerceptionConfigs& c)
+      : configs(c), map(c.map), tracker(c.tracker), depth_history(2 * c.classifier.frame_gap + 1) {
     if (c.detector.person_source == PersonSource::kFastestDet) {
       FastestDetOptions options;
       options.model_path = c.detector.model_path;
@@ -41,6 +42,9 @@ struct PerceptionStage::Impl {
   // The dynamic obstacles coasting at coasting_stamp_ns (the latest tracking tick).
   std::vector<MovingBox> coasting_movers;
   TimeNs coasting_stamp_ns = 0;
+  // The detector's depth of the newest frames, for voting's hidden points: twice the frame
+  // gap, so that a track that missed a few ticks still finds its old entry's frame.
+  DepthHistory depth_history;
 };
 
 PerceptionStage::PerceptionStage(const PerceptionConfigs& configs) : impl_(std::make_unique<Impl>(configs)) {}
@@ -181,8 +185,12 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
     erased = EraseBoxBorders(in.depth, people, c.detector.yolo_border_erase_px);
     depth = &erased;
   }
-  const DepthPoints points =
-      ProjectDepth(*depth, in.camera.intrinsics, X_WC, DetectorDepthSampling(c.detector, c.camera));
+  const DepthSampling detector_sampling = DetectorDepthSampling(c.detector, c.camera);
+  const DepthPoints points = ProjectDepth(*depth, in.camera.intrinsics, X_WC, detector_sampling);
+  const bool asks_hidden = c.classifier.dynamic_from_voting && c.classifier.voting_skips_hidden_points;
+  if (asks_hidden) {
+    impl_->depth_history.Add(in.depth.stamp_ns, points, detector_sampling);
+  }
   const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(c.detector, c.camera));
   const std::vector<Eigen::Vector3d>& filtered_W = kept.points_W;
 
@@ -220,7 +228,8 @@ PerceptionOutput PerceptionStage::DetectAndTrack(const PerceptionInputs& in) {
   PerceptionOutput out;
   out.stamp_ns = in.depth.stamp_ns;
   out.dynamic_obstacles =
-      ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker, &impl_->map);
+      ClassifyTracks(&impl_->tracker.mutable_tracks(), filtered_W, c.classifier, c.tracker, &impl_->map,
+                     asks_hidden ? &impl_->depth_history : nullptr);
   std::vector<MovingBox> dynamic_boxes;
   impl_->coasting_movers.clear();
   impl_->coasting_stamp_ns = in.depth.stamp_ns;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "pipeline/perception/depth_projection.hpp"
 #include "tests/pipeline/perception/synthetic_depth.hpp"
 
 namespace pccbf::pipeline {
@@ -82,6 +83,44 @@ TEST(DynamicClassifier, StereoDepthNoiseIsNoMotion) {
                                                   0.33, {-0.33, 0.0}, 1.0, config);
   EXPECT_EQ(walker.num_votes, 75);
   EXPECT_TRUE(walker.is_candidate);
+}
+
+// The depth the test camera saw of `boxes` (every 2nd pixel), as voting's old frame.
+SampledDepthImage SeenDepth(const std::vector<Box3>& boxes) {
+  const CameraModel camera = testing::TestCamera();
+  const DepthSampling sampling;
+  const DepthFrame frame = testing::RenderDepth(camera, kCamera, boxes);
+  return SampledDepthImage(ProjectDepth(frame, camera.intrinsics, kCamera, sampling), sampling);
+}
+
+TEST(DynamicClassifier, WallAWalkerUncoversIsNoMotion) {
+  const ClassifierConfig config;
+  const Box3 wall = BoxFromCorners({3.0, -2.0, 0.0}, {3.1, 2.0, 2.2});
+  // Five frames back a walker 2 m ahead hid the wall's strip at y in [-0.5, -0.1], and the
+  // cluster held the strip beside it; now he hides that one and the cluster is the first.
+  const auto old_strip = Slab(3.0, 0.3, 0.0, 1);
+  const auto new_strip = Slab(3.0, -0.3, 0.0, 1);
+  const SampledDepthImage old_depth = SeenDepth({wall, BoxFromCorners({1.85, -0.6, 0.0}, {2.15, 0.0, 1.8})});
+  const VotingResult blind = VotePointVelocities(new_strip, old_strip, kCamera, 0.33, {0.0, -0.6}, 0.9, config);
+  EXPECT_EQ(blind.num_votes, 75);  // its points read 0.6 to 1.8 m/s
+  EXPECT_TRUE(blind.is_candidate);
+  const VotingResult seeing =
+      VotePointVelocities(new_strip, old_strip, kCamera, 0.33, {0.0, -0.6}, 0.9, config, &old_depth);
+  EXPECT_EQ(seeing.num_hidden, 75);
+  EXPECT_EQ(seeing.num_votes, 0);
+  EXPECT_FALSE(seeing.is_candidate);
+  ClassifierConfig paper = config;
+  paper.voting_skips_hidden_points = false;
+  EXPECT_TRUE(VotePointVelocities(new_strip, old_strip, kCamera, 0.33, {0.0, -0.6}, 0.9, paper, &old_depth)
+                  .is_candidate);
+  // A walker walking away stands where his old self stood in front of him: he still votes.
+  const Box3 old_walker = BoxFromCorners({2.5, -0.2, 0.0}, {2.8, 0.2, 1.7});
+  const SampledDepthImage walker_depth = SeenDepth({BoxFromCorners({6.0, -3.0, 0.0}, {6.1, 3.0, 2.2}), old_walker});
+  const VotingResult away = VotePointVelocities(Slab(2.83, 0.0, 0.0, 2), Slab(2.5, 0.0, 0.0, 1), kCamera, 0.33,
+                                                {0.33, 0.0}, 1.0, config, &walker_depth);
+  EXPECT_EQ(away.num_hidden, 0);
+  EXPECT_EQ(away.num_votes, 75);
+  EXPECT_TRUE(away.is_candidate);
 }
 
 TEST(DynamicClassifier, SlowFilterSpeedVetoesTheVote) {

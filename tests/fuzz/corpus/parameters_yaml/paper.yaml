@@ -23,6 +23,7 @@ classifier:
   voting_static_map_max_ratio: 0.5  # ours: a voting candidate on mapped structure is static
   voting_static_map_slack_m: 0.2   # ours: ... or within stereo's error in front of it
   voting_depth_noise_per_m: 0.0056  # ours: a point's motion counts beyond its stereo depth noise
+  voting_skips_hidden_points: true  # ours: what a walker uncovers has not moved
 tracker:
   time_base: stamps            # DESIGN §3: Kalman time base from real stamps
   one_box_per_track: true      # ours: a second box beside a track starts its own

@@ -71,6 +71,7 @@ classifier:
   voting_static_map_max_ratio: 1.0
   voting_static_map_slack_m: 0.0
   voting_depth_noise_per_m: 0.0
+  voting_skips_hidden_points: false
   reshape_first_box_only: true # §3.9
 ftd:
   model: obs_kf                # §4.1
