@@ -33,11 +33,8 @@ class SampledDepthImage {
 
   /// The surface point, in W, that the frame saw at the sampled pixel nearest p_W's image
   /// position; nullopt when p_W lies behind the camera or outside the sampled area, or when
-  /// that pixel gave no point.
+  /// that pixel gave no surface return.
   std::optional<Eigen::Vector3d> SeenAlong(const Eigen::Vector3d& p_W) const;
-
-  /// The camera pose of the frame.
-  const Eigen::Isometry3d& X_CW() const { return view_.X_CW; }
 
  private:
   ImageView view_;
