@@ -23,6 +23,7 @@ map:
   free_sweep_s: 0.5            # ours: a mover's free region covers where it was 0.5 s ago, with a voxel's margin
   free_margin_x_m: 0.1
   free_margin_y_m: 0.1
+  evidence_from_measured_rays: true  # ours: a pixel without depth is no evidence of free space
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
@@ -105,6 +106,7 @@ map:
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
   hold_coasting_movers: false  # §3.7: no track coasts
+  evidence_from_measured_rays: false  # no free-space evidence upstream: every miss counts alike
   upstream_ray_counting: true  # §2.2: free ends and walk stops count their misses (occupancyMap.cpp 642-652, 858-888)
   upstream_free_region: true   # §3.11: top at centre + height + 0.3, every voxel touched set free
   free_sweep_s: 0.0            # §3.11: the box itself, with wide margins

@@ -74,6 +74,12 @@ struct OccupancyMapConfig {
   /// leaves them in the static map; holding, unlike freeing, erases nothing the map holds.
   /// false: a coasting obstacle keeps nothing out (no coasting upstream).
   bool hold_coasting_movers = true;
+  /// Free-space evidence (FramesSinceCleared) comes only from measured rays: those that ended
+  /// on a return, or at a pixel farther than the camera's range. The free ray of a pixel without
+  /// depth only assumes the space empty, and stereo casts one through every plain surface it
+  /// cannot match: a box matched late landed in space such rays had "cleared" and read as a
+  /// mover. false: every miss counts.
+  bool evidence_from_measured_rays = true;
   /// Ray counting (upstream occupancyMap.cpp 642-652, 858-888): every free ray end counts a
   /// miss of its own, also where another ray ended (its walk, if any, counts another), and a
   /// walk counts its miss on the voxel where it stops, the end voxel included. Ours: a free
@@ -130,6 +136,8 @@ struct OccupancyMapConfig {
              "Leave pixels in person boxes this recent out of the map; 0 = off (upstream)");
     a->Visit("hold_coasting_movers", &hold_coasting_movers,
              "Returns in a coasting dynamic obstacle's free region are held, neither mapped nor cleared");
+    a->Visit("evidence_from_measured_rays", &evidence_from_measured_rays,
+             "Free-space evidence only from rays ending on a return or beyond range, not at pixels without depth");
     a->Visit("upstream_ray_counting", &upstream_ray_counting,
              "Free ray ends count a miss of their own and a walk counts one where it stops (upstream)");
     a->Visit("upstream_free_region", &upstream_free_region,

@@ -91,7 +91,7 @@ ColorFrame DepthImage(const DepthFrame& depth) {
   for (std::size_t i = 0; i < depth.depth_m.size(); ++i) {
     const float z = depth.depth_m[i];
     std::uint8_t* pixel = image.bgr.data() + 3 * i;
-    if (std::isnan(z)) {
+    if (!std::isfinite(z)) {
       pixel[0] = 0;
       pixel[1] = 0;
       pixel[2] = 255;
@@ -111,7 +111,7 @@ void WriteImages(const CameraBenchConfig& config, const std::string& world, cons
   render::WritePng(config.image_dir + "/" + world + "_depth.png", DepthImage(depth), 6);
 }
 
-bool Near(float value, double target) { return !std::isnan(value) && std::abs(value - target) < kSurfaceToleranceM; }
+bool Near(float value, double target) { return std::isfinite(value) && std::abs(value - target) < kSurfaceToleranceM; }
 
 // Bias, RMS and disparity statistics of a square-on wall at z_m over the frames.
 struct WallSums {
@@ -139,7 +139,7 @@ WallSums MeasureWall(const std::string& name, double z_m, const render::SurfaceT
       if (!Near(exact.depth_m[i], z_m)) continue;
       ++sums.pixels;
       const float z = stereo.depth_m[i];
-      if (std::isnan(z)) continue;
+      if (!std::isfinite(z)) continue;
       ++sums.valid;
       sums.all_error_sq_sum += (z - z_m) * (z - z_m);
       const double disparity_error = fb * (1.0 / z - 1.0 / z_m);
@@ -175,7 +175,7 @@ FlyingPoints CountFlyingPoints(StereoDepthConfig::LrCheck lr_check, const Camera
     for (int u = 0; u + 1 < width; ++u) {
       const float z = exact.at(u, v);
       for (const float other : {exact.at(u + 1, v), exact.at(u, v + 1)}) {
-        if (!std::isnan(z) && !std::isnan(other) && std::abs(z - other) > kOutlineJumpM) {
+        if (std::isfinite(z) && std::isfinite(other) && std::abs(z - other) > kOutlineJumpM) {
           outline[static_cast<std::size_t>(v) * width + u] = 1;
         }
       }
@@ -204,7 +204,7 @@ FlyingPoints CountFlyingPoints(StereoDepthConfig::LrCheck lr_check, const Camera
       if (band[i] == 0 || !(Near(truth, config.box_m) || Near(truth, config.wall_m))) continue;
       ++points.band_pixels;
       const float z = stereo.depth_m[i];
-      if (std::isnan(z)) continue;
+      if (!std::isfinite(z)) continue;
       ++points.valid_pixels;
       if (std::abs(z - config.box_m) > config.flying_margin_m && std::abs(z - config.wall_m) > config.flying_margin_m) {
         ++points.flying;

@@ -276,11 +276,11 @@ void StereoMatcher::ComputeDepth(const ColorFrame& left, const ColorFrame& right
                                  double min_range_m, double max_range_m, DepthFrame* depth) {
   std::vector<float> values = ComputeDisparity(left, right);
   const double fb = fx_px * baseline_m;
-  const float none = std::numeric_limits<float>::quiet_NaN();
+  const float too_far = std::numeric_limits<float>::infinity();
   for (float& value : values) {
     if (std::isnan(value)) continue;
     const double z = fb / value;
-    value = z >= min_range_m && z <= max_range_m ? static_cast<float>(z) : none;
+    value = z > max_range_m ? too_far : z < min_range_m ? -too_far : static_cast<float>(z);
   }
   depth->width_px = left.width_px;
   depth->height_px = left.height_px;

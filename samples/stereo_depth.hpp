@@ -45,7 +45,8 @@
 ///    A window with a pixel without disparity, or whose disparities spread over 1 px (a depth
 ///    edge), is left as matched, so the refinement adds no flying depths of its own.
 /// 3. Depth: z = fx * b / d on the left camera's pixels; NaN where the matcher gives no
-///    disparity (invalid or 0) and where z falls outside [min_range_m, max_range_m].
+///    disparity (invalid or 0), +inf where z > max_range_m and -inf where z < min_range_m
+///    (the ZED SDK's codes).
 ///
 /// What this gives, as on a real ZED2i: depth error from disparity noise growing as z^2,
 /// holes on textureless surfaces (plain walls and floors), "flying" depths between a
@@ -154,7 +155,8 @@ class StereoMatcher {
   std::vector<float> ComputeDisparity(const ColorFrame& left, const ColorFrame& right);
 
   /// Depth from the pair: width_px, height_px and depth_m of `depth` are overwritten (metres,
-  /// NaN for none); its stamp and frame_id are left as they are.
+  /// NaN for no disparity, +inf / -inf outside the range, as in 3. above); its stamp and
+  /// frame_id are left as they are.
   void ComputeDepth(const ColorFrame& left, const ColorFrame& right, double fx_px, double baseline_m,
                     double min_range_m, double max_range_m, DepthFrame* depth);
 

@@ -58,6 +58,7 @@ void ApplyStereoDepthModel(const Zed2iSimulatorConfig& config, double fx_px,
   std::mt19937_64 rng(seed);
   static const internal::NormalSampler normal;  // Fixed tables, built once.
   const float no_return = std::numeric_limits<float>::quiet_NaN();
+  const float too_far = std::numeric_limits<float>::infinity();
   const double sigma_factor = config.disparity_noise_px / (fx_px * config.baseline_m);
   const double min_range = config.min_range_m;
   const double max_range = config.max_range_m;
@@ -67,8 +68,12 @@ void ApplyStereoDepthModel(const Zed2iSimulatorConfig& config, double fx_px,
     for (int u = 0; u < width; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
       const float z = exact[i];
-      if (std::isnan(z) || z < min_range || z > max_range) {
-        out[i] = no_return;
+      if (std::isnan(z) || z > max_range) {
+        out[i] = too_far;
+        continue;
+      }
+      if (z < min_range) {
+        out[i] = -too_far;
         continue;
       }
       if (!config.use_noise) continue;

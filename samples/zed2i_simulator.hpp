@@ -5,22 +5,27 @@
 /// the pipeline's DepthFrame and ColorFrame, with one of two depth models, chosen by the
 /// scenario's camera.depth_model (scenario.hpp).
 ///
+/// Pixels without a depth carry the ZED SDK's codes, as the ZED ROS wrapper publishes them:
+/// +inf where the scene lies beyond max_range_m (or nothing was hit), -inf where it lies nearer
+/// than min_range_m, and NaN where the depth could not be measured (unmatched or occluded).
+///
 /// `exact_noise`, applied to the rendered z-depth z (metres along the optical axis):
-/// - no return (NaN) where nothing was hit, and where z < min_range_m or z > max_range_m;
+/// - +inf where nothing was hit or z > max_range_m, -inf where z < min_range_m;
 /// - a stereo camera measures disparity d = fx * b / z with a roughly constant error
 ///   sigma_d (pixels), so the depth error grows with the square of range:
 ///       sigma_z = z^2 * sigma_d / (fx * b)                     (StereoDepthSigmaM)
 ///   and a measured depth is z + sigma_z * n with n ~ N(0, 1) drawn per pixel;
 /// - stereo matching fails at depth discontinuities: a pixel is an edge pixel when one of its
 ///   four neighbours has no hit or a depth differing by more than edge_jump_ratio * z; each
-///   edge pixel loses its return with probability edge_dropout_probability.
+///   edge pixel loses its return (NaN) with probability edge_dropout_probability.
 /// Colour is the rendered BGR8 image without noise.
 ///
 /// `stereo`: depth computed the way the real camera does (stereo_depth.hpp). The renderer
 /// draws the left camera (the depth camera) and a right camera baseline_m to its right
 /// (translated along x_C, same intrinsics); each image gets the exposure gain and pixel noise
 /// of the `stereo` settings; OpenCV's SGBM matches them and depth = fx * b / d on the left
-/// pixels, NaN where there is no disparity or the depth is outside [min_range_m, max_range_m].
+/// pixels, NaN where there is no disparity, +inf / -inf where the depth lies beyond
+/// max_range_m / nearer than min_range_m.
 /// Colour is the left image, with its exposure and noise. Surfaces need a texture
 /// (scenario.hpp `texture`) to be matched; plain ones come out mostly without depth.
 ///

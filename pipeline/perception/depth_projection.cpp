@@ -110,6 +110,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   const std::size_t capacity = cols > 0 && rows > 0 ? static_cast<std::size_t>(cols) * rows : 0;
   out.points_W.resize(capacity);
   out.is_hit.resize(capacity);
+  out.is_assumed_free.resize(capacity);
   out.depth_m.resize(capacity);
   out.pixel_u.resize(capacity);
   out.pixel_v.resize(capacity);
@@ -125,6 +126,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
     for (int u = s.margin_px; u < frame.width_px - s.margin_px; u += s.skip_px, ++sample) {
       double d = frame.at(u, v);
       bool hit = true;
+      bool no_depth = false;
       if (d == kTooFar) {
         if (!ApplyRule(s.too_far, s.max_depth_m, s, &d, &hit)) continue;
       } else if (d == kTooClose) {
@@ -134,10 +136,12 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
         ApplyRule(s.too_near, s.min_depth_m, s, &d, &hit);
       } else if (!std::isfinite(d) || d <= 0.0) {
         if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
+        no_depth = true;
       } else {
         d = QuantiseDepth(d, s.depth_scale);
         if (d <= 0.0) {
           if (!ApplyRule(s.no_return, 0.0, s, &d, &hit)) continue;
+          no_depth = true;
         } else if (d < s.min_depth_m) {
           if (!ApplyRule(s.too_near, s.min_depth_m, s, &d, &hit)) continue;
         } else if (d > s.max_depth_m) {
@@ -147,6 +151,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
       const Eigen::Vector3d p_C((u - intrinsics.cx_px) * inv_fx * d, ry * d, d);
       out.points_W[n] = R * p_C + t;
       out.is_hit[n] = hit ? 1 : 0;
+      out.is_assumed_free[n] = no_depth ? 1 : 0;
       out.depth_m[n] = static_cast<float>(d);
       if (hit) out.surface_depth_m[sample] = static_cast<float>(d);
       out.pixel_u[n] = u;
@@ -156,6 +161,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   }
   out.points_W.resize(n);
   out.is_hit.resize(n);
+  out.is_assumed_free.resize(n);
   out.depth_m.resize(n);
   out.pixel_u.resize(n);
   out.pixel_v.resize(n);

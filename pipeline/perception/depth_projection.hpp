@@ -96,6 +96,9 @@ struct DepthPoints {
   ImageView view;                          ///< Where the rays can go.
   std::vector<Eigen::Vector3d> points_W;   ///< Ray ends in W.
   std::vector<std::uint8_t> is_hit;        ///< 1 for a surface return, 0 for a free ray end.
+  /// 1 for a free ray end from a pixel without depth (NaN or 0): its ray only assumes the space
+  /// empty, where a return or a pixel beyond the range measured it. Empty: no point is one.
+  std::vector<std::uint8_t> is_assumed_free;
   std::vector<float> depth_m;              ///< Depth used for the point, m.
   std::vector<std::int32_t> pixel_u;       ///< Column of the point's pixel.
   std::vector<std::int32_t> pixel_v;       ///< Row of the point's pixel.

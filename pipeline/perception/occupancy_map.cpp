@@ -203,7 +203,7 @@ std::uint32_t OccupancyMap::AddTouched(std::int64_t index, const Eigen::Vector3i
   Voxel& v = voxels_[index];
   v.frame = frame_;
   v.slot = static_cast<std::uint32_t>(touched_.size());
-  touched_.push_back({index, voxel, 0, 0, false, false, false});
+  touched_.push_back({index, voxel, 0, 0, false, false, false, false});
   return v.slot;
 }
 
@@ -246,6 +246,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   const Eigen::Vector3d hi = window_lo + dims_.cast<double>() * res - Eigen::Vector3d::Constant(inset);
   const double max_len = config_.raycast_max_m;
   const bool upstream_counting = config_.upstream_ray_counting;
+  const bool measured_only = config_.evidence_from_measured_rays;
   for (const Eigen::Vector3d& held : scan.held_W) {
     const Eigen::Vector3i v = VoxelOf(held);
     if (held.z() < config_.ground_height_m || (held - cam).norm() > max_len || !Contains(v)) continue;
@@ -254,6 +255,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
   for (std::size_t i = 0; i < scan.size(); ++i) {
     Eigen::Vector3d end = scan.points_W[i];
     bool hit = scan.is_hit[i] != 0;
+    const bool measured = scan.is_assumed_free.empty() || scan.is_assumed_free[i] == 0;
     if (!free_history_.empty() && InFreeRegion(end)) {
       ++summary.num_dropped_free_region;
       continue;
@@ -280,20 +282,38 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     if (touched_[end_slot].ended) continue;
     touched_[end_slot].ended = true;
     bool first = true;
+    // Past where a walk stops counting, a measured ray only marks the voxels that assumed-free
+    // rays alone had crossed, so that the miss counts stay those of the walks.
+    bool marking = false;
     ForEachVoxelOnSegment(end, cam, origin_m_, res, [&](const Eigen::Vector3i& v) {
       if (v == cam_voxel || !Contains(v)) return false;
-      const std::uint32_t slot = Touch(IndexOf(v), v);
-      Touched& t = touched_[slot];
+      const std::int64_t index = IndexOf(v);
+      if (marking) {
+        if (voxels_[index].frame != frame_) return false;
+        Touched& t = touched_[voxels_[index].slot];
+        if (!t.crossed || t.crossed_measured) return false;
+        t.crossed_measured = true;
+        return true;
+      }
+      Touched& t = touched_[Touch(index, v)];
+      bool stop = false;
       if (upstream_counting) {
         CountUp(&t.misses);
-        if (t.crossed) return false;
+        stop = t.crossed;
       } else if (!first && t.crossed) {
-        return false;
+        stop = true;
       } else {
         CountUp(&t.misses);
       }
       first = false;
+      if (stop) {
+        if (!measured || !measured_only || t.crossed_measured) return false;
+        t.crossed_measured = true;
+        marking = true;
+        return true;
+      }
       t.crossed = true;
+      t.crossed_measured = t.crossed_measured || measured;
       return true;
     });
   }
@@ -334,7 +354,7 @@ IntegrateSummary OccupancyMap::Integrate(const DepthPoints& scan) {
     } else {
       // A miss on an unknown voxel makes it free.
       l = l < l_min_ ? l_min_ : std::max(l_min_, l + l_miss_);
-      cleared_frames_[t.index] = frame_;
+      if (t.crossed_measured || !measured_only) cleared_frames_[t.index] = frame_;
     }
     StoreLogOdds(t.index, l);
     ++summary.num_voxels_updated;

@@ -119,7 +119,8 @@ class OccupancyMap {
   float LogOddsOf(const Eigen::Vector3i& voxel) const;
   /// Free-space evidence: how many Integrate() calls ago a ray last cleared the voxel (a miss
   /// applied, 0 for the latest call); -1 when no ray has cleared it since it entered the window,
-  /// or it lies outside. Free regions (AddDynamicBoxes) are not rays and leave no evidence.
+  /// or it lies outside. Free regions (AddDynamicBoxes) are not rays and leave no evidence, nor,
+  /// with map.evidence_from_measured_rays, do the free rays of pixels without depth.
   int FramesSinceCleared(const Eigen::Vector3i& voxel) const;
   /// Counts the points in occupied voxels and in voxels not occupied whose FramesSinceCleared
   /// is in [0, max_age_frames]. Points outside the window count in neither. With slack_m > 0,
@@ -215,6 +216,7 @@ class OccupancyMap {
     std::uint16_t misses;
     bool ended;    // A ray of this frame ended here.
     bool crossed;  // A ray of this frame was walked through here.
+    bool crossed_measured;  // ... a ray whose end was measured (DepthPoints::is_assumed_free).
     bool held;     // A held return of this frame lies here: hits count, misses do not.
   };
   std::vector<Touched> touched_;

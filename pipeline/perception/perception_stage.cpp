@@ -96,6 +96,7 @@ void HoldPoints(const IsHeld& is_held, DepthPoints* points) {
     }
     points->points_W[kept] = points->points_W[i];
     points->is_hit[kept] = points->is_hit[i];
+    if (!points->is_assumed_free.empty()) points->is_assumed_free[kept] = points->is_assumed_free[i];
     points->depth_m[kept] = points->depth_m[i];
     points->pixel_u[kept] = points->pixel_u[i];
     points->pixel_v[kept] = points->pixel_v[i];
@@ -103,6 +104,7 @@ void HoldPoints(const IsHeld& is_held, DepthPoints* points) {
   }
   points->points_W.resize(kept);
   points->is_hit.resize(kept);
+  if (!points->is_assumed_free.empty()) points->is_assumed_free.resize(kept);
   points->depth_m.resize(kept);
   points->pixel_u.resize(kept);
   points->pixel_v.resize(kept);

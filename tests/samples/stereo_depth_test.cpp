@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
@@ -201,9 +202,11 @@ TEST(StereoMatcher, FindsTheDisparityOfAShiftedPairAndItsDepth) {
   EXPECT_EQ(depth.width_px, kWidth);
   EXPECT_EQ(depth.height_px, kHeight);
   EXPECT_NEAR(depth.at(100, 50), 10.0 / 7.0, 0.05);
-  // Beyond max_range_m there is no depth.
+  // Beyond max_range_m it is the ZED's "too far" (+inf), nearer than min_range_m "too near" (-inf).
   matcher.ComputeDepth(left, right, 100.0, 0.1, 0.3, 1.0, &depth);
-  EXPECT_TRUE(std::isnan(depth.at(100, 50)));
+  EXPECT_EQ(depth.at(100, 50), std::numeric_limits<float>::infinity());
+  matcher.ComputeDepth(left, right, 100.0, 0.1, 2.0, 10.0, &depth);
+  EXPECT_EQ(depth.at(100, 50), -std::numeric_limits<float>::infinity());
 }
 
 // SGBM's parabola pulls a disparity of 7.3 px toward 7 ("pixel locking"); the refinement on

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -110,7 +111,7 @@ TEST(Zed2iSimulator, FloorIsSeenInTheLowerRowsAtItsDistance) {
     for (int u : {0, 40, 80, 160}) {
       const float d = frames.depth.at(u, v);
       if (expected < config.min_range_m) {
-        EXPECT_TRUE(std::isnan(d)) << u << "," << v;
+        EXPECT_EQ(d, -std::numeric_limits<float>::infinity()) << u << "," << v;  // ZED: too near.
       } else {
         EXPECT_NEAR(d, expected, 2e-4 * expected) << u << "," << v;
       }
@@ -127,12 +128,15 @@ TEST(Zed2iSimulator, FloorIsSeenInTheLowerRowsAtItsDistance) {
   EXPECT_NE(pixel(80, 10), (std::array<int, 3>{230, 204, 178}));
 }
 
-TEST(Zed2iSimulator, NoReturnBeyondMaxRange) {
+TEST(Zed2iSimulator, TooFarBeyondMaxRange) {
   const Scene scene(ParseScenario(WallWorld(12.0), "far.yaml"));
   const Frames frames = RenderOnce(scene, Zed2iSimulatorConfig{}, 0);
-  // The wall at 11.95 m is beyond 10 m: the upper half holds no returns at all.
+  // The wall at 11.95 m is beyond 10 m: the upper half holds the ZED's "too far" code (+inf),
+  // not NaN, which means a depth that could not be measured.
   for (int v = 0; v <= 47; ++v) {
-    for (int u = 0; u < 161; ++u) ASSERT_TRUE(std::isnan(frames.depth.at(u, v))) << u << "," << v;
+    for (int u = 0; u < 161; ++u) {
+      ASSERT_EQ(frames.depth.at(u, v), std::numeric_limits<float>::infinity()) << u << "," << v;
+    }
   }
   // The floor 1.5 m ahead (row 47.6 + 0.5 * 110 / 1.5 = 84.3) is seen.
   EXPECT_FALSE(std::isnan(frames.depth.at(80, 84)));
@@ -153,11 +157,11 @@ TEST(Zed2iSimulator, EdgePixelsLoseReturnsAtTheConfiguredRate) {
   for (int v = 1; v + 1 < 97; ++v) {
     for (int u = 1; u + 1 < 161; ++u) {
       const float z = clean.at(u, v);
-      if (std::isnan(z)) continue;
+      if (!std::isfinite(z)) continue;
       bool edge = false;
       for (float n : {clean.at(u - 1, v), clean.at(u + 1, v), clean.at(u, v - 1),
                       clean.at(u, v + 1)}) {
-        edge = edge || std::isnan(n) || std::abs(n - z) > 0.05 * z;
+        edge = edge || !std::isfinite(n) || std::abs(n - z) > 0.05 * z;
       }
       EXPECT_EQ(std::isnan(dropped.at(u, v)), edge) << u << "," << v;
       edge_pixels += edge ? 1 : 0;
@@ -206,7 +210,7 @@ TEST(Zed2iSimulator, StereoDepthOfATexturedWallIsNearItsDistance) {
       const float d = frames.depth.at(u, v);
       if (u < 8) continue;  // The right camera does not see this part of the wall.
       ++pixels;
-      if (!std::isnan(d)) depths.push_back(d);
+      if (std::isfinite(d)) depths.push_back(d);
     }
   }
   EXPECT_GT(depths.size(), 0.7 * pixels);
@@ -237,7 +241,7 @@ TEST(Zed2iSimulator, StereoFindsNoDepthOnAPlainWall) {
   const Frames frames = RenderOnce(scene, StereoConfig(), 0);
   int valid = 0;
   for (int v = 0; v < 47; ++v) {
-    for (int u = 0; u < 161; ++u) valid += std::isnan(frames.depth.at(u, v)) ? 0 : 1;
+    for (int u = 0; u < 161; ++u) valid += std::isfinite(frames.depth.at(u, v)) ? 1 : 0;
   }
   EXPECT_LT(valid, 0.05 * 47 * 161) << valid;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "common/error.hpp"
 #include "pipeline/perception/depth_projection.hpp"
@@ -355,6 +356,32 @@ TEST(OccupancyMap, RaysThatClearAVoxelLeaveFreeSpaceEvidenceUntilItIsOccupied) {
   EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(beside)), -1);
 }
 
+TEST(OccupancyMap, OnlyMeasuredRaysLeaveFreeSpaceEvidence) {
+  // A pixel without depth (stereo on a plain wall) casts a free ray that only assumes the space
+  // empty; a ray that ended on a return measured it.
+  const Eigen::Vector3d walked(2.05, 0.05, 0.55);
+  DepthPoints assumed = RaysAlongX(0, 0.0, 1, 4.0);
+  assumed.is_assumed_free = {1};
+  DepthPoints assumed_then_measured = RaysAlongX(1, 3.05, 1, 4.0);
+  std::swap(assumed_then_measured.points_W[0], assumed_then_measured.points_W[1]);
+  std::swap(assumed_then_measured.is_hit[0], assumed_then_measured.is_hit[1]);
+  assumed_then_measured.is_assumed_free = {1, 0};
+  for (const bool measured_only : {true, false}) {
+    OccupancyMapConfig config = SmallMap();
+    config.use_voxel_filter = false;
+    config.evidence_from_measured_rays = measured_only;
+    OccupancyMap map(config);
+    map.Integrate(assumed);
+    EXPECT_EQ(map.StateAt(walked), VoxelState::kFree) << measured_only;  // Cleared all the same.
+    EXPECT_EQ(map.FramesSinceCleared(map.VoxelOf(walked)), measured_only ? -1 : 0);
+    // The measured ray stops its walk where the assumed one passed, and still marks the rest.
+    OccupancyMap second(config);
+    second.Integrate(assumed_then_measured);
+    EXPECT_EQ(second.FramesSinceCleared(second.VoxelOf(walked)), 0) << measured_only;
+    EXPECT_EQ(second.FramesSinceCleared(second.VoxelOf({3.55, 0.05, 0.55})), measured_only ? -1 : 0);
+  }
+}
+
 TEST(OccupancyMap, APointJustInFrontOfAnOccupiedVoxelAlongItsRayCountsAsOnIt) {
   OccupancyMapConfig config = SmallMap();
   config.use_voxel_filter = false;
@@ -557,7 +584,9 @@ TEST(DepthProjection, BackProjectsWithMarginAndSkip) {
   EXPECT_EQ(pts.pixel_u[1], 5);
   EXPECT_EQ(pts.is_hit[1], 0);
   EXPECT_FLOAT_EQ(pts.depth_m[1], 5.0f);  // A free ray of the raycast length.
+  EXPECT_EQ(pts.is_assumed_free[1], 1);   // ... that nothing measured.
   EXPECT_EQ(pts.is_hit[0], 1);
+  EXPECT_EQ(pts.is_assumed_free[0], 0);
 }
 
 TEST(DepthProjection, ItsViewHoldsWhatTheSampledPixelsSee) {

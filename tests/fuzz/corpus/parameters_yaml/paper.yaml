@@ -7,6 +7,7 @@ map:
   free_sweep_s: 0.5            # ours: a mover's free region covers where it was 0.5 s ago, with a voxel's margin
   free_margin_x_m: 0.1
   free_margin_y_m: 0.1
+  evidence_from_measured_rays: true  # ours: a pixel without depth is no evidence of free space
 detector:
   range_half_m: 5.0
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person

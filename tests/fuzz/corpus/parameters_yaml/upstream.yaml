@@ -22,6 +22,7 @@ map:
   use_voxel_filter: false      # §2.2: plain log-odds, no voxel filter in the map
   clear_only_in_view: false    # §2.2: every voxel a ray crosses takes the miss
   people_mask_max_age_s: 0.0   # §2.2: person pixels enter the map like any other
+  evidence_from_measured_rays: false  # no free-space evidence upstream: every miss counts alike
   upstream_ray_counting: true  # §2.2: free ends and walk stops count their misses (occupancyMap.cpp 642-652, 858-888)
   upstream_free_region: true   # §3.11: top at centre + height + 0.3, every voxel touched set free
   free_sweep_s: 0.0            # §3.11: the box itself, with wide margins
