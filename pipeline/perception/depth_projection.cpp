@@ -35,6 +35,7 @@ DepthSampling DetectorDepthSampling(const DetectorConfig& detector, const Camera
   s.too_far = detector.too_far;
   s.free_ray_length_m = camera.max_depth_m;
   s.depth_scale = camera.detector_depth_scale;
+  s.keep_surface_depth = true;
   return s;
 }
 
@@ -115,7 +116,8 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
   out.pixel_u.resize(capacity);
   out.pixel_v.resize(capacity);
   out.sampled_columns = std::max(cols, 0);
-  out.surface_depth_m.assign(capacity, std::numeric_limits<float>::quiet_NaN());
+  if (s.keep_surface_depth) out.surface_depth_m.assign(capacity, std::numeric_limits<float>::quiet_NaN());
+  float* surface_depth = s.keep_surface_depth ? out.surface_depth_m.data() : nullptr;
   std::size_t n = 0;
   std::size_t sample = 0;  // The pixel's index among the sampled ones.
   const Eigen::Matrix3d R = X_WC.rotation();
@@ -153,7 +155,7 @@ DepthPoints ProjectDepth(const DepthFrame& frame, const CameraIntrinsics& intrin
       out.is_hit[n] = hit ? 1 : 0;
       out.is_assumed_free[n] = no_depth ? 1 : 0;
       out.depth_m[n] = static_cast<float>(d);
-      if (hit) out.surface_depth_m[sample] = static_cast<float>(d);
+      if (hit && surface_depth != nullptr) surface_depth[sample] = static_cast<float>(d);
       out.pixel_u[n] = u;
       out.pixel_v[n] = v;
       ++n;

@@ -50,6 +50,8 @@ struct DepthSampling {
   double free_ray_length_m = 5.0;  ///< Depth given to a free-ray pixel, m (> 0).
   /// Quantisation, counts per metre: d <- round(d * scale) / scale before the rules; 0 = none.
   double depth_scale = 0.0;
+  /// Fill DepthPoints::surface_depth_m (what voting's DepthHistory keeps); the map needs none.
+  bool keep_surface_depth = false;
 };
 
 /// d rounded to whole counts of a depth_scale (counts per metre; 0: d as it is), as a uint16
@@ -63,7 +65,8 @@ DepthSampling MapDepthSampling(const DepthProjectionConfig& depth, const CameraC
                                const OccupancyMapConfig& map);
 
 /// The detector's sampling: detector.margin_px/skip_px/too_far, camera.* range and detector
-/// quantisation; pixels without a return and too-near pixels are skipped (upstream §3.1).
+/// quantisation; pixels without a return and too-near pixels are skipped (upstream §3.1). It
+/// keeps the surface depth image.
 DepthSampling DetectorDepthSampling(const DetectorConfig& detector, const CameraConfig& camera);
 
 /// What a projection looked at: the pyramid from the camera through its sampled pixel area.
@@ -103,7 +106,8 @@ struct DepthPoints {
   std::vector<std::int32_t> pixel_u;       ///< Column of the point's pixel.
   std::vector<std::int32_t> pixel_v;       ///< Row of the point's pixel.
   /// The depth of every sampled pixel, row by row, sampled_columns a row: a hit's depth, NaN
-  /// where the pixel gave no surface return. What the frame saw along each ray, m.
+  /// where the pixel gave no surface return. What the frame saw along each ray, m. Empty
+  /// unless the sampling's keep_surface_depth.
   std::vector<float> surface_depth_m;
   int sampled_columns = 0;
   /// Returns taken out of the map (the people mask): they hit nothing, and the voxels they

@@ -11,6 +11,13 @@ namespace {
 const Box3 kWall = BoxFromCorners({3.0, -2.0, 0.0}, {3.1, 2.0, 2.2});
 const Box3 kWalker = BoxFromCorners({1.85, -0.6, 0.0}, {2.15, 0.0, 1.8});
 
+// Every 2nd pixel, keeping the surface depth image as the detector's sampling does.
+DepthSampling Sampling() {
+  DepthSampling sampling;
+  sampling.keep_surface_depth = true;
+  return sampling;
+}
+
 SampledDepthImage ImageOf(const std::vector<Box3>& boxes, const DepthSampling& sampling) {
   const CameraModel camera = testing::TestCamera();
   const DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, boxes);
@@ -18,7 +25,7 @@ SampledDepthImage ImageOf(const std::vector<Box3>& boxes, const DepthSampling& s
 }
 
 TEST(SampledDepthImage, GivesTheSurfaceTheFrameSawAlongARay) {
-  const DepthSampling sampling;  // every 2nd pixel
+  const DepthSampling sampling = Sampling();
   const SampledDepthImage image = ImageOf({kWall, kWalker}, sampling);
   // Behind the walker, the ray met him: his front face, within the two pixels of sampling.
   const std::optional<Eigen::Vector3d> hidden = image.SeenAlong({3.0, -0.3, 1.0});
@@ -34,10 +41,12 @@ TEST(SampledDepthImage, GivesTheSurfaceTheFrameSawAlongARay) {
   EXPECT_FALSE(image.SeenAlong({1.0, 3.0, 0.5}).has_value());
   // Where the ray met nothing within range (a free ray end), nothing either.
   EXPECT_FALSE(ImageOf({}, sampling).SeenAlong({8.0, 0.0, 1.5}).has_value());
+  // A projection that kept no image (the map's) sees nothing anywhere.
+  EXPECT_FALSE(ImageOf({kWall, kWalker}, DepthSampling{}).SeenAlong({3.0, 0.5, 1.0}).has_value());
 }
 
 TEST(DepthHistory, KeepsTheNewestFramesByStamp) {
-  const DepthSampling sampling;
+  const DepthSampling sampling = Sampling();
   const CameraModel camera = testing::TestCamera();
   const DepthFrame frame = testing::RenderDepth(camera, camera.X_BC, {kWall});
   const DepthPoints points = ProjectDepth(frame, camera.intrinsics, camera.X_BC, sampling);

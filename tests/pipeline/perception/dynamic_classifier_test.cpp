@@ -88,7 +88,8 @@ TEST(DynamicClassifier, StereoDepthNoiseIsNoMotion) {
 // The depth the test camera saw of `boxes` (every 2nd pixel), as voting's old frame.
 SampledDepthImage SeenDepth(const std::vector<Box3>& boxes) {
   const CameraModel camera = testing::TestCamera();
-  const DepthSampling sampling;
+  DepthSampling sampling;
+  sampling.keep_surface_depth = true;
   const DepthFrame frame = testing::RenderDepth(camera, kCamera, boxes);
   return SampledDepthImage(ProjectDepth(frame, camera.intrinsics, kCamera, sampling), sampling);
 }
