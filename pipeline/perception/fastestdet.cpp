@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/dnn.hpp>
 
 #include "common/error.hpp"
@@ -93,13 +96,13 @@ struct FastestDet::Impl {
 
 FastestDet::FastestDet(const FastestDetOptions& options) : options_(options) {
   PCCBF_THROW_UNLESS(options.score_threshold > 0.0 && options.score_threshold < 1.0, kConfig,
-                     "fastestdet.score_threshold: expected a value in (0, 1), got " +
+                     "detector.score_threshold: expected a value in (0, 1), got " +
                          std::to_string(options.score_threshold));
   PCCBF_THROW_UNLESS(options.nms_iou_threshold > 0.0 && options.nms_iou_threshold <= 1.0, kConfig,
-                     "fastestdet.nms_iou_threshold: expected a value in (0, 1], got " +
+                     "detector.nms_iou: expected a value in (0, 1], got " +
                          std::to_string(options.nms_iou_threshold));
   PCCBF_THROW_UNLESS(options.input_size_px >= 32 && options.input_size_px % 16 == 0, kConfig,
-                     "fastestdet.input_size_px: expected a multiple of 16 of at least 32, got " +
+                     "detector.model_input_px: expected a multiple of 16 of at least 32, got " +
                          std::to_string(options.input_size_px));
   std::error_code ec;
   PCCBF_THROW_UNLESS(std::filesystem::is_regular_file(options.model_path, ec), kInput,
@@ -115,6 +118,24 @@ FastestDet::FastestDet(const FastestDetOptions& options) : options_(options) {
                      "FastestDet model '" + options.model_path + "': the network is empty");
   impl_->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
   impl_->net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+  // A model exported for one input size fails deep inside OpenCV on another: try it here,
+  // once, so that the error names the key instead of a reshape layer.
+  const int side = options.input_size_px;
+  const cv::utils::logging::LogLevel log_level =
+      cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);  // Its layer dump.
+  bool fits = true;
+  try {
+    impl_->net.setInput(cv::Mat(std::vector<int>{1, 3, side, side}, CV_32F, cv::Scalar(0.0f)));
+    impl_->net.forward();
+  } catch (const cv::Exception&) {
+    fits = false;
+  }
+  cv::utils::logging::setLogLevel(log_level);
+  if (!fits) {
+    ThrowConfigError("detector.model_input_px: FastestDet model '" + options.model_path + "' does not take a " +
+                     std::to_string(side) + " x " + std::to_string(side) +
+                     " input (the model shipped in models/ takes 352)");
+  }
 }
 
 FastestDet::~FastestDet() = default;

@@ -53,7 +53,8 @@ std::vector<Detection2D> NonMaximumSuppression(std::vector<Detection2D> boxes,
 class FastestDet {
  public:
   /// Loads the model. @throws pccbf::Error (kInput) naming the path when the file is missing
-  /// or OpenCV cannot read it; (kConfig) when a threshold is outside its range.
+  /// or OpenCV cannot read it; (kConfig) when a threshold is outside its range, or when the
+  /// model does not take an input of input_size_px (one trial pass over a blank input).
   explicit FastestDet(const FastestDetOptions& options);
   ~FastestDet();
   FastestDet(FastestDet&&) noexcept;

@@ -1,6 +1,7 @@
 #include "pipeline/perception/fastestdet.hpp"
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -75,6 +76,19 @@ TEST(FastestDet, MissingModelNamesThePath) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kInput);
     EXPECT_STREQ(e.what(), "FastestDet model '/nonexistent/fd.onnx': no such file");
+  }
+}
+
+TEST(FastestDet, AnInputSizeTheModelDoesNotTakeNamesTheKey) {
+  FastestDetOptions options = ModelOptions();
+  options.input_size_px = 480;  // The shipped model is exported for 352.
+  try {
+    FastestDet detector(options);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kConfig);
+    EXPECT_NE(std::string(e.what()).find("detector.model_input_px"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("480 x 480"), std::string::npos) << e.what();
   }
 }
 
