@@ -21,10 +21,8 @@ void SampledDepthImage::Assign(const DepthPoints& points, const DepthSampling& s
 }
 
 std::optional<Eigen::Vector3d> SampledDepthImage::SeenAlong(const Eigen::Vector3d& p_W) const {
-  const Eigen::Vector3d p_C = view_.X_CW * p_W;
-  if (!(p_C.z() > 0.0)) return std::nullopt;
-  const double u = view_.fx_px * p_C.x() / p_C.z() + view_.cx_px;
-  const double v = view_.fy_px * p_C.y() / p_C.z() + view_.cy_px;
+  double u = 0.0, v = 0.0, z = 0.0;
+  if (!view_.Project(p_W, &u, &v, &z)) return std::nullopt;
   const long column = std::lround((u - margin_px_) / skip_px_);
   const long row = std::lround((v - margin_px_) / skip_px_);
   if (column < 0 || row < 0 || column >= columns_ || row >= rows_) return std::nullopt;

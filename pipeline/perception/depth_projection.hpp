@@ -79,13 +79,22 @@ struct ImageView {
   /// its too_near rule skips such pixels, else 0. m.
   double min_depth_m = 0.0;
 
+  /// Where p_W falls in the image (u_px, v_px, pixel centres at integers) and its optical depth
+  /// z_m; false, with only z_m set, when it lies behind the camera.
+  bool Project(const Eigen::Vector3d& p_W, double* u_px, double* v_px, double* z_m) const {
+    const Eigen::Vector3d p_C = X_CW * p_W;
+    *z_m = p_C.z();
+    if (!(p_C.z() > 0.0)) return false;
+    *u_px = fx_px * p_C.x() / p_C.z() + cx_px;
+    *v_px = fy_px * p_C.y() / p_C.z() + cy_px;
+    return true;
+  }
+
   /// True when p_W lies at least min_depth_m + near_margin_m deep and projects inside the
   /// sampled pixel area. Inline: the map asks it of every voxel a frame's rays touch.
   bool Contains(const Eigen::Vector3d& p_W, double near_margin_m = 0.0) const {
-    const Eigen::Vector3d p_C = X_CW * p_W;
-    if (!(p_C.z() > 0.0) || p_C.z() < min_depth_m + near_margin_m) return false;
-    const double u = fx_px * p_C.x() / p_C.z() + cx_px;
-    const double v = fy_px * p_C.y() / p_C.z() + cy_px;
+    double u = 0.0, v = 0.0, z = 0.0;
+    if (!Project(p_W, &u, &v, &z) || z < min_depth_m + near_margin_m) return false;
     return u >= u_min_px && u <= u_max_px && v >= v_min_px && v <= v_max_px;
   }
 };

@@ -611,6 +611,14 @@ TEST(DepthProjection, ItsViewHoldsWhatTheSampledPixelsSee) {
   s.too_near = DepthPixelRule::kClamp;  // Upstream: a too-near return is a hit at the minimum.
   EXPECT_EQ(ProjectDepth(frame, camera.intrinsics, camera.X_BC, s).view.min_depth_m, 0.0);
   EXPECT_DOUBLE_EQ(pts.samples_per_radian, 10.0 / s.skip_px);
+  // Project gives the pixel and the optical depth that Contains tests.
+  double u = 0.0, v = 0.0, z = 0.0;
+  ASSERT_TRUE(pts.view.Project(pts.view.X_CW.inverse() * Eigen::Vector3d(0.4, -0.2, 2.0), &u, &v, &z));
+  EXPECT_NEAR(u, pts.view.cx_px + 10.0 * 0.2, 1e-9);
+  EXPECT_NEAR(v, pts.view.cy_px - 10.0 * 0.1, 1e-9);
+  EXPECT_NEAR(z, 2.0, 1e-9);
+  EXPECT_FALSE(pts.view.Project(pts.view.X_CW.inverse() * Eigen::Vector3d(0.0, 0.0, -1.0), &u, &v, &z));
+  EXPECT_NEAR(z, -1.0, 1e-9);
 }
 
 TEST(DepthProjection, QuantisesLikeUpstream) {
