@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/coco_classes.hpp"
+
 namespace pccbf::render::internal {
 namespace {
 
@@ -127,8 +129,8 @@ void DrawCameraView(const PanelScene& scene, const RenderConfig& config,
         layout, color.width_px, color.height_px,
         {d.x_min_px + d.width_px - 0.5, d.y_min_px + d.height_px - 0.5});
     cv::rectangle(view, Fixed(a - origin), Fixed(b - origin), box_color, 2, cv::LINE_AA, kShift);
-    char label[32];
-    std::snprintf(label, sizeof(label), "person %.2f", d.score);
+    char label[48];
+    std::snprintf(label, sizeof(label), "%s %.2f", pipeline::CocoClassName(d.class_id).c_str(), d.score);
     text.PutBoxed(&view, label,
                   {static_cast<int>(a.x() - origin.x()) + 3, static_cast<int>(a.y() - origin.y()) - 4},
                   kWhite, box_color);

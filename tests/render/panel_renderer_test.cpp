@@ -176,6 +176,30 @@ TEST_F(PanelRendererTest, RiskPointsTrajectoryAndPersonBoxAppearWhereTheyProject
   EXPECT_TRUE(HasColorNear(panel, CameraPixel({30.0, 200.0}), 0, 90, 90, 90));
 }
 
+// A box is labelled with its COCO class (a walker that FastestDet calls a traffic light shows
+// as one): the two panels differ only in the label above the box.
+TEST_F(PanelRendererTest, ABoxIsLabelledWithItsClass) {
+  PanelScene scene = OneOfEach();
+  ColorFrame person_panel;
+  renderer_.Render(scene, &person_panel);
+  scene.detections.boxes[0].class_id = 9;
+  ColorFrame traffic_light_panel;
+  renderer_.Render(scene, &traffic_light_panel);
+  ASSERT_EQ(person_panel.bgr.size(), traffic_light_panel.bgr.size());
+  // The label's plate sits on the box's top edge, a line 2 px wide.
+  const double label_bottom_y = CameraPixel({250.0, 39.5}).y() + 2.0;
+  int differing = 0;
+  for (int v = 0; v < person_panel.height_px; ++v) {
+    for (int u = 0; u < person_panel.width_px; ++u) {
+      const std::size_t i = (static_cast<std::size_t>(v) * person_panel.width_px + u) * 3;
+      if (std::equal(&person_panel.bgr[i], &person_panel.bgr[i] + 3, &traffic_light_panel.bgr[i])) continue;
+      ++differing;
+      EXPECT_LT(v, label_bottom_y) << "pixel " << u << "," << v;
+    }
+  }
+  EXPECT_GT(differing, 50);
+}
+
 TEST_F(PanelRendererTest, RiskPointsTrajectoryAndBoxAppearWhereTheyProjectInTheChaseView) {
   PanelScene scene = OneOfEach();
   // The track ahead and to the right, where the chase camera sees it.
