@@ -50,7 +50,10 @@ struct SceneRendererConfig {
   double near_m = 0.05;   ///< Near clip plane, metres, (0, 10]. Surfaces closer are not drawn.
   double far_m = 100.0;   ///< Far clip plane, metres, > near_m, <= 1e5. Beyond it depth is NaN.
   double ambient = 0.35;  ///< Share of a colour lit regardless of the light, in [0, 1].
-  ColorRgb background{178, 204, 230};  ///< Colour where nothing is hit (a pale sky).
+  /// Colour where nothing is hit: the pale grey of an indoor ceiling and far walls, as the
+  /// built-in worlds are indoors. Against a pale-blue sky a COCO detector takes the walkers,
+  /// dark and upright, for traffic lights.
+  ColorRgb background{205, 202, 195};
   /// Direction towards the light in W (need not be unit length, must be finite and non-zero).
   Eigen::Vector3d to_light_W{0.3, 0.2, 1.0};
 

@@ -87,7 +87,8 @@ TEST_F(SceneRendererTest, FrontoParallelWallHasItsDepthExactlyWhereItCoversPixel
         EXPECT_TRUE(std::isnan(z)) << "pixel " << u << "," << v << " holds " << z;
       }
       const std::uint8_t* bgr = &color.bgr[(static_cast<std::size_t>(v) * k.width_px + u) * 3];
-      const bool background = bgr[0] == 230 && bgr[1] == 204 && bgr[2] == 178;
+      const ColorRgb empty = SceneRendererConfig{}.background;
+      const bool background = bgr[0] == empty.b && bgr[1] == empty.g && bgr[2] == empty.r;
       EXPECT_EQ(background, !inside) << "pixel " << u << "," << v;
     }
   }

@@ -12,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "common/params/param_table.hpp"
+#include "render/scene_renderer.hpp"
 #include "samples/scenario.hpp"
 #include "samples/scene.hpp"
 
@@ -119,13 +120,14 @@ TEST(Zed2iSimulator, FloorIsSeenInTheLowerRowsAtItsDistance) {
   }
   EXPECT_GT(floor_rows, 25);
   // The floor is lit from above and the wall faces away from the light: they differ in
-  // colour, and neither is the sky.
+  // colour, and neither is the background (where nothing is hit).
   const auto pixel = [&frames](int u, int v) {
     const std::uint8_t* p = &frames.color.bgr[(static_cast<std::size_t>(v) * 161 + u) * 3];
     return std::array<int, 3>{p[0], p[1], p[2]};
   };
   EXPECT_NE(pixel(80, 90), pixel(80, 10));
-  EXPECT_NE(pixel(80, 10), (std::array<int, 3>{230, 204, 178}));
+  const render::ColorRgb empty = render::SceneRendererConfig{}.background;
+  EXPECT_NE(pixel(80, 10), (std::array<int, 3>{empty.b, empty.g, empty.r}));
 }
 
 TEST(Zed2iSimulator, TooFarBeyondMaxRange) {
