@@ -29,6 +29,7 @@ detector:
   yolo_cluster_top_ratio: 0.15 # ours: the paper keeps the largest cluster, often what stands before or behind the person
   yolo_static_map_max_ratio: 0.3  # ours: a box on mapped structure is a false detection
   yolo_person_min_height_m: 1.2  # ours: a person cluster at least this tall at its depth
+  yolo_person_min_top_m: 1.0   # ours: a person cluster's points reach at least this high
   yolo_merge_duplicate_people: true  # ours: two boxes lifted onto one person are one
 classifier:
   dynamic_velocity_mps: 0.1    # §IV: V_dyn = 0.1 m/s
@@ -47,6 +48,7 @@ tracker:
   overlap_margin_m: 0.1        # ours: a voxel's slack in the overlap test, for small, shifting boxes up close
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
   velocity_noise_by_window: true  # ours: a young track's velocity, from few frames, is trusted less
+  keep_unseen_in_view_s: 0.15  # ours: a frame the detectors miss does not end a track
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
   model: constant_velocity     # §III-B: constant velocity Kalman filter
@@ -129,6 +131,7 @@ detector:
   yolo_border_erase_px: 5      # §3.1: YOLO rectangles drawn as zero depth
   yolo_cluster_top_ratio: 0.0  # §3.5: the largest cluster
   yolo_person_min_height_m: 0.0
+  yolo_person_min_top_m: 0.0
   yolo_static_map_max_ratio: 1.0  # §3.5: every box's cluster is a person
   keep_stale_yolo_boxes: true  # §3.5
   person_boxes_without_points: true  # §3.6: emptyPoints, emptyPcFeat
@@ -146,6 +149,7 @@ tracker:
   fixed_dt_s: 0.033
   clear_on_missed_tick: true   # §3.7
   coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
+  keep_unseen_in_view_s: 0.0
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
   one_box_per_track: false     # §3.7: no one-to-one constraint
   overlap_margin_m: 0.0        # §3.7: the 3-D IoU with the propagated box is non-zero

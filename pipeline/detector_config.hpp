@@ -97,6 +97,12 @@ struct DetectorConfig {
   /// cut by the image's top or bottom edge are exempt. 0 = no such test. 1.2 m: a standing
   /// adult or older child; FastestDet boxes 0.9-1.0 m cylinders as people, which 1.0 let pass.
   double yolo_person_min_height_m = 1.2;
+  /// With yolo_cluster_top_ratio: a cluster whose highest point lies lower than this above the
+  /// world's z = 0 (the floor) is not a person, m; boxes cut by the image's top edge are exempt.
+  /// 0 = no such test. FastestDet's loose box around a 0.9 m cylinder 4.5 m ahead spans 1.20 m
+  /// at the cylinder's depth, and passes the test above; its points reach 0.86 m. 1.0 m stays
+  /// below a 1.2 m child's head.
+  double yolo_person_min_top_m = 1.0;
   /// YOLO-Fusion: a person cluster with more than this share of its points in voxels the static
   /// map holds occupied is mapped structure (a wall, a table) under a false box, not a person,
   /// and gives no person box. A walker's points land in space the map saw free or never saw,
@@ -233,6 +239,8 @@ struct DetectorConfig {
              "YOLO-Fusion keeps the nearest cluster reaching this near the box top; 0 = the largest (paper, upstream)");
     a->Visit("yolo_person_min_height_m", &yolo_person_min_height_m, Unit::kMeters, Range(0, 5),
              "YOLO-Fusion: a cluster where the box spans less than this height is not the person");
+    a->Visit("yolo_person_min_top_m", &yolo_person_min_top_m, Unit::kMeters, Range(0, 5),
+             "YOLO-Fusion: a cluster whose highest point is lower than this above the floor is not a person");
     a->Visit("yolo_static_map_max_ratio", &yolo_static_map_max_ratio, Unit::kRatio, Range(0, 1),
              "YOLO-Fusion: a cluster with more of its points in occupied static-map voxels is structure; 1 = off");
     a->Visit("yolo_box_shrink_px", &yolo_box_shrink_px, Unit::kPixels, Range(0, 1000), "Point-in-box test shrinks the box by this");

@@ -151,6 +151,7 @@ std::vector<DynamicObstacle> ClassifyTracks(std::vector<Track>* tracks,
                                             const OccupancyMap* map, const DepthHistory* depth_history) {
   std::vector<DynamicObstacle> obstacles;
   for (Track& track : *tracks) {
+    if (track.unseen) continue;  // Its newest entry is an earlier frame's, classified then.
     TrackEntry& now = track.history.front();
     const std::vector<Eigen::Vector3d>& points = now.detection.points_W;
     // One pass over the map serves both rules: the occupied count does not depend on the age.

@@ -134,6 +134,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     Track track = --uses_left[match[i]] == 0 ? std::move(tracks_[match[i]]) : tracks_[match[i]];
     if (taken[match[i]]) track.id = next_id_++;
     taken[match[i]] = true;
+    track.unseen = false;
     const TrackEntry& last = track.history.front();
     std::vector<TrackSample> previous;
     previous.reserve(std::min<std::size_t>(track.history.size(), config_.averaging_frames));
@@ -173,6 +174,15 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
       continue;
     }
     Coast(stamp_ns, X_WC, &track);
+    track.unseen = false;
+    next.push_back(std::move(track));
+    taken[t] = true;
+  }
+  const TimeNs keep_ns = static_cast<TimeNs>(config_.keep_unseen_in_view_s * 1e9);
+  for (std::size_t t = 0; t < tracks_.size() && keep_ns > 0; ++t) {
+    Track& track = tracks_[t];
+    if (taken[t] || stamp_ns - LastSeenNs(track) > keep_ns) continue;
+    track.unseen = true;
     next.push_back(std::move(track));
   }
   tracks_ = std::move(next);

@@ -15,8 +15,9 @@ double ShrinkOf(double extent_px, double shrink_px, double shrink_ratio) {
 }
 
 // YOLO-Fusion's person among a box's clusters (detector.yolo_cluster_top_ratio): the nearest
-// one whose top row reaches the shrunk box's head rows and at whose depth the box is person
-// tall (detector.yolo_person_min_height_m); null if none is. rows_px[k] is the pixel row of
+// one whose top row reaches the shrunk box's head rows, at whose depth the box is person tall
+// (detector.yolo_person_min_height_m) and whose points reach a person's height
+// (detector.yolo_person_min_top_m); null if none is. rows_px[k] is the pixel row of
 // point pts[k].
 const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int>>& clusters,
                                                const std::vector<Eigen::Vector3d>& pts,
@@ -27,17 +28,21 @@ const std::vector<int>* ClusterReachingTheHead(const std::vector<std::vector<int
   const double head_row_limit = box.y_min_px + shrink + config.yolo_cluster_top_ratio * (box.height_px - 2.0 * shrink);
   const bool cut_by_image = box.y_min_px <= 1.0 || box.y_min_px + box.height_px >= depth_height_px - 1.0;
   const bool test_height = config.yolo_person_min_height_m > 0.0 && !cut_by_image && points.view.fy_px > 0.0;
+  const bool test_top = config.yolo_person_min_top_m > 0.0 && box.y_min_px > 1.0;
   const std::vector<int>* person = nullptr;
   double nearest_m = std::numeric_limits<double>::infinity();
   for (const std::vector<int>& cluster : clusters) {
     double top_row = std::numeric_limits<double>::infinity(), depth_sum_m = 0.0;
+    double top_m = -std::numeric_limits<double>::infinity();
     for (const int k : cluster) {
       top_row = std::min(top_row, rows_px[k]);
+      top_m = std::max(top_m, pts[k].z());
       depth_sum_m += (points.view.X_CW * pts[k]).z();
     }
     const double depth_m = depth_sum_m / static_cast<double>(cluster.size());
     const bool tall_enough =
-        !test_height || box.height_px * depth_m / points.view.fy_px >= config.yolo_person_min_height_m;
+        (!test_height || box.height_px * depth_m / points.view.fy_px >= config.yolo_person_min_height_m) &&
+        (!test_top || top_m >= config.yolo_person_min_top_m);
     if (top_row <= head_row_limit && tall_enough && depth_m < nearest_m) {
       nearest_m = depth_m;
       person = &cluster;

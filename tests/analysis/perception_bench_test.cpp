@@ -321,19 +321,23 @@ TEST(PerceptionBench, AWalkerAheadBeyondTheUDepthMapsReachStaysTracked) {
   TempDir dir;
   const std::string bag = WriteBag(dir, kWalkAheadScenario, "ahead");
   const replay::GroundTruth truth = replay::LoadGroundTruth(bag);
-  const auto run = [&](const std::string& confirm) {
-    return RunPerceptionBench(
-        bag, (dir / confirm).string(),
-        {{"paper"}, {}, {"detector.person_source=none", "detector.movers_confirm_single_depth_box=" + confirm}},
-        truth, {}, {});
+  // Without either rule that carries a track over frames the U-depth map misses him (movers
+  // continued by DBSCAN boxes, tracks kept unseen), the walker is lost.
+  const auto run = [&](const std::string& confirm, const std::string& keep_s) {
+    return RunPerceptionBench(bag, (dir / confirm).string(),
+                              {{"paper"},
+                               {},
+                               {"detector.person_source=none", "detector.movers_confirm_single_depth_box=" + confirm,
+                                "tracker.keep_unseen_in_view_s=" + keep_s}},
+                              truth, {}, {});
   };
-  const PerceptionBenchResult kept = run("true");
+  const PerceptionBenchResult kept = run("true", "0.15");
   ASSERT_GT(kept.visible_pedestrian_frames, 150);
   EXPECT_GT(kept.matched_pedestrian_frames, 3 * kept.visible_pedestrian_frames / 4);
   EXPECT_EQ(kept.num_dynamic_tracks, 1);
   EXPECT_EQ(kept.num_false_dynamic_tracks, 0);
   EXPECT_LE(kept.velocity_error_mps.median, 0.05);
-  const PerceptionBenchResult dropped = run("false");
+  const PerceptionBenchResult dropped = run("false", "0");
   EXPECT_LT(dropped.matched_pedestrian_frames, kept.visible_pedestrian_frames / 4);
 }
 

@@ -197,6 +197,13 @@ TEST(DynamicClassifier, StaticTrackNeverBecomesDynamicMovingOneDoes) {
   EXPECT_EQ(obstacles[0].points_W.size(), 75u);
   EXPECT_NEAR(obstacles[0].velocity_mps.x(), -1.0, 0.05);
 
+  // A track kept unseen this frame (tracker.keep_unseen_in_view_s) is neither classified nor
+  // output: its newest entry is the last frame's.
+  tracks[1].unseen = true;
+  tracks[1].history.front().is_dynamic = false;
+  EXPECT_TRUE(ClassifyTracks(&tracks, walking.back(), config, tracker).empty());
+  EXPECT_FALSE(tracks[1].history.front().is_dynamic);
+
   // Upstream: voting never makes a track dynamic; only YOLO-confirmed people are.
   ClassifierConfig upstream = config;
   upstream.dynamic_from_voting = false;

@@ -140,10 +140,47 @@ TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {
   EXPECT_NEAR(tracker.tracks()[0].filter.velocity_mps().x(), 0.6, 0.03);
   EXPECT_NEAR(tracker.tracks()[1].filter.velocity_mps().x(), -0.3, 0.03);
   EXPECT_NEAR(tracker.tracks()[0].history.front().box.center_m.x(), 2.0 + 0.6 * 44 / 15.0, 0.03);
-  // A box far from both starts a third track; tracks nobody continued end.
+  // A box far from both starts a third track; the tracks nobody continued are kept unseen.
   tracker.Update(45 * period, {BoxAt(6.0, -2.0)}, Camera(), View());
-  ASSERT_EQ(tracker.tracks().size(), 1u);
+  ASSERT_EQ(tracker.tracks().size(), 3u);
   EXPECT_EQ(tracker.tracks()[0].id, 2);
+  EXPECT_FALSE(tracker.tracks()[0].unseen);
+  EXPECT_TRUE(tracker.tracks()[1].unseen && tracker.tracks()[2].unseen);
+}
+
+TEST(ObstacleTracker, ATrackNoBoxContinuedInViewIsKeptUnseenForAWhile) {
+  const TimeNs period = 66'666'667;
+  TrackerConfig config;
+  config.keep_unseen_in_view_s = 0.15;
+  const auto walker_at = [&](int f) { return BoxAt(2.0 + 0.6 * f * period * 1e-9, 0.0); };
+  ObstacleTracker tracker(config);
+  for (int f = 0; f < 10; ++f) tracker.Update(f * period, {walker_at(f)}, Camera(), View());
+  // A frame the detectors missed him: the track is kept as it was.
+  tracker.Update(10 * period, {}, Camera(), View());
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_TRUE(tracker.tracks()[0].unseen);
+  EXPECT_EQ(tracker.tracks()[0].history.size(), 10u);
+  EXPECT_EQ(tracker.tracks()[0].history.front().stamp_ns, 9 * period);
+  // The next frame's box continues it, the filter stepping over both frames.
+  tracker.Update(11 * period, {walker_at(11)}, Camera(), View());
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const Track& walker = tracker.tracks()[0];
+  EXPECT_EQ(walker.id, 0);
+  EXPECT_FALSE(walker.unseen);
+  EXPECT_EQ(walker.history.size(), 11u);
+  EXPECT_NEAR(walker.filter.velocity_mps().x(), 0.6, 0.1);
+  // Unseen for 2 frames (0.13 s) it is still kept, for 3 (0.2 s) it ends.
+  tracker.Update(12 * period, {}, Camera(), View());
+  tracker.Update(13 * period, {}, Camera(), View());
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  tracker.Update(14 * period, {}, Camera(), View());
+  EXPECT_TRUE(tracker.tracks().empty());
+  // 0: it ends on the first frame no box continued it (upstream).
+  config.keep_unseen_in_view_s = 0.0;
+  ObstacleTracker at_once(config);
+  at_once.Update(0, {walker_at(0)}, Camera(), View());
+  at_once.Update(period, {}, Camera(), View());
+  EXPECT_TRUE(at_once.tracks().empty());
 }
 
 TEST(ObstacleTracker, StickySizeAfterEnoughFrames) {
@@ -229,6 +266,7 @@ TEST(ObstacleTracker, ACoastingTrackWalksOnWithTheVelocityItHadWhenLastWhollyInV
 TEST(ObstacleTracker, ATrackUnseenInsideTheViewOrNotDynamicOrUpstreamEndsAtOnce) {
   const TimeNs period = 66'666'667;
   TrackerConfig config;
+  config.keep_unseen_in_view_s = 0.0;  // Coasting alone.
   // Wholly in view at y = 0: not seen there means not there.
   ObstacleTracker in_view(config);
   in_view.Update(0, {BoxAt(2.0, 0.0)}, Camera(), View());

@@ -55,12 +55,14 @@ TEST(YoloFusion, PersonBoxPicksItsLargestClusterNotTheWallBehind) {
 // f = 264 px, 0.3 m up), with `top_ratio` as detector.yolo_cluster_top_ratio and
 // detector.yolo_merge_duplicate_people as given.
 std::vector<DetectedBox> FusedBoxes(const std::vector<Box3>& solids, const Detections2D& people, double top_ratio,
-                                    bool merge_duplicate_people = true) {
+                                    bool merge_duplicate_people = true,
+                                    double person_min_top_m = DetectorConfig{}.yolo_person_min_top_m) {
   const CameraModel camera = testing::TestCamera(640, 360, 264.0, 0.3);
   const DepthFrame depth = testing::RenderDepth(camera, camera.X_BC, solids, 0, 0.0, 1, 8.0);
   DetectorConfig config;
   config.yolo_cluster_top_ratio = top_ratio;
   config.yolo_merge_duplicate_people = merge_duplicate_people;
+  config.yolo_person_min_top_m = person_min_top_m;
   const DepthPoints points =
       ProjectDepth(depth, camera.intrinsics, camera.X_BC, DetectorDepthSampling(config, CameraConfig{}));
   const FilteredPoints kept = FilterVoxels(points, DetectorVoxelFilterSettings(config, CameraConfig{}));
@@ -113,6 +115,24 @@ TEST(YoloFusion, ThePersonIsTheNearestClusterThatReachesTheBoxTopNotTheLargest) 
   const Box3 cylinder_like = BoxFromCorners({2.5, -0.4, 0.0}, {2.8, 0.4, 1.0});
   EXPECT_EQ(FusedBoxes({cylinder_like}, far, 0.0).size(), 1u);
   EXPECT_TRUE(FusedBoxes({cylinder_like}, far, 0.15).empty());
+}
+
+TEST(YoloFusion, AClusterWhosePointsStayBelowAPersonsHeightIsNoPerson) {
+  // A 0.9 m post 4.5 m ahead (rows 144.8 to 197.6, columns 302.4 to 337.6) in a box that
+  // reaches past its foot, as FastestDet's do: the box spans 75 px, 1.28 m at the post's
+  // depth, so only the height its points reach tells it from a person.
+  const Box3 post = BoxFromCorners({4.5, -0.3, 0.0}, {4.8, 0.3, 0.9});
+  Detections2D loose;
+  loose.boxes.push_back({300.0, 143.0, 40.0, 75.0, 0.7, 0});
+  EXPECT_EQ(FusedBoxes({post}, loose, 0.15, true, 0.0).size(), 1u);
+  EXPECT_TRUE(FusedBoxes({post}, loose, 0.15, true, 1.0).empty());
+  // A 1.7 m person there, in his box, reaches high enough.
+  const Box3 person = BoxFromCorners({4.5, -0.2, 0.0}, {4.8, 0.2, 1.7});
+  Detections2D walker;
+  walker.boxes.push_back({302.0, 96.0, 36.0, 110.0, 0.9, 0});
+  const std::vector<DetectedBox> boxes = FusedBoxes({person}, walker, 0.15, true, 1.0);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_GT(boxes[0].box.max_m().z(), 1.5);
 }
 
 TEST(YoloFusion, ABoxOnStructureTheMapHoldsIsNoPerson) {
