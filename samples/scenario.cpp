@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -146,6 +147,12 @@ Obstacle ReadObstacle(const YamlField& f, std::size_t index) {
   type_field.Fail("box, cylinder, wall, table or blackboard, got " + type);
 }
 
+// Clothes for pedestrians whose scenario sets no colour, by their index: a crowd in one shirt
+// is not what a person detector is trained on.
+constexpr std::array<render::ColorRgb, 6> kShirtColors = {{
+    {70, 110, 175}, {130, 130, 135}, {70, 120, 80}, {150, 50, 50}, {190, 170, 130}, {210, 210, 205}}};
+constexpr std::array<render::ColorRgb, 4> kTrousersColors = {{{45, 55, 85}, {35, 35, 40}, {150, 130, 95}, {90, 90, 95}}};
+
 Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
   f.RejectUnknown({"name", "waypoints_m", "speed_mps", "start_time_s", "start_when", "loop",
                    "size_m", "color_rgb", "texture"});
@@ -173,7 +180,8 @@ Pedestrian ReadPedestrian(const YamlField& f, std::size_t index) {
   }
   person.loop = f.Flag("loop", person.loop);
   person.size_m = f.Vector3("size_m", person.size_m, Range::kPositive);
-  person.color = ReadColor(f, person.color);
+  person.color = ReadColor(f, kShirtColors[index % kShirtColors.size()]);
+  person.trousers_color = kTrousersColors[index % kTrousersColors.size()];
   person.texture = ReadTexture(f, person.texture, index);
   return person;
 }

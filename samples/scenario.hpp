@@ -157,7 +157,8 @@ struct Pedestrian {
   std::optional<PedestrianTrigger> start_when;   ///< None: start_time_s counts from t = 0.
   bool loop = false;
   Eigen::Vector3d size_m{0.5, 0.4, 1.7};         ///< Width across the walk, depth along it, height.
-  render::ColorRgb color{200, 80, 60};
+  render::ColorRgb color{70, 110, 175};           ///< The shirt's (scenario key color_rgb).
+  render::ColorRgb trousers_color{45, 55, 85};
   render::SurfaceTexture texture{render::SurfaceTexture::Pattern::kFabric};  ///< Every part's.
 };
 

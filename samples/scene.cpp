@@ -90,27 +90,48 @@ struct PartsOf {
   }
 };
 
-// A pedestrian's body in its own frame (origin on the floor, x along the walk, y to the left):
-// two legs, a torso as wide and deep as the body, and a head, filling size_m's box.
+// A pedestrian's body in its own frame (origin on the floor, x along the walk, y to the left),
+// filling size_m's box: two legs, a torso between two arms, a neck and a head under hair. A
+// person-shaped outline matters: a torso as wide as the body on bare legs reads to a COCO
+// detector as a traffic light.
 std::vector<SolidPart> PedestrianBodyParts(const Pedestrian& person) {
   const double depth = person.size_m.y();
   const double width = person.size_m.x();
   const double height = person.size_m.z();
   const double leg_height = 0.47 * height;
-  const double torso_top = 0.82 * height;
-  const render::ColorRgb trousers{50, 55, 80};
+  const double shoulder = 0.81 * height;
+  const double neck_top = 0.86 * height;
+  const double arm_width = 0.12 * width;
+  const double torso_width = width - 2.0 * arm_width;
   const render::ColorRgb skin{225, 180, 150};
+  const render::ColorRgb hair{45, 35, 30};
   std::vector<SolidPart> parts;
+  const auto upright = [](const Eigen::Vector3d& size_m, double y_m, double bottom_m) {
+    return YawPose(Eigen::Vector2d(0.0, y_m), bottom_m + 0.5 * size_m.z(), 0.0);
+  };
+  const render::ColorRgb shoes{35, 30, 30};
   for (double side : {1.0, -1.0}) {
-    parts.push_back(Box(Eigen::Vector3d(0.6 * depth, 0.3 * width, leg_height),
-                        YawPose(Eigen::Vector2d(0.0, side * 0.22 * width), 0.5 * leg_height, 0.0),
-                        trousers, person.texture));
+    const Eigen::Vector3d leg(0.6 * depth, 0.36 * torso_width, leg_height - 0.05 * height);
+    const double leg_y = side * 0.3 * torso_width;
+    parts.push_back(Box(leg, upright(leg, leg_y, 0.05 * height), person.trousers_color, person.texture));
+    const Eigen::Vector3d shoe(0.8 * depth, 0.36 * torso_width, 0.05 * height);
+    parts.push_back(Box(shoe, upright(shoe, leg_y, 0.0), shoes, person.texture));
+    const Eigen::Vector3d arm(0.5 * depth, arm_width, 0.3 * height);
+    const double arm_y = side * 0.5 * (width - arm.y());
+    parts.push_back(Box(arm, upright(arm, arm_y, shoulder - arm.z()), person.color, person.texture));
+    const Eigen::Vector3d hand(0.4 * depth, 0.7 * arm_width, 0.07 * height);
+    parts.push_back(Box(hand, upright(hand, arm_y, shoulder - arm.z() - hand.z()), skin,
+                        person.texture));
   }
-  parts.push_back(Box(Eigen::Vector3d(depth, width, torso_top - leg_height),
-                      YawPose(Eigen::Vector2d::Zero(), 0.5 * (leg_height + torso_top), 0.0),
-                      person.color, person.texture));
-  parts.push_back(Cylinder(0.3 * std::min(width, depth), height - torso_top,
-                           Eigen::Vector2d::Zero(), torso_top, skin, person.texture));
+  const Eigen::Vector3d torso(0.9 * depth, torso_width, shoulder - leg_height);
+  parts.push_back(Box(torso, upright(torso, 0.0, leg_height), person.color, person.texture));
+  const double head_radius = std::min(0.35 * std::min(width, depth), 0.065 * height);
+  parts.push_back(Cylinder(0.45 * head_radius, neck_top - shoulder, Eigen::Vector2d::Zero(), shoulder, skin,
+                           person.texture));
+  parts.push_back(Cylinder(head_radius, 0.8 * (height - neck_top), Eigen::Vector2d::Zero(), neck_top, skin,
+                           person.texture));
+  parts.push_back(Cylinder(1.05 * head_radius, 0.2 * (height - neck_top), Eigen::Vector2d::Zero(),
+                           neck_top + 0.8 * (height - neck_top), hair, person.texture));
   return parts;
 }
 

@@ -149,6 +149,25 @@ TEST(ScenarioLoader, MinimalScenarioGetsTheZed2iOnAJackalMount) {
   EXPECT_TRUE(X_BC.translation().isApprox(Eigen::Vector3d(0.0, 0.06, 0.30)));
 }
 
+TEST(ScenarioLoader, PedestriansWithoutAColourWearDifferentClothes) {
+  const Scenario s = ParseScenario(R"yaml(name: crowd
+robot: {profile: jackal, goal_m: [5, 0]}
+pedestrians:
+  - {name: a, waypoints_m: [[3, 0], [5, 0]], speed_mps: 1.0}
+  - {name: b, waypoints_m: [[3, 1], [5, 1]], speed_mps: 1.0}
+  - {name: c, waypoints_m: [[3, 2], [5, 2]], speed_mps: 1.0, color_rgb: [1, 2, 3]}
+)yaml",
+                                   "crowd.yaml");
+  ASSERT_EQ(s.pedestrians.size(), 3u);
+  const auto same = [](const render::ColorRgb& x, const render::ColorRgb& y) {
+    return x.r == y.r && x.g == y.g && x.b == y.b;
+  };
+  EXPECT_FALSE(same(s.pedestrians[0].color, s.pedestrians[1].color));
+  EXPECT_FALSE(same(s.pedestrians[0].trousers_color, s.pedestrians[1].trousers_color));
+  // color_rgb sets the shirt.
+  EXPECT_TRUE(same(s.pedestrians[2].color, {1, 2, 3}));
+}
+
 TEST(ScenarioLoader, PitchTiltsTheOpticalAxisDown) {
   const Scenario s = ParseScenario(std::string(kMinimal) + "camera: {mount: {pitch_rad: 0.3}}\n",
                                    "tilt.yaml");

@@ -121,9 +121,10 @@ TEST(Scene, TableLegsStandWhereTheUpstreamWorldHasThem) {
     }
     EXPECT_TRUE(found) << leg.transpose();
   }
-  // Table (5) + blackboard (3) + box (1) parts; meshes add the floor and 4 parts a person.
+  // Table (5) + blackboard (3) + box (1) parts; meshes add the floor and 12 parts a person
+  // (legs, shoes, arms and hands in pairs, torso, neck, head, hair).
   EXPECT_EQ(parts.size(), 9u);
-  EXPECT_EQ(scene.MeshesAt(0.0).size(), 1u + 9u + 2u * 4u);
+  EXPECT_EQ(scene.MeshesAt(0.0).size(), 1u + 9u + 2u * 12u);
 }
 
 TEST(Scene, ProjectedBoxContainsTheProjectedBodyCentre) {
