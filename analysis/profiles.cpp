@@ -48,7 +48,7 @@ tracker:
   overlap_margin_m: 0.1        # ours: a voxel's slack in the overlap test, for small, shifting boxes up close
   averaging_frames: 9          # ours: velocity over 9 frames (0.6 s); 10, upstream's, tracked a walker late in closed loop
   velocity_noise_by_window: true  # ours: a young track's velocity, from few frames, is trusted less
-  keep_unseen_in_view_s: 0.15  # ours: a frame the detectors miss does not end a track
+  keep_unseen_s: 0.15  # ours: a frame the detectors miss does not end a track
 ftd:
   num_steps: 30                # eq. (1): N predicted clouds
   model: constant_velocity     # §III-B: constant velocity Kalman filter
@@ -149,7 +149,7 @@ tracker:
   fixed_dt_s: 0.033
   clear_on_missed_tick: true   # §3.7
   coast_out_of_view_s: 0.0     # §3.7: a track no box continued ends
-  keep_unseen_in_view_s: 0.0
+  keep_unseen_s: 0.0
   max_match_distance_m: 0.0    # §3.7: any track of the highest similarity
   one_box_per_track: false     # §3.7: no one-to-one constraint
   overlap_margin_m: 0.0        # §3.7: the 3-D IoU with the propagated box is non-zero

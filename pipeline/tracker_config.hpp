@@ -75,11 +75,11 @@ struct TrackerConfig {
   /// on with the velocity it had when its box was last wholly in view (and no acceleration):
   /// the frames the edge of the image cut the body pulled its box centre sideways.
   double coast_out_of_view_s = 1.0;
-  /// A track that no box continued while it was in view is kept, unseen, for up to this long
-  /// after its last detection: it is neither classified nor output, and a box of a later frame
-  /// may continue it; 0 = it ends at once (upstream). One frame a detector misses (the
+  /// A track that no box continued and that does not coast is kept, unseen, for up to this
+  /// long after its last detection: it is neither classified nor output, and a box of a later
+  /// frame may continue it; 0 = it ends at once (upstream). One frame a detector misses (the
   /// U-depth map at the edge of its reach) then no longer restarts a walker's young track.
-  double keep_unseen_in_view_s = 0.15;
+  double keep_unseen_s = 0.15;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -115,8 +115,8 @@ struct TrackerConfig {
     a->Visit("clear_on_missed_tick", &clear_on_missed_tick, "Upstream bug: a tick with no fresh detection wipes tracks");
     a->Visit("coast_out_of_view_s", &coast_out_of_view_s, Unit::kSeconds, Range(0, 10),
              "A dynamic track not wholly in view lives on, predicted, this long; 0 = ends at once");
-    a->Visit("keep_unseen_in_view_s", &keep_unseen_in_view_s, Unit::kSeconds, Range(0, 10),
-             "A track no box continued in view is kept, unseen and not output, this long; 0 = ends at once");
+    a->Visit("keep_unseen_s", &keep_unseen_s, Unit::kSeconds, Range(0, 10),
+             "A track no box continued (and not coasting) is kept, unseen and not output, this long; 0 = ends at once");
   }
 
   /// Rule: averaging_frames <= history_size (the history must hold the averaging window).

@@ -178,7 +178,7 @@ void ObstacleTracker::Update(TimeNs stamp_ns, const std::vector<DetectedBox>& de
     next.push_back(std::move(track));
     taken[t] = true;
   }
-  const TimeNs keep_ns = static_cast<TimeNs>(config_.keep_unseen_in_view_s * 1e9);
+  const TimeNs keep_ns = static_cast<TimeNs>(config_.keep_unseen_s * 1e9);
   for (std::size_t t = 0; t < tracks_.size() && keep_ns > 0; ++t) {
     Track& track = tracks_[t];
     if (taken[t] || stamp_ns - LastSeenNs(track) > keep_ns) continue;

@@ -57,7 +57,7 @@ struct Track {
   int id = -1;                     ///< Unique over the tracker's life, from 0.
   std::deque<TrackEntry> history;  ///< Newest first; at most tracker.history_size entries.
   TrackKalmanFilter filter;
-  /// No box continued it this frame and it was kept as it was (tracker.keep_unseen_in_view_s):
+  /// No box continued it this frame and it was kept as it was (tracker.keep_unseen_s):
   /// its newest entry is an earlier frame's.
   bool unseen = false;
 };

@@ -328,7 +328,7 @@ TEST(PerceptionBench, AWalkerAheadBeyondTheUDepthMapsReachStaysTracked) {
                               {{"paper"},
                                {},
                                {"detector.person_source=none", "detector.movers_confirm_single_depth_box=" + confirm,
-                                "tracker.keep_unseen_in_view_s=" + keep_s}},
+                                "tracker.keep_unseen_s=" + keep_s}},
                               truth, {}, {});
   };
   const PerceptionBenchResult kept = run("true", "0.15");

@@ -197,7 +197,7 @@ TEST(DynamicClassifier, StaticTrackNeverBecomesDynamicMovingOneDoes) {
   EXPECT_EQ(obstacles[0].points_W.size(), 75u);
   EXPECT_NEAR(obstacles[0].velocity_mps.x(), -1.0, 0.05);
 
-  // A track kept unseen this frame (tracker.keep_unseen_in_view_s) is neither classified nor
+  // A track kept unseen this frame (tracker.keep_unseen_s) is neither classified nor
   // output: its newest entry is the last frame's.
   tracks[1].unseen = true;
   tracks[1].history.front().is_dynamic = false;

@@ -151,7 +151,7 @@ TEST(ObstacleTracker, KeepsIdsAndEstimatesVelocity) {
 TEST(ObstacleTracker, ATrackNoBoxContinuedInViewIsKeptUnseenForAWhile) {
   const TimeNs period = 66'666'667;
   TrackerConfig config;
-  config.keep_unseen_in_view_s = 0.15;
+  config.keep_unseen_s = 0.15;
   const auto walker_at = [&](int f) { return BoxAt(2.0 + 0.6 * f * period * 1e-9, 0.0); };
   ObstacleTracker tracker(config);
   for (int f = 0; f < 10; ++f) tracker.Update(f * period, {walker_at(f)}, Camera(), View());
@@ -176,7 +176,7 @@ TEST(ObstacleTracker, ATrackNoBoxContinuedInViewIsKeptUnseenForAWhile) {
   tracker.Update(14 * period, {}, Camera(), View());
   EXPECT_TRUE(tracker.tracks().empty());
   // 0: it ends on the first frame no box continued it (upstream).
-  config.keep_unseen_in_view_s = 0.0;
+  config.keep_unseen_s = 0.0;
   ObstacleTracker at_once(config);
   at_once.Update(0, {walker_at(0)}, Camera(), View());
   at_once.Update(period, {}, Camera(), View());
@@ -266,7 +266,7 @@ TEST(ObstacleTracker, ACoastingTrackWalksOnWithTheVelocityItHadWhenLastWhollyInV
 TEST(ObstacleTracker, ATrackUnseenInsideTheViewOrNotDynamicOrUpstreamEndsAtOnce) {
   const TimeNs period = 66'666'667;
   TrackerConfig config;
-  config.keep_unseen_in_view_s = 0.0;  // Coasting alone.
+  config.keep_unseen_s = 0.0;  // Coasting alone.
   // Wholly in view at y = 0: not seen there means not there.
   ObstacleTracker in_view(config);
   in_view.Update(0, {BoxAt(2.0, 0.0)}, Camera(), View());
